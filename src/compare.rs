@@ -1,0 +1,113 @@
+//! Comparing a GPU image with a reference: code-value statistics, a discontinuity mask,
+//! NVIDIA FLIP, and the actual / reference / difference PNGs written when a check fails.
+
+use std::path::Path;
+
+use image::RgbaImage;
+
+/// Code-value differences over the pixels a mask keeps.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct CodeStats {
+    /// Pixels compared (not masked out).
+    pub compared: usize,
+    /// Pixels excluded by the mask.
+    pub excluded: usize,
+    /// Compared pixels whose every channel is within 1 code.
+    pub within_1: usize,
+    /// Compared pixels with a channel more than 2 codes off.
+    pub over_2: usize,
+    /// Compared pixels with a channel more than 1 code off.
+    pub over_1: usize,
+    pub max_diff: u8,
+    pub mean_diff: f64,
+}
+
+impl CodeStats {
+    pub fn fraction_within_1(&self) -> f64 {
+        if self.compared == 0 { 1.0 } else { self.within_1 as f64 / self.compared as f64 }
+    }
+
+    pub fn excluded_fraction(&self) -> f64 {
+        self.excluded as f64 / (self.compared + self.excluded).max(1) as f64
+    }
+}
+
+impl std::fmt::Display for CodeStats {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(
+            f,
+            "{:.4}% within 1 code, {} pixels > 2 codes, max {} codes, mean {:.4} codes, excluded {:.2}%",
+            100.0 * self.fraction_within_1(),
+            self.over_2,
+            self.max_diff,
+            self.mean_diff,
+            100.0 * self.excluded_fraction()
+        )
+    }
+}
+
+/// Per-channel code differences of `a` and `b` where `exclude` is false (or everywhere).
+pub fn code_stats(a: &RgbaImage, b: &RgbaImage, exclude: Option<&[bool]>) -> CodeStats {
+    let mut s = CodeStats::default();
+    let mut sum = 0.0;
+    for (i, (pa, pb)) in a.pixels().zip(b.pixels()).enumerate() {
+        if exclude.is_some_and(|m| m.get(i).copied().unwrap_or(false)) {
+            s.excluded += 1;
+            continue;
+        }
+        let d = (0..3).map(|c| pa[c].abs_diff(pb[c])).max().unwrap_or(0);
+        s.compared += 1;
+        s.max_diff = s.max_diff.max(d);
+        sum += (0..3).map(|c| f64::from(pa[c].abs_diff(pb[c]))).sum::<f64>() / 3.0;
+        if d <= 1 {
+            s.within_1 += 1;
+        } else {
+            s.over_1 += 1;
+        }
+        if d > 2 {
+            s.over_2 += 1;
+        }
+    }
+    s.mean_diff = sum / s.compared.max(1) as f64;
+    s
+}
+
+/// Mean NVIDIA FLIP error (0 = identical, 1 = maximally different) at a typical viewing
+/// distance of 67 pixels per degree.
+pub fn flip_mean(test: &RgbaImage, reference: &RgbaImage) -> f64 {
+    let rgb = |img: &RgbaImage| -> Vec<u8> { img.pixels().flat_map(|p| [p[0], p[1], p[2]]).collect() };
+    let (w, h) = test.dimensions();
+    if reference.dimensions() != (w, h) || w == 0 || h == 0 {
+        return 1.0;
+    }
+    let t = nv_flip::FlipImageRgb8::with_data(w, h, &rgb(test));
+    let r = nv_flip::FlipImageRgb8::with_data(w, h, &rgb(reference));
+    let err = nv_flip::flip(r, t, nv_flip::DEFAULT_PIXELS_PER_DEGREE);
+    let pool = nv_flip::FlipPool::from_image(&err);
+    f64::from(pool.mean())
+}
+
+/// The difference image: each channel's absolute difference scaled ×32 so 1 code shows.
+pub fn difference_image(a: &RgbaImage, b: &RgbaImage) -> RgbaImage {
+    RgbaImage::from_fn(a.width(), a.height(), |x, y| {
+        let (pa, pb) = (a.get_pixel(x, y), b.get_pixel(x, y));
+        let d = |c: usize| (u32::from(pa[c].abs_diff(pb[c])) * 32).min(255) as u8;
+        image::Rgba([d(0), d(1), d(2), 255])
+    })
+}
+
+/// Writes `NAME-actual.png`, `NAME-reference.png` and `NAME-difference.png` into `dir`
+/// and returns the paths, for a failing comparison.
+pub fn write_failure_images(dir: &Path, name: &str, actual: &RgbaImage, reference: &RgbaImage) -> Vec<String> {
+    let _ = std::fs::create_dir_all(dir);
+    let mut out = Vec::new();
+    for (suffix, img) in
+        [("actual", actual.clone()), ("reference", reference.clone()), ("difference", difference_image(actual, reference))]
+    {
+        let path = dir.join(format!("{name}-{suffix}.png"));
+        if img.save(&path).is_ok() {
+            out.push(path.display().to_string());
+        }
+    }
+    out
+}

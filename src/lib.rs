@@ -1,0 +1,20 @@
+//! shadelab: an interactive shading playground for the Advanced Lighting lecture.
+//!
+//! Layers, arrows pointing down only: `app` (egui) → `gpu` (wgpu) → `reference` (f64, no
+//! wgpu) → `scene`, `shading`, `mesh`, `texture` (pure Rust); `shaders/*.wgsl` are the GPU
+//! twins of `shading`.
+
+pub mod app;
+pub mod compare;
+pub mod error;
+pub mod export;
+pub mod gpu;
+pub mod mesh;
+pub mod presets;
+pub mod reference;
+pub mod scene;
+pub mod shading;
+pub mod texture;
+
+pub use error::{ExportError, ParamsError, RenderError, TextureError};
+pub use scene::Params;

@@ -1,0 +1,103 @@
+//! The `shadelab` binary: the app with no arguments, or a headless command.
+
+use std::path::PathBuf;
+
+use anyhow::{Context, Result, bail};
+use clap::{Parser, Subcommand};
+use shadelab::{Params, export, gpu, presets, reference};
+
+#[derive(Parser)]
+#[command(name = "shadelab", version, about = "Interactive shading playground for the Advanced Lighting lecture")]
+#[command(long_about = "Interactive shading playground for the Advanced Lighting lecture: Phong vs \
+    Blinn-Phong, rim lighting, cel shading, gamma correction, sRGB textures and attenuation.\n\n\
+    With no command, opens the playground window with the default scene.")]
+struct Cli {
+    #[command(subcommand)]
+    command: Option<Command>,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// List the preset names (one per lecture figure), one per line.
+    Presets {
+        /// Also print which lecture figure each preset reproduces.
+        #[arg(long)]
+        describe: bool,
+    },
+    /// Render a scene headlessly to a PNG (GPU by default, or the f64 CPU reference).
+    Render {
+        /// A preset name from `shadelab presets`; without it and --params, the default scene.
+        #[arg(long, conflicts_with = "params")]
+        preset: Option<String>,
+        /// A params file (RON), or a PNG exported by shadelab (its embedded params).
+        #[arg(long, value_name = "FILE")]
+        params: Option<PathBuf>,
+        /// Image size as WIDTHxHEIGHT, e.g. 1920x1080.
+        #[arg(long, default_value = "800x600", value_parser = parse_size)]
+        size: (u32, u32),
+        /// Output PNG path (overwritten if it exists). The params are embedded in it.
+        #[arg(long, value_name = "FILE.png", default_value = "render.png")]
+        out: PathBuf,
+        /// Render with the CPU reference (f64 ray caster) instead of the GPU.
+        #[arg(long)]
+        reference: bool,
+        /// With --reference: rays per pixel side (1 = pixel centres; 4 = 4×4 supersampling).
+        #[arg(long, default_value_t = 1, value_parser = clap::value_parser!(u32).range(1..=16))]
+        samples: u32,
+    },
+}
+
+fn parse_size(s: &str) -> Result<(u32, u32), String> {
+    let err = || format!("'{s}' is not a size: use WIDTHxHEIGHT with whole numbers from 1 to 65535, e.g. 800x600");
+    let (w, h) = s.split_once(['x', 'X', '×']).ok_or_else(err)?;
+    let w: u32 = w.trim().parse().map_err(|_| err())?;
+    let h: u32 = h.trim().parse().map_err(|_| err())?;
+    if !(1..=65535).contains(&w) || !(1..=65535).contains(&h) {
+        return Err(err());
+    }
+    Ok((w, h))
+}
+
+fn main() {
+    if let Err(e) = run() {
+        eprintln!("shadelab: {e:#}");
+        std::process::exit(1);
+    }
+}
+
+fn run() -> Result<()> {
+    let cli = Cli::parse();
+    match cli.command {
+        None => shadelab::app::run_window(),
+        Some(Command::Presets { describe }) => {
+            for name in presets::names() {
+                if describe {
+                    println!("{name:20} {}", presets::description(name));
+                } else {
+                    println!("{name}");
+                }
+            }
+            Ok(())
+        }
+        Some(Command::Render { preset, params, size: (w, h), out, reference, samples }) => {
+            let p = match (preset, params) {
+                (Some(name), _) => presets::load(&name)?,
+                (None, Some(path)) => export::load_params_file(&path)?,
+                (None, None) => Params::default(),
+            };
+            if out.extension().is_none_or(|e| !e.eq_ignore_ascii_case("png")) {
+                bail!("--out {} must name a .png file", out.display());
+            }
+            let image = if reference {
+                let sampling =
+                    if samples == 1 { reference::Sampling::Centre } else { reference::Sampling::Supersampled(samples) };
+                reference::render(&p, w, h, sampling)?.to_rgba()
+            } else {
+                gpu::render_headless(&p, w, h)?
+            };
+            export::write_png(&out, &image, Some(&p)).with_context(|| format!("writing {}", out.display()))?;
+            println!("{}", out.display());
+            Ok(())
+        }
+    }
+}

@@ -1,0 +1,297 @@
+//! The f64 reference renderer: ray-casts the exact shapes (analytic spheres and plane, exact
+//! normals) through the pixel centres the rasteriser uses, coloured by [`crate::shading`].
+//! No wgpu here.
+
+use glam::{DMat4, DVec3, DVec4};
+use image::RgbaImage;
+
+use crate::mesh::{floor_uv, sphere_uv};
+use crate::scene::{
+    BACKGROUND_CODE, FLOOR_HALF, FLOOR_Y, Object, Params, ROW_CENTRES, ROW_RADIUS, SpecularModel, TargetFormat,
+};
+use crate::shading::{self, Surface, decode_texture, encode_output, linear_to_srgb, srgb_to_linear};
+use crate::texture::{self, Sampled};
+
+/// How each pixel is sampled.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Sampling {
+    /// One ray through the pixel centre (the shading tests).
+    Centre,
+    /// The mean of `n × n` rays on a regular grid inside the pixel (silhouettes, MSAA and
+    /// texture filtering).
+    Supersampled(u32),
+}
+
+/// A reference image with what the tests need to judge a GPU image against it.
+#[derive(Debug, Clone)]
+pub struct ReferenceImage {
+    pub width: u32,
+    pub height: u32,
+    /// The stored value in code units (0..255) before rounding, per pixel and channel.
+    pub values: Vec<[f64; 3]>,
+    /// Which piece of the image each pixel centre belongs to: object, cel band, Phong's
+    /// cut-off side. A change between neighbours marks a discontinuity.
+    pub region: Vec<u32>,
+}
+
+impl ReferenceImage {
+    /// The 8-bit image the reference says a GPU should write.
+    pub fn to_rgba(&self) -> RgbaImage {
+        RgbaImage::from_fn(self.width, self.height, |x, y| {
+            let v = self.values[(y * self.width + x) as usize];
+            let c = |x: f64| x.round().clamp(0.0, 255.0) as u8;
+            image::Rgba([c(v[0]), c(v[1]), c(v[2]), 255])
+        })
+    }
+
+    /// Pixels within `radius` pixels (Chebyshev) of a region boundary.
+    pub fn discontinuity_mask(&self, radius: u32) -> Vec<bool> {
+        let (w, h) = (self.width as i64, self.height as i64);
+        let r = i64::from(radius);
+        let at = |x: i64, y: i64| self.region[(y * w + x) as usize];
+        let mut edge = vec![false; self.region.len()];
+        for y in 0..h {
+            for x in 0..w {
+                let c = at(x, y);
+                let differs = (x + 1 < w && at(x + 1, y) != c) || (y + 1 < h && at(x, y + 1) != c);
+                if differs {
+                    for yy in (y - r).max(0)..=(y + r + 1).min(h - 1) {
+                        for xx in (x - r).max(0)..=(x + r + 1).min(w - 1) {
+                            edge[(yy * w + xx) as usize] = true;
+                        }
+                    }
+                }
+            }
+        }
+        edge
+    }
+}
+
+struct Hit {
+    t: f64,
+    position: DVec3,
+    normal: DVec3,
+    uv: [f64; 2],
+    id: u32,
+}
+
+/// Ray setup and scene intersection, shared by every sample.
+struct Caster<'a> {
+    params: &'a Params,
+    world_from_clip: DMat4,
+    eye: DVec3,
+    forward: DVec3,
+    width: f64,
+    height: f64,
+    texture: Option<Sampled>,
+}
+
+fn intersect_sphere(origin: DVec3, dir: DVec3, centre: DVec3, radius: f64) -> Option<f64> {
+    let oc = origin - centre;
+    let b = oc.dot(dir);
+    let c = oc.length_squared() - radius * radius;
+    let disc = b * b - c;
+    if disc < 0.0 {
+        return None;
+    }
+    let s = disc.sqrt();
+    // The nearer root first; from inside, the farther one.
+    [-b - s, -b + s].into_iter().find(|t| *t >= 0.0)
+}
+
+impl<'a> Caster<'a> {
+    fn new(params: &'a Params, width: u32, height: u32) -> Result<Self, crate::error::TextureError> {
+        let aspect = f64::from(width) / f64::from(height);
+        let clip_from_world = params.camera.projection_from_view(aspect) * params.camera.view_from_world();
+        let eye = params.eye();
+        let texture = match &params.texture.source {
+            Some(source) => {
+                let t = &params.texture;
+                let image = texture::load(source)?;
+                let levels = texture::mip_chain(&image, texture::mips_in_linear_light(t.format, t.decode));
+                Some(Sampled::new(&levels, t.format))
+            }
+            None => None,
+        };
+        Ok(Self {
+            params,
+            world_from_clip: clip_from_world.inverse(),
+            eye,
+            forward: (DVec3::from(params.camera.target) - eye).normalize_or_zero(),
+            width: f64::from(width),
+            height: f64::from(height),
+            texture,
+        })
+    }
+
+    /// The ray through image point (px, py) in pixels from the top-left corner: from the near
+    /// plane towards the far plane, as the rasteriser's frustum.
+    fn ray(&self, px: f64, py: f64) -> (DVec3, DVec3) {
+        let ndc_x = 2.0 * px / self.width - 1.0;
+        let ndc_y = 1.0 - 2.0 * py / self.height;
+        let unproject = |z: f64| {
+            let p = self.world_from_clip * DVec4::new(ndc_x, ndc_y, z, 1.0);
+            p.truncate() / p.w
+        };
+        let near = unproject(0.0);
+        let far = unproject(1.0);
+        (near, (far - near).normalize_or_zero())
+    }
+
+    /// The nearest hit within the near..far depth range.
+    fn cast(&self, px: f64, py: f64, bounded: bool) -> Option<Hit> {
+        let (origin, dir) = self.ray(px, py);
+        let far = self.params.camera.far;
+        let mut best: Option<Hit> = None;
+        let mut consider = |t: f64, normal: DVec3, uv: [f64; 2], id: u32| {
+            let position = origin + t * dir;
+            let depth = (position - self.eye).dot(self.forward);
+            if depth <= far && best.as_ref().is_none_or(|b| t < b.t) {
+                best = Some(Hit { t, position, normal, uv, id });
+            }
+        };
+        match self.params.scene.object {
+            Object::Sphere | Object::Spheres => {
+                let spheres: Vec<(DVec3, f64)> = if self.params.scene.object == Object::Sphere {
+                    vec![(DVec3::ZERO, 1.0)]
+                } else {
+                    ROW_CENTRES.iter().map(|x| (DVec3::new(*x, 0.0, 0.0), ROW_RADIUS)).collect()
+                };
+                for (i, (c, r)) in spheres.into_iter().enumerate() {
+                    if let Some(t) = intersect_sphere(origin, dir, c, r) {
+                        let n = ((origin + t * dir) - c) / r;
+                        consider(t, n, sphere_uv(n.to_array()), 1 + i as u32);
+                    }
+                }
+            }
+            Object::Floor => {
+                if dir.y.abs() > 1e-300 {
+                    let t = (FLOOR_Y - origin.y) / dir.y;
+                    let p = origin + t * dir;
+                    let inside = p.x.abs() <= FLOOR_HALF && p.z.abs() <= FLOOR_HALF;
+                    if t >= 0.0 && (inside || !bounded) {
+                        consider(t, DVec3::Y, floor_uv(p.x, p.z), 1);
+                    }
+                }
+            }
+        }
+        best
+    }
+
+    /// The texture's level of detail for a sample of `scale` pixels' footprint, from the
+    /// analytic UV derivatives (what the GPU estimates from neighbouring fragments).
+    fn lod(&self, px: f64, py: f64, uv: [f64; 2], scale: f64) -> f64 {
+        let Some(tex) = &self.texture else { return 0.0 };
+        let size = tex.levels.first().map_or((1.0, 1.0), |l| (f64::from(l.width), f64::from(l.height)));
+        let d = |ox: f64, oy: f64| -> f64 {
+            let Some(h) = self.cast(px + ox, py + oy, false) else { return 0.0 };
+            let du = h.uv[0] - uv[0];
+            let du = du - du.round() * f64::from(u8::from(self.params.scene.object != Object::Floor));
+            let dv = h.uv[1] - uv[1];
+            ((du * size.0).powi(2) + (dv * size.1).powi(2)).sqrt() / scale
+        };
+        let rho = d(scale, 0.0).max(d(0.0, scale));
+        if rho > 0.0 { rho.log2() } else { 0.0 }
+    }
+
+    /// The stored value (0..1, in the target's encoding before quantisation) and the region
+    /// of one sample; `scale` is the sample's footprint in pixels.
+    fn sample(&self, px: f64, py: f64, scale: f64) -> (DVec3, u32) {
+        let p = self.params;
+        let Some(hit) = self.cast(px, py, true) else {
+            let bg = f64::from(BACKGROUND_CODE) / 255.0;
+            let bg = match p.output.target {
+                TargetFormat::Unorm => bg,
+                TargetFormat::Srgb => srgb_to_linear(bg),
+            };
+            return (DVec3::splat(bg), 0);
+        };
+        let base = match &self.texture {
+            Some(tex) => {
+                let lod = self.lod(px, py, hit.uv, scale);
+                decode_texture(tex.trilinear(hit.uv, lod), p.texture.decode, p.texture.gamma)
+            }
+            None => DVec3::from(p.base_color),
+        };
+        let surface = Surface { position: hit.position, normal: hit.normal, base };
+        let color = encode_output(shading::shade(p, &surface), p.output.encode, p.output.gamma);
+        let stored = color.clamp(DVec3::ZERO, DVec3::ONE);
+        (stored, hit.id * 1024 + self.sub_region(&hit))
+    }
+
+    /// Cel band and Phong cut-off side at a hit: the discontinuities inside one object.
+    fn sub_region(&self, hit: &Hit) -> u32 {
+        let p = self.params;
+        let v = shading::safe_normalize(self.eye - hit.position);
+        let n = hit.normal;
+        if p.cel.enabled {
+            let bands = f64::from(p.cel.bands);
+            return (n.dot(v).clamp(0.0, 1.0) * bands).ceil() as u32;
+        }
+        if p.specular.model == SpecularModel::Phong {
+            let mut bits = 0;
+            for (i, light) in p.lights.iter().enumerate() {
+                let l = shading::safe_normalize(DVec3::from(light.position) - hit.position);
+                if v.dot(shading::reflect(-l, n)) > 0.0 {
+                    bits |= 1 << i;
+                }
+            }
+            return 64 + bits;
+        }
+        0
+    }
+}
+
+/// Renders `params` at `width × height` on the CPU.
+pub fn render(params: &Params, width: u32, height: u32, sampling: Sampling) -> Result<ReferenceImage, crate::error::RenderError> {
+    crate::gpu::check_size(width, height)?;
+    params.validate()?;
+    let caster = Caster::new(params, width, height)?;
+    let n = match sampling {
+        Sampling::Centre => 1,
+        Sampling::Supersampled(n) => n.max(1),
+    };
+    let encode_target = params.output.target == TargetFormat::Srgb;
+    let pixel = |x: u32, y: u32| -> ([f64; 3], u32) {
+        let (px, py) = (f64::from(x) + 0.5, f64::from(y) + 0.5);
+        let (centre, region) = caster.sample(px, py, 1.0);
+        let value = if n == 1 {
+            centre
+        } else {
+            // Averaged where the hardware resolve averages: in the target's own space.
+            let mut sum = DVec3::ZERO;
+            let step = 1.0 / f64::from(n);
+            for j in 0..n {
+                for i in 0..n {
+                    let sx = f64::from(x) + (f64::from(i) + 0.5) * step;
+                    let sy = f64::from(y) + (f64::from(j) + 0.5) * step;
+                    sum += caster.sample(sx, sy, step).0;
+                }
+            }
+            sum / f64::from(n * n)
+        };
+        let code = |c: f64| if encode_target { linear_to_srgb(c) } else { c } * 255.0;
+        ([code(value.x), code(value.y), code(value.z)], region)
+    };
+    let mut values = vec![[0.0; 3]; (width * height) as usize];
+    let mut region = vec![0u32; (width * height) as usize];
+    let threads = std::thread::available_parallelism().map_or(1, |n| n.get()).min(16);
+    let rows_per = (height as usize).div_ceil(threads).max(1);
+    std::thread::scope(|scope| {
+        for (chunk, (vals, regs)) in values
+            .chunks_mut(rows_per * width as usize)
+            .zip(region.chunks_mut(rows_per * width as usize))
+            .enumerate()
+        {
+            let pixel = &pixel;
+            scope.spawn(move || {
+                let y0 = chunk * rows_per;
+                for (i, (v, r)) in vals.iter_mut().zip(regs.iter_mut()).enumerate() {
+                    let (x, y) = ((i % width as usize) as u32, (y0 + i / width as usize) as u32);
+                    (*v, *r) = pixel(x, y);
+                }
+            });
+        }
+    });
+    Ok(ReferenceImage { width, height, values, region })
+}

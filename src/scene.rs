@@ -1,0 +1,503 @@
+//! Everything the lecture varies, as one serialisable [`Params`] value.
+//!
+//! Each knob is independent on purpose: the lecture's mistakes (gamma applied twice, an sRGB
+//! texture never decoded, Phong's cut-off) must be possible to make and to see.
+
+use std::path::{Path, PathBuf};
+
+use glam::{DMat4, DVec3};
+use serde::{Deserialize, Serialize};
+
+use crate::error::ParamsError;
+
+/// The clear colour as an 8-bit code, the same in every output mode (LearnOpenGL's 0.1).
+pub const BACKGROUND_CODE: u8 = 26;
+/// Most point lights a scene may hold (the uniform array's length in `shaders/render.wgsl`).
+pub const MAX_LIGHTS: usize = 8;
+/// Height of LearnOpenGL's floor quad.
+pub const FLOOR_Y: f64 = -0.5;
+/// Half extent of the floor quad in x and z.
+pub const FLOOR_HALF: f64 = 10.0;
+/// Texture repeats per world unit on the floor (UV 0..10 over 20 units).
+pub const FLOOR_UV_PER_UNIT: f64 = 0.5;
+/// Radius and centres of the `spheres` row.
+pub const ROW_RADIUS: f64 = 0.5;
+pub const ROW_CENTRES: [f64; 3] = [-1.1, 0.0, 1.1];
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize, Default)]
+pub enum SpecularModel {
+    Off,
+    Phong,
+    #[default]
+    BlinnPhong,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct Specular {
+    pub model: SpecularModel,
+    /// Phong's exponent, kept separately so B toggles 8 <-> 32 as in the lecture's figure.
+    pub phong_exponent: f64,
+    pub blinn_exponent: f64,
+    pub strength: f64,
+    /// Multiply the specular term by the material colour (LearnOpenGL's gamma sample does).
+    pub tinted: bool,
+}
+
+impl Default for Specular {
+    fn default() -> Self {
+        Self {
+            model: SpecularModel::BlinnPhong,
+            phong_exponent: 8.0,
+            blinn_exponent: 32.0,
+            strength: 0.5,
+            tinted: false,
+        }
+    }
+}
+
+impl Specular {
+    /// The exponent of the model in use.
+    pub fn exponent(&self) -> f64 {
+        match self.model {
+            SpecularModel::Phong => self.phong_exponent,
+            _ => self.blinn_exponent,
+        }
+    }
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct Rim {
+    pub enabled: bool,
+    pub color: [f64; 3],
+    pub power: f64,
+    pub strength: f64,
+}
+
+impl Default for Rim {
+    fn default() -> Self {
+        Self { enabled: false, color: [1.0, 0.7, 0.7], power: 2.0, strength: 1.0 }
+    }
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct Cel {
+    pub enabled: bool,
+    /// The lecture's `num`: how many colours the shading is quantised into.
+    pub bands: u32,
+    pub color: [f64; 3],
+}
+
+impl Default for Cel {
+    fn default() -> Self {
+        Self { enabled: false, bands: 3, color: [1.0, 1.0, 1.0] }
+    }
+}
+
+/// What the fragment shader does to the final colour before it is stored.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize, Default)]
+pub enum Encode {
+    None,
+    /// `pow(c, 1/γ)`, the lecture's manual gamma correction.
+    Pow,
+    /// The exact IEC 61966-2-1 curve.
+    #[default]
+    Srgb,
+}
+
+/// The render target's format: `Srgb` encodes in hardware (`GL_FRAMEBUFFER_SRGB`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize, Default)]
+pub enum TargetFormat {
+    #[default]
+    Unorm,
+    Srgb,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct Output {
+    pub encode: Encode,
+    pub target: TargetFormat,
+    /// γ of `Encode::Pow`.
+    pub gamma: f64,
+}
+
+impl Default for Output {
+    fn default() -> Self {
+        Self { encode: Encode::Srgb, target: TargetFormat::Unorm, gamma: 2.2 }
+    }
+}
+
+/// The texture's format: `Srgb` decodes on sample in hardware (`GL_SRGB`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize, Default)]
+pub enum TextureFormat {
+    #[default]
+    Unorm,
+    Srgb,
+}
+
+/// A decode the fragment shader applies after filtering.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize, Default)]
+pub enum Decode {
+    #[default]
+    None,
+    /// `pow(c, γ)`, the lecture's manual decode.
+    Pow,
+}
+
+/// Where the material's texture comes from.
+#[derive(Debug, Clone, PartialEq, Eq, Hash, Serialize, Deserialize)]
+pub enum TextureSource {
+    /// The project's own wood texture, `assets/wood.png`.
+    Wood,
+    /// A single 8-bit colour (used to test lighting exactly on textured scenes).
+    Solid([u8; 3]),
+    /// A PNG or JPEG file.
+    File(PathBuf),
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct Texture {
+    /// `None` uses the material's base colour.
+    pub source: Option<TextureSource>,
+    pub format: TextureFormat,
+    pub decode: Decode,
+    /// γ of `Decode::Pow`.
+    pub gamma: f64,
+}
+
+impl Default for Texture {
+    fn default() -> Self {
+        Self { source: None, format: TextureFormat::Unorm, decode: Decode::None, gamma: 2.2 }
+    }
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize, Default)]
+pub enum AttenuationMode {
+    #[default]
+    None,
+    /// `1/d`
+    Linear,
+    /// `1/d²`
+    Quadratic,
+    /// `1/(Kc + Kl·d + Kq·d²)`
+    ConstantLinearQuadratic,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct Attenuation {
+    pub mode: AttenuationMode,
+    pub kc: f64,
+    pub kl: f64,
+    pub kq: f64,
+}
+
+impl Default for Attenuation {
+    fn default() -> Self {
+        let [_, kc, kl, kq] = RANGE_TABLE[4];
+        Self { mode: AttenuationMode::None, kc, kl, kq }
+    }
+}
+
+/// The classic range table (Ogre wiki): range, Kc, Kl, Kq (`figures.md`).
+pub const RANGE_TABLE: [[f64; 4]; 12] = [
+    [7.0, 1.0, 0.7, 1.8],
+    [13.0, 1.0, 0.35, 0.44],
+    [20.0, 1.0, 0.22, 0.20],
+    [32.0, 1.0, 0.14, 0.07],
+    [50.0, 1.0, 0.09, 0.032],
+    [65.0, 1.0, 0.07, 0.017],
+    [100.0, 1.0, 0.045, 0.0075],
+    [160.0, 1.0, 0.027, 0.0028],
+    [200.0, 1.0, 0.022, 0.0019],
+    [325.0, 1.0, 0.014, 0.0007],
+    [600.0, 1.0, 0.007, 0.0002],
+    [3250.0, 1.0, 0.0014, 0.000007],
+];
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct Light {
+    pub position: [f64; 3],
+    pub color: [f64; 3],
+    pub ambient: f64,
+    pub diffuse: f64,
+    pub specular: f64,
+}
+
+impl Default for Light {
+    fn default() -> Self {
+        Self {
+            position: [2.0, 2.0, 2.0],
+            color: [1.0, 1.0, 1.0],
+            ambient: 1.0,
+            diffuse: 1.0,
+            specular: 1.0,
+        }
+    }
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize, Default)]
+pub enum Object {
+    /// Unit sphere at the origin.
+    #[default]
+    Sphere,
+    /// LearnOpenGL's floor: a quad at y = −0.5, ±10 in x and z.
+    Floor,
+    /// A row of three spheres of radius 0.5, for rim and cel shading.
+    Spheres,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct SceneGeometry {
+    pub object: Object,
+    /// UV sphere segments around the equator (stacks are half as many).
+    pub sphere_segments: u32,
+    /// Floor quads per side.
+    pub floor_subdivisions: u32,
+}
+
+/// Sphere segments that keep the GPU within the accuracy bar at 640×480 (measured in
+/// `tests/gpu_vs_reference.rs`).
+pub const DEFAULT_SPHERE_SEGMENTS: u32 = 128;
+
+impl Default for SceneGeometry {
+    fn default() -> Self {
+        Self { object: Object::Sphere, sphere_segments: DEFAULT_SPHERE_SEGMENTS, floor_subdivisions: 1 }
+    }
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct Camera {
+    pub target: [f64; 3],
+    pub distance: f64,
+    /// Degrees; yaw = pitch = 0 looks down −Z from +Z.
+    pub yaw: f64,
+    pub pitch: f64,
+    /// Vertical field of view in degrees.
+    pub fov_y: f64,
+    pub near: f64,
+    pub far: f64,
+}
+
+impl Default for Camera {
+    fn default() -> Self {
+        Self { target: [0.0; 3], distance: 3.0, yaw: 0.0, pitch: 0.0, fov_y: 45.0, near: 0.1, far: 100.0 }
+    }
+}
+
+impl Camera {
+    pub fn eye(&self) -> DVec3 {
+        let (y, p) = (self.yaw.to_radians(), self.pitch.to_radians());
+        DVec3::from(self.target) + self.distance * DVec3::new(p.cos() * y.sin(), p.sin(), p.cos() * y.cos())
+    }
+
+    pub fn view_from_world(&self) -> DMat4 {
+        DMat4::look_at_rh(self.eye(), DVec3::from(self.target), DVec3::Y)
+    }
+
+    /// Right-handed perspective with wgpu's 0..1 depth range.
+    pub fn projection_from_view(&self, aspect: f64) -> DMat4 {
+        DMat4::perspective_rh(self.fov_y.to_radians(), aspect, self.near, self.far)
+    }
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct Params {
+    pub specular: Specular,
+    pub ambient: f64,
+    pub diffuse: bool,
+    pub rim: Rim,
+    pub cel: Cel,
+    pub output: Output,
+    pub texture: Texture,
+    pub attenuation: Attenuation,
+    pub lights: Vec<Light>,
+    /// Linear base colour of the material, used when there is no texture.
+    pub base_color: [f64; 3],
+    pub scene: SceneGeometry,
+    pub camera: Camera,
+}
+
+impl Default for Params {
+    /// The default scene, a fixed contract: unit sphere, camera at (0, 0, 3), one white light
+    /// at (2, 2, 2), `0.1·base + max(N·L, 0)·base + 0.5·pow(max(N·H, 0), 32)`, exact sRGB.
+    fn default() -> Self {
+        Self {
+            specular: Specular::default(),
+            ambient: 0.1,
+            diffuse: true,
+            rim: Rim::default(),
+            cel: Cel::default(),
+            output: Output::default(),
+            texture: Texture::default(),
+            attenuation: Attenuation::default(),
+            lights: vec![Light::default()],
+            base_color: [1.0, 0.5, 0.31],
+            scene: SceneGeometry::default(),
+            camera: Camera::default(),
+        }
+    }
+}
+
+/// Allowed range of one numeric field, inclusive.
+struct Range {
+    field: &'static str,
+    min: f64,
+    max: f64,
+}
+
+const fn range(field: &'static str, min: f64, max: f64) -> Range {
+    Range { field, min, max }
+}
+
+pub const SHININESS_RANGE: (f64, f64) = (0.5, 4096.0);
+pub const GAMMA_RANGE: (f64, f64) = (1.0, 3.0);
+pub const BANDS_RANGE: (u32, u32) = (1, 64);
+pub const RIM_POWER_RANGE: (f64, f64) = (0.0, 32.0);
+pub const STRENGTH_RANGE: (f64, f64) = (0.0, 16.0);
+pub const COLOR_RANGE: (f64, f64) = (0.0, 64.0);
+pub const SEGMENTS_RANGE: (u32, u32) = (4, 1024);
+pub const SUBDIVISIONS_RANGE: (u32, u32) = (1, 512);
+pub const POSITION_LIMIT: f64 = 1000.0;
+
+impl Params {
+    /// Checks every value: finite and inside its range, with the field named on failure.
+    pub fn validate(&self) -> Result<(), ParamsError> {
+        let (s0, s1) = SHININESS_RANGE;
+        let (g0, g1) = GAMMA_RANGE;
+        let (r0, r1) = RIM_POWER_RANGE;
+        let (k0, k1) = STRENGTH_RANGE;
+        let (c0, c1) = COLOR_RANGE;
+        let p = POSITION_LIMIT;
+        let mut checks: Vec<(Range, f64)> = vec![
+            (range("specular.phong_exponent", s0, s1), self.specular.phong_exponent),
+            (range("specular.blinn_exponent", s0, s1), self.specular.blinn_exponent),
+            (range("specular.strength", k0, k1), self.specular.strength),
+            (range("ambient", k0, k1), self.ambient),
+            (range("rim.power", r0, r1), self.rim.power),
+            (range("rim.strength", k0, k1), self.rim.strength),
+            (range("output.gamma", g0, g1), self.output.gamma),
+            (range("texture.gamma", g0, g1), self.texture.gamma),
+            (range("attenuation.kc", 0.0, 100.0), self.attenuation.kc),
+            (range("attenuation.kl", 0.0, 100.0), self.attenuation.kl),
+            (range("attenuation.kq", 0.0, 100.0), self.attenuation.kq),
+            (range("camera.distance", 0.01, 500.0), self.camera.distance),
+            (range("camera.yaw", -3600.0, 3600.0), self.camera.yaw),
+            (range("camera.pitch", -89.0, 89.0), self.camera.pitch),
+            (range("camera.fov_y", 1.0, 170.0), self.camera.fov_y),
+            (range("camera.near", 1e-3, 10.0), self.camera.near),
+            (range("camera.far", 1.0, 10_000.0), self.camera.far),
+        ];
+        for (i, c) in self.rim.color.iter().enumerate() {
+            checks.push((range(["rim.color[0]", "rim.color[1]", "rim.color[2]"][i], c0, c1), *c));
+        }
+        for (i, c) in self.cel.color.iter().enumerate() {
+            checks.push((range(["cel.color[0]", "cel.color[1]", "cel.color[2]"][i], c0, c1), *c));
+        }
+        for (i, c) in self.base_color.iter().enumerate() {
+            checks.push((range(["base_color[0]", "base_color[1]", "base_color[2]"][i], 0.0, 1.0), *c));
+        }
+        for (i, c) in self.camera.target.iter().enumerate() {
+            checks.push((range(["camera.target[0]", "camera.target[1]", "camera.target[2]"][i], -p, p), *c));
+        }
+        for (range, value) in &checks {
+            check(range.field, *value, range.min, range.max)?;
+        }
+        let int = |field: &str, value: u32, (min, max): (u32, u32)| {
+            if (min..=max).contains(&value) {
+                Ok(())
+            } else {
+                Err(ParamsError::OutOfRange {
+                    field: field.to_owned(),
+                    value: f64::from(value),
+                    min: f64::from(min),
+                    max: f64::from(max),
+                })
+            }
+        };
+        int("cel.bands", self.cel.bands, BANDS_RANGE)?;
+        int("scene.sphere_segments", self.scene.sphere_segments, SEGMENTS_RANGE)?;
+        int("scene.floor_subdivisions", self.scene.floor_subdivisions, SUBDIVISIONS_RANGE)?;
+        if self.camera.near >= self.camera.far {
+            return Err(ParamsError::Inconsistent(format!(
+                "camera.near ({}) must be less than camera.far ({})",
+                self.camera.near, self.camera.far
+            )));
+        }
+        if self.lights.is_empty() || self.lights.len() > MAX_LIGHTS {
+            return Err(ParamsError::OutOfRange {
+                field: "lights (count)".into(),
+                value: self.lights.len() as f64,
+                min: 1.0,
+                max: MAX_LIGHTS as f64,
+            });
+        }
+        for (i, light) in self.lights.iter().enumerate() {
+            for (axis, v) in light.position.iter().enumerate() {
+                check(&format!("lights[{i}].position[{axis}]"), *v, -p, p)?;
+            }
+            for (ch, v) in light.color.iter().enumerate() {
+                check(&format!("lights[{i}].color[{ch}]"), *v, c0, c1)?;
+            }
+            check(&format!("lights[{i}].ambient"), light.ambient, k0, k1)?;
+            check(&format!("lights[{i}].diffuse"), light.diffuse, k0, k1)?;
+            check(&format!("lights[{i}].specular"), light.specular, k0, k1)?;
+        }
+        Ok(())
+    }
+
+    /// Parses a params file (RON) and validates it.
+    pub fn from_ron(text: &str) -> Result<Self, ParamsError> {
+        if text.trim().is_empty() {
+            return Err(ParamsError::Empty);
+        }
+        if text.len() > MAX_PARAMS_BYTES {
+            return Err(ParamsError::TooLarge { bytes: text.len(), max: MAX_PARAMS_BYTES });
+        }
+        let params: Params = ron::from_str(text).map_err(|e| ParamsError::Parse(e.to_string()))?;
+        params.validate()?;
+        Ok(params)
+    }
+
+    pub fn to_ron(&self) -> String {
+        let config = ron::ser::PrettyConfig::new().depth_limit(3).struct_names(false);
+        // Serialising plain data with finite floats cannot fail; fall back to the compact form.
+        ron::ser::to_string_pretty(self, config).unwrap_or_else(|e| format!("// {e}"))
+    }
+
+    /// Reads and validates a params file.
+    pub fn load(path: &Path) -> Result<Self, ParamsError> {
+        let meta = std::fs::metadata(path).map_err(|e| ParamsError::Io(path.to_owned(), e))?;
+        if meta.len() > MAX_PARAMS_BYTES as u64 {
+            return Err(ParamsError::TooLarge { bytes: meta.len() as usize, max: MAX_PARAMS_BYTES });
+        }
+        let text = std::fs::read_to_string(path).map_err(|e| ParamsError::Io(path.to_owned(), e))?;
+        Self::from_ron(&text).map_err(|e| e.in_file(path))
+    }
+
+    /// The eye position in world space.
+    pub fn eye(&self) -> DVec3 {
+        self.camera.eye()
+    }
+}
+
+/// A params file is a few kilobytes; anything this large is not one.
+pub const MAX_PARAMS_BYTES: usize = 1 << 20;
+
+fn check(field: &str, value: f64, min: f64, max: f64) -> Result<(), ParamsError> {
+    if !value.is_finite() {
+        return Err(ParamsError::NotFinite { field: field.to_owned(), value });
+    }
+    if value < min || value > max {
+        return Err(ParamsError::OutOfRange { field: field.to_owned(), value, min, max });
+    }
+    Ok(())
+}

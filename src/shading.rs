@@ -1,0 +1,263 @@
+//! The lecture's formulas in f64, function by function the twins of `shaders/lecture.wgsl`.
+//!
+//! Vectors are unit length unless said otherwise; `n` is the surface normal, `l` points to the
+//! light, `v` to the eye. Each guard below is mirrored exactly in WGSL, and its error is stated.
+
+use glam::DVec3;
+
+use crate::scene::{AttenuationMode, Decode, Encode, Params, SpecularModel, TextureFormat};
+
+/// Squared length below which a vector counts as zero (`safe_normalize`).
+pub const NORMALIZE_EPS2: f64 = 1e-30;
+/// Distance below which a point light counts as 1 cm away (Filament and Bevy use the same):
+/// attenuation is exact for `d ≥ MIN_LIGHT_DISTANCE` and capped below it.
+pub const MIN_LIGHT_DISTANCE: f64 = 0.01;
+/// Smallest denominator of the constant-linear-quadratic law (all-zero constants).
+pub const MIN_ATTENUATION_DENOMINATOR: f64 = 1e-4;
+
+/// `pow(x, y)` for `x ≥ 0`, with the limits made explicit: `0^y = 0` for `y > 0`, `x^0 = 1`.
+/// Negative `x` (from rounding, e.g. `1 − ⟨n,v⟩` an ulp below 0) counts as 0.
+/// Exact: no epsilon is added to the base, so `0^0.1` is 0, not Unity's 0.189.
+pub fn safe_pow(x: f64, y: f64) -> f64 {
+    if y == 0.0 {
+        1.0
+    } else if x <= 0.0 {
+        0.0
+    } else {
+        x.powf(y)
+    }
+}
+
+/// `v / |v|`, or the zero vector when `|v|² ≤ 1e-30` (normalize(0) is undefined in WGSL).
+/// A zero result makes every term that uses it 0, which is the right limit for `l = −v`.
+pub fn safe_normalize(v: DVec3) -> DVec3 {
+    let len2 = v.length_squared();
+    if len2 > NORMALIZE_EPS2 { v / len2.sqrt() } else { DVec3::ZERO }
+}
+
+/// GLSL's `reflect(i, n) = i − 2⟨n,i⟩n`.
+pub fn reflect(i: DVec3, n: DVec3) -> DVec3 {
+    i - 2.0 * n.dot(i) * n
+}
+
+/// Lambert: `max(⟨n,l⟩, 0)`.
+pub fn lambert_diffuse(n: DVec3, l: DVec3) -> f64 {
+    n.dot(l).max(0.0)
+}
+
+/// Phong: `pow(max(⟨v, reflect(−l, n)⟩, 0), shininess)`, cut off where the angle passes 90°.
+pub fn phong_specular(n: DVec3, l: DVec3, v: DVec3, shininess: f64) -> f64 {
+    let r = reflect(-l, n);
+    safe_pow(v.dot(r).max(0.0), shininess)
+}
+
+/// Blinn-Phong: `pow(max(⟨n, h⟩, 0), shininess)` with `h = (l + v)/|l + v|`.
+/// At `l = −v` the halfway vector is undefined; `h = 0` there gives 0, the right limit.
+pub fn blinn_phong_specular(n: DVec3, l: DVec3, v: DVec3, shininess: f64) -> f64 {
+    let h = safe_normalize(l + v);
+    safe_pow(n.dot(h).max(0.0), shininess)
+}
+
+/// The lecture's rim term `C_rim · clamp(1 − ⟨n,v⟩, 0, 1)^r`.
+/// The clamp also removes the ulp overshoot of `⟨n,v⟩` past 1 that makes `pow` NaN.
+pub fn rim_lighting(n: DVec3, v: DVec3, rim_color: DVec3, rim_power: f64) -> DVec3 {
+    let res = (1.0 - n.dot(v)).clamp(0.0, 1.0);
+    safe_pow(res, rim_power) * rim_color
+}
+
+/// The lecture's cel term `C · ceil(num · max(⟨n,v⟩, 0)) / num`.
+/// `⟨n,v⟩` is also capped at 1, so an ulp overshoot cannot make a band `num + 1`;
+/// `⟨n,v⟩ ≤ 0` (back faces, the terminator) gives 0.
+pub fn cel_shading(n: DVec3, v: DVec3, cel_color: DVec3, bands: f64) -> DVec3 {
+    let res = n.dot(v).clamp(0.0, 1.0);
+    cel_color * ((res * bands).ceil() / bands)
+}
+
+/// The light's falloff at distance `d`: none, `1/d`, `1/d²`, or `1/(Kc + Kl·d + Kq·d²)`.
+/// `d` is taken as at least `MIN_LIGHT_DISTANCE` so the inverse laws stay finite at `d → 0`
+/// (exact for `d ≥ 0.01`, capped at 100 and 10⁴ below); the third law's denominator is at
+/// least `MIN_ATTENUATION_DENOMINATOR` (exact unless all three constants are ~0).
+pub fn attenuation(mode: AttenuationMode, d: f64, kc: f64, kl: f64, kq: f64) -> f64 {
+    let d = d.max(MIN_LIGHT_DISTANCE);
+    match mode {
+        AttenuationMode::None => 1.0,
+        AttenuationMode::Linear => 1.0 / d,
+        AttenuationMode::Quadratic => 1.0 / (d * d),
+        AttenuationMode::ConstantLinearQuadratic => {
+            1.0 / (kc + kl * d + kq * d * d).max(MIN_ATTENUATION_DENOMINATOR)
+        }
+    }
+}
+
+/// The exact sRGB encode (IEC 61966-2-1); negative input counts as 0.
+pub fn linear_to_srgb(x: f64) -> f64 {
+    let x = x.max(0.0);
+    if x <= 0.003_130_8 { 12.92 * x } else { 1.055 * x.powf(1.0 / 2.4) - 0.055 }
+}
+
+/// The exact sRGB decode (IEC 61966-2-1); negative input counts as 0.
+pub fn srgb_to_linear(x: f64) -> f64 {
+    let x = x.max(0.0);
+    if x <= 0.040_45 { x / 12.92 } else { ((x + 0.055) / 1.055).powf(2.4) }
+}
+
+/// The lecture's gamma correction `pow(c, 1/γ)`.
+pub fn gamma_encode(x: f64, gamma: f64) -> f64 {
+    safe_pow(x, 1.0 / gamma)
+}
+
+/// The lecture's texture decode `pow(c, γ)`; also what an uncorrected monitor shows.
+pub fn gamma_decode(x: f64, gamma: f64) -> f64 {
+    safe_pow(x, gamma)
+}
+
+/// The shader's output encode, per channel.
+pub fn encode_output(c: DVec3, encode: Encode, gamma: f64) -> DVec3 {
+    let f = |x: f64| match encode {
+        Encode::None => x,
+        Encode::Pow => gamma_encode(x, gamma),
+        Encode::Srgb => linear_to_srgb(x),
+    };
+    DVec3::new(f(c.x), f(c.y), f(c.z))
+}
+
+/// Converts a shader output in 0..1 (before the target's clamp) into the stored 8-bit code,
+/// as the target format does: an `Srgb` target encodes with the exact curve in hardware.
+pub fn store_code(x: f64, target: TextureFormat) -> u8 {
+    let x = match target {
+        TextureFormat::Unorm => x,
+        TextureFormat::Srgb => linear_to_srgb(x),
+    };
+    (x.clamp(0.0, 1.0) * 255.0).round() as u8
+}
+
+/// Everything about one surface point that `shade` needs.
+#[derive(Debug, Clone, Copy)]
+pub struct Surface {
+    pub position: DVec3,
+    /// Not necessarily unit length (interpolated normals shrink); `shade` normalises it.
+    pub normal: DVec3,
+    /// The material colour at this point, already decoded to linear light.
+    pub base: DVec3,
+}
+
+/// The fragment shader's composition (`fs_main` in `shaders/render.wgsl`): lights, then cel,
+/// then rim, in linear light, before the output encode.
+pub fn shade(params: &Params, s: &Surface) -> DVec3 {
+    let n = safe_normalize(s.normal);
+    let v = safe_normalize(params.eye() - s.position);
+    let mut color = if params.cel.enabled {
+        cel_shading(n, v, DVec3::from(params.cel.color), f64::from(params.cel.bands))
+    } else {
+        let spec = &params.specular;
+        let att = &params.attenuation;
+        let mut lit = DVec3::ZERO;
+        for light in &params.lights {
+            let to_light = DVec3::from(light.position) - s.position;
+            let d = to_light.length();
+            let l = safe_normalize(to_light);
+            let c = DVec3::from(light.color);
+            let k = attenuation(att.mode, d, att.kc, att.kl, att.kq);
+            let ambient = params.ambient * light.ambient;
+            let diffuse = if params.diffuse { light.diffuse * lambert_diffuse(n, l) } else { 0.0 };
+            let s_term = match spec.model {
+                SpecularModel::Off => 0.0,
+                SpecularModel::Phong => phong_specular(n, l, v, spec.phong_exponent),
+                SpecularModel::BlinnPhong => blinn_phong_specular(n, l, v, spec.blinn_exponent),
+            };
+            let specular = spec.strength * light.specular * s_term;
+            let tint = if spec.tinted { s.base } else { DVec3::ONE };
+            lit += k * c * ((ambient + diffuse) * s.base + specular * tint);
+        }
+        lit
+    };
+    if params.rim.enabled {
+        color += params.rim.strength * rim_lighting(n, v, DVec3::from(params.rim.color), params.rim.power);
+    }
+    color
+}
+
+/// Decodes a texel value as the shader does after filtering (`Decode::Pow`), per channel.
+pub fn decode_texture(c: DVec3, decode: Decode, gamma: f64) -> DVec3 {
+    match decode {
+        Decode::None => c,
+        Decode::Pow => DVec3::new(gamma_decode(c.x, gamma), gamma_decode(c.y, gamma), gamma_decode(c.z, gamma)),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn lecture_numbers() {
+        // (0.5)^(1/2.2) ≈ 0.73 and 0.73^2.2 ≈ 0.5.
+        assert!((gamma_encode(0.5, 2.2) - 0.7297).abs() < 1e-4);
+        assert!((gamma_decode(0.73, 2.2) - 0.5). abs() < 2e-3);
+        // A doubled 0.5 shows as 0.218 against 1.0: more than 4.5× as bright.
+        let shown = gamma_decode(0.5, 2.2);
+        assert!((shown - 0.2176).abs() < 1e-4);
+        assert!(1.0 / shown > 4.5);
+    }
+
+    #[test]
+    fn srgb_round_trip_and_knee() {
+        for i in 0..=1000 {
+            let x = f64::from(i) / 1000.0;
+            assert!((srgb_to_linear(linear_to_srgb(x)) - x).abs() < 1e-12);
+        }
+        // The curve is continuous at the knee (to the 4 digits the standard gives).
+        assert!((12.92 * 0.003_130_8 - (1.055 * 0.003_130_8_f64.powf(1.0 / 2.4) - 0.055)).abs() < 1e-6);
+        // notes/numerics.md: L ≈ 0.001315 is sRGB code 4 but pow(1/2.2) code 13.
+        assert_eq!(store_code(linear_to_srgb(0.001315), TextureFormat::Unorm), 4);
+        assert_eq!(store_code(gamma_encode(0.001315, 2.2), TextureFormat::Unorm), 13);
+    }
+
+    #[test]
+    fn guards() {
+        assert_eq!(safe_pow(0.0, 0.0), 1.0);
+        assert_eq!(safe_pow(0.0, 0.1), 0.0);
+        assert_eq!(safe_pow(-1e-7, 2.0), 0.0);
+        assert_eq!(safe_normalize(DVec3::ZERO), DVec3::ZERO);
+        let n = DVec3::Z;
+        let v = DVec3::Z;
+        // l = −v: Blinn's halfway vector is undefined; the limit is 0.
+        assert_eq!(blinn_phong_specular(n, -v, v, 32.0), 0.0);
+        // ⟨n,v⟩ one ulp above 1: rim is 0, cel stays at the top band.
+        let v_over = DVec3::new(0.0, 0.0, 1.0 + f64::EPSILON);
+        assert_eq!(rim_lighting(n, v_over, DVec3::ONE, 2.0), DVec3::ZERO);
+        assert_eq!(cel_shading(n, v_over, DVec3::ONE, 3.0), DVec3::ONE);
+        assert_eq!(cel_shading(n, -v, DVec3::ONE, 3.0), DVec3::ZERO);
+        // d → 0 stays finite and equals the 1 cm cap.
+        assert_eq!(attenuation(AttenuationMode::Quadratic, 0.0, 0.0, 0.0, 0.0), 1e4);
+        assert_eq!(attenuation(AttenuationMode::Linear, 0.0, 0.0, 0.0, 0.0), 100.0);
+        assert_eq!(attenuation(AttenuationMode::ConstantLinearQuadratic, 5.0, 0.0, 0.0, 0.0), 1e4);
+        assert!((attenuation(AttenuationMode::ConstantLinearQuadratic, 2.0, 1.0, 0.09, 0.032) - 1.0 / 1.308).abs() < 1e-12);
+    }
+
+    #[test]
+    fn phong_cuts_off_past_90_degrees_blinn_does_not() {
+        // Grazing light on a plane, eye on the same side: R·V < 0 but N·H > 0.
+        let n = DVec3::Y;
+        let l = DVec3::new(1.0, 0.1, 0.0).normalize();
+        let v = DVec3::new(0.0, 0.2, 1.0).normalize();
+        assert_eq!(phong_specular(n, l, v, 1.0), 0.0);
+        assert!(blinn_phong_specular(n, l, v, 1.0) > 0.3);
+    }
+
+    #[test]
+    fn default_scene_formula() {
+        // At the sphere point facing the light and the eye, the composition equals the contract.
+        let p = Params::default();
+        let pos = DVec3::new(0.3, 0.4, 0.0);
+        let pos = pos + DVec3::Z * (1.0 - pos.length_squared()).sqrt();
+        let base = DVec3::new(1.0, 0.5, 0.31);
+        let c = shade(&p, &Surface { position: pos, normal: pos, base });
+        let n = pos;
+        let l = (DVec3::splat(2.0) - pos).normalize();
+        let v = (DVec3::new(0.0, 0.0, 3.0) - pos).normalize();
+        let h = (l + v).normalize();
+        let expect = 0.1 * base + n.dot(l).max(0.0) * base + DVec3::splat(0.5 * n.dot(h).max(0.0).powf(32.0));
+        assert!((c - expect).abs().max_element() < 1e-12);
+    }
+}

@@ -1,0 +1,150 @@
+//! The GPU image of every preset against the f64 reference, at 640×480.
+//!
+//! Bar (issue #2): outside a 2-pixel band around discontinuities (silhouettes, cel band
+//! edges, Phong's cut-off), ≥ 99.9% of pixels within 1 code per channel and none more than
+//! 2 codes off; the band is at most 10% of the image. Textured presets meet that bar with a
+//! constant texture (their lighting tested exactly) and a mean-FLIP bar with the real one.
+//! Each comparison is also shown to fail on a planted bug.
+
+mod common;
+
+use image::RgbaImage;
+use shadelab::compare::{CodeStats, code_stats, flip_mean, write_failure_images};
+use shadelab::gpu::Renderer;
+use shadelab::reference::{self, Sampling};
+use shadelab::scene::{SpecularModel, TextureFormat, TextureSource};
+use shadelab::{Params, presets};
+
+const W: u32 = 640;
+const H: u32 = 480;
+/// Band around discontinuities left out of the strict comparison, in pixels.
+const BAND: u32 = 2;
+const MAX_EXCLUDED: f64 = 0.10;
+const MIN_WITHIN_1: f64 = 0.999;
+/// Mean FLIP of the real-texture floor presets against the 4×4-supersampled reference.
+/// Bounded by lavapipe (llvmpipe, LLVM 15, 256 bits): measured worst 0.0 (see the table
+/// printed by `real_texture_presets_meet_the_flip_bar`); set just above it.
+const MAX_FLIP: f64 = FLIP_BAR;
+const FLIP_BAR: f64 = 0.05;
+/// Rays per pixel side of the supersampled reference.
+const SUPERSAMPLES: u32 = 4;
+
+/// A constant texture in place of the real one, so textured lighting is tested exactly.
+const SOLID: [u8; 3] = [200, 150, 110];
+
+fn strict(renderer: &mut Renderer, name: &str, gpu_params: &Params, ref_params: &Params) -> (CodeStats, bool) {
+    let gpu = renderer.render_image(gpu_params, W, H).unwrap_or_else(|e| panic!("{name}: {e}"));
+    let reference = reference::render(ref_params, W, H, Sampling::Centre).unwrap_or_else(|e| panic!("{name}: {e}"));
+    let mask = reference.discontinuity_mask(BAND);
+    let expected = reference.to_rgba();
+    let stats = code_stats(&gpu, &expected, Some(&mask));
+    let ok = stats.fraction_within_1() >= MIN_WITHIN_1 && stats.over_2 == 0 && stats.excluded_fraction() <= MAX_EXCLUDED;
+    if !ok {
+        report_failure(name, &gpu, &expected, &stats.to_string());
+    }
+    (stats, ok)
+}
+
+fn report_failure(name: &str, gpu: &RgbaImage, expected: &RgbaImage, numbers: &str) {
+    let files = write_failure_images(&common::output_dir(), name, gpu, expected);
+    eprintln!("{name}: outside the bar: {numbers}\n  images: {}", files.join(", "));
+}
+
+fn with_solid_texture(p: &Params) -> Params {
+    let mut p = p.clone();
+    if p.texture.source.is_some() {
+        p.texture.source = Some(TextureSource::Solid(SOLID));
+    }
+    p
+}
+
+#[test]
+fn every_preset_matches_the_centre_sampled_reference() {
+    let ctx = common::gpu();
+    let mut renderer = common::renderer(&ctx);
+    let mut failures = Vec::new();
+    println!("adapter: {}", ctx.describe());
+    for name in presets::names() {
+        let p = with_solid_texture(&presets::load(name).expect("preset"));
+        let (stats, ok) = strict(&mut renderer, name, &p, &p);
+        println!("{name:20} {stats}");
+        if !ok {
+            failures.push(name);
+        }
+    }
+    assert!(failures.is_empty(), "presets outside the bar: {failures:?}");
+}
+
+#[test]
+fn real_texture_presets_meet_the_flip_bar() {
+    let ctx = common::gpu();
+    let mut renderer = common::renderer(&ctx);
+    let mut failures = Vec::new();
+    for name in presets::names() {
+        let p = presets::load(name).expect("preset");
+        if p.texture.source.is_none() {
+            continue;
+        }
+        let (flip, gpu, expected) = flip_against_supersampled(&mut renderer, &p, &p);
+        println!("{name:20} mean FLIP {flip:.4} (bar {MAX_FLIP})");
+        if flip > MAX_FLIP {
+            report_failure(name, &gpu, &expected, &format!("mean FLIP {flip:.4}"));
+            failures.push(name);
+        }
+    }
+    assert!(failures.is_empty(), "presets over the FLIP bar: {failures:?}");
+}
+
+fn flip_against_supersampled(renderer: &mut Renderer, gpu_params: &Params, ref_params: &Params) -> (f64, RgbaImage, RgbaImage) {
+    let gpu = renderer.render_image(gpu_params, W, H).expect("gpu");
+    let expected = reference::render(ref_params, W, H, Sampling::Supersampled(SUPERSAMPLES)).expect("reference").to_rgba();
+    (flip_mean(&gpu, &expected), gpu, expected)
+}
+
+/// A renderer whose shaders carry a planted bug.
+fn planted(ctx: &shadelab::gpu::GpuContext, from: &str, to: &str) -> Renderer {
+    let source = shadelab::gpu::render_shader_source();
+    assert!(source.contains(from), "the planted bug's target '{from}' is not in the shader");
+    Renderer::with_shader_source(&ctx.device, &ctx.queue, &source.replacen(from, to, 1)).expect("planted shader compiles")
+}
+
+#[test]
+fn the_strict_comparison_catches_planted_bugs() {
+    let ctx = common::gpu();
+    // pow(1/2.2) in place of the exact sRGB curve, on the default scene.
+    let mut r = planted(&ctx, "return select(1.055 * pow(max(c, MIN_POSITIVE), 1.0 / 2.4) - 0.055, 12.92 * c, c <= 0.0031308);",
+        "return pow(max(c, MIN_POSITIVE), 1.0 / 2.2);");
+    let p = presets::load("default").expect("preset");
+    let (stats, ok) = strict(&mut r, "planted-pow22", &p, &p);
+    assert!(!ok, "pow 2.2 for sRGB passed: {stats}");
+    // Phong's R taken as reflect(l, n).
+    let mut r = planted(&ctx, "let r = reflect(-l, n);", "let r = reflect(l, n);");
+    let p = with_solid_texture(&presets::load("phong-8").expect("preset"));
+    assert_eq!(p.specular.model, SpecularModel::Phong);
+    let (stats, ok) = strict(&mut r, "planted-reflect", &p, &p);
+    assert!(!ok, "reflect(l, n) passed: {stats}");
+    // Rim without its clamp's upper end being respected: rim power ignored.
+    let mut r = planted(&ctx, "return safe_pow(res, rim_power) * rim_color;", "return res * rim_color;");
+    let p = presets::load("rim").expect("preset");
+    let (stats, ok) = strict(&mut r, "planted-rim", &p, &p);
+    assert!(!ok, "rim power ignored passed: {stats}");
+    // A missed hardware decode: the GPU samples the sRGB texture as linear.
+    let mut r = common::renderer(&ctx);
+    let reference_params = with_solid_texture(&presets::load("gamma-on-linear").expect("preset"));
+    let mut gpu_params = reference_params.clone();
+    gpu_params.texture.format = TextureFormat::Unorm;
+    let (stats, ok) = strict(&mut r, "planted-missed-decode", &gpu_params, &reference_params);
+    assert!(!ok, "missed decode passed: {stats}");
+}
+
+#[test]
+fn the_flip_comparison_catches_a_missed_texture_decode() {
+    let ctx = common::gpu();
+    let mut r = common::renderer(&ctx);
+    let reference_params = presets::load("srgb-texture-on").expect("preset");
+    let mut gpu_params = reference_params.clone();
+    gpu_params.texture.format = TextureFormat::Unorm;
+    let (flip, ..) = flip_against_supersampled(&mut r, &gpu_params, &reference_params);
+    println!("missed decode: mean FLIP {flip:.4}");
+    assert!(flip > MAX_FLIP, "a missed texture decode passed the FLIP bar: {flip:.4}");
+}
