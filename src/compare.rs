@@ -18,7 +18,10 @@ pub struct CodeStats {
     pub over_2: usize,
     /// Compared pixels with a channel more than 1 code off.
     pub over_1: usize,
+    /// Compared pixels near an internal discontinuity, checked against either side.
+    pub side_checked: usize,
     pub max_diff: u8,
+    /// Mean over compared pixels of the largest channel difference.
     pub mean_diff: f64,
 }
 
@@ -36,12 +39,13 @@ impl std::fmt::Display for CodeStats {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         write!(
             f,
-            "{:.4}% within 1 code, {} pixels > 2 codes, max {} codes, mean {:.4} codes, excluded {:.2}%",
+            "{:.4}% within 1 code, {} px > 2 codes, max {}, mean {:.4}, excluded {:.2}%, side-checked {:.2}%",
             100.0 * self.fraction_within_1(),
             self.over_2,
             self.max_diff,
             self.mean_diff,
-            100.0 * self.excluded_fraction()
+            100.0 * self.excluded_fraction(),
+            100.0 * self.side_checked as f64 / (self.compared + self.excluded).max(1) as f64
         )
     }
 }
@@ -58,7 +62,54 @@ pub fn code_stats(a: &RgbaImage, b: &RgbaImage, exclude: Option<&[bool]>) -> Cod
         let d = (0..3).map(|c| pa[c].abs_diff(pb[c])).max().unwrap_or(0);
         s.compared += 1;
         s.max_diff = s.max_diff.max(d);
-        sum += (0..3).map(|c| f64::from(pa[c].abs_diff(pb[c]))).sum::<f64>() / 3.0;
+        sum += f64::from(d);
+        if d <= 1 {
+            s.within_1 += 1;
+        } else {
+            s.over_1 += 1;
+        }
+        if d > 2 {
+            s.over_2 += 1;
+        }
+    }
+    s.mean_diff = sum / s.compared.max(1) as f64;
+    s
+}
+
+/// Compares `actual` with a reference image the way the accuracy bar asks: pixels near a
+/// silhouette are excluded; pixels near an internal discontinuity count as right when they
+/// are within the tolerance of the reference on either side (any reference pixel within
+/// `radius`); everywhere else pixel against pixel.
+pub fn reference_stats(actual: &RgbaImage, reference: &crate::reference::ReferenceImage, radius: u32) -> CodeStats {
+    let expected = reference.to_rgba();
+    let silhouettes = reference.silhouette_mask(radius);
+    let internal = reference.internal_edge_mask(radius);
+    let (w, h) = (i64::from(expected.width()), i64::from(expected.height()));
+    let r = i64::from(radius);
+    let diff = |a: &image::Rgba<u8>, b: &image::Rgba<u8>| (0..3).map(|c| a[c].abs_diff(b[c])).max().unwrap_or(0);
+    let mut s = CodeStats::default();
+    let mut sum = 0.0;
+    for (i, pa) in actual.pixels().enumerate() {
+        if silhouettes[i] {
+            s.excluded += 1;
+            continue;
+        }
+        let (x, y) = (i as i64 % w, i as i64 / w);
+        let d = if internal[i] {
+            s.side_checked += 1;
+            let mut best = u8::MAX;
+            for yy in (y - r).max(0)..=(y + r).min(h - 1) {
+                for xx in (x - r).max(0)..=(x + r).min(w - 1) {
+                    best = best.min(diff(pa, expected.get_pixel(xx as u32, yy as u32)));
+                }
+            }
+            best
+        } else {
+            diff(pa, expected.get_pixel(x as u32, y as u32))
+        };
+        s.compared += 1;
+        s.max_diff = s.max_diff.max(d);
+        sum += f64::from(d);
         if d <= 1 {
             s.within_1 += 1;
         } else {
@@ -101,9 +152,11 @@ pub fn difference_image(a: &RgbaImage, b: &RgbaImage) -> RgbaImage {
 pub fn write_failure_images(dir: &Path, name: &str, actual: &RgbaImage, reference: &RgbaImage) -> Vec<String> {
     let _ = std::fs::create_dir_all(dir);
     let mut out = Vec::new();
-    for (suffix, img) in
-        [("actual", actual.clone()), ("reference", reference.clone()), ("difference", difference_image(actual, reference))]
-    {
+    for (suffix, img) in [
+        ("actual", actual.clone()),
+        ("reference", reference.clone()),
+        ("difference", difference_image(actual, reference)),
+    ] {
         let path = dir.join(format!("{name}-{suffix}.png"));
         if img.save(&path).is_ok() {
             out.push(path.display().to_string());

@@ -35,15 +35,13 @@ pub fn write_png(path: &Path, image: &RgbaImage, params: Option<&Params>) -> Res
 /// Reads the params embedded in a PNG written by [`write_png`].
 pub fn read_png_params(path: &Path) -> Result<Params, ParamsError> {
     let file = std::fs::File::open(path).map_err(|e| ParamsError::Io(path.to_owned(), e))?;
-    let bad = |reason: String| ParamsError::InFile { path: path.to_owned(), source: Box::new(ParamsError::Parse(reason)) };
+    let bad =
+        |reason: String| ParamsError::InFile { path: path.to_owned(), source: Box::new(ParamsError::Parse(reason)) };
     let decoder = png::Decoder::new(std::io::BufReader::new(file));
     let reader = decoder.read_info().map_err(|e| bad(format!("not a readable PNG: {e}")))?;
-    let chunk = reader
-        .info()
-        .utf8_text
-        .iter()
-        .find(|c| c.keyword == PARAMS_KEYWORD)
-        .ok_or_else(|| bad(format!("this PNG has no '{PARAMS_KEYWORD}' text chunk (it was not exported by shadelab)")))?;
+    let chunk = reader.info().utf8_text.iter().find(|c| c.keyword == PARAMS_KEYWORD).ok_or_else(|| {
+        bad(format!("this PNG has no '{PARAMS_KEYWORD}' text chunk (it was not exported by shadelab)"))
+    })?;
     let text = chunk.get_text().map_err(|e| bad(e.to_string()))?;
     Params::from_ron(&text).map_err(|e| e.in_file(path))
 }

@@ -224,10 +224,22 @@ pub fn clip_from_world(params: &Params, tile: Tile, width: u32, height: u32) -> 
     let cy = 1.0 - (2.0 * f64::from(tile.y) + th) / fh;
     let (sx, sy) = (fw / tw, fh / th);
     let tile_from_full = DMat4::from_cols_array(&[
-        sx, 0.0, 0.0, 0.0, //
-        0.0, sy, 0.0, 0.0, //
-        0.0, 0.0, 1.0, 0.0, //
-        -cx * sx, -cy * sy, 0.0, 1.0,
+        sx,
+        0.0,
+        0.0,
+        0.0, //
+        0.0,
+        sy,
+        0.0,
+        0.0, //
+        0.0,
+        0.0,
+        1.0,
+        0.0, //
+        -cx * sx,
+        -cy * sy,
+        0.0,
+        1.0,
     ]);
     tile_from_full * params.camera.projection_from_view(fw / fh) * params.camera.view_from_world()
 }
@@ -422,7 +434,8 @@ impl Renderer {
             mipmap_filter: wgpu::MipmapFilterMode::Linear,
             ..Default::default()
         });
-        let white = upload_texture(device, queue, &[RgbaImage::from_pixel(1, 1, image::Rgba([255; 4]))], TextureFormat::Unorm);
+        let white =
+            upload_texture(device, queue, &[RgbaImage::from_pixel(1, 1, image::Rgba([255; 4]))], TextureFormat::Unorm);
         Ok(Self {
             device: device.clone(),
             queue: queue.clone(),
@@ -750,9 +763,7 @@ impl Readback {
         slice.map_async(wgpu::MapMode::Read, move |r| {
             let _ = tx.send(r);
         });
-        device
-            .poll(wgpu::PollType::wait_indefinitely())
-            .map_err(|e| RenderError::Readback(e.to_string()))?;
+        device.poll(wgpu::PollType::wait_indefinitely()).map_err(|e| RenderError::Readback(e.to_string()))?;
         rx.recv()
             .map_err(|e| RenderError::Readback(e.to_string()))?
             .map_err(|e| RenderError::Readback(e.to_string()))?;

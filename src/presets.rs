@@ -37,12 +37,13 @@ pub fn source(name: &str) -> Option<&'static str> {
 /// Parses and validates a preset by name.
 pub fn load(name: &str) -> Result<Params, ParamsError> {
     let Some(text) = source(name) else {
-        return Err(ParamsError::UnknownPreset { name: name.to_owned(), available: names().collect::<Vec<_>>().join(", ") });
+        return Err(ParamsError::UnknownPreset {
+            name: name.to_owned(),
+            available: names().collect::<Vec<_>>().join(", "),
+        });
     };
-    Params::from_ron(text).map_err(|e| ParamsError::InFile {
-        path: format!("assets/presets/{name}.ron").into(),
-        source: Box::new(e),
-    })
+    Params::from_ron(text)
+        .map_err(|e| ParamsError::InFile { path: format!("assets/presets/{name}.ron").into(), source: Box::new(e) })
 }
 
 /// The first comment line of a preset: which lecture figure it reproduces.
@@ -56,8 +57,20 @@ mod tests {
 
     #[test]
     fn every_preset_loads_and_is_complete() {
-        let fields = ["specular:", "ambient:", "diffuse:", "rim:", "cel:", "output:", "texture:", "attenuation:",
-            "lights:", "base_color:", "scene:", "camera:"];
+        let fields = [
+            "specular:",
+            "ambient:",
+            "diffuse:",
+            "rim:",
+            "cel:",
+            "output:",
+            "texture:",
+            "attenuation:",
+            "lights:",
+            "base_color:",
+            "scene:",
+            "camera:",
+        ];
         for name in names() {
             let p = load(name).unwrap_or_else(|e| panic!("{name}: {e}"));
             let text = source(name).unwrap_or_default();

@@ -44,28 +44,51 @@ impl ReferenceImage {
         })
     }
 
-    /// Pixels within `radius` pixels (Chebyshev) of a region boundary.
-    pub fn discontinuity_mask(&self, radius: u32) -> Vec<bool> {
-        let (w, h) = (self.width as i64, self.height as i64);
+    /// Pixels whose centre lies within `radius` pixels of a boundary between two regions for
+    /// which `differ(a, b)` holds; the boundary runs midway between neighbouring centres.
+    fn edge_mask(&self, radius: u32, differ: impl Fn(u32, u32) -> bool) -> Vec<bool> {
+        let (w, h) = (i64::from(self.width), i64::from(self.height));
         let r = i64::from(radius);
         let at = |x: i64, y: i64| self.region[(y * w + x) as usize];
         let mut edge = vec![false; self.region.len()];
+        let mut mark = |x0: i64, x1: i64, y0: i64, y1: i64| {
+            for yy in y0.max(0)..=y1.min(h - 1) {
+                for xx in x0.max(0)..=x1.min(w - 1) {
+                    edge[(yy * w + xx) as usize] = true;
+                }
+            }
+        };
         for y in 0..h {
             for x in 0..w {
                 let c = at(x, y);
-                let differs = (x + 1 < w && at(x + 1, y) != c) || (y + 1 < h && at(x, y + 1) != c);
-                if differs {
-                    for yy in (y - r).max(0)..=(y + r + 1).min(h - 1) {
-                        for xx in (x - r).max(0)..=(x + r + 1).min(w - 1) {
-                            edge[(yy * w + xx) as usize] = true;
-                        }
-                    }
+                // An edge between x and x + 1 is 0.5 px from both centres: centres up to
+                // `radius` away are x − radius + 1 ..= x + radius.
+                if x + 1 < w && differ(at(x + 1, y), c) {
+                    mark(x - r + 1, x + r, y - r + 1, y + r - 1);
+                }
+                if y + 1 < h && differ(at(x, y + 1), c) {
+                    mark(x - r + 1, x + r - 1, y - r + 1, y + r);
                 }
             }
         }
         edge
     }
+
+    /// Pixels within `radius` pixels of a silhouette (object against background or another
+    /// object), where the tessellated mesh and the exact shape legitimately disagree.
+    pub fn silhouette_mask(&self, radius: u32) -> Vec<bool> {
+        self.edge_mask(radius, |a, b| a / REGION_OBJECT != b / REGION_OBJECT)
+    }
+
+    /// Pixels within `radius` pixels of a discontinuity inside one object (cel band edges,
+    /// Phong's cut-off): there a pixel is right if it lands on either side.
+    pub fn internal_edge_mask(&self, radius: u32) -> Vec<bool> {
+        self.edge_mask(radius, |a, b| a / REGION_OBJECT == b / REGION_OBJECT && a != b)
+    }
 }
+
+/// Region ids are `object · REGION_OBJECT + sub-region`.
+pub const REGION_OBJECT: u32 = 1024;
 
 struct Hit {
     t: f64,
@@ -216,7 +239,7 @@ impl<'a> Caster<'a> {
         let surface = Surface { position: hit.position, normal: hit.normal, base };
         let color = encode_output(shading::shade(p, &surface), p.output.encode, p.output.gamma);
         let stored = color.clamp(DVec3::ZERO, DVec3::ONE);
-        (stored, hit.id * 1024 + self.sub_region(&hit))
+        (stored, hit.id * REGION_OBJECT + self.sub_region(&hit))
     }
 
     /// Cel band and Phong cut-off side at a hit: the discontinuities inside one object.
@@ -243,7 +266,12 @@ impl<'a> Caster<'a> {
 }
 
 /// Renders `params` at `width × height` on the CPU.
-pub fn render(params: &Params, width: u32, height: u32, sampling: Sampling) -> Result<ReferenceImage, crate::error::RenderError> {
+pub fn render(
+    params: &Params,
+    width: u32,
+    height: u32,
+    sampling: Sampling,
+) -> Result<ReferenceImage, crate::error::RenderError> {
     crate::gpu::check_size(width, height)?;
     params.validate()?;
     let caster = Caster::new(params, width, height)?;
@@ -278,10 +306,8 @@ pub fn render(params: &Params, width: u32, height: u32, sampling: Sampling) -> R
     let threads = std::thread::available_parallelism().map_or(1, |n| n.get()).min(16);
     let rows_per = (height as usize).div_ceil(threads).max(1);
     std::thread::scope(|scope| {
-        for (chunk, (vals, regs)) in values
-            .chunks_mut(rows_per * width as usize)
-            .zip(region.chunks_mut(rows_per * width as usize))
-            .enumerate()
+        for (chunk, (vals, regs)) in
+            values.chunks_mut(rows_per * width as usize).zip(region.chunks_mut(rows_per * width as usize)).enumerate()
         {
             let pixel = &pixel;
             scope.spawn(move || {

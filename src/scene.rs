@@ -231,13 +231,7 @@ pub struct Light {
 
 impl Default for Light {
     fn default() -> Self {
-        Self {
-            position: [2.0, 2.0, 2.0],
-            color: [1.0, 1.0, 1.0],
-            ambient: 1.0,
-            diffuse: 1.0,
-            specular: 1.0,
-        }
+        Self { position: [2.0, 2.0, 2.0], color: [1.0, 1.0, 1.0], ambient: 1.0, diffuse: 1.0, specular: 1.0 }
     }
 }
 

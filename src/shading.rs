@@ -83,9 +83,7 @@ pub fn attenuation(mode: AttenuationMode, d: f64, kc: f64, kl: f64, kq: f64) -> 
         AttenuationMode::None => 1.0,
         AttenuationMode::Linear => 1.0 / d,
         AttenuationMode::Quadratic => 1.0 / (d * d),
-        AttenuationMode::ConstantLinearQuadratic => {
-            1.0 / (kc + kl * d + kq * d * d).max(MIN_ATTENUATION_DENOMINATOR)
-        }
+        AttenuationMode::ConstantLinearQuadratic => 1.0 / (kc + kl * d + kq * d * d).max(MIN_ATTENUATION_DENOMINATOR),
     }
 }
 
@@ -193,7 +191,7 @@ mod tests {
     fn lecture_numbers() {
         // (0.5)^(1/2.2) ≈ 0.73 and 0.73^2.2 ≈ 0.5.
         assert!((gamma_encode(0.5, 2.2) - 0.7297).abs() < 1e-4);
-        assert!((gamma_decode(0.73, 2.2) - 0.5). abs() < 2e-3);
+        assert!((gamma_decode(0.73, 2.2) - 0.5).abs() < 2e-3);
         // A doubled 0.5 shows as 0.218 against 1.0: more than 4.5× as bright.
         let shown = gamma_decode(0.5, 2.2);
         assert!((shown - 0.2176).abs() < 1e-4);
@@ -232,7 +230,9 @@ mod tests {
         assert_eq!(attenuation(AttenuationMode::Quadratic, 0.0, 0.0, 0.0, 0.0), 1e4);
         assert_eq!(attenuation(AttenuationMode::Linear, 0.0, 0.0, 0.0, 0.0), 100.0);
         assert_eq!(attenuation(AttenuationMode::ConstantLinearQuadratic, 5.0, 0.0, 0.0, 0.0), 1e4);
-        assert!((attenuation(AttenuationMode::ConstantLinearQuadratic, 2.0, 1.0, 0.09, 0.032) - 1.0 / 1.308).abs() < 1e-12);
+        assert!(
+            (attenuation(AttenuationMode::ConstantLinearQuadratic, 2.0, 1.0, 0.09, 0.032) - 1.0 / 1.308).abs() < 1e-12
+        );
     }
 
     #[test]
@@ -240,9 +240,9 @@ mod tests {
         // Grazing light on a plane, eye on the same side: R·V < 0 but N·H > 0.
         let n = DVec3::Y;
         let l = DVec3::new(1.0, 0.1, 0.0).normalize();
-        let v = DVec3::new(0.0, 0.2, 1.0).normalize();
+        let v = DVec3::new(1.0, 0.3, 0.0).normalize();
         assert_eq!(phong_specular(n, l, v, 1.0), 0.0);
-        assert!(blinn_phong_specular(n, l, v, 1.0) > 0.3);
+        assert!(blinn_phong_specular(n, l, v, 1.0) > 0.15);
     }
 
     #[test]

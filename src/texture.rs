@@ -12,13 +12,17 @@ use crate::shading::{linear_to_srgb, srgb_to_linear};
 
 /// Side of the generated wood texture.
 pub const WOOD_SIZE: u32 = 512;
+/// The shipped floor texture, made by [`generate_wood`] (a test keeps the two equal).
+pub const WOOD_PNG: &[u8] = include_bytes!("../assets/wood.png");
 /// Largest texture side accepted from a file (larger ones are refused with this limit named).
 pub const MAX_TEXTURE_SIDE: u32 = 16384;
 
 /// Loads or makes the texture a source names, as RGBA8 (the stored 8-bit codes).
 pub fn load(source: &TextureSource) -> Result<RgbaImage, TextureError> {
     match source {
-        TextureSource::Wood => Ok(generate_wood(WOOD_SIZE)),
+        TextureSource::Wood => image::load_from_memory_with_format(WOOD_PNG, image::ImageFormat::Png)
+            .map(|i| i.to_rgba8())
+            .map_err(|e| TextureError::Decode { path: "assets/wood.png".into(), reason: e.to_string() }),
         TextureSource::Solid(c) => Ok(RgbaImage::from_pixel(4, 4, image::Rgba([c[0], c[1], c[2], 255]))),
         TextureSource::File(path) => load_file(path),
     }
@@ -30,9 +34,8 @@ pub fn load_file(path: &Path) -> Result<RgbaImage, TextureError> {
     let reader = image::ImageReader::new(std::io::Cursor::new(&bytes))
         .with_guessed_format()
         .map_err(|e| TextureError::Decode { path: path.to_owned(), reason: e.to_string() })?;
-    let (width, height) = reader
-        .into_dimensions()
-        .map_err(|e| TextureError::Decode { path: path.to_owned(), reason: e.to_string() })?;
+    let (width, height) =
+        reader.into_dimensions().map_err(|e| TextureError::Decode { path: path.to_owned(), reason: e.to_string() })?;
     if width == 0 || height == 0 || width > MAX_TEXTURE_SIDE || height > MAX_TEXTURE_SIDE {
         return Err(TextureError::Size { path: path.to_owned(), width, height, max: MAX_TEXTURE_SIDE });
     }
@@ -167,7 +170,9 @@ impl Sampled {
                 height: img.height(),
                 texels: img
                     .pixels()
-                    .map(|p| DVec3::new(decode[usize::from(p[0])], decode[usize::from(p[1])], decode[usize::from(p[2])]))
+                    .map(|p| {
+                        DVec3::new(decode[usize::from(p[0])], decode[usize::from(p[1])], decode[usize::from(p[2])])
+                    })
                     .collect(),
             })
             .collect();
@@ -234,6 +239,17 @@ mod tests {
             diff += (f64::from(l[0]) - f64::from(r[0])).abs();
         }
         assert!(diff / 64.0 < 40.0, "mean edge difference {}", diff / 64.0);
+    }
+
+    /// `UPDATE_ASSETS=1 cargo test shipped_wood` rewrites the asset from the generator.
+    #[test]
+    fn shipped_wood_matches_generator() {
+        let made = generate_wood(WOOD_SIZE);
+        if std::env::var_os("UPDATE_ASSETS").is_some() {
+            made.save(concat!(env!("CARGO_MANIFEST_DIR"), "/assets/wood.png")).unwrap();
+        }
+        let shipped = load(&TextureSource::Wood).unwrap();
+        assert!(shipped == made, "assets/wood.png differs from generate_wood(); run with UPDATE_ASSETS=1");
     }
 
     #[test]

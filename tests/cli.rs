@@ -1,4 +1,5 @@
 //! The real binary's headless commands.
+#![allow(clippy::unwrap_used, clippy::expect_used)] // Tests: a panic is the failure report.
 
 use std::process::Command;
 
@@ -19,8 +20,19 @@ fn presets_lists_every_name() {
     let text = String::from_utf8_lossy(&out.stdout);
     let names: Vec<&str> = text.lines().collect();
     assert_eq!(names, shadelab::presets::names().collect::<Vec<_>>());
-    for must in ["phong-cutoff", "phong-8", "blinn-32", "rim", "cel-3", "cel-5", "cel-20", "gamma-off-linear",
-        "gamma-on-quadratic", "srgb-texture-off", "srgb-texture-on"] {
+    for must in [
+        "phong-cutoff",
+        "phong-8",
+        "blinn-32",
+        "rim",
+        "cel-3",
+        "cel-5",
+        "cel-20",
+        "gamma-off-linear",
+        "gamma-on-quadratic",
+        "srgb-texture-off",
+        "srgb-texture-on",
+    ] {
         assert!(names.contains(&must), "{must} missing");
     }
 }
@@ -39,8 +51,15 @@ fn render_writes_the_default_scene_with_embedded_params() {
     assert_eq!(params, shadelab::Params::default());
     // The exported PNG works as a params file.
     let again = tmp("again.png");
-    let out = shadelab(&["render", "--params", out_path.to_str().expect("utf8"), "--size", "160x120", "--out",
-        again.to_str().expect("utf8")]);
+    let out = shadelab(&[
+        "render",
+        "--params",
+        out_path.to_str().expect("utf8"),
+        "--size",
+        "160x120",
+        "--out",
+        again.to_str().expect("utf8"),
+    ]);
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
     assert_eq!(image::open(&again).expect("png").to_rgba8(), img);
 }
@@ -48,8 +67,16 @@ fn render_writes_the_default_scene_with_embedded_params() {
 #[test]
 fn reference_render_works() {
     let out_path = tmp("ref.png");
-    let out = shadelab(&["render", "--preset", "cel-3", "--reference", "--size", "80x60", "--out",
-        out_path.to_str().expect("utf8")]);
+    let out = shadelab(&[
+        "render",
+        "--preset",
+        "cel-3",
+        "--reference",
+        "--size",
+        "80x60",
+        "--out",
+        out_path.to_str().expect("utf8"),
+    ]);
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
     assert_eq!(image::open(&out_path).expect("png").to_rgba8().dimensions(), (80, 60));
 }

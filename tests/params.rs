@@ -1,4 +1,5 @@
 //! Invalid parameter files and values: each rejected with a message naming the problem.
+#![allow(clippy::unwrap_used, clippy::expect_used)] // Tests: a panic is the failure report.
 
 use shadelab::Params;
 

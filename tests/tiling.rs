@@ -1,5 +1,6 @@
 //! Sizes over the device's texture limit render in tiles; a forced small limit must give the
 //! same image as one pass. Sizes that would not fit in memory are refused.
+#![allow(clippy::unwrap_used, clippy::expect_used)] // Tests: a panic is the failure report.
 
 mod common;
 
@@ -17,8 +18,12 @@ fn tiled_render_equals_untiled() {
         let tiled = renderer.render_image(&p, 333, 250).expect("tiled");
         renderer.max_tile = u32::MAX;
         let stats = code_stats(&tiled, &whole, None);
-        println!("{name}: tiled vs untiled: {stats}");
-        assert_eq!(stats.max_diff, 0, "{name}: {stats}");
+        let differing = tiled.pixels().zip(whole.pixels()).filter(|(a, b)| a != b).count();
+        println!("{name}: tiled vs untiled: {differing} pixels differ; {stats}");
+        // Tiles interpolate from other vertex positions in clip space, so a value that lies
+        // on a rounding boundary may round the other way: measured on lavapipe 0, 1 and 29
+        // of 83 250 pixels, by 1 code. Bound: 1 code on at most 0.1% of the pixels.
+        assert!(stats.max_diff <= 1 && differing <= 83, "{name}: {differing} differ; {stats}");
     }
 }
 
