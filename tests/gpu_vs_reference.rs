@@ -179,3 +179,25 @@ fn default_tessellation_meets_the_bar_and_half_of_it_does_not() {
         }
     }
 }
+
+/// Every combination of shader encode and target format (gamma applied twice included)
+/// matches the reference, and the background is code 26 in each.
+#[test]
+fn every_output_mode_matches_the_reference() {
+    use shadelab::scene::{Encode, TargetFormat};
+    let ctx = common::gpu();
+    let mut renderer = common::renderer(&ctx);
+    for encode in [Encode::None, Encode::Pow, Encode::Srgb] {
+        for target in [TargetFormat::Unorm, TargetFormat::Srgb] {
+            let mut p = Params::default();
+            p.output.encode = encode;
+            p.output.target = target;
+            let name = format!("output-{encode:?}-{target:?}");
+            let (stats, ok) = strict(&mut renderer, &name, &p, &p);
+            println!("{name:24} {stats}");
+            assert!(ok, "{name}: {stats}");
+            let img = renderer.render_image(&p, 16, 16).expect("render");
+            assert_eq!(img.get_pixel(0, 0).0, [26, 26, 26, 255], "{name}: background");
+        }
+    }
+}
