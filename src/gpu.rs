@@ -18,6 +18,8 @@ use crate::texture;
 
 /// The lecture's formulas, composed in front of every shader that uses them.
 pub const LECTURE_WGSL: &str = include_str!("../shaders/lecture.wgsl");
+/// The viewport's composite into egui's pass.
+pub const COMPOSITE_WGSL: &str = include_str!("../shaders/composite.wgsl");
 /// The scene's vertex and fragment shaders.
 pub const RENDER_WGSL: &str = include_str!("../shaders/render.wgsl");
 /// Depth buffer format of every target.
@@ -276,6 +278,8 @@ fn globals(params: &Params, clip: DMat4) -> Globals {
 pub struct RenderTarget {
     pub color: wgpu::Texture,
     pub color_view: wgpu::TextureView,
+    /// The colour texture viewed as plain `Rgba8Unorm`: the stored codes, never decoded.
+    pub codes_view: wgpu::TextureView,
     pub depth_view: wgpu::TextureView,
     pub width: u32,
     pub height: u32,
@@ -295,7 +299,7 @@ impl RenderTarget {
             usage: wgpu::TextureUsages::RENDER_ATTACHMENT
                 | wgpu::TextureUsages::COPY_SRC
                 | wgpu::TextureUsages::TEXTURE_BINDING,
-            view_formats: &[],
+            view_formats: if format.is_srgb() { &[wgpu::TextureFormat::Rgba8Unorm] } else { &[] },
         });
         let depth = device.create_texture(&wgpu::TextureDescriptor {
             label: Some("shadelab depth"),
@@ -307,7 +311,12 @@ impl RenderTarget {
             usage: wgpu::TextureUsages::RENDER_ATTACHMENT,
             view_formats: &[],
         });
+        let codes_view = color.create_view(&wgpu::TextureViewDescriptor {
+            format: Some(format.remove_srgb_suffix()),
+            ..Default::default()
+        });
         Self {
+            codes_view,
             color_view: color.create_view(&Default::default()),
             depth_view: depth.create_view(&Default::default()),
             color,

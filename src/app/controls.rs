@@ -1,0 +1,373 @@
+//! The control panels, in the lecture's order, each with its formula (current values filled
+//! in) and tooltips in the lecture's words.
+
+use std::path::PathBuf;
+
+use egui::{RichText, Slider, Ui};
+
+use super::ShadelabApp;
+use crate::Params;
+use crate::scene::{
+    AttenuationMode, BANDS_RANGE, Decode, Encode, GAMMA_RANGE, Light, MAX_LIGHTS, Object, RANGE_TABLE, RIM_POWER_RANGE,
+    SHININESS_RANGE, SpecularModel, TargetFormat, TextureFormat, TextureSource,
+};
+
+pub fn attenuation_name(mode: AttenuationMode) -> &'static str {
+    match mode {
+        AttenuationMode::None => "none",
+        AttenuationMode::Linear => "1/d",
+        AttenuationMode::Quadratic => "1/d²",
+        AttenuationMode::ConstantLinearQuadratic => "Kc-Kl-Kq",
+    }
+}
+
+fn rgb(c: [f64; 3]) -> String {
+    format!("({:.2}, {:.2}, {:.2})", c[0], c[1], c[2])
+}
+
+pub fn specular_formula(p: &Params) -> String {
+    let s = &p.specular;
+    match s.model {
+        SpecularModel::Off => "spec = 0 (specular off)".into(),
+        SpecularModel::Phong => {
+            format!("spec = {:.2} · pow(max(v·reflect(−l, n), 0), {:.1})", s.strength, s.phong_exponent)
+        }
+        SpecularModel::BlinnPhong => format!(
+            "spec = {:.2} · pow(max(n·h, 0), {:.1}),  h = (l + v)/‖l + v‖",
+            s.strength, s.blinn_exponent
+        ),
+    }
+}
+
+pub fn lighting_formula(p: &Params) -> String {
+    let diffuse = if p.diffuse { " + max(n·l, 0)·I_d" } else { "" };
+    let tint = if p.specular.tinted { "·base" } else { "" };
+    format!("L = Σ att · C_light · (({:.2}·I_a{diffuse}) · base + spec·I_s{tint})", p.ambient)
+}
+
+pub fn rim_formula(p: &Params) -> String {
+    let r = &p.rim;
+    format!("L_rim = {:.1} · {} · clamp(1 − n·v, 0, 1)^{:.1}", r.strength, rgb(r.color), r.power)
+}
+
+pub fn cel_formula(p: &Params) -> String {
+    let c = &p.cel;
+    format!("L_cel = {} · ceil({} · max(n·v, 0)) / {}", rgb(c.color), c.bands, c.bands)
+}
+
+pub fn gamma_formula(p: &Params) -> String {
+    let o = &p.output;
+    let shader = match o.encode {
+        Encode::None => "out = c".to_owned(),
+        Encode::Pow => format!("out = pow(c, 1/{:.2})", o.gamma),
+        Encode::Srgb => "out = sRGB(c)  (exact IEC 61966-2-1 curve)".to_owned(),
+    };
+    match o.target {
+        TargetFormat::Unorm => format!("{shader} -> Unorm target"),
+        TargetFormat::Srgb => format!("{shader} -> sRGB target (encodes again in hardware)"),
+    }
+}
+
+pub fn texture_formula(p: &Params) -> String {
+    let t = &p.texture;
+    if t.source.is_none() {
+        return format!("base = {} (no texture)", rgb(p.base_color));
+    }
+    let fetch = match t.format {
+        TextureFormat::Unorm => "texture(uv)",
+        TextureFormat::Srgb => "srgb_to_linear(texture(uv))",
+    };
+    match t.decode {
+        Decode::None => format!("base = {fetch}"),
+        Decode::Pow => format!("base = pow({fetch}, {:.2})", t.gamma),
+    }
+}
+
+pub fn attenuation_formula(p: &Params) -> String {
+    let a = &p.attenuation;
+    match a.mode {
+        AttenuationMode::None => "att = 1".into(),
+        AttenuationMode::Linear => "att = 1 / d".into(),
+        AttenuationMode::Quadratic => "att = 1 / d²".into(),
+        AttenuationMode::ConstantLinearQuadratic => {
+            format!("att = 1 / ({:.2} + {:.4}·d + {:.6}·d²)", a.kc, a.kl, a.kq)
+        }
+    }
+}
+
+/// The formulas in force, for the presentation overlay.
+pub fn formula_summary(p: &Params) -> Vec<String> {
+    let mut lines = Vec::new();
+    if p.cel.enabled {
+        lines.push(cel_formula(p));
+    } else {
+        lines.push(specular_formula(p));
+        if p.attenuation.mode != AttenuationMode::None {
+            lines.push(attenuation_formula(p));
+        }
+    }
+    if p.rim.enabled {
+        lines.push(rim_formula(p));
+    }
+    if p.texture.source.is_some() {
+        lines.push(texture_formula(p));
+    }
+    lines.push(gamma_formula(p));
+    lines
+}
+
+fn formula(ui: &mut Ui, text: String) {
+    ui.label(RichText::new(text).monospace().color(ui.visuals().strong_text_color()));
+}
+
+fn color_edit(ui: &mut Ui, label: &str, c: &mut [f64; 3], tip: &str) {
+    ui.horizontal(|ui| {
+        let mut f = c.map(|x| x.clamp(0.0, 1.0) as f32);
+        if egui::color_picker::color_edit_button_rgb(ui, &mut f).on_hover_text(tip).changed() {
+            *c = f.map(f64::from);
+        }
+        ui.label(label).on_hover_text(tip);
+    });
+}
+
+/// All panels, in the lecture's order.
+pub fn controls_ui(app: &mut ShadelabApp, ui: &mut Ui) {
+    specular_ui(&mut app.params, ui);
+    rim_ui(&mut app.params, ui);
+    cel_ui(&mut app.params, ui);
+    gamma_ui(&mut app.params, ui);
+    texture_ui(app, ui);
+    attenuation_ui(&mut app.params, ui);
+    lights_ui(&mut app.params, ui);
+    scene_ui(app, ui);
+    presets_ui(app, ui);
+}
+
+fn specular_ui(p: &mut Params, ui: &mut Ui) {
+    egui::CollapsingHeader::new("Specular: Phong vs Blinn-Phong").default_open(true).show(ui, |ui| {
+        ui.horizontal(|ui| {
+            let m = &mut p.specular.model;
+            ui.selectable_value(m, SpecularModel::Off, "Off").on_hover_text("No specular term");
+            ui.selectable_value(m, SpecularModel::Phong, "Phong").on_hover_text(
+                "Specular between view and reflection direction; cut off where their angle passes 90° (key B)",
+            );
+            ui.selectable_value(m, SpecularModel::BlinnPhong, "Blinn-Phong").on_hover_text(
+                "Blinn 1977: the halfway vector h = (l+v)/‖l+v‖ against the normal; its angle never exceeds 90° (key B)",
+            );
+        });
+        let (lo, hi) = SHININESS_RANGE;
+        ui.add(Slider::new(&mut p.specular.phong_exponent, lo..=hi).logarithmic(true).text("Phong exponent"))
+            .on_hover_text("Phong's shininess: low values give a large, rough highlight that is cut off at the edges");
+        ui.add(Slider::new(&mut p.specular.blinn_exponent, lo..=hi).logarithmic(true).text("Blinn-Phong exponent"))
+            .on_hover_text("Blinn-Phong's shininess: about 2-4× the Phong exponent gives a similar highlight");
+        ui.add(Slider::new(&mut p.specular.strength, 0.0..=4.0).text("Specular strength"))
+            .on_hover_text("Scales the specular term (0.3 in the lecture's floor, 0.5 in the default scene)");
+        ui.checkbox(&mut p.specular.tinted, "Specular × material colour")
+            .on_hover_text("Multiply the highlight by the texture/base colour, as the gamma-correction sample does");
+        ui.add(Slider::new(&mut p.ambient, 0.0..=1.0).text("Ambient"))
+            .on_hover_text("Ambient strength: light that reaches every surface");
+        ui.checkbox(&mut p.diffuse, "Diffuse max(n·l, 0)")
+            .on_hover_text("Lambert: above 90° between normal and light the light is below the surface, so 0");
+        formula(ui, specular_formula(p));
+        formula(ui, lighting_formula(p));
+    });
+}
+
+fn rim_ui(p: &mut Params, ui: &mut Ui) {
+    egui::CollapsingHeader::new("Rim lighting").default_open(true).show(ui, |ui| {
+        ui.checkbox(&mut p.rim.enabled, "Rim on").on_hover_text(
+            "Simulates a light behind the object: a bright rim where the view direction is perpendicular to the normal",
+        );
+        color_edit(ui, "C_rim", &mut p.rim.color, "Colour of the rim light, e.g. white (1, 1, 1)");
+        let (lo, hi) = RIM_POWER_RANGE;
+        ui.add(Slider::new(&mut p.rim.power, lo..=hi).text("Rim power"))
+            .on_hover_text("r: higher powers keep the rim closer to the contour");
+        ui.add(Slider::new(&mut p.rim.strength, 0.0..=4.0).text("Rim strength"))
+            .on_hover_text("Scales the rim term, which is added to the lit colour");
+        formula(ui, rim_formula(p));
+    });
+}
+
+fn cel_ui(p: &mut Params, ui: &mut Ui) {
+    egui::CollapsingHeader::new("Cel / toon shading").default_open(true).show(ui, |ui| {
+        ui.checkbox(&mut p.cel.enabled, "Cel on")
+            .on_hover_text("Non-photorealistic: shading quantised into a few constant colours; replaces the lit colour");
+        let (lo, hi) = BANDS_RANGE;
+        ui.add(Slider::new(&mut p.cel.bands, lo..=hi).text("Bands"))
+            .on_hover_text("num, the number of colours used: the higher num, the more shading (lecture: 3, 5, 20)");
+        color_edit(ui, "C_cel", &mut p.cel.color, "Colour of the cel shading, e.g. white (1, 1, 1)");
+        formula(ui, cel_formula(p));
+    });
+}
+
+fn gamma_ui(p: &mut Params, ui: &mut Ui) {
+    egui::CollapsingHeader::new("Gamma correction").default_open(true).show(ui, |ui| {
+        ui.horizontal(|ui| {
+            ui.label("Shader encode");
+            let e = &mut p.output.encode;
+            ui.selectable_value(e, Encode::None, "none").on_hover_text("Linear values straight to the monitor, which darkens them (γ ≈ 2.2)");
+            ui.selectable_value(e, Encode::Pow, "pow(1/γ)").on_hover_text("The lecture's manual correction: FragColor.rgb = pow(FragColor.rgb, vec3(1.0/gamma))");
+            ui.selectable_value(e, Encode::Srgb, "exact sRGB").on_hover_text("The exact sRGB curve (linear toe, then 1.055·L^(1/2.4) − 0.055)");
+        });
+        ui.horizontal(|ui| {
+            ui.label("Target");
+            let t = &mut p.output.target;
+            ui.selectable_value(t, TargetFormat::Unorm, "Unorm").on_hover_text("The framebuffer stores what the shader writes");
+            ui.selectable_value(t, TargetFormat::Srgb, "sRGB").on_hover_text("GL_FRAMEBUFFER_SRGB: the hardware encodes on write; with a shader encode too, gamma is applied twice");
+        });
+        let (lo, hi) = GAMMA_RANGE;
+        ui.add(Slider::new(&mut p.output.gamma, lo..=hi).text("γ (output)"))
+            .on_hover_text("The monitor's gamma: 2.2 estimates most displays");
+        formula(ui, gamma_formula(p));
+    });
+}
+
+fn texture_ui(app: &mut ShadelabApp, ui: &mut Ui) {
+    egui::CollapsingHeader::new("sRGB textures").default_open(true).show(ui, |ui| {
+        let p = &mut app.params;
+        ui.horizontal(|ui| {
+            ui.label("Texture");
+            let label = match &p.texture.source {
+                None => "none (base colour)".to_owned(),
+                Some(TextureSource::Wood) => "wood".to_owned(),
+                Some(TextureSource::Solid(c)) => format!("solid {c:?}"),
+                Some(TextureSource::File(f)) => f.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default(),
+            };
+            egui::ComboBox::from_id_salt("texture source").selected_text(label).show_ui(ui, |ui| {
+                ui.selectable_value(&mut p.texture.source, None, "none (base colour)");
+                ui.selectable_value(&mut p.texture.source, Some(TextureSource::Wood), "wood");
+            });
+        });
+        ui.horizontal(|ui| {
+            ui.label("Format");
+            let f = &mut p.texture.format;
+            ui.selectable_value(f, TextureFormat::Unorm, "RGB").on_hover_text("GL_RGB: colours read as they are stored (an sRGB texture is then never decoded)");
+            ui.selectable_value(f, TextureFormat::Srgb, "sRGB").on_hover_text("GL_SRGB: corrected to linear space in hardware as soon as it is sampled");
+        });
+        ui.horizontal(|ui| {
+            ui.label("Shader decode");
+            let d = &mut p.texture.decode;
+            ui.selectable_value(d, Decode::None, "none");
+            ui.selectable_value(d, Decode::Pow, "pow(γ)").on_hover_text("diffuseColor = pow(texture(diffuse, texCoords).rgb, vec3(gamma)): after filtering");
+        });
+        let (lo, hi) = GAMMA_RANGE;
+        ui.add(Slider::new(&mut p.texture.gamma, lo..=hi).text("γ (texture)"));
+        formula(ui, texture_formula(p));
+        ui.horizontal(|ui| {
+            ui.add(egui::TextEdit::singleline(&mut app.texture_field).hint_text("path to a PNG or JPEG").desired_width(180.0));
+            if ui.button("Load texture").on_hover_text("Or drop a PNG/JPEG on the window").clicked() {
+                let path = PathBuf::from(app.texture_field.trim());
+                app.load_texture_file(&path);
+            }
+        });
+    });
+}
+
+fn attenuation_ui(p: &mut Params, ui: &mut Ui) {
+    egui::CollapsingHeader::new("Attenuation").default_open(true).show(ui, |ui| {
+        ui.horizontal(|ui| {
+            let m = &mut p.attenuation.mode;
+            ui.selectable_value(m, AttenuationMode::None, "none");
+            ui.selectable_value(m, AttenuationMode::Linear, "1/d").on_hover_text("Looks right without gamma correction, because the monitor makes it (1/d)^2.2 (key L)");
+            ui.selectable_value(m, AttenuationMode::Quadratic, "1/d²").on_hover_text("Physically right; too strong without gamma correction: (1/d²)^2.2 on the monitor (key L)");
+            ui.selectable_value(m, AttenuationMode::ConstantLinearQuadratic, "Kc-Kl-Kq").on_hover_text("The more advanced function of the lighting lecture: more control");
+        });
+        let a = &mut p.attenuation;
+        ui.add(Slider::new(&mut a.kc, 0.0..=4.0).text("Kc"));
+        ui.add(Slider::new(&mut a.kl, 0.0..=2.0).logarithmic(true).smallest_positive(1e-4).text("Kl"));
+        ui.add(Slider::new(&mut a.kq, 0.0..=4.0).logarithmic(true).smallest_positive(1e-6).text("Kq"));
+        egui::ComboBox::from_label("Range table").selected_text("choose a range").show_ui(ui, |ui| {
+            for [range, kc, kl, kq] in RANGE_TABLE {
+                if ui.selectable_label(false, format!("{range:>5}: Kc {kc}, Kl {kl}, Kq {kq}")).clicked() {
+                    (a.kc, a.kl, a.kq) = (kc, kl, kq);
+                    a.mode = AttenuationMode::ConstantLinearQuadratic;
+                }
+            }
+        });
+        formula(ui, attenuation_formula(p));
+    });
+}
+
+fn lights_ui(p: &mut Params, ui: &mut Ui) {
+    egui::CollapsingHeader::new("Lights").default_open(false).show(ui, |ui| {
+        let mut count = p.lights.len();
+        ui.add(Slider::new(&mut count, 1..=MAX_LIGHTS).text("Light count")).on_hover_text("Point lights (1 to 8)");
+        while p.lights.len() < count {
+            let i = p.lights.len() as f64;
+            p.lights.push(Light { position: [2.0 - i, 2.0, 2.0], ..Light::default() });
+        }
+        p.lights.truncate(count.max(1));
+        for (i, light) in p.lights.iter_mut().enumerate() {
+            egui::CollapsingHeader::new(format!("Light {}", i + 1)).default_open(i == 0).show(ui, |ui| {
+                ui.horizontal(|ui| {
+                    ui.label("position");
+                    for v in &mut light.position {
+                        ui.add(egui::DragValue::new(v).speed(0.05).range(-100.0..=100.0));
+                    }
+                });
+                color_edit(ui, "colour", &mut light.color, "The light's colour");
+                ui.add(Slider::new(&mut light.ambient, 0.0..=4.0).text(format!("Light {} ambient", i + 1)));
+                ui.add(Slider::new(&mut light.diffuse, 0.0..=4.0).text(format!("Light {} diffuse", i + 1)));
+                ui.add(Slider::new(&mut light.specular, 0.0..=4.0).text(format!("Light {} specular", i + 1)));
+            });
+        }
+    });
+}
+
+fn scene_ui(app: &mut ShadelabApp, ui: &mut Ui) {
+    egui::CollapsingHeader::new("Scene").default_open(false).show(ui, |ui| {
+        let p = &mut app.params;
+        ui.horizontal(|ui| {
+            let o = &mut p.scene.object;
+            ui.selectable_value(o, Object::Sphere, "sphere");
+            ui.selectable_value(o, Object::Floor, "floor");
+            ui.selectable_value(o, Object::Spheres, "row of spheres");
+        });
+        ui.add(Slider::new(&mut p.scene.sphere_segments, 4..=512).logarithmic(true).text("Sphere segments"))
+            .on_hover_text("UV sphere tessellation: fewer segments show facets at the silhouette");
+        ui.add(Slider::new(&mut p.scene.floor_subdivisions, 1..=256).logarithmic(true).text("Floor subdivisions"));
+        color_edit(ui, "base colour (linear)", &mut p.base_color, "The material colour where there is no texture");
+        let c = &mut p.camera;
+        ui.add(Slider::new(&mut c.distance, 0.05..=50.0).logarithmic(true).text("Camera distance"));
+        ui.add(Slider::new(&mut c.yaw, -180.0..=180.0).text("Yaw °"));
+        ui.add(Slider::new(&mut c.pitch, -89.0..=89.0).text("Pitch °"));
+        ui.add(Slider::new(&mut c.fov_y, 10.0..=120.0).text("Vertical FOV °"));
+        if ui.button("Reset camera").on_hover_text("Also: double-click the viewport").clicked() {
+            let preset = app.preset.as_deref().and_then(|n| crate::presets::load(n).ok());
+            app.params.camera = preset.map(|p| p.camera).unwrap_or_default();
+        }
+    });
+}
+
+fn presets_ui(app: &mut ShadelabApp, ui: &mut Ui) {
+    egui::CollapsingHeader::new("Presets").default_open(true).show(ui, |ui| {
+        if let Some(name) = &app.preset {
+            ui.label(crate::presets::description(name));
+        }
+        ui.horizontal_wrapped(|ui| {
+            for name in crate::presets::names() {
+                if ui.small_button(name).on_hover_text(crate::presets::description(name)).clicked() {
+                    app.apply_preset(name);
+                }
+            }
+        });
+        ui.horizontal(|ui| {
+            ui.add(egui::TextEdit::singleline(&mut app.file_field).hint_text("params .ron or exported .png").desired_width(180.0));
+            if ui.button("Load").on_hover_text("Or drop the file on the window").clicked() {
+                let path = PathBuf::from(app.file_field.trim());
+                app.load_params_file(&path);
+            }
+        });
+        ui.horizontal(|ui| {
+            ui.add(egui::TextEdit::singleline(&mut app.save_field).hint_text("my-scene.ron").desired_width(180.0));
+            if ui.button("Save as").on_hover_text("Write the current settings as a params file (never overwrites)").clicked() {
+                let path = PathBuf::from(app.save_field.trim());
+                if app.save_field.trim().is_empty() {
+                    app.status = Some(super::Status { text: "type a file name to save to".into(), error: true });
+                } else {
+                    app.save_params_file(&path);
+                }
+            }
+        });
+    });
+}

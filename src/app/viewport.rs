@@ -1,0 +1,220 @@
+//! The 3D viewport: the core renderer draws into its own colour + depth target in the
+//! egui_wgpu callback's `prepare`, and `paint` only composites it, one texel per physical
+//! pixel. The only place besides `app` that names egui_wgpu.
+
+use std::sync::{Arc, Mutex};
+use std::time::Instant;
+
+use bytemuck::{Pod, Zeroable};
+
+use crate::gpu::{COMPOSITE_WGSL, LECTURE_WGSL, RenderTarget, Renderer, color_format};
+use crate::scene::Params;
+
+/// What the viewport tells the app after each render.
+#[derive(Debug, Clone, Default)]
+pub struct ViewportReport {
+    /// Wall time of the last viewport render, submit to completion, in milliseconds.
+    pub last_render_ms: Option<f64>,
+    /// Renders so far (a test sees that idle frames render nothing).
+    pub renders: u64,
+    /// The last render error (e.g. a texture file that vanished); the last image stays.
+    pub error: Option<String>,
+}
+
+pub type SharedReport = Arc<Mutex<ViewportReport>>;
+
+#[repr(C)]
+#[derive(Debug, Clone, Copy, Pod, Zeroable)]
+struct CompositeUniform {
+    origin: [f32; 2],
+    scale: f32,
+    surface_srgb: f32,
+}
+
+/// Long-lived GPU state of the viewport, kept in egui_wgpu's callback resources.
+pub struct ViewportResources {
+    pub renderer: Renderer,
+    target: Option<RenderTarget>,
+    last: Option<(Params, [u32; 2])>,
+    pipeline: wgpu::RenderPipeline,
+    layout: wgpu::BindGroupLayout,
+    uniform: wgpu::Buffer,
+    bind_group: Option<wgpu::BindGroup>,
+    surface_srgb: bool,
+    report: SharedReport,
+}
+
+impl ViewportResources {
+    pub fn new(
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        surface_format: wgpu::TextureFormat,
+        report: SharedReport,
+    ) -> Result<Self, crate::RenderError> {
+        let renderer = Renderer::new(device, queue)?;
+        let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+            label: Some("composite.wgsl"),
+            source: wgpu::ShaderSource::Wgsl(format!("{LECTURE_WGSL}\n{COMPOSITE_WGSL}").into()),
+        });
+        let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("shadelab composite"),
+            entries: &[
+                wgpu::BindGroupLayoutEntry {
+                    binding: 0,
+                    visibility: wgpu::ShaderStages::FRAGMENT,
+                    ty: wgpu::BindingType::Buffer {
+                        ty: wgpu::BufferBindingType::Uniform,
+                        has_dynamic_offset: false,
+                        min_binding_size: None,
+                    },
+                    count: None,
+                },
+                wgpu::BindGroupLayoutEntry {
+                    binding: 1,
+                    visibility: wgpu::ShaderStages::FRAGMENT,
+                    ty: wgpu::BindingType::Texture {
+                        sample_type: wgpu::TextureSampleType::Float { filterable: false },
+                        view_dimension: wgpu::TextureViewDimension::D2,
+                        multisampled: false,
+                    },
+                    count: None,
+                },
+            ],
+        });
+        let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+            label: Some("shadelab composite"),
+            bind_group_layouts: &[Some(&layout)],
+            immediate_size: 0,
+        });
+        let pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+            label: Some("shadelab composite"),
+            layout: Some(&pipeline_layout),
+            vertex: wgpu::VertexState {
+                module: &module,
+                entry_point: Some("vs_composite"),
+                compilation_options: Default::default(),
+                buffers: &[],
+            },
+            primitive: Default::default(),
+            depth_stencil: None,
+            multisample: Default::default(),
+            fragment: Some(wgpu::FragmentState {
+                module: &module,
+                entry_point: Some("fs_composite"),
+                compilation_options: Default::default(),
+                targets: &[Some(wgpu::ColorTargetState {
+                    format: surface_format,
+                    blend: None,
+                    write_mask: wgpu::ColorWrites::ALL,
+                })],
+            }),
+            multiview_mask: None,
+            cache: None,
+        });
+        let uniform = device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("shadelab composite"),
+            size: std::mem::size_of::<CompositeUniform>() as u64,
+            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+            mapped_at_creation: false,
+        });
+        Ok(Self {
+            renderer,
+            target: None,
+            last: None,
+            pipeline,
+            layout,
+            uniform,
+            bind_group: None,
+            surface_srgb: surface_format.is_srgb(),
+            report,
+        })
+    }
+
+    /// Renders `params` at `size` unless that is what the target already holds.
+    fn update(&mut self, device: &wgpu::Device, queue: &wgpu::Queue, params: &Params, size: [u32; 2]) {
+        let unchanged = self.last.as_ref().is_some_and(|(p, s)| p == params && *s == size);
+        if unchanged && self.target.is_some() {
+            return;
+        }
+        let format = color_format(params.output.target);
+        if self.target.as_ref().is_none_or(|t| [t.width, t.height] != size || t.format != format) {
+            let target = RenderTarget::new(device, size[0], size[1], format);
+            self.bind_group = Some(device.create_bind_group(&wgpu::BindGroupDescriptor {
+                label: Some("shadelab composite"),
+                layout: &self.layout,
+                entries: &[
+                    wgpu::BindGroupEntry { binding: 0, resource: self.uniform.as_entire_binding() },
+                    wgpu::BindGroupEntry {
+                        binding: 1,
+                        resource: wgpu::BindingResource::TextureView(&target.codes_view),
+                    },
+                ],
+            }));
+            self.target = Some(target);
+        }
+        let Some(target) = &self.target else { return };
+        let start = Instant::now();
+        let mut encoder = device.create_command_encoder(&Default::default());
+        let result = self.renderer.encode(&mut encoder, params, target, crate::gpu::Tile::whole(size[0], size[1]));
+        let index = queue.submit([encoder.finish()]);
+        // Wait for this render only, so the reported time is the GPU's, not the encoder's.
+        let _ = device.poll(wgpu::PollType::Wait { submission_index: Some(index), timeout: None });
+        let ms = start.elapsed().as_secs_f64() * 1e3;
+        let mut report = self.report.lock().unwrap_or_else(std::sync::PoisonError::into_inner);
+        report.renders += 1;
+        match result {
+            Ok(()) => {
+                report.last_render_ms = Some(ms);
+                report.error = None;
+                self.last = Some((params.clone(), size));
+            }
+            Err(e) => report.error = Some(e.to_string()),
+        }
+    }
+}
+
+/// One frame's request: these params at this size, composited at `origin_px`.
+pub struct ViewportCallback {
+    pub params: Params,
+    /// Size of the rendered image in pixels (physical size ÷ `scale`, rounded up).
+    pub size: [u32; 2],
+    /// Top-left of the viewport in physical pixels.
+    pub origin_px: [f32; 2],
+    /// Physical pixels per rendered pixel: 1, or more while dragging on a slow GPU.
+    pub scale: u32,
+}
+
+impl egui_wgpu::CallbackTrait for ViewportCallback {
+    fn prepare(
+        &self,
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        _screen: &egui_wgpu::ScreenDescriptor,
+        _encoder: &mut wgpu::CommandEncoder,
+        resources: &mut egui_wgpu::CallbackResources,
+    ) -> Vec<wgpu::CommandBuffer> {
+        if let Some(res) = resources.get_mut::<ViewportResources>() {
+            res.update(device, queue, &self.params, self.size);
+            let uniform = CompositeUniform {
+                origin: self.origin_px,
+                scale: self.scale as f32,
+                surface_srgb: if res.surface_srgb { 1.0 } else { 0.0 },
+            };
+            queue.write_buffer(&res.uniform, 0, bytemuck::bytes_of(&uniform));
+        }
+        Vec::new()
+    }
+
+    fn paint(
+        &self,
+        _info: egui::PaintCallbackInfo,
+        pass: &mut wgpu::RenderPass<'static>,
+        resources: &egui_wgpu::CallbackResources,
+    ) {
+        let Some(res) = resources.get::<ViewportResources>() else { return };
+        let Some(bind_group) = &res.bind_group else { return };
+        pass.set_pipeline(&res.pipeline);
+        pass.set_bind_group(0, bind_group, &[]);
+        pass.draw(0..3, 0..1);
+    }
+}
