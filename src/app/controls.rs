@@ -225,19 +225,18 @@ fn gamma_ui(p: &mut Params, ui: &mut Ui) {
 fn texture_ui(app: &mut ShadelabApp, ui: &mut Ui) {
     egui::CollapsingHeader::new("sRGB textures").default_open(true).show(ui, |ui| {
         let p = &mut app.params;
-        ui.horizontal(|ui| {
-            ui.label("Texture");
+        {
             let label = match &p.texture.source {
                 None => "none (base colour)".to_owned(),
                 Some(TextureSource::Wood) => "wood".to_owned(),
                 Some(TextureSource::Solid(c)) => format!("solid {c:?}"),
                 Some(TextureSource::File(f)) => f.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default(),
             };
-            egui::ComboBox::from_id_salt("texture source").selected_text(label).show_ui(ui, |ui| {
+            egui::ComboBox::from_label("Texture").selected_text(label).show_ui(ui, |ui| {
                 ui.selectable_value(&mut p.texture.source, None, "none (base colour)");
                 ui.selectable_value(&mut p.texture.source, Some(TextureSource::Wood), "wood");
             });
-        });
+        }
         ui.horizontal(|ui| {
             ui.label("Format");
             let f = &mut p.texture.format;

@@ -510,7 +510,20 @@ impl ShadelabApp {
             cam.target = t.clamp(glam::DVec3::splat(-lim), glam::DVec3::splat(lim)).to_array();
         }
         if response.hovered() {
-            let scroll = ui.input(|i| i.smooth_scroll_delta.y);
+            // Straight from the wheel events: one zoom step per event, no smoothing frames.
+            let scroll: f32 = ui.input(|i| {
+                i.events
+                    .iter()
+                    .map(|e| match e {
+                        egui::Event::MouseWheel { unit, delta, .. } => match unit {
+                            egui::MouseWheelUnit::Point => delta.y,
+                            egui::MouseWheelUnit::Line => delta.y * 40.0,
+                            egui::MouseWheelUnit::Page => delta.y * 400.0,
+                        },
+                        _ => 0.0,
+                    })
+                    .sum()
+            });
             if scroll != 0.0 {
                 cam.distance = (cam.distance * (-f64::from(scroll) * 0.002).exp()).clamp(0.05, 500.0);
             }
