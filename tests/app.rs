@@ -149,7 +149,12 @@ fn viewport_shows_exactly_the_pixels_render_writes() {
         let rendered = renderer.render_image(&params, w, hh).unwrap();
         let stats = code_stats(&shown, &rendered, None);
         if stats.max_diff > 1 {
-            shadelab::compare::write_failure_images(&common::output_dir(), &format!("viewport-{name}"), &shown, &rendered);
+            shadelab::compare::write_failure_images(
+                &common::output_dir(),
+                &format!("viewport-{name}"),
+                &shown,
+                &rendered,
+            );
         }
         println!("{name}: viewport {w}×{hh} vs render: {stats}");
         assert!(stats.max_diff <= 1, "{name}: {stats}");

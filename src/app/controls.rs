@@ -32,10 +32,9 @@ pub fn specular_formula(p: &Params) -> String {
         SpecularModel::Phong => {
             format!("spec = {:.2} · pow(max(v·reflect(−l, n), 0), {:.1})", s.strength, s.phong_exponent)
         }
-        SpecularModel::BlinnPhong => format!(
-            "spec = {:.2} · pow(max(n·h, 0), {:.1}),  h = (l + v)/‖l + v‖",
-            s.strength, s.blinn_exponent
-        ),
+        SpecularModel::BlinnPhong => {
+            format!("spec = {:.2} · pow(max(n·h, 0), {:.1}),  h = (l + v)/‖l + v‖", s.strength, s.blinn_exponent)
+        }
     }
 }
 
@@ -190,8 +189,9 @@ fn rim_ui(p: &mut Params, ui: &mut Ui) {
 
 fn cel_ui(p: &mut Params, ui: &mut Ui) {
     egui::CollapsingHeader::new("Cel / toon shading").default_open(true).show(ui, |ui| {
-        ui.checkbox(&mut p.cel.enabled, "Cel on")
-            .on_hover_text("Non-photorealistic: shading quantised into a few constant colours; replaces the lit colour");
+        ui.checkbox(&mut p.cel.enabled, "Cel on").on_hover_text(
+            "Non-photorealistic: shading quantised into a few constant colours; replaces the lit colour",
+        );
         let (lo, hi) = BANDS_RANGE;
         ui.add(Slider::new(&mut p.cel.bands, lo..=hi).text("Bands"))
             .on_hover_text("num, the number of colours used: the higher num, the more shading (lecture: 3, 5, 20)");
@@ -205,15 +205,21 @@ fn gamma_ui(p: &mut Params, ui: &mut Ui) {
         ui.horizontal(|ui| {
             ui.label("Shader encode");
             let e = &mut p.output.encode;
-            ui.selectable_value(e, Encode::None, "none").on_hover_text("Linear values straight to the monitor, which darkens them (γ ≈ 2.2)");
-            ui.selectable_value(e, Encode::Pow, "pow(1/γ)").on_hover_text("The lecture's manual correction: FragColor.rgb = pow(FragColor.rgb, vec3(1.0/gamma))");
-            ui.selectable_value(e, Encode::Srgb, "exact sRGB").on_hover_text("The exact sRGB curve (linear toe, then 1.055·L^(1/2.4) − 0.055)");
+            ui.selectable_value(e, Encode::None, "none")
+                .on_hover_text("Linear values straight to the monitor, which darkens them (γ ≈ 2.2)");
+            ui.selectable_value(e, Encode::Pow, "pow(1/γ)")
+                .on_hover_text("The lecture's manual correction: FragColor.rgb = pow(FragColor.rgb, vec3(1.0/gamma))");
+            ui.selectable_value(e, Encode::Srgb, "exact sRGB")
+                .on_hover_text("The exact sRGB curve (linear toe, then 1.055·L^(1/2.4) − 0.055)");
         });
         ui.horizontal(|ui| {
             ui.label("Target");
             let t = &mut p.output.target;
-            ui.selectable_value(t, TargetFormat::Unorm, "Unorm").on_hover_text("The framebuffer stores what the shader writes");
-            ui.selectable_value(t, TargetFormat::Srgb, "sRGB").on_hover_text("GL_FRAMEBUFFER_SRGB: the hardware encodes on write; with a shader encode too, gamma is applied twice");
+            ui.selectable_value(t, TargetFormat::Unorm, "Unorm")
+                .on_hover_text("The framebuffer stores what the shader writes");
+            ui.selectable_value(t, TargetFormat::Srgb, "sRGB").on_hover_text(
+                "GL_FRAMEBUFFER_SRGB: the hardware encodes on write; with a shader encode too, gamma is applied twice",
+            );
         });
         let (lo, hi) = GAMMA_RANGE;
         ui.add(Slider::new(&mut p.output.gamma, lo..=hi).text("γ (output)"))
@@ -230,7 +236,9 @@ fn texture_ui(app: &mut ShadelabApp, ui: &mut Ui) {
                 None => "none (base colour)".to_owned(),
                 Some(TextureSource::Wood) => "wood".to_owned(),
                 Some(TextureSource::Solid(c)) => format!("solid {c:?}"),
-                Some(TextureSource::File(f)) => f.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default(),
+                Some(TextureSource::File(f)) => {
+                    f.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default()
+                }
             };
             egui::ComboBox::from_label("Texture").selected_text(label).show_ui(ui, |ui| {
                 ui.selectable_value(&mut p.texture.source, None, "none (base colour)");
@@ -240,20 +248,27 @@ fn texture_ui(app: &mut ShadelabApp, ui: &mut Ui) {
         ui.horizontal(|ui| {
             ui.label("Format");
             let f = &mut p.texture.format;
-            ui.selectable_value(f, TextureFormat::Unorm, "RGB").on_hover_text("GL_RGB: colours read as they are stored (an sRGB texture is then never decoded)");
-            ui.selectable_value(f, TextureFormat::Srgb, "sRGB").on_hover_text("GL_SRGB: corrected to linear space in hardware as soon as it is sampled");
+            ui.selectable_value(f, TextureFormat::Unorm, "RGB")
+                .on_hover_text("GL_RGB: colours read as they are stored (an sRGB texture is then never decoded)");
+            ui.selectable_value(f, TextureFormat::Srgb, "sRGB")
+                .on_hover_text("GL_SRGB: corrected to linear space in hardware as soon as it is sampled");
         });
         ui.horizontal(|ui| {
             ui.label("Shader decode");
             let d = &mut p.texture.decode;
             ui.selectable_value(d, Decode::None, "none");
-            ui.selectable_value(d, Decode::Pow, "pow(γ)").on_hover_text("diffuseColor = pow(texture(diffuse, texCoords).rgb, vec3(gamma)): after filtering");
+            ui.selectable_value(d, Decode::Pow, "pow(γ)")
+                .on_hover_text("diffuseColor = pow(texture(diffuse, texCoords).rgb, vec3(gamma)): after filtering");
         });
         let (lo, hi) = GAMMA_RANGE;
         ui.add(Slider::new(&mut p.texture.gamma, lo..=hi).text("γ (texture)"));
         formula(ui, texture_formula(p));
         ui.horizontal(|ui| {
-            ui.add(egui::TextEdit::singleline(&mut app.texture_field).hint_text("path to a PNG or JPEG").desired_width(180.0));
+            ui.add(
+                egui::TextEdit::singleline(&mut app.texture_field)
+                    .hint_text("path to a PNG or JPEG")
+                    .desired_width(180.0),
+            );
             if ui.button("Load texture").on_hover_text("Or drop a PNG/JPEG on the window").clicked() {
                 let path = PathBuf::from(app.texture_field.trim());
                 app.load_texture_file(&path);
@@ -267,9 +282,13 @@ fn attenuation_ui(p: &mut Params, ui: &mut Ui) {
         ui.horizontal(|ui| {
             let m = &mut p.attenuation.mode;
             ui.selectable_value(m, AttenuationMode::None, "none");
-            ui.selectable_value(m, AttenuationMode::Linear, "1/d").on_hover_text("Looks right without gamma correction, because the monitor makes it (1/d)^2.2 (key L)");
-            ui.selectable_value(m, AttenuationMode::Quadratic, "1/d²").on_hover_text("Physically right; too strong without gamma correction: (1/d²)^2.2 on the monitor (key L)");
-            ui.selectable_value(m, AttenuationMode::ConstantLinearQuadratic, "Kc-Kl-Kq").on_hover_text("The more advanced function of the lighting lecture: more control");
+            ui.selectable_value(m, AttenuationMode::Linear, "1/d")
+                .on_hover_text("Looks right without gamma correction, because the monitor makes it (1/d)^2.2 (key L)");
+            ui.selectable_value(m, AttenuationMode::Quadratic, "1/d²").on_hover_text(
+                "Physically right; too strong without gamma correction: (1/d²)^2.2 on the monitor (key L)",
+            );
+            ui.selectable_value(m, AttenuationMode::ConstantLinearQuadratic, "Kc-Kl-Kq")
+                .on_hover_text("The more advanced function of the lighting lecture: more control");
         });
         let a = &mut p.attenuation;
         ui.add(Slider::new(&mut a.kc, 0.0..=4.0).text("Kc"));
@@ -351,7 +370,11 @@ fn presets_ui(app: &mut ShadelabApp, ui: &mut Ui) {
             }
         });
         ui.horizontal(|ui| {
-            ui.add(egui::TextEdit::singleline(&mut app.file_field).hint_text("params .ron or exported .png").desired_width(180.0));
+            ui.add(
+                egui::TextEdit::singleline(&mut app.file_field)
+                    .hint_text("params .ron or exported .png")
+                    .desired_width(180.0),
+            );
             if ui.button("Load").on_hover_text("Or drop the file on the window").clicked() {
                 let path = PathBuf::from(app.file_field.trim());
                 app.load_params_file(&path);
@@ -359,7 +382,11 @@ fn presets_ui(app: &mut ShadelabApp, ui: &mut Ui) {
         });
         ui.horizontal(|ui| {
             ui.add(egui::TextEdit::singleline(&mut app.save_field).hint_text("my-scene.ron").desired_width(180.0));
-            if ui.button("Save as").on_hover_text("Write the current settings as a params file (never overwrites)").clicked() {
+            if ui
+                .button("Save as")
+                .on_hover_text("Write the current settings as a params file (never overwrites)")
+                .clicked()
+            {
                 let path = PathBuf::from(app.save_field.trim());
                 if app.save_field.trim().is_empty() {
                     app.status = Some(super::Status { text: "type a file name to save to".into(), error: true });

@@ -103,6 +103,7 @@ pub struct ShadelabApp {
     reveal_panels: bool,
     /// `SHADELAB_STATUS_FILE`: where the smoke test reads the viewport's place and renders.
     status_file: Option<(PathBuf, String)>,
+    frames: u64,
 }
 
 impl ShadelabApp {
@@ -113,7 +114,10 @@ impl ShadelabApp {
             Some(saved) => match saved.params.validate() {
                 Ok(()) => saved,
                 Err(e) => {
-                    status = Some(Status { text: format!("last session's settings were invalid ({e}); using the default scene"), error: true });
+                    status = Some(Status {
+                        text: format!("last session's settings were invalid ({e}); using the default scene"),
+                        error: true,
+                    });
                     Saved::default()
                 }
             },
@@ -167,6 +171,7 @@ impl ShadelabApp {
             screenshot_result: Arc::default(),
             reveal_panels: false,
             status_file: std::env::var_os("SHADELAB_STATUS_FILE").map(|p| (PathBuf::from(p), String::new())),
+            frames: 0,
         }
     }
 
@@ -305,7 +310,11 @@ impl ShadelabApp {
                 w.push("texture decoded twice (sRGB format and shader pow)");
             }
             let encoded = p.output.encode != Encode::None || p.output.target == TargetFormat::Srgb;
-            if encoded && !decoded && p.texture.decode == Decode::None && !matches!(p.texture.source, Some(TextureSource::Solid(_))) {
+            if encoded
+                && !decoded
+                && p.texture.decode == Decode::None
+                && !matches!(p.texture.source, Some(TextureSource::Solid(_)))
+            {
                 w.push("sRGB texture never decoded (output is gamma-corrected)");
             }
         }
@@ -395,9 +404,10 @@ impl ShadelabApp {
             }
         };
         let path = self.export_path("");
-        match image.map_err(|e| e.to_string()).and_then(|img| {
-            export::write_png(&path, &img, Some(&self.params)).map_err(|e| e.to_string())
-        }) {
+        match image
+            .map_err(|e| e.to_string())
+            .and_then(|img| export::write_png(&path, &img, Some(&self.params)).map_err(|e| e.to_string()))
+        {
             Ok(()) => {
                 self.info(format!("exported {w}×{h} to {}", path.display()));
                 Some(path)
@@ -479,7 +489,13 @@ impl ShadelabApp {
             ));
         } else {
             ui.painter().rect_filled(rect, 0.0, egui::Color32::from_gray(26));
-            ui.painter().text(rect.center(), egui::Align2::CENTER_CENTER, "no GPU renderer", egui::FontId::proportional(20.0), egui::Color32::WHITE);
+            ui.painter().text(
+                rect.center(),
+                egui::Align2::CENTER_CENTER,
+                "no GPU renderer",
+                egui::FontId::proportional(20.0),
+                egui::Color32::WHITE,
+            );
         }
         if self.presentation {
             self.presentation_overlay(ui, rect);
@@ -584,7 +600,11 @@ impl ShadelabApp {
             let current = self.preset.clone().unwrap_or_else(|| "(custom)".into());
             egui::ComboBox::from_label("Preset").selected_text(current).show_ui(ui, |ui| {
                 for name in presets::names() {
-                    if ui.selectable_label(self.preset.as_deref() == Some(name), name).on_hover_text(presets::description(name)).clicked() {
+                    if ui
+                        .selectable_label(self.preset.as_deref() == Some(name), name)
+                        .on_hover_text(presets::description(name))
+                        .clicked()
+                    {
                         self.apply_preset(name);
                     }
                 }
@@ -597,7 +617,11 @@ impl ShadelabApp {
             if ui.button("Export…").on_hover_text("Save the viewport or the window as PNG (Ctrl+S)").clicked() {
                 self.show_export = !self.show_export;
             }
-            if ui.button("Presentation").on_hover_text("Viewport fills the window, formulas overlaid large (F11)").clicked() {
+            if ui
+                .button("Presentation")
+                .on_hover_text("Viewport fills the window, formulas overlaid large (F11)")
+                .clicked()
+            {
                 self.presentation = true;
             }
             if ui.button("Keys").on_hover_text("All keyboard shortcuts (F1 or ?)").clicked() {
@@ -605,7 +629,9 @@ impl ShadelabApp {
             }
             ui.separator();
             ui.label("UI scale");
-            let r = ui.add(egui::Slider::new(&mut self.ui_scale, 0.75..=2.5).step_by(0.05)).on_hover_text("Size of the panels' text and widgets (for projectors)");
+            let r = ui
+                .add(egui::Slider::new(&mut self.ui_scale, 0.75..=2.5).step_by(0.05))
+                .on_hover_text("Size of the panels' text and widgets (for projectors)");
             if r.drag_stopped() || (r.changed() && !r.dragged()) {
                 ui.ctx().set_zoom_factor(self.ui_scale);
             }
@@ -614,16 +640,26 @@ impl ShadelabApp {
 
     /// For the smoke test: the viewport's rectangle in physical pixels and the render count.
     fn write_status_file(&mut self) {
+        if self.status_file.is_none() {
+            return;
+        }
+        self.frames += 1;
+        let ms = self.last_render_ms().unwrap_or(0.0);
+        let rest = format!(
+            "renders {}\nframes {}\nrender_ms {ms:.2}\nscale {}\n",
+            self.viewport_renders(),
+            self.frames,
+            self.scale
+        );
         let text = match self.viewport_px {
-            Some([x, y, w, h]) => format!("viewport {x} {y} {w} {h}\nrenders {}\n", self.viewport_renders()),
-            None => format!("viewport none\nrenders {}\n", self.viewport_renders()),
+            Some([x, y, w, h]) => format!("viewport {x} {y} {w} {h}\n{rest}"),
+            None => format!("viewport none\n{rest}"),
         };
         if let Some((path, last)) = &mut self.status_file
             && *last != text
+            && std::fs::write(path.as_path(), &text).is_ok()
         {
-            if std::fs::write(path.as_path(), &text).is_ok() {
-                *last = text;
-            }
+            *last = text;
         }
     }
 
@@ -672,7 +708,13 @@ impl ShadelabApp {
             ui.label(format!("Next file: {}", self.export_path("").display()));
             ui.horizontal(|ui| {
                 let [w, h] = self.export_size();
-                if ui.button(format!("Export viewport ({w}×{h})")).on_hover_text("Render the scene offscreen at this resolution; the settings are embedded in the PNG").clicked() {
+                if ui
+                    .button(format!("Export viewport ({w}×{h})"))
+                    .on_hover_text(
+                        "Render the scene offscreen at this resolution; the settings are embedded in the PNG",
+                    )
+                    .clicked()
+                {
                     self.export_viewport();
                 }
                 if ui.button("Export window").on_hover_text("Screenshot of the whole window as shown").clicked() {
@@ -704,7 +746,9 @@ impl eframe::App for ShadelabApp {
         if let Some(s) = self.screenshot_result.lock().ok().and_then(|mut r| r.take()) {
             self.status = Some(s);
         }
-        let dropped: Vec<PathBuf> = ctx.input(|i| i.raw.dropped_files.iter().map(|f| f.path().to_path_buf()).filter(|p| !p.as_os_str().is_empty()).collect());
+        let dropped: Vec<PathBuf> = ctx.input(|i| {
+            i.raw.dropped_files.iter().map(|f| f.path().to_path_buf()).filter(|p| !p.as_os_str().is_empty()).collect()
+        });
         for path in dropped {
             self.open_dropped(&path);
         }
@@ -761,6 +805,7 @@ pub fn run_window() -> anyhow::Result<()> {
             .with_drag_and_drop(true),
         ..Default::default()
     };
+
     eframe::run_native("shadelab", options, Box::new(|cc| Ok(Box::new(ShadelabApp::new(cc))))).map_err(|e| {
         anyhow::anyhow!(
             "could not open the window: {e}. Without a GPU driver install the software rasteriser: \

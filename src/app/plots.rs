@@ -34,7 +34,9 @@ pub fn specular_lobes(p: &Params) -> (Vec<[f64; 2]>, Vec<[f64; 2]>) {
 
 /// `(1 − x)^r` for x = n·v in 0..1.
 pub fn rim_curve(p: &Params) -> Vec<[f64; 2]> {
-    curve(|x| shading::rim_lighting(DVec3::Z, DVec3::new((1.0 - x * x).max(0.0).sqrt(), 0.0, x), DVec3::ONE, p.rim.power).x)
+    curve(|x| {
+        shading::rim_lighting(DVec3::Z, DVec3::new((1.0 - x * x).max(0.0).sqrt(), 0.0, x), DVec3::ONE, p.rim.power).x
+    })
 }
 
 /// The cel staircase for the current band count.
@@ -97,8 +99,20 @@ pub fn plots_ui(p: &Params, ui: &mut Ui) {
     });
     ui.label("Rim (1 − n·v)^r and cel steps against n·v");
     plot(ui, "rim-cel", "n·v", |pu| {
-        pu.line(Line::new(format!("rim r = {:.1}", p.rim.power), PlotPoints::from(rim_curve(p))).width(if p.rim.enabled { 3.0 } else { 1.5 }));
-        pu.line(Line::new(format!("cel num = {}", p.cel.bands), PlotPoints::from(cel_curve(p))).width(if p.cel.enabled { 3.0 } else { 1.5 }));
+        pu.line(
+            Line::new(format!("rim r = {:.1}", p.rim.power), PlotPoints::from(rim_curve(p))).width(if p.rim.enabled {
+                3.0
+            } else {
+                1.5
+            }),
+        );
+        pu.line(
+            Line::new(format!("cel num = {}", p.cel.bands), PlotPoints::from(cel_curve(p))).width(if p.cel.enabled {
+                3.0
+            } else {
+                1.5
+            }),
+        );
         let r = shading::safe_pow(0.5, p.rim.power);
         pu.points(Points::new("rim at n·v = 0.5", vec![[0.5, r]]).radius(4.0));
     });
@@ -107,8 +121,14 @@ pub fn plots_ui(p: &Params, ui: &mut Ui) {
     plot(ui, "transfer", "linear value", |pu| {
         pu.line(Line::new("linear", PlotPoints::from(curve(|x| x))));
         pu.line(Line::new(format!("monitor x^{g:.2}"), PlotPoints::from(curve(|x| shading::gamma_decode(x, g)))));
-        pu.line(Line::new(format!("pow(x, 1/{g:.2})"), PlotPoints::from(curve(|x| shading::gamma_encode(x, g)))).width(if p.output.encode == Encode::Pow { 3.0 } else { 1.5 }));
-        pu.line(Line::new("exact sRGB", PlotPoints::from(curve(shading::linear_to_srgb))).width(if p.output.encode == Encode::Srgb { 3.0 } else { 1.5 }));
+        pu.line(
+            Line::new(format!("pow(x, 1/{g:.2})"), PlotPoints::from(curve(|x| shading::gamma_encode(x, g))))
+                .width(if p.output.encode == Encode::Pow { 3.0 } else { 1.5 }),
+        );
+        pu.line(
+            Line::new("exact sRGB", PlotPoints::from(curve(shading::linear_to_srgb)))
+                .width(if p.output.encode == Encode::Srgb { 3.0 } else { 1.5 }),
+        );
         let e = shading::gamma_encode(0.5, g);
         pu.points(Points::new(format!("0.5 -> {e:.2}"), vec![[0.5, e]]).radius(4.0));
     });
@@ -118,7 +138,11 @@ pub fn plots_ui(p: &Params, ui: &mut Ui) {
             let name = super::controls::attenuation_name(mode);
             let w = if p.attenuation.mode == mode { 3.0 } else { 1.2 };
             pu.line(Line::new(name, PlotPoints::from(attenuation_curve(p, mode, false))).width(w));
-            pu.line(Line::new(format!("{name} seen ^{g:.1}"), PlotPoints::from(attenuation_curve(p, mode, true))).width(w).style(egui_plot::LineStyle::dashed_loose()));
+            pu.line(
+                Line::new(format!("{name} seen ^{g:.1}"), PlotPoints::from(attenuation_curve(p, mode, true)))
+                    .width(w)
+                    .style(egui_plot::LineStyle::dashed_loose()),
+            );
         }
         if let Some(light) = p.lights.first() {
             let d = (DVec3::from(light.position) - DVec3::from(p.camera.target)).length();

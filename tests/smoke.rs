@@ -1,0 +1,137 @@
+//! Smoke test of the real binary in an Xvfb window: it starts, its viewport shows the
+//! default scene exactly as a headless render does, and the idle window uses no CPU.
+#![allow(clippy::unwrap_used, clippy::expect_used)] // Tests: a panic is the failure report.
+
+mod common;
+
+use std::path::Path;
+use std::process::{Child, Command, Stdio};
+use std::time::{Duration, Instant};
+
+struct Killed(Child);
+
+impl Drop for Killed {
+    fn drop(&mut self) {
+        let _ = self.0.kill();
+        let _ = self.0.wait();
+    }
+}
+
+fn cpu_ticks(pid: u32) -> u64 {
+    let stat = std::fs::read_to_string(format!("/proc/{pid}/stat")).expect("stat");
+    // Fields after the command name: utime is the 14th and stime the 15th field overall.
+    let rest = &stat[stat.rfind(')').expect("comm") + 2..];
+    let fields: Vec<&str> = rest.split_whitespace().collect();
+    fields[11].parse::<u64>().unwrap() + fields[12].parse::<u64>().unwrap()
+}
+
+fn wait_for(mut ok: impl FnMut() -> bool, secs: u64, what: &str) {
+    let start = Instant::now();
+    while !ok() {
+        assert!(start.elapsed() < Duration::from_secs(secs), "timed out waiting for {what}");
+        std::thread::sleep(Duration::from_millis(50));
+    }
+}
+
+fn status(path: &Path) -> Option<([u32; 4], u64)> {
+    let text = std::fs::read_to_string(path).ok()?;
+    let mut rect = None;
+    let mut renders = None;
+    for line in text.lines() {
+        let parts: Vec<&str> = line.split_whitespace().collect();
+        match parts.as_slice() {
+            ["viewport", x, y, w, h] => {
+                rect = Some([x.parse().ok()?, y.parse().ok()?, w.parse().ok()?, h.parse().ok()?])
+            }
+            ["renders", n] => renders = n.parse().ok(),
+            _ => {}
+        }
+    }
+    Some((rect?, renders?))
+}
+
+#[test]
+fn real_window_starts_shows_the_default_scene_and_idles() {
+    let tmp = std::env::temp_dir().join(format!("shadelab-smoke-{}", std::process::id()));
+    std::fs::create_dir_all(&tmp).unwrap();
+    let display = format!(":{}", 50 + std::process::id() % 200);
+    let _xvfb = Killed(
+        Command::new("Xvfb")
+            .args([display.as_str(), "-screen", "0", "1400x900x24", "-nolisten", "tcp"])
+            .stdout(Stdio::null())
+            .stderr(Stdio::null())
+            .spawn()
+            .expect("Xvfb (scripts/test installs it)"),
+    );
+    let socket = format!("/tmp/.X11-unix/X{}", &display[1..]);
+    wait_for(|| Path::new(&socket).exists(), 10, "Xvfb");
+    let status_file = tmp.join("status.txt");
+    let started = Instant::now();
+    let app = Killed(
+        Command::new(env!("CARGO_BIN_EXE_shadelab"))
+            .env("DISPLAY", &display)
+            .env_remove("WAYLAND_DISPLAY")
+            // A fresh profile: no settings from an earlier run.
+            .env("XDG_DATA_HOME", tmp.join("data"))
+            .env("XDG_CONFIG_HOME", tmp.join("config"))
+            .env("SHADELAB_STATUS_FILE", &status_file)
+            .stdout(Stdio::null())
+            .stderr(Stdio::null())
+            .spawn()
+            .expect("shadelab"),
+    );
+    wait_for(|| status(&status_file).is_some(), 60, "the first frame");
+    let first_frame = started.elapsed();
+    let xdotool = |args: &[&str]| {
+        Command::new("xdotool")
+            .args(args)
+            .env("DISPLAY", &display)
+            .output()
+            .expect("xdotool (scripts/test installs it)")
+    };
+    // One more frame so the status file reports the viewport's first render.
+    wait_for(
+        || {
+            xdotool(&["mousemove", "700", "450"]);
+            xdotool(&["mousemove", "705", "455"]);
+            status(&status_file).is_some_and(|(_, n)| n >= 1)
+        },
+        30,
+        "the first viewport render",
+    );
+    let (rect, _) = status(&status_file).unwrap();
+    println!("startup to first frame: {:.0} ms; viewport {rect:?}", first_frame.as_secs_f64() * 1e3);
+
+    let out = xdotool(&["search", "--name", "shadelab"]);
+    let window = String::from_utf8_lossy(&out.stdout).lines().next().expect("window id").to_owned();
+    std::thread::sleep(Duration::from_millis(500));
+    let shot = tmp.join("window.png");
+    let ok = Command::new("import")
+        .args(["-window", &window, shot.to_str().unwrap()])
+        .env("DISPLAY", &display)
+        .status()
+        .expect("import (imagemagick; scripts/test installs it)");
+    assert!(ok.success());
+    let screenshot = image::open(&shot).unwrap().to_rgba8();
+    let [x, y, w, h] = rect;
+    let shown = image::imageops::crop_imm(&screenshot, x, y, w, h).to_image();
+    let rendered = shadelab::gpu::render_headless(&shadelab::Params::default(), w, h).unwrap();
+    let stats = shadelab::compare::code_stats(&shown, &rendered, None);
+    println!("window viewport vs headless render: {stats}");
+    if stats.max_diff > 1 {
+        shadelab::compare::write_failure_images(&common::output_dir(), "smoke-viewport", &shown, &rendered);
+    }
+    assert!(stats.max_diff <= 1, "{stats}");
+
+    // Idle: no input, no animation, so no frames and no CPU.
+    xdotool(&["mousemove", "1390", "890"]);
+    std::thread::sleep(Duration::from_secs(1));
+    let pid = app.0.id();
+    let before = cpu_ticks(pid);
+    std::thread::sleep(Duration::from_secs(10));
+    let ticks = cpu_ticks(pid) - before;
+    println!("idle CPU over 10 s: {ticks} ticks");
+    assert_eq!(ticks, 0, "the idle window used {ticks} CPU ticks in 10 s");
+    let (_, renders_after) = status(&status_file).unwrap();
+    assert!(renders_after >= 1);
+}
