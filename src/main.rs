@@ -14,6 +14,12 @@ use shadelab::{Params, export, gpu, presets, reference};
 struct Cli {
     #[command(subcommand)]
     command: Option<Command>,
+    /// Open the window with this preset instead of the last session's settings.
+    #[arg(long, conflicts_with = "params")]
+    preset: Option<String>,
+    /// Open the window with this params file (RON, or a PNG exported by shadelab).
+    #[arg(long, value_name = "FILE")]
+    params: Option<PathBuf>,
 }
 
 #[derive(Subcommand)]
@@ -68,7 +74,14 @@ fn main() {
 fn run() -> Result<()> {
     let cli = Cli::parse();
     match cli.command {
-        None => shadelab::app::run_window(),
+        None => {
+            let start = match (cli.preset, cli.params) {
+                (Some(name), _) => Some((presets::load(&name)?, Some(name))),
+                (None, Some(path)) => Some((export::load_params_file(&path)?, None)),
+                (None, None) => None,
+            };
+            shadelab::app::run_window(start)
+        }
         Some(Command::Presets { describe }) => {
             for name in presets::names() {
                 if describe {

@@ -758,12 +758,9 @@ impl eframe::App for ShadelabApp {
             let in_panel = ctx.input(|i| i.pointer.hover_pos()).is_some_and(|p| p.x < 380.0);
             self.reveal_panels = near_edge || (self.reveal_panels && in_panel);
         }
-        let panels = !self.presentation || self.reveal_panels;
         if !self.presentation {
             egui::Panel::top("top").show(ui, |ui| self.top_bar_ui(ui));
             egui::Panel::bottom("status").show(ui, |ui| self.status_ui(ui));
-        }
-        if panels {
             egui::Panel::left("controls").resizable(true).default_size(340.0).show(ui, |ui| {
                 egui::ScrollArea::vertical().show(ui, |ui| controls::controls_ui(self, ui));
             });
@@ -774,6 +771,20 @@ impl eframe::App for ShadelabApp {
             });
         }
         egui::CentralPanel::default().frame(egui::Frame::NONE).show(ui, |ui| self.viewport_ui(ui));
+        if self.presentation && self.reveal_panels {
+            // Over the viewport, so revealing the controls neither moves nor re-renders it.
+            let height = ctx.content_rect().height();
+            egui::Area::new(egui::Id::unique("presentation controls")).fixed_pos(egui::pos2(0.0, 0.0)).show(&ctx, |ui| {
+                egui::Frame::popup(ui.style()).show(ui, |ui| {
+                    ui.set_width(340.0);
+                    ui.set_height(height - 20.0);
+                    egui::ScrollArea::vertical()
+                        .max_height(height - 20.0)
+                        .auto_shrink([false; 2])
+                        .show(ui, |ui| controls::controls_ui(self, ui));
+                });
+            });
+        }
         self.keys_window(&ctx);
         self.export_window_ui(&ctx);
         self.write_status_file();
@@ -795,8 +806,9 @@ impl eframe::App for ShadelabApp {
     }
 }
 
-/// Opens the window with the last session's settings (the default scene the first time).
-pub fn run_window() -> anyhow::Result<()> {
+/// Opens the window with the given params (and the preset they came from), or with the last
+/// session's settings (the default scene the first time).
+pub fn run_window(start: Option<(Params, Option<String>)>) -> anyhow::Result<()> {
     let options = eframe::NativeOptions {
         viewport: egui::ViewportBuilder::default()
             .with_inner_size(WINDOW_SIZE)
@@ -806,7 +818,15 @@ pub fn run_window() -> anyhow::Result<()> {
         ..Default::default()
     };
 
-    eframe::run_native("shadelab", options, Box::new(|cc| Ok(Box::new(ShadelabApp::new(cc))))).map_err(|e| {
+    let build = move |cc: &eframe::CreationContext<'_>| {
+        let mut app = ShadelabApp::new(cc);
+        if let Some((params, preset)) = start {
+            app.params = params;
+            app.preset = preset;
+        }
+        app
+    };
+    eframe::run_native("shadelab", options, Box::new(|cc| Ok(Box::new(build(cc))))).map_err(|e| {
         anyhow::anyhow!(
             "could not open the window: {e}. Without a GPU driver install the software rasteriser: \
              `sudo apt-get install mesa-vulkan-drivers`"

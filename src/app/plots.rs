@@ -70,7 +70,7 @@ pub fn attenuation_curve(p: &Params, mode: AttenuationMode, perceived: bool) -> 
 fn plot(ui: &mut Ui, id: &str, x_label: &str, add: impl FnOnce(&mut egui_plot::PlotUi<'_>)) {
     Plot::new(id)
         .height(170.0)
-        .legend(Legend::default())
+        .legend(Legend::default().background_alpha(0.55).text_style(egui::TextStyle::Small))
         .x_axis_label(x_label)
         .allow_zoom(false)
         .allow_scroll(false)
