@@ -86,3 +86,10 @@ fn gamma_encode(x: f32, gamma: f32) -> f32 {
 fn gamma_decode(x: f32, gamma: f32) -> f32 {
     return safe_pow(x, gamma);
 }
+
+// Fast-math stand-in for pow(x, n) on specular lobes: the Spherical Gaussian exp(-n (1 - x)).
+// Max abs error 0.035 at n = 8, 0.0085 at n = 32, 0.0021 at n = 128 (notes/numerics.md);
+// at x = 0 it gives exp(-n) instead of 0.
+fn spherical_gaussian_pow(x: f32, n: f32) -> f32 {
+    return exp(-n * (1.0 - clamp(x, 0.0, 1.0)));
+}

@@ -1,20 +1,42 @@
-// Scene shader: composed after `lecture.wgsl` at load time (see `gpu::shader_source`).
-// Feature flags are pipeline-overridable constants, so a term the scene does not use is
-// folded away before the backend compiles the shader.
+// Scene shader: composed after `lecture.wgsl` at load time (see `gpu::render_shader_source`).
+//
+// Every term is guarded twice: by a pipeline-overridable constant (outer `if`), which the
+// backend folds away when the term is off, and inside it by the uniform flag (a uniform
+// branch). A *specialised* pipeline sets the constants to the scene's features, so a
+// disabled term is not in the compiled shader; the *general* pipeline sets every constant
+// to "on" (and GENERAL for the modes), so the uniforms alone decide: it is always ready
+// while a specialised one compiles on a worker thread.
 
-override SPECULAR_MODEL: u32 = 2u;     // 0 off, 1 Phong, 2 Blinn-Phong
+const GENERAL: u32 = 99u;
+
+override SPECULAR_MODEL: u32 = GENERAL;  // 0 off, 1 Phong, 2 Blinn-Phong, GENERAL: uniform
 override USE_DIFFUSE: bool = true;
 override USE_AMBIENT: bool = true;
-override SPECULAR_TINTED: bool = false;
-override USE_RIM: bool = false;
-override USE_CEL: bool = false;
-override ATTENUATION_MODE: u32 = 0u;   // ATTENUATION_* in lecture.wgsl
-override USE_TEXTURE: bool = false;
-override TEXTURE_DECODE: u32 = 0u;     // 0 none, 1 pow(c, gamma)
-override OUTPUT_ENCODE: u32 = 2u;      // 0 none, 1 pow(c, 1/gamma), 2 exact sRGB
-override NUM_LIGHTS: u32 = 1u;         // active lights: the loop runs over these only
+override SPECULAR_TINTED: bool = true;
+override USE_RIM: bool = true;
+override USE_CEL: bool = true;
+override ATTENUATION_MODE: u32 = GENERAL; // ATTENUATION_* in lecture.wgsl, or GENERAL
+override USE_TEXTURE: bool = true;
+override TEXTURE_DECODE: u32 = GENERAL;   // 0 none, 1 pow(c, gamma), GENERAL
+override OUTPUT_ENCODE: u32 = GENERAL;    // 0 none, 1 pow(c, 1/gamma), 2 exact sRGB, GENERAL
+override NUM_LIGHTS: u32 = 8u;            // loop bound: the active lights (general: all 8)
+// Quality knobs (always specialised, part of every pipeline's key).
+override PER_VERTEX: bool = false;        // Gouraud: light at the vertices, interpolate
+override FAST_POW: bool = false;          // specular pow by the Spherical Gaussian
+
+override USE_PHONG: bool = SPECULAR_MODEL == 1u || SPECULAR_MODEL == GENERAL;
+override USE_BLINN: bool = SPECULAR_MODEL == 2u || SPECULAR_MODEL == GENERAL;
+override USE_ATTENUATION: bool = ATTENUATION_MODE != ATTENUATION_NONE;
 
 const MAX_LIGHTS: u32 = 8u;
+
+// Bits of Globals.flags.y.
+const FLAG_DIFFUSE: u32 = 1u;
+const FLAG_AMBIENT: u32 = 2u;
+const FLAG_TINTED: u32 = 4u;
+const FLAG_RIM: u32 = 8u;
+const FLAG_CEL: u32 = 16u;
+const FLAG_TEXTURE: u32 = 32u;
 
 struct Light {
     position: vec4f,
@@ -31,12 +53,18 @@ struct Globals {
     terms: vec4f,         // ambient, specular strength, rim strength, shininess
     attenuation_k: vec4f, // Kc, Kl, Kq, unused
     gamma: vec4f,         // output gamma, texture gamma, unused, unused
+    flags: vec4<u32>,     // specular model, FLAG_* bits, attenuation mode, light count
+    modes: vec4<u32>,     // texture decode, output encode, unused, unused
     lights: array<Light, MAX_LIGHTS>,
 }
 
 @group(0) @binding(0) var<uniform> globals: Globals;
 @group(0) @binding(1) var material_texture: texture_2d<f32>;
 @group(0) @binding(2) var material_sampler: sampler;
+
+fn flag(bit: u32) -> bool {
+    return (globals.flags.y & bit) != 0u;
+}
 
 struct VertexIn {
     @location(0) position: vec3f,
@@ -49,6 +77,87 @@ struct VertexOut {
     @location(0) world: vec3f,
     @location(1) normal: vec3f,
     @location(2) uv: vec2f,
+    // Per-vertex lighting only: light on the surface colour, specular, and added light.
+    @location(3) surface_light: vec3f,
+    @location(4) specular_light: vec3f,
+    @location(5) added_light: vec3f,
+}
+
+// The lighting of one point, split so that the material colour can be applied per fragment:
+// colour = surface · base + specular · (tinted ? base : 1) + added.
+struct Lighting {
+    surface: vec3f,
+    specular: vec3f,
+    added: vec3f,
+}
+
+fn specular_pow(x: f32, shininess: f32) -> f32 {
+    if FAST_POW {
+        return spherical_gaussian_pow(x, shininess);
+    }
+    return safe_pow(x, shininess);
+}
+
+fn light_point(world: vec3f, normal: vec3f) -> Lighting {
+    let n = safe_normalize(normal);
+    let v = safe_normalize(globals.eye.xyz - world);
+    var out = Lighting(vec3f(0.0), vec3f(0.0), vec3f(0.0));
+    var lit = true;
+    if USE_CEL {
+        if flag(FLAG_CEL) {
+            out.added = cel_shading(n, v, globals.cel.rgb, globals.cel.w);
+            lit = false;
+        }
+    }
+    if lit {
+        let model = select(SPECULAR_MODEL, globals.flags.x, SPECULAR_MODEL == GENERAL);
+        let mode = select(ATTENUATION_MODE, globals.flags.z, ATTENUATION_MODE == GENERAL);
+        for (var i = 0u; i < NUM_LIGHTS; i++) {
+            if i >= globals.flags.w {
+                break;
+            }
+            let light = globals.lights[i];
+            let to_light = light.position.xyz - world;
+            let l = safe_normalize(to_light);
+            var k = 1.0;
+            if USE_ATTENUATION {
+                k = attenuation(mode, length(to_light), globals.attenuation_k.x, globals.attenuation_k.y,
+                    globals.attenuation_k.z);
+            }
+            var surface = 0.0;
+            if USE_AMBIENT {
+                if flag(FLAG_AMBIENT) {
+                    surface += globals.terms.x * light.intensity.x;
+                }
+            }
+            if USE_DIFFUSE {
+                if flag(FLAG_DIFFUSE) {
+                    surface += light.intensity.y * lambert_diffuse(n, l);
+                }
+            }
+            var spec = 0.0;
+            if USE_PHONG {
+                if model == 1u {
+                    let r = reflect(-l, n);
+                    spec = specular_pow(max(dot(v, r), 0.0), globals.terms.w);
+                }
+            }
+            if USE_BLINN {
+                if model == 2u {
+                    let h = safe_normalize(l + v);
+                    spec = specular_pow(max(dot(n, h), 0.0), globals.terms.w);
+                }
+            }
+            out.surface += k * light.color.rgb * surface;
+            out.specular += k * light.color.rgb * (globals.terms.y * light.intensity.z * spec);
+        }
+    }
+    if USE_RIM {
+        if flag(FLAG_RIM) {
+            out.added += globals.terms.z * rim_lighting(n, v, globals.rim.rgb, globals.rim.w);
+        }
+    }
+    return out;
 }
 
 @vertex
@@ -58,69 +167,40 @@ fn vs_main(in: VertexIn) -> VertexOut {
     out.world = in.position;
     out.normal = in.normal;
     out.uv = in.uv;
+    out.surface_light = vec3f(0.0);
+    out.specular_light = vec3f(0.0);
+    out.added_light = vec3f(0.0);
+    if PER_VERTEX {
+        let lighting = light_point(in.position, in.normal);
+        out.surface_light = lighting.surface;
+        out.specular_light = lighting.specular;
+        out.added_light = lighting.added;
+    }
     return out;
 }
 
 fn material_base(uv: vec2f) -> vec3f {
     if USE_TEXTURE {
-        // A hardware sRGB decode (texture format) has already happened per texel; the
-        // shader decode applies after filtering, as the lecture's pow(texture(...), 2.2).
-        let c = textureSample(material_texture, material_sampler, uv).rgb;
-        if TEXTURE_DECODE == 1u {
-            return safe_pow3(c, globals.gamma.y);
+        if flag(FLAG_TEXTURE) {
+            // A hardware sRGB decode (texture format) has already happened per texel; the
+            // shader decode applies after filtering, as the lecture's pow(texture(...), 2.2).
+            let c = textureSample(material_texture, material_sampler, uv).rgb;
+            let decode = select(TEXTURE_DECODE, globals.modes.x, TEXTURE_DECODE == GENERAL);
+            if decode == 1u {
+                return safe_pow3(c, globals.gamma.y);
+            }
+            return c;
         }
-        return c;
     }
     return globals.base_color.rgb;
 }
 
-fn shade(world: vec3f, normal: vec3f, base: vec3f) -> vec3f {
-    let n = safe_normalize(normal);
-    let v = safe_normalize(globals.eye.xyz - world);
-    var color = vec3f(0.0);
-    if USE_CEL {
-        color = cel_shading(n, v, globals.cel.rgb, globals.cel.w);
-    } else {
-        for (var i = 0u; i < NUM_LIGHTS; i++) {
-            let light = globals.lights[i];
-            let to_light = light.position.xyz - world;
-            let l = safe_normalize(to_light);
-            var k = 1.0;
-            if ATTENUATION_MODE != ATTENUATION_NONE {
-                k = attenuation(ATTENUATION_MODE, length(to_light), globals.attenuation_k.x,
-                    globals.attenuation_k.y, globals.attenuation_k.z);
-            }
-            var surface = 0.0;
-            if USE_AMBIENT {
-                surface += globals.terms.x * light.intensity.x;
-            }
-            if USE_DIFFUSE {
-                surface += light.intensity.y * lambert_diffuse(n, l);
-            }
-            var spec = 0.0;
-            if SPECULAR_MODEL == 1u {
-                spec = phong_specular(n, l, v, globals.terms.w);
-            } else if SPECULAR_MODEL == 2u {
-                spec = blinn_phong_specular(n, l, v, globals.terms.w);
-            }
-            var specular = vec3f(globals.terms.y * light.intensity.z * spec);
-            if SPECULAR_TINTED {
-                specular *= base;
-            }
-            color += k * light.color.rgb * (surface * base + specular);
-        }
-    }
-    if USE_RIM {
-        color += globals.terms.z * rim_lighting(n, v, globals.rim.rgb, globals.rim.w);
-    }
-    return color;
-}
-
 fn encode_output(c: vec3f) -> vec3f {
-    if OUTPUT_ENCODE == 1u {
+    let encode = select(OUTPUT_ENCODE, globals.modes.y, OUTPUT_ENCODE == GENERAL);
+    if encode == 1u {
         let g = globals.gamma.x;
         return vec3f(gamma_encode(c.x, g), gamma_encode(c.y, g), gamma_encode(c.z, g));
-    } else if OUTPUT_ENCODE == 2u {
+    } else if encode == 2u {
         return vec3f(linear_to_srgb(c.x), linear_to_srgb(c.y), linear_to_srgb(c.z));
     }
     return c;
@@ -128,6 +208,17 @@ fn encode_output(c: vec3f) -> vec3f {
 
 @fragment
 fn fs_main(in: VertexOut) -> @location(0) vec4f {
+    var lighting = Lighting(in.surface_light, in.specular_light, in.added_light);
+    if !PER_VERTEX {
+        lighting = light_point(in.world, in.normal);
+    }
     let base = material_base(in.uv);
-    return vec4f(encode_output(shade(in.world, in.normal, base)), 1.0);
+    var specular = lighting.specular;
+    if SPECULAR_TINTED {
+        if flag(FLAG_TINTED) {
+            specular *= base;
+        }
+    }
+    let color = lighting.surface * base + specular + lighting.added;
+    return vec4f(encode_output(color), 1.0);
 }

@@ -10,8 +10,8 @@ use image::RgbaImage;
 use crate::error::RenderError;
 use crate::mesh::{Mesh, Vertex};
 use crate::scene::{
-    AttenuationMode, BACKGROUND_CODE, Decode, Encode, MAX_LIGHTS, Object, Params, SceneGeometry, SpecularModel,
-    TargetFormat, TextureFormat, TextureSource,
+    AttenuationMode, BACKGROUND_CODE, Decode, Encode, Filtering, Lighting, MAX_LIGHTS, Object, Params, Quality,
+    SceneGeometry, SpecularModel, TargetFormat, TextureFormat, TextureSource,
 };
 use crate::shading::srgb_to_linear;
 use crate::texture;
@@ -100,6 +100,9 @@ pub fn describe_adapter(info: &wgpu::AdapterInfo) -> String {
     format!("{}, {:?}, {kind}", info.name, info.backend)
 }
 
+/// The value of a mode constant that leaves the choice to the uniforms.
+pub const GENERAL: u32 = 99;
+
 /// Which terms the fragment shader computes: each becomes a pipeline-overridable constant,
 /// so a disabled term is folded out before the backend compiles the shader.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -118,6 +121,7 @@ pub struct Features {
 }
 
 impl Features {
+    /// Exactly what `params` needs: the specialised shader.
     pub fn of(params: &Params) -> Self {
         let lit = !params.cel.enabled;
         let specular_model = match params.specular.model {
@@ -128,12 +132,13 @@ impl Features {
         };
         let ambient = lit && params.ambient > 0.0 && params.lights.iter().any(|l| l.ambient > 0.0);
         let diffuse = lit && params.diffuse;
-        let texture = params.texture.source.is_some() && (ambient || diffuse || params.specular.tinted);
+        let tinted = specular_model != 0 && params.specular.tinted;
+        let texture = params.texture.source.is_some() && (ambient || diffuse || tinted);
         Self {
             specular_model,
             diffuse,
             ambient,
-            specular_tinted: specular_model != 0 && params.specular.tinted && texture,
+            specular_tinted: tinted && texture,
             rim: params.rim.enabled,
             cel: params.cel.enabled,
             attenuation: match params.attenuation.mode {
@@ -150,12 +155,29 @@ impl Features {
                 Encode::Pow => 1,
                 Encode::Srgb => 2,
             },
-            lights: if lit { params.lights.len().clamp(1, MAX_LIGHTS) as u32 } else { 1 },
+            lights: if lit { params.lights.len().clamp(1, MAX_LIGHTS) as u32 } else { 0 },
         }
     }
 
-    /// The override constants of `shaders/render.wgsl`.
-    pub fn constants(&self) -> Vec<(&'static str, f64)> {
+    /// Every term on, every mode left to the uniforms: the general shader.
+    pub fn general() -> Self {
+        Self {
+            specular_model: GENERAL,
+            diffuse: true,
+            ambient: true,
+            specular_tinted: true,
+            rim: true,
+            cel: true,
+            attenuation: GENERAL,
+            texture: true,
+            texture_decode: GENERAL,
+            output_encode: GENERAL,
+            lights: MAX_LIGHTS as u32,
+        }
+    }
+
+    /// The override constants of `shaders/render.wgsl`, quality knobs included.
+    pub fn constants(&self, quality: &Quality) -> Vec<(&'static str, f64)> {
         let b = |x: bool| if x { 1.0 } else { 0.0 };
         vec![
             ("SPECULAR_MODEL", f64::from(self.specular_model)),
@@ -169,8 +191,22 @@ impl Features {
             ("TEXTURE_DECODE", f64::from(self.texture_decode)),
             ("OUTPUT_ENCODE", f64::from(self.output_encode)),
             ("NUM_LIGHTS", f64::from(self.lights)),
+            ("PER_VERTEX", b(quality.lighting == Lighting::PerVertex)),
+            ("FAST_POW", b(quality.fast_pow)),
         ]
     }
+}
+
+/// Which pipeline a render uses.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum PipelineMode {
+    /// The specialised pipeline, compiled on the spot if needed (headless renders, tests).
+    Specialised,
+    /// The general pipeline only (to measure what specialisation buys).
+    General,
+    /// The specialised pipeline when ready, else the general one while a worker thread
+    /// compiles it: toggling a term never stalls a frame (the window).
+    Async,
 }
 
 #[repr(C)]
@@ -193,6 +229,8 @@ struct Globals {
     terms: [f32; 4],
     attenuation_k: [f32; 4],
     gamma: [f32; 4],
+    flags: [u32; 4],
+    modes: [u32; 4],
     lights: [GpuLight; MAX_LIGHTS],
 }
 
@@ -247,6 +285,14 @@ pub fn clip_from_world(params: &Params, tile: Tile, width: u32, height: u32) -> 
 }
 
 fn globals(params: &Params, clip: DMat4) -> Globals {
+    // The uniform flags carry exactly the specialised features, so both shaders agree.
+    let f = Features::of(params);
+    let bits = u32::from(f.diffuse)
+        | u32::from(f.ambient) << 1
+        | u32::from(f.specular_tinted) << 2
+        | u32::from(f.rim) << 3
+        | u32::from(f.cel) << 4
+        | u32::from(f.texture) << 5;
     let mut lights = [GpuLight::zeroed(); MAX_LIGHTS];
     for (dst, l) in lights.iter_mut().zip(&params.lights) {
         *dst = GpuLight {
@@ -270,59 +316,79 @@ fn globals(params: &Params, clip: DMat4) -> Globals {
         ],
         attenuation_k: v4([params.attenuation.kc, params.attenuation.kl, params.attenuation.kq], 0.0),
         gamma: [params.output.gamma as f32, params.texture.gamma as f32, 0.0, 0.0],
+        flags: [f.specular_model, bits, f.attenuation, f.lights],
+        modes: [f.texture_decode, f.output_encode, 0, 0],
         lights,
     }
 }
 
-/// A colour + depth target that a scene is rendered into.
+/// A colour + depth target that a scene is rendered into (with a multisampled colour
+/// buffer resolved into `color` when `samples` > 1).
 pub struct RenderTarget {
     pub color: wgpu::Texture,
     pub color_view: wgpu::TextureView,
     /// The colour texture viewed as plain `Rgba8Unorm`: the stored codes, never decoded.
     pub codes_view: wgpu::TextureView,
+    msaa_view: Option<wgpu::TextureView>,
     pub depth_view: wgpu::TextureView,
     pub width: u32,
     pub height: u32,
     pub format: wgpu::TextureFormat,
+    pub samples: u32,
 }
 
 impl RenderTarget {
     pub fn new(device: &wgpu::Device, width: u32, height: u32, format: wgpu::TextureFormat) -> Self {
+        Self::with_samples(device, width, height, format, 1)
+    }
+
+    pub fn with_samples(
+        device: &wgpu::Device,
+        width: u32,
+        height: u32,
+        format: wgpu::TextureFormat,
+        samples: u32,
+    ) -> Self {
         let size = wgpu::Extent3d { width, height, depth_or_array_layers: 1 };
-        let color = device.create_texture(&wgpu::TextureDescriptor {
-            label: Some("shadelab colour"),
-            size,
-            mip_level_count: 1,
-            sample_count: 1,
-            dimension: wgpu::TextureDimension::D2,
+        let texture = |label, sample_count, format, usage, view_formats: &[wgpu::TextureFormat]| {
+            device.create_texture(&wgpu::TextureDescriptor {
+                label: Some(label),
+                size,
+                mip_level_count: 1,
+                sample_count,
+                dimension: wgpu::TextureDimension::D2,
+                format,
+                usage,
+                view_formats,
+            })
+        };
+        let codes_format = [format.remove_srgb_suffix()];
+        let color = texture(
+            "shadelab colour",
+            1,
             format,
-            usage: wgpu::TextureUsages::RENDER_ATTACHMENT
+            wgpu::TextureUsages::RENDER_ATTACHMENT
                 | wgpu::TextureUsages::COPY_SRC
                 | wgpu::TextureUsages::TEXTURE_BINDING,
-            view_formats: if format.is_srgb() { &[wgpu::TextureFormat::Rgba8Unorm] } else { &[] },
+            if format.is_srgb() { &codes_format } else { &[] },
+        );
+        let msaa_view = (samples > 1).then(|| {
+            texture("shadelab colour (MSAA)", samples, format, wgpu::TextureUsages::RENDER_ATTACHMENT, &[])
+                .create_view(&Default::default())
         });
-        let depth = device.create_texture(&wgpu::TextureDescriptor {
-            label: Some("shadelab depth"),
-            size,
-            mip_level_count: 1,
-            sample_count: 1,
-            dimension: wgpu::TextureDimension::D2,
-            format: DEPTH_FORMAT,
-            usage: wgpu::TextureUsages::RENDER_ATTACHMENT,
-            view_formats: &[],
-        });
-        let codes_view = color.create_view(&wgpu::TextureViewDescriptor {
-            format: Some(format.remove_srgb_suffix()),
-            ..Default::default()
-        });
+        let depth = texture("shadelab depth", samples, DEPTH_FORMAT, wgpu::TextureUsages::RENDER_ATTACHMENT, &[]);
+        let codes_view =
+            color.create_view(&wgpu::TextureViewDescriptor { format: Some(codes_format[0]), ..Default::default() });
         Self {
             codes_view,
             color_view: color.create_view(&Default::default()),
+            msaa_view,
             depth_view: depth.create_view(&Default::default()),
             color,
             width,
             height,
             format,
+            samples,
         }
     }
 }
@@ -349,7 +415,82 @@ impl MeshKey {
 struct TextureKey(TextureSource, TextureFormat, bool);
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-struct PipelineKey(Features, wgpu::TextureFormat);
+struct PipelineKey {
+    features: Features,
+    per_vertex: bool,
+    fast_pow: bool,
+    format: wgpu::TextureFormat,
+    samples: u32,
+}
+
+impl PipelineKey {
+    fn constants(&self) -> Vec<(&'static str, f64)> {
+        let quality = Quality {
+            lighting: if self.per_vertex { Lighting::PerVertex } else { Lighting::PerFragment },
+            fast_pow: self.fast_pow,
+            ..Quality::default()
+        };
+        self.features.constants(&quality)
+    }
+}
+
+fn create_pipeline(
+    device: &wgpu::Device,
+    module: &wgpu::ShaderModule,
+    layout: &wgpu::PipelineLayout,
+    key: &PipelineKey,
+) -> wgpu::RenderPipeline {
+    let constants = key.constants();
+    let options = wgpu::PipelineCompilationOptions { constants: &constants, ..Default::default() };
+    device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+        label: Some("shadelab scene"),
+        layout: Some(layout),
+        vertex: wgpu::VertexState {
+            module,
+            entry_point: Some("vs_main"),
+            compilation_options: options.clone(),
+            buffers: &[Some(wgpu::VertexBufferLayout {
+                array_stride: std::mem::size_of::<Vertex>() as u64,
+                step_mode: wgpu::VertexStepMode::Vertex,
+                attributes: &wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3, 2 => Float32x2],
+            })],
+        },
+        primitive: wgpu::PrimitiveState {
+            topology: wgpu::PrimitiveTopology::TriangleList,
+            // The floor is seen from below when the camera orbits under it.
+            cull_mode: None,
+            ..Default::default()
+        },
+        depth_stencil: Some(wgpu::DepthStencilState {
+            format: DEPTH_FORMAT,
+            depth_write_enabled: Some(true),
+            depth_compare: Some(wgpu::CompareFunction::Less),
+            stencil: Default::default(),
+            bias: Default::default(),
+        }),
+        multisample: wgpu::MultisampleState { count: key.samples, ..Default::default() },
+        fragment: Some(wgpu::FragmentState {
+            module,
+            entry_point: Some("fs_main"),
+            compilation_options: options,
+            targets: &[Some(wgpu::ColorTargetState {
+                format: key.format,
+                blend: None,
+                write_mask: wgpu::ColorWrites::ALL,
+            })],
+        }),
+        multiview_mask: None,
+        cache: None,
+    })
+}
+
+/// Specialised pipelines compiled on worker threads, collected when they are done.
+struct Compiler {
+    tx: std::sync::mpsc::Sender<(PipelineKey, wgpu::RenderPipeline)>,
+    // In a Mutex only so the renderer is Sync (egui's callback resources need it).
+    rx: std::sync::Mutex<std::sync::mpsc::Receiver<(PipelineKey, wgpu::RenderPipeline)>>,
+    pending: std::collections::HashSet<PipelineKey>,
+}
 
 /// Keeps at most this many meshes / textures / pipelines alive (the viewport's working set).
 const CACHE_LIMIT: usize = 16;
@@ -362,9 +503,15 @@ pub struct Renderer {
     bind_group_layout: wgpu::BindGroupLayout,
     pipeline_layout: wgpu::PipelineLayout,
     uniforms: wgpu::Buffer,
-    sampler: wgpu::Sampler,
+    /// One sampler per `Filtering`, in its order.
+    samplers: [wgpu::Sampler; 3],
     white: wgpu::TextureView,
     pipelines: HashMap<PipelineKey, wgpu::RenderPipeline>,
+    compiler: Compiler,
+    /// Which pipeline `encode` uses.
+    pub mode: PipelineMode,
+    /// Whether the last `encode` used a specialised pipeline.
+    pub last_specialised: bool,
     meshes: HashMap<MeshKey, GpuMesh>,
     textures: HashMap<TextureKey, wgpu::TextureView>,
     /// Largest tile side; the device's texture limit unless a test forces a smaller one.
@@ -433,16 +580,26 @@ impl Renderer {
             usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
             mapped_at_creation: false,
         });
-        // The sampler the lecture's floor uses: repeat, trilinear mipmaps, no anisotropy.
-        let sampler = device.create_sampler(&wgpu::SamplerDescriptor {
-            label: Some("shadelab material"),
-            address_mode_u: wgpu::AddressMode::Repeat,
-            address_mode_v: wgpu::AddressMode::Repeat,
-            mag_filter: wgpu::FilterMode::Linear,
-            min_filter: wgpu::FilterMode::Linear,
-            mipmap_filter: wgpu::MipmapFilterMode::Linear,
-            ..Default::default()
-        });
+        // Repeat addressing as the lecture's floor; trilinear is its filtering.
+        let sampler = |mipmap_filter, lod_max_clamp, anisotropy_clamp| {
+            device.create_sampler(&wgpu::SamplerDescriptor {
+                label: Some("shadelab material"),
+                address_mode_u: wgpu::AddressMode::Repeat,
+                address_mode_v: wgpu::AddressMode::Repeat,
+                mag_filter: wgpu::FilterMode::Linear,
+                min_filter: wgpu::FilterMode::Linear,
+                mipmap_filter,
+                lod_max_clamp,
+                anisotropy_clamp,
+                ..Default::default()
+            })
+        };
+        let samplers = [
+            sampler(wgpu::MipmapFilterMode::Nearest, 0.0, 1),
+            sampler(wgpu::MipmapFilterMode::Linear, 32.0, 1),
+            sampler(wgpu::MipmapFilterMode::Linear, 32.0, 16),
+        ];
+        let (tx, rx) = std::sync::mpsc::channel();
         let white =
             upload_texture(device, queue, &[RgbaImage::from_pixel(1, 1, image::Rgba([255; 4]))], TextureFormat::Unorm);
         Ok(Self {
@@ -452,9 +609,12 @@ impl Renderer {
             bind_group_layout,
             pipeline_layout,
             uniforms,
-            sampler,
+            samplers,
             white,
             pipelines: HashMap::new(),
+            compiler: Compiler { tx, rx: std::sync::Mutex::new(rx), pending: Default::default() },
+            mode: PipelineMode::Specialised,
+            last_specialised: true,
             meshes: HashMap::new(),
             textures: HashMap::new(),
             max_tile: device.limits().max_texture_dimension_2d,
@@ -465,56 +625,78 @@ impl Renderer {
         &self.device
     }
 
-    fn pipeline(&mut self, features: Features, format: wgpu::TextureFormat) -> &wgpu::RenderPipeline {
-        let key = PipelineKey(features, format);
-        if self.pipelines.len() >= CACHE_LIMIT && !self.pipelines.contains_key(&key) {
-            self.pipelines.clear();
+    /// Moves pipelines the workers finished into the cache.
+    fn collect_compiled(&mut self) {
+        let done: Vec<_> = match self.compiler.rx.lock() {
+            Ok(rx) => rx.try_iter().collect(),
+            Err(_) => Vec::new(),
+        };
+        for (key, pipeline) in done {
+            self.compiler.pending.remove(&key);
+            self.pipelines.insert(key, pipeline);
         }
-        let Self { device, module, pipeline_layout, .. } = self;
-        self.pipelines.entry(key).or_insert_with(|| {
-            let constants = features.constants();
-            let options = wgpu::PipelineCompilationOptions { constants: &constants, ..Default::default() };
-            device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-                label: Some("shadelab scene"),
-                layout: Some(pipeline_layout),
-                vertex: wgpu::VertexState {
-                    module,
-                    entry_point: Some("vs_main"),
-                    compilation_options: options.clone(),
-                    buffers: &[Some(wgpu::VertexBufferLayout {
-                        array_stride: std::mem::size_of::<Vertex>() as u64,
-                        step_mode: wgpu::VertexStepMode::Vertex,
-                        attributes: &wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3, 2 => Float32x2],
-                    })],
-                },
-                primitive: wgpu::PrimitiveState {
-                    topology: wgpu::PrimitiveTopology::TriangleList,
-                    // The floor is seen from below when the camera orbits under it.
-                    cull_mode: None,
-                    ..Default::default()
-                },
-                depth_stencil: Some(wgpu::DepthStencilState {
-                    format: DEPTH_FORMAT,
-                    depth_write_enabled: Some(true),
-                    depth_compare: Some(wgpu::CompareFunction::Less),
-                    stencil: Default::default(),
-                    bias: Default::default(),
-                }),
-                multisample: wgpu::MultisampleState::default(),
-                fragment: Some(wgpu::FragmentState {
-                    module,
-                    entry_point: Some("fs_main"),
-                    compilation_options: options,
-                    targets: &[Some(wgpu::ColorTargetState {
-                        format,
-                        blend: None,
-                        write_mask: wgpu::ColorWrites::ALL,
-                    })],
-                }),
-                multiview_mask: None,
-                cache: None,
-            })
-        })
+    }
+
+    /// The pipeline for `params` under the current mode, and whether it is specialised.
+    fn pipeline(&mut self, params: &Params, format: wgpu::TextureFormat, samples: u32) -> (wgpu::RenderPipeline, bool) {
+        self.collect_compiled();
+        if self.pipelines.len() > 4 * CACHE_LIMIT {
+            self.pipelines.retain(|k, _| k.features == Features::general());
+        }
+        let q = &params.quality;
+        let key = |features| PipelineKey {
+            features,
+            per_vertex: q.lighting == Lighting::PerVertex,
+            fast_pow: q.fast_pow,
+            format,
+            samples,
+        };
+        let specialised = key(Features::of(params));
+        let general = key(Features::general());
+        if self.mode == PipelineMode::Async
+            && let Some(p) = self.pipelines.get(&specialised)
+        {
+            return (p.clone(), true);
+        }
+        let Self { device, module, pipeline_layout, pipelines, compiler, .. } = self;
+        let mut get = |k: PipelineKey| {
+            pipelines.entry(k).or_insert_with(|| create_pipeline(device, module, pipeline_layout, &k)).clone()
+        };
+        match self.mode {
+            PipelineMode::Specialised => (get(specialised), true),
+            PipelineMode::General => (get(general), false),
+            PipelineMode::Async => {
+                if compiler.pending.insert(specialised) {
+                    let (device, module, layout, tx) =
+                        (device.clone(), module.clone(), pipeline_layout.clone(), compiler.tx.clone());
+                    std::thread::spawn(move || {
+                        let pipeline = create_pipeline(&device, &module, &layout, &specialised);
+                        let _ = tx.send((specialised, pipeline));
+                    });
+                }
+                (get(general), false)
+            }
+        }
+    }
+
+    /// Whether a specialised pipeline is still being compiled (the window then asks for
+    /// another frame to swap it in).
+    pub fn compiling(&self) -> bool {
+        !self.compiler.pending.is_empty()
+    }
+
+    /// Whether the specialised pipeline for `params` is ready (compiled and collected).
+    pub fn specialised_ready(&mut self, params: &Params, format: wgpu::TextureFormat, samples: u32) -> bool {
+        self.collect_compiled();
+        let q = &params.quality;
+        let key = PipelineKey {
+            features: Features::of(params),
+            per_vertex: q.lighting == Lighting::PerVertex,
+            fast_pow: q.fast_pow,
+            format,
+            samples,
+        };
+        self.pipelines.contains_key(&key)
     }
 
     fn ensure_mesh(&mut self, geometry: &SceneGeometry) -> MeshKey {
@@ -583,10 +765,14 @@ impl Renderer {
             entries: &[
                 wgpu::BindGroupEntry { binding: 0, resource: self.uniforms.as_entire_binding() },
                 wgpu::BindGroupEntry { binding: 1, resource: wgpu::BindingResource::TextureView(&texture_view) },
-                wgpu::BindGroupEntry { binding: 2, resource: wgpu::BindingResource::Sampler(&self.sampler) },
+                wgpu::BindGroupEntry {
+                    binding: 2,
+                    resource: wgpu::BindingResource::Sampler(&self.samplers[filtering_index(params.quality.filtering)]),
+                },
             ],
         });
-        let pipeline = self.pipeline(features, target.format).clone();
+        let (pipeline, specialised) = self.pipeline(params, target.format, target.samples);
+        self.last_specialised = specialised;
         let Some(mesh) = self.meshes.get(&mesh_key) else {
             return Err(RenderError::Device("mesh cache lost its entry".into()));
         };
@@ -594,10 +780,13 @@ impl Renderer {
         let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
             label: Some("shadelab scene"),
             color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                view: &target.color_view,
+                view: target.msaa_view.as_ref().unwrap_or(&target.color_view),
                 depth_slice: None,
-                resolve_target: None,
-                ops: wgpu::Operations { load: wgpu::LoadOp::Clear(clear), store: wgpu::StoreOp::Store },
+                resolve_target: target.msaa_view.as_ref().map(|_| &target.color_view),
+                ops: wgpu::Operations {
+                    load: wgpu::LoadOp::Clear(clear),
+                    store: if target.msaa_view.is_some() { wgpu::StoreOp::Discard } else { wgpu::StoreOp::Store },
+                },
             })],
             depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
                 view: &target.depth_view,
@@ -636,8 +825,8 @@ impl Renderer {
         for y in (0..height).step_by(tile_side as usize) {
             for x in (0..width).step_by(tile_side as usize) {
                 let (tw, th) = (tile_side.min(width - x), tile_side.min(height - y));
-                if target.as_ref().is_none_or(|t| t.width != tw || t.height != th) {
-                    target = Some(RenderTarget::new(&self.device, tw, th, format));
+                if target.as_ref().is_none_or(|t| t.width != tw || t.height != th || t.samples != params.quality.msaa) {
+                    target = Some(RenderTarget::with_samples(&self.device, tw, th, format, params.quality.msaa));
                 }
                 let Some(t) = target.as_ref() else { continue };
                 let mut encoder = self.device.create_command_encoder(&Default::default());
@@ -649,6 +838,14 @@ impl Renderer {
             }
         }
         Ok(out)
+    }
+}
+
+fn filtering_index(f: Filtering) -> usize {
+    match f {
+        Filtering::NoMips => 0,
+        Filtering::Trilinear => 1,
+        Filtering::Anisotropic => 2,
     }
 }
 

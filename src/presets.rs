@@ -70,6 +70,7 @@ mod tests {
             "base_color:",
             "scene:",
             "camera:",
+            "quality:",
         ];
         for name in names() {
             let p = load(name).unwrap_or_else(|e| panic!("{name}: {e}"));

@@ -302,6 +302,51 @@ impl Camera {
     }
 }
 
+/// Where the lighting is computed.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize, Default)]
+pub enum Lighting {
+    /// Phong shading: every fragment (the lecture's shaders).
+    #[default]
+    PerFragment,
+    /// Gouraud shading: at the vertices, interpolated across triangles.
+    PerVertex,
+}
+
+/// How the material texture is filtered.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize, Default)]
+pub enum Filtering {
+    /// Bilinear on the full-size level only: aliasing in the distance.
+    NoMips,
+    /// Bilinear within and linear between mip levels (LearnOpenGL's floor).
+    #[default]
+    Trilinear,
+    /// Trilinear with 16× anisotropic filtering.
+    Anisotropic,
+}
+
+/// The knobs that trade run time for accuracy (benchmarked by `shadelab bench`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct Quality {
+    /// Samples per pixel: 1 or 4 (WebGPU allows no others).
+    pub msaa: u32,
+    pub lighting: Lighting,
+    pub filtering: Filtering,
+    /// Specular `pow` by the Spherical Gaussian `exp(−n(1 − x))`.
+    pub fast_pow: bool,
+}
+
+/// The default quality, fixed before any benchmark ran: per-fragment lighting, no MSAA (so
+/// the viewport shows exactly the reference-checked pixels), trilinear mips, exact pow.
+pub const DEFAULT_QUALITY: Quality =
+    Quality { msaa: 1, lighting: Lighting::PerFragment, filtering: Filtering::Trilinear, fast_pow: false };
+
+impl Default for Quality {
+    fn default() -> Self {
+        DEFAULT_QUALITY
+    }
+}
+
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct Params {
@@ -318,6 +363,7 @@ pub struct Params {
     pub base_color: [f64; 3],
     pub scene: SceneGeometry,
     pub camera: Camera,
+    pub quality: Quality,
 }
 
 impl Default for Params {
@@ -337,6 +383,7 @@ impl Default for Params {
             base_color: [1.0, 0.5, 0.31],
             scene: SceneGeometry::default(),
             camera: Camera::default(),
+            quality: DEFAULT_QUALITY,
         }
     }
 }
@@ -420,6 +467,12 @@ impl Params {
         int("cel.bands", self.cel.bands, BANDS_RANGE)?;
         int("scene.sphere_segments", self.scene.sphere_segments, SEGMENTS_RANGE)?;
         int("scene.floor_subdivisions", self.scene.floor_subdivisions, SUBDIVISIONS_RANGE)?;
+        if !matches!(self.quality.msaa, 1 | 4) {
+            return Err(ParamsError::Inconsistent(format!(
+                "quality.msaa = {} is not allowed: use 1 or 4 samples per pixel",
+                self.quality.msaa
+            )));
+        }
         if self.camera.near >= self.camera.far {
             return Err(ParamsError::Inconsistent(format!(
                 "camera.near ({}) must be less than camera.far ({})",

@@ -35,6 +35,13 @@ pub fn safe_normalize(v: DVec3) -> DVec3 {
     if len2 > NORMALIZE_EPS2 { v / len2.sqrt() } else { DVec3::ZERO }
 }
 
+/// Fast-math stand-in for `pow(x, n)` on specular lobes: the Spherical Gaussian
+/// `exp(−n(1 − x))`, x clamped to 0..1. Max abs error 0.035 at n = 8, 0.0085 at n = 32,
+/// 0.0021 at n = 128; at x = 0 it gives `exp(−n)` instead of 0.
+pub fn spherical_gaussian_pow(x: f64, n: f64) -> f64 {
+    (-n * (1.0 - x.clamp(0.0, 1.0))).exp()
+}
+
 /// GLSL's `reflect(i, n) = i − 2⟨n,i⟩n`.
 pub fn reflect(i: DVec3, n: DVec3) -> DVec3 {
     i - 2.0 * n.dot(i) * n
@@ -233,6 +240,19 @@ mod tests {
         assert!(
             (attenuation(AttenuationMode::ConstantLinearQuadratic, 2.0, 1.0, 0.09, 0.032) - 1.0 / 1.308).abs() < 1e-12
         );
+    }
+
+    #[test]
+    fn spherical_gaussian_error_matches_the_notes() {
+        let max_err = |n: f64| {
+            (0..=100_000)
+                .map(|i| f64::from(i) / 100_000.0)
+                .map(|x| (spherical_gaussian_pow(x, n) - x.powf(n)).abs())
+                .fold(0.0, f64::max)
+        };
+        assert!((max_err(8.0) - 0.035).abs() < 0.001, "{}", max_err(8.0));
+        assert!((max_err(32.0) - 0.0085).abs() < 0.0005, "{}", max_err(32.0));
+        assert!((max_err(128.0) - 0.0021).abs() < 0.0002, "{}", max_err(128.0));
     }
 
     #[test]

@@ -165,21 +165,53 @@ fn viewport_shows_exactly_the_pixels_render_writes() {
 #[test]
 fn nothing_is_rendered_while_nothing_changes() {
     let mut h = harness(Params::default());
-    h.render().unwrap();
-    let after_first = h.state().viewport_renders();
-    assert_eq!(after_first, 1);
+    // The first frame draws with the general shader while the specialised one compiles on a
+    // worker thread; once that is swapped in, the image is drawn once more.
+    settle(&mut h);
+    let settled = h.state().viewport_renders();
+    assert!((1..=2).contains(&settled), "{settled} renders to settle");
     for _ in 0..3 {
+        h.step();
         h.render().unwrap();
     }
-    assert_eq!(h.state().viewport_renders(), 1, "idle frames re-rendered the viewport");
+    assert_eq!(h.state().viewport_renders(), settled, "idle frames re-rendered the viewport");
     // Hovering a plot changes only the plot.
     h.hover_at(egui::pos2(1200.0, 150.0));
     h.run();
     h.render().unwrap();
-    assert_eq!(h.state().viewport_renders(), 1, "a plot-only change re-rendered the viewport");
+    assert_eq!(h.state().viewport_renders(), settled, "a plot-only change re-rendered the viewport");
     slider(&mut h, "Ambient", 0.3);
     h.render().unwrap();
-    assert_eq!(h.state().viewport_renders(), 2);
+    assert_eq!(h.state().viewport_renders(), settled + 1);
+}
+
+/// Renders until no specialised shader is compiling any more.
+fn settle(h: &mut Harness<'static, ShadelabApp>) {
+    for _ in 0..200 {
+        // A new frame (as the app's repaint request gives it), painted.
+        h.step();
+        h.render().unwrap();
+        if !h.state().compiling() {
+            h.step();
+            h.render().unwrap();
+            return;
+        }
+        std::thread::sleep(std::time::Duration::from_millis(25));
+    }
+    panic!("the specialised shader never arrived");
+}
+
+#[test]
+fn the_specialised_shader_is_swapped_in_without_changing_a_pixel() {
+    let mut h = harness(presets::load("rim").unwrap());
+    let first = h.render().unwrap();
+    settle(&mut h);
+    let settled = h.render().unwrap();
+    assert!(h.state().viewport_specialised(), "still on the general shader");
+    let [x, y, w, hh] = h.state().viewport_px.unwrap();
+    let crop = |img: &image::RgbaImage| image::imageops::crop_imm(img, x, y, w, hh).to_image();
+    let stats = code_stats(&crop(&first), &crop(&settled), None);
+    assert!(stats.max_diff <= 1, "general and specialised differ: {stats}");
 }
 
 #[test]

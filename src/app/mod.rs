@@ -185,6 +185,16 @@ impl ShadelabApp {
         self.report.lock().ok().and_then(|r| r.last_render_ms)
     }
 
+    /// A specialised shader is compiling on a worker thread.
+    pub fn compiling(&self) -> bool {
+        self.report.lock().map(|r| r.compiling).unwrap_or(false)
+    }
+
+    /// Whether the last viewport render used the specialised shader.
+    pub fn viewport_specialised(&self) -> bool {
+        self.report.lock().map(|r| r.specialised).unwrap_or(false)
+    }
+
     pub fn adapter(&self) -> &str {
         &self.adapter
     }
@@ -576,6 +586,9 @@ impl ShadelabApp {
             if self.scale > 1 {
                 ui.label(format!("(1/{} resolution while dragging)", self.scale));
             }
+            if self.compiling() {
+                ui.label("(general shader while the specialised one compiles)");
+            }
             for w in self.warnings() {
                 ui.separator();
                 ui.colored_label(egui::Color32::from_rgb(255, 190, 60), format!("warning: {w}"));
@@ -774,22 +787,26 @@ impl eframe::App for ShadelabApp {
         if self.presentation && self.reveal_panels {
             // Over the viewport, so revealing the controls neither moves nor re-renders it.
             let height = ctx.content_rect().height();
-            egui::Area::new(egui::Id::unique("presentation controls")).fixed_pos(egui::pos2(0.0, 0.0)).show(&ctx, |ui| {
-                egui::Frame::popup(ui.style()).show(ui, |ui| {
-                    ui.set_width(340.0);
-                    ui.set_height(height - 20.0);
-                    egui::ScrollArea::vertical()
-                        .max_height(height - 20.0)
-                        .auto_shrink([false; 2])
-                        .show(ui, |ui| controls::controls_ui(self, ui));
-                });
-            });
+            egui::Area::new(egui::Id::unique("presentation controls")).fixed_pos(egui::pos2(0.0, 0.0)).show(
+                &ctx,
+                |ui| {
+                    egui::Frame::popup(ui.style()).show(ui, |ui| {
+                        ui.set_width(340.0);
+                        ui.set_height(height - 20.0);
+                        egui::ScrollArea::vertical()
+                            .max_height(height - 20.0)
+                            .auto_shrink([false; 2])
+                            .show(ui, |ui| controls::controls_ui(self, ui));
+                    });
+                },
+            );
         }
         self.keys_window(&ctx);
         self.export_window_ui(&ctx);
         self.write_status_file();
-        if self.scale > 1 {
-            // Come back for the full-resolution render once the drag has stopped.
+        if self.scale > 1 || self.compiling() {
+            // Come back for the full-resolution render once the drag has stopped, or to swap
+            // in the specialised shader once its worker thread is done.
             ctx.request_repaint_after(std::time::Duration::from_millis(100));
         }
     }

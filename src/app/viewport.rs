@@ -19,6 +19,10 @@ pub struct ViewportReport {
     pub renders: u64,
     /// The last render error (e.g. a texture file that vanished); the last image stays.
     pub error: Option<String>,
+    /// A specialised shader is compiling; the general one draws meanwhile.
+    pub compiling: bool,
+    /// The last render used the specialised shader.
+    pub specialised: bool,
 }
 
 pub type SharedReport = Arc<Mutex<ViewportReport>>;
@@ -42,6 +46,7 @@ pub struct ViewportResources {
     bind_group: Option<wgpu::BindGroup>,
     surface_srgb: bool,
     report: SharedReport,
+    last_specialised: bool,
 }
 
 impl ViewportResources {
@@ -51,7 +56,9 @@ impl ViewportResources {
         surface_format: wgpu::TextureFormat,
         report: SharedReport,
     ) -> Result<Self, crate::RenderError> {
-        let renderer = Renderer::new(device, queue)?;
+        let mut renderer = Renderer::new(device, queue)?;
+        // Never stall a frame on a shader compile: the general shader draws meanwhile.
+        renderer.mode = crate::gpu::PipelineMode::Async;
         let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
             label: Some("composite.wgsl"),
             source: wgpu::ShaderSource::Wgsl(format!("{LECTURE_WGSL}\n{COMPOSITE_WGSL}").into()),
@@ -127,18 +134,27 @@ impl ViewportResources {
             bind_group: None,
             surface_srgb: surface_format.is_srgb(),
             report,
+            last_specialised: false,
         })
     }
 
     /// Renders `params` at `size` unless that is what the target already holds.
     fn update(&mut self, device: &wgpu::Device, queue: &wgpu::Queue, params: &Params, size: [u32; 2]) {
+        let format = color_format(params.output.target);
+        let samples = params.quality.msaa;
         let unchanged = self.last.as_ref().is_some_and(|(p, s)| p == params && *s == size);
-        if unchanged && self.target.is_some() {
+        // Once its specialised shader is ready, the same image is drawn again with it.
+        let upgrade = !self.last_specialised && self.renderer.specialised_ready(params, format, samples);
+        if unchanged && self.target.is_some() && !upgrade {
+            self.set_compiling();
             return;
         }
-        let format = color_format(params.output.target);
-        if self.target.as_ref().is_none_or(|t| [t.width, t.height] != size || t.format != format) {
-            let target = RenderTarget::new(device, size[0], size[1], format);
+        if self
+            .target
+            .as_ref()
+            .is_none_or(|t| [t.width, t.height] != size || t.format != format || t.samples != samples)
+        {
+            let target = RenderTarget::with_samples(device, size[0], size[1], format, samples);
             self.bind_group = Some(device.create_bind_group(&wgpu::BindGroupDescriptor {
                 label: Some("shadelab composite"),
                 layout: &self.layout,
@@ -160,8 +176,11 @@ impl ViewportResources {
         // Wait for this render only, so the reported time is the GPU's, not the encoder's.
         let _ = device.poll(wgpu::PollType::Wait { submission_index: Some(index), timeout: None });
         let ms = start.elapsed().as_secs_f64() * 1e3;
+        self.last_specialised = self.renderer.last_specialised;
         let mut report = self.report.lock().unwrap_or_else(std::sync::PoisonError::into_inner);
         report.renders += 1;
+        report.compiling = self.renderer.compiling();
+        report.specialised = self.last_specialised;
         match result {
             Ok(()) => {
                 report.last_render_ms = Some(ms);
@@ -170,6 +189,13 @@ impl ViewportResources {
             }
             Err(e) => report.error = Some(e.to_string()),
         }
+    }
+}
+
+impl ViewportResources {
+    fn set_compiling(&self) {
+        let mut report = self.report.lock().unwrap_or_else(std::sync::PoisonError::into_inner);
+        report.compiling = self.renderer.compiling();
     }
 }
 

@@ -1,0 +1,203 @@
+//! Specialised pipelines: a disabled term is not in the compiled shader, and specialised,
+//! general and quality variants all draw what they should.
+#![allow(clippy::unwrap_used, clippy::expect_used)] // Tests: a panic is the failure report.
+
+mod common;
+
+use std::collections::{BTreeSet, HashSet};
+
+use naga::{Block, Expression, Function, Handle, Literal, Module, Statement};
+use shadelab::gpu::{Features, PipelineMode, render_shader_source};
+use shadelab::scene::{AttenuationMode, Filtering, Lighting, Quality, SpecularModel, TextureSource};
+use shadelab::{Params, presets};
+
+/// The lecture terms that a specialised shader must not reach when they are off, and the
+/// texture sample.
+const TERMS: &[&str] = &["rim_lighting", "cel_shading", "attenuation", "lambert_diffuse", "specular_pow"];
+
+/// What the entry points can reach once override constants are substituted: `if` on a
+/// constant takes one branch only, and nothing after a `return` runs.
+struct Reach<'m> {
+    module: &'m Module,
+    calls: BTreeSet<String>,
+    samples_texture: bool,
+    seen: HashSet<Handle<Function>>,
+}
+
+impl<'m> Reach<'m> {
+    fn constant_bool(&self, f: &Function, e: Handle<Expression>) -> Option<bool> {
+        match &f.expressions[e] {
+            Expression::Literal(Literal::Bool(b)) => Some(*b),
+            Expression::Constant(c) => match &self.module.global_expressions[self.module.constants[*c].init] {
+                Expression::Literal(Literal::Bool(b)) => Some(*b),
+                _ => None,
+            },
+            _ => None,
+        }
+    }
+
+    fn block(&mut self, f: &Function, block: &Block) {
+        for stmt in block.iter() {
+            match stmt {
+                Statement::Emit(range) => {
+                    for e in range.clone() {
+                        if matches!(f.expressions[e], Expression::ImageSample { .. }) {
+                            self.samples_texture = true;
+                        }
+                    }
+                }
+                Statement::If { condition, accept, reject } => match self.constant_bool(f, *condition) {
+                    Some(true) => self.block(f, accept),
+                    Some(false) => self.block(f, reject),
+                    None => {
+                        self.block(f, accept);
+                        self.block(f, reject);
+                    }
+                },
+                Statement::Block(b) => self.block(f, b),
+                Statement::Loop { body, continuing, .. } => {
+                    self.block(f, body);
+                    self.block(f, continuing);
+                }
+                Statement::Switch { cases, .. } => {
+                    for case in cases {
+                        self.block(f, &case.body);
+                    }
+                }
+                Statement::Call { function, .. } => self.function(*function),
+                Statement::Return { .. } | Statement::Kill => return,
+                _ => {}
+            }
+        }
+    }
+
+    fn function(&mut self, h: Handle<Function>) {
+        let func = &self.module.functions[h];
+        if let Some(name) = &func.name {
+            self.calls.insert(name.clone());
+        }
+        if self.seen.insert(h) {
+            self.block(func, &func.body);
+        }
+    }
+}
+
+/// Calls reachable from both entry points after specialising for `params`.
+fn reachable(params: &Params) -> (BTreeSet<String>, bool) {
+    let source = render_shader_source();
+    let module = naga::front::wgsl::parse_str(&source).unwrap();
+    let info = naga::valid::Validator::new(naga::valid::ValidationFlags::all(), naga::valid::Capabilities::all())
+        .validate(&module)
+        .unwrap();
+    let mut constants = naga::back::PipelineConstants::default();
+    for (name, value) in Features::of(params).constants(&params.quality) {
+        constants.insert(name.to_owned(), value);
+    }
+    let mut calls = BTreeSet::new();
+    let mut samples = false;
+    for (stage, entry) in [(naga::ShaderStage::Vertex, "vs_main"), (naga::ShaderStage::Fragment, "fs_main")] {
+        let (m, _) =
+            naga::back::pipeline_constants::process_overrides(&module, &info, Some((stage, entry)), &constants)
+                .expect("overrides");
+        let ep = m.entry_points.iter().find(|e| e.name == entry).expect("entry point");
+        let mut reach = Reach { module: &m, calls: BTreeSet::new(), samples_texture: false, seen: HashSet::new() };
+        reach.block(&ep.function, &ep.function.body);
+        calls.extend(reach.calls);
+        samples |= reach.samples_texture;
+    }
+    (calls, samples)
+}
+
+#[test]
+fn a_disabled_term_is_not_in_the_specialised_shader() {
+    // Everything on: every term is reachable (the walker sees through the guards).
+    let mut all = presets::load("gamma-on-quadratic").unwrap();
+    all.rim.enabled = true;
+    all.ambient = 0.1;
+    let (calls, samples) = reachable(&all);
+    for term in ["rim_lighting", "attenuation", "lambert_diffuse", "specular_pow"] {
+        assert!(calls.contains(term), "{term} missing with everything on: {calls:?}");
+    }
+    assert!(samples, "texture not sampled with the texture on");
+    // Then each term off on its own.
+    let cases: Vec<(&str, Box<dyn Fn(&mut Params)>)> = vec![
+        ("rim_lighting", Box::new(|p: &mut Params| p.rim.enabled = false)),
+        ("attenuation", Box::new(|p: &mut Params| p.attenuation.mode = AttenuationMode::None)),
+        ("lambert_diffuse", Box::new(|p: &mut Params| p.diffuse = false)),
+        ("specular_pow", Box::new(|p: &mut Params| p.specular.model = SpecularModel::Off)),
+    ];
+    for (term, off) in cases {
+        let mut p = all.clone();
+        off(&mut p);
+        let (calls, _) = reachable(&p);
+        assert!(!calls.contains(term), "{term} still reachable when off: {calls:?}");
+    }
+    // Cel replaces lighting: no lighting term at all; and no cel without cel.
+    let (calls, samples) = reachable(&presets::load("cel-3").unwrap());
+    for term in ["attenuation", "lambert_diffuse", "specular_pow", "rim_lighting"] {
+        assert!(!calls.contains(term), "{term} reachable under cel: {calls:?}");
+    }
+    assert!(calls.contains("cel_shading") && !samples);
+    let (calls, samples) = reachable(&Params::default());
+    assert!(!calls.contains("cel_shading") && !calls.contains("rim_lighting") && !samples, "{calls:?}");
+    // Every term off.
+    let mut none = Params::default();
+    none.specular.model = SpecularModel::Off;
+    none.diffuse = false;
+    none.ambient = 0.0;
+    let (calls, _) = reachable(&none);
+    for term in TERMS {
+        assert!(!calls.contains(*term), "{term} reachable with everything off: {calls:?}");
+    }
+}
+
+#[test]
+fn the_light_loop_runs_over_the_active_lights_only() {
+    let p = presets::load("gamma-on-linear").unwrap();
+    assert_eq!(Features::of(&p).lights, 4);
+    assert_eq!(Features::of(&Params::default()).lights, 1);
+    assert_eq!(Features::of(&presets::load("cel-3").unwrap()).lights, 0);
+}
+
+#[test]
+fn general_and_specialised_shaders_draw_the_same_image() {
+    let ctx = common::gpu();
+    let mut specialised = common::renderer(&ctx);
+    let mut general = common::renderer(&ctx);
+    general.mode = PipelineMode::General;
+    for name in presets::names() {
+        let p = presets::load(name).unwrap();
+        let a = specialised.render_image(&p, 160, 120).unwrap();
+        let b = general.render_image(&p, 160, 120).unwrap();
+        let stats = shadelab::compare::code_stats(&a, &b, None);
+        assert!(stats.max_diff <= 1, "{name}: {stats}");
+    }
+}
+
+#[test]
+fn quality_variants_render_and_stay_close() {
+    let ctx = common::gpu();
+    let mut r = common::renderer(&ctx);
+    let mut p = presets::load("blinn-32").unwrap();
+    p.texture.source = Some(TextureSource::Wood);
+    let base = r.render_image(&p, 160, 120).unwrap();
+    for quality in [
+        Quality { msaa: 4, ..Quality::default() },
+        Quality { lighting: Lighting::PerVertex, ..Quality::default() },
+        Quality { filtering: Filtering::NoMips, ..Quality::default() },
+        Quality { filtering: Filtering::Anisotropic, ..Quality::default() },
+        Quality { fast_pow: true, ..Quality::default() },
+    ] {
+        let mut q = p.clone();
+        q.quality = quality;
+        if quality.lighting == Lighting::PerVertex {
+            q.scene.floor_subdivisions = 64;
+        }
+        let img = r.render_image(&q, 160, 120).unwrap();
+        let stats = shadelab::compare::code_stats(&img, &base, None);
+        println!("{quality:?}: {stats}");
+        // Each differs somewhere, but stays the same picture.
+        assert!(stats.max_diff > 0, "{quality:?} changed nothing");
+        assert!(stats.mean_diff < 8.0, "{quality:?}: {stats}");
+    }
+}
