@@ -222,3 +222,9 @@ fn fs_main(in: VertexOut) -> @location(0) vec4f {
     let color = lighting.surface * base + specular + lighting.added;
     return vec4f(encode_output(color), 1.0);
 }
+
+// The floor no shader can beat: the same geometry in one flat colour (`shadelab bench`).
+@fragment
+fn fs_flat(in: VertexOut) -> @location(0) vec4f {
+    return vec4f(globals.base_color.rgb, 1.0);
+}

@@ -155,7 +155,12 @@ impl Features {
                 Encode::Pow => 1,
                 Encode::Srgb => 2,
             },
-            lights: if lit { params.lights.len().clamp(1, MAX_LIGHTS) as u32 } else { 0 },
+            // The loop runs over the active lights, and not at all when no term uses them.
+            lights: if ambient || diffuse || specular_model != 0 {
+                params.lights.len().clamp(1, MAX_LIGHTS) as u32
+            } else {
+                0
+            },
         }
     }
 
@@ -207,6 +212,8 @@ pub enum PipelineMode {
     /// The specialised pipeline when ready, else the general one while a worker thread
     /// compiles it: toggling a term never stalls a frame (the window).
     Async,
+    /// A flat colour on the same geometry: the bound no shading can beat (benchmarks).
+    Flat,
 }
 
 #[repr(C)]
@@ -421,6 +428,7 @@ struct PipelineKey {
     fast_pow: bool,
     format: wgpu::TextureFormat,
     samples: u32,
+    flat: bool,
 }
 
 impl PipelineKey {
@@ -471,7 +479,7 @@ fn create_pipeline(
         multisample: wgpu::MultisampleState { count: key.samples, ..Default::default() },
         fragment: Some(wgpu::FragmentState {
             module,
-            entry_point: Some("fs_main"),
+            entry_point: Some(if key.flat { "fs_flat" } else { "fs_main" }),
             compilation_options: options,
             targets: &[Some(wgpu::ColorTargetState {
                 format: key.format,
@@ -625,6 +633,10 @@ impl Renderer {
         &self.device
     }
 
+    pub fn queue(&self) -> &wgpu::Queue {
+        &self.queue
+    }
+
     /// Moves pipelines the workers finished into the cache.
     fn collect_compiled(&mut self) {
         let done: Vec<_> = match self.compiler.rx.lock() {
@@ -650,9 +662,11 @@ impl Renderer {
             fast_pow: q.fast_pow,
             format,
             samples,
+            flat: false,
         };
         let specialised = key(Features::of(params));
         let general = key(Features::general());
+        let flat = PipelineKey { flat: true, ..key(Features::of(params)) };
         if self.mode == PipelineMode::Async
             && let Some(p) = self.pipelines.get(&specialised)
         {
@@ -665,6 +679,7 @@ impl Renderer {
         match self.mode {
             PipelineMode::Specialised => (get(specialised), true),
             PipelineMode::General => (get(general), false),
+            PipelineMode::Flat => (get(flat), true),
             PipelineMode::Async => {
                 if compiler.pending.insert(specialised) {
                     let (device, module, layout, tx) =
@@ -695,6 +710,7 @@ impl Renderer {
             fast_pow: q.fast_pow,
             format,
             samples,
+            flat: false,
         };
         self.pipelines.contains_key(&key)
     }

@@ -5,6 +5,7 @@
 //! twins of `shading`.
 
 pub mod app;
+pub mod bench;
 pub mod compare;
 pub mod error;
 pub mod export;

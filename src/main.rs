@@ -51,6 +51,32 @@ enum Command {
         #[arg(long, default_value_t = 1, value_parser = clap::value_parser!(u32).range(1..=16))]
         samples: u32,
     },
+    /// Benchmark run time against error (a Pareto sweep of the quality knobs) and what
+    /// specialising the shader buys. Exits non-zero if the default quality is off the
+    /// Pareto front or misses the accuracy bar.
+    Bench {
+        /// A reduced sweep (9 configurations, fewer frames) that runs in under a minute.
+        #[arg(long)]
+        quick: bool,
+        /// Write one CSV row per configuration to FILE.
+        #[arg(long, value_name = "FILE")]
+        csv: Option<PathBuf>,
+        /// Write the Pareto plot (time against error) to FILE.png.
+        #[arg(long, value_name = "FILE.png")]
+        plot: Option<PathBuf>,
+        /// Size of the sweep's images, WIDTHxHEIGHT.
+        #[arg(long, default_value = "640x480", value_parser = parse_size)]
+        size: (u32, u32),
+        /// Timing rounds (configurations interleaved in each); default 5, or 3 with --quick.
+        #[arg(long)]
+        rounds: Option<usize>,
+        /// Frames per configuration and round; default 15, or 8 with --quick.
+        #[arg(long)]
+        frames: Option<usize>,
+        /// Skip the specialisation measurement (run by default without --quick).
+        #[arg(long)]
+        no_specialisation: bool,
+    },
 }
 
 fn parse_size(s: &str) -> Result<(u32, u32), String> {
@@ -110,6 +136,36 @@ fn run() -> Result<()> {
             };
             export::write_png(&out, &image, Some(&p)).with_context(|| format!("writing {}", out.display()))?;
             println!("{}", out.display());
+            Ok(())
+        }
+        Some(Command::Bench { quick, csv, plot, size: (w, h), rounds, frames, no_specialisation }) => {
+            let started = std::time::Instant::now();
+            let ctx = gpu::GpuContext::headless()?;
+            let mut renderer = gpu::Renderer::new(&ctx.device, &ctx.queue)?;
+            println!("adapter: {}", ctx.describe());
+            println!("machine: {}", shadelab::bench::machine());
+            let rounds = rounds.unwrap_or(if quick { 3 } else { 5 }).max(1);
+            let frames = frames.unwrap_or(if quick { 8 } else { 15 }).max(1);
+            let sweep = shadelab::bench::sweep(&mut renderer, quick, w, h, rounds, frames)?;
+            println!("\n{}", sweep.table());
+            if let Some(path) = csv {
+                std::fs::write(&path, sweep.csv()).with_context(|| format!("writing {}", path.display()))?;
+                println!("wrote {}", path.display());
+            }
+            if let Some(path) = plot {
+                sweep.plot_png(&path).map_err(|e| anyhow::anyhow!("writing the plot: {e}"))?;
+                println!("wrote {}", path.display());
+            }
+            if !quick && !no_specialisation {
+                let spec = shadelab::bench::specialisation(&mut renderer, 1280, 720, rounds, frames)?;
+                println!("\n{}", spec.table());
+            }
+            println!("bench took {:.1} s", started.elapsed().as_secs_f64());
+            let failures = sweep.failures();
+            if !failures.is_empty() {
+                bail!("{}", failures.join("; "));
+            }
+            println!("default quality: on the Pareto front and within the accuracy bar");
             Ok(())
         }
     }

@@ -120,11 +120,12 @@ fn a_disabled_term_is_not_in_the_specialised_shader() {
     }
     assert!(samples, "texture not sampled with the texture on");
     // Then each term off on its own.
-    let cases: Vec<(&str, Box<dyn Fn(&mut Params)>)> = vec![
-        ("rim_lighting", Box::new(|p: &mut Params| p.rim.enabled = false)),
-        ("attenuation", Box::new(|p: &mut Params| p.attenuation.mode = AttenuationMode::None)),
-        ("lambert_diffuse", Box::new(|p: &mut Params| p.diffuse = false)),
-        ("specular_pow", Box::new(|p: &mut Params| p.specular.model = SpecularModel::Off)),
+    type Off = fn(&mut Params);
+    let cases: [(&str, Off); 4] = [
+        ("rim_lighting", |p| p.rim.enabled = false),
+        ("attenuation", |p| p.attenuation.mode = AttenuationMode::None),
+        ("lambert_diffuse", |p| p.diffuse = false),
+        ("specular_pow", |p| p.specular.model = SpecularModel::Off),
     ];
     for (term, off) in cases {
         let mut p = all.clone();

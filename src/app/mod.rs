@@ -475,10 +475,13 @@ impl ShadelabApp {
         self.viewport_px = Some(px);
         let dragging = ui.ctx().dragged_id().is_some() || response.dragged();
         let last = self.last_render_ms().unwrap_or(0.0);
+        // The whole frame counts (egui's own drawing too): while dragging, frames are paced by
+        // input, so the time since the last one is what the user feels.
+        let frame_ms = f64::from(ui.input(|i| i.unstable_dt)) * 1e3;
         if dragging {
-            if last > SLOW_FRAME_MS && self.scale < 4 {
+            if (last > SLOW_FRAME_MS || frame_ms > SLOW_FRAME_MS) && self.scale < 4 {
                 self.scale *= 2;
-            } else if last < SLOW_FRAME_MS / 4.0 && self.scale > 1 {
+            } else if last < SLOW_FRAME_MS / 8.0 && frame_ms < SLOW_FRAME_MS / 2.0 && self.scale > 1 {
                 self.scale /= 2;
             }
         } else if self.scale != 1 {
