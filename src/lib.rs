@@ -15,6 +15,7 @@ pub mod presets;
 pub mod reference;
 pub mod scene;
 pub mod shading;
+pub mod stability;
 pub mod texture;
 
 pub use error::{ExportError, ParamsError, RenderError, TextureError};
