@@ -865,6 +865,68 @@ fn filtering_index(f: Filtering) -> usize {
     }
 }
 
+/// Float target format of [`Renderer::render_float`]: keeps NaN and ∞, which an 8-bit target
+/// would clamp away.
+pub const FLOAT_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba32Float;
+
+impl Renderer {
+    /// Renders `params` into a float target and returns RGBA per pixel before any clamp, to
+    /// prove the shader is finite everywhere (the render sweep's check). Single-sampled:
+    /// float formats cannot be multisampled, and MSAA does not change what the shader computes.
+    pub fn render_float(&mut self, params: &Params, width: u32, height: u32) -> Result<Vec<[f32; 4]>, RenderError> {
+        check_size(width, height)?;
+        if width > self.max_tile || height > self.max_tile {
+            return Err(RenderError::Size { width, height, reason: "float renders are not tiled".into() });
+        }
+        let target = RenderTarget::new(&self.device, width, height, FLOAT_FORMAT);
+        let mut encoder = self.device.create_command_encoder(&Default::default());
+        self.encode(&mut encoder, params, &target, Tile::whole(width, height))?;
+        let padded_row = (16 * width).div_ceil(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT) * wgpu::COPY_BYTES_PER_ROW_ALIGNMENT;
+        let buffer = self.device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("shadelab float readback"),
+            size: u64::from(padded_row) * u64::from(height),
+            usage: wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::COPY_DST,
+            mapped_at_creation: false,
+        });
+        encoder.copy_texture_to_buffer(
+            wgpu::TexelCopyTextureInfo {
+                texture: &target.color,
+                mip_level: 0,
+                origin: wgpu::Origin3d::ZERO,
+                aspect: wgpu::TextureAspect::All,
+            },
+            wgpu::TexelCopyBufferInfo {
+                buffer: &buffer,
+                layout: wgpu::TexelCopyBufferLayout {
+                    offset: 0,
+                    bytes_per_row: Some(padded_row),
+                    rows_per_image: Some(height),
+                },
+            },
+            wgpu::Extent3d { width, height, depth_or_array_layers: 1 },
+        );
+        self.queue.submit([encoder.finish()]);
+        let slice = buffer.slice(..);
+        let (tx, rx) = std::sync::mpsc::channel();
+        slice.map_async(wgpu::MapMode::Read, move |r| {
+            let _ = tx.send(r);
+        });
+        self.device.poll(wgpu::PollType::wait_indefinitely()).map_err(|e| RenderError::Readback(e.to_string()))?;
+        rx.recv()
+            .map_err(|e| RenderError::Readback(e.to_string()))?
+            .map_err(|e| RenderError::Readback(e.to_string()))?;
+        let data = slice.get_mapped_range().map_err(|e| RenderError::Readback(e.to_string()))?;
+        let mut out = Vec::with_capacity((width * height) as usize);
+        for row in data.chunks(padded_row as usize).take(height as usize) {
+            let floats: &[f32] = bytemuck::cast_slice(&row[..16 * width as usize]);
+            out.extend(floats.chunks_exact(4).map(|c| [c[0], c[1], c[2], c[3]]));
+        }
+        drop(data);
+        buffer.unmap();
+        Ok(out)
+    }
+}
+
 /// Refuses sizes that are empty or would not fit in memory, naming the limit.
 pub fn check_size(width: u32, height: u32) -> Result<(), RenderError> {
     if width == 0 || height == 0 {

@@ -77,6 +77,13 @@ enum Command {
         #[arg(long)]
         no_specialisation: bool,
     },
+    /// Run every function of shaders/lecture.wgsl over many inputs on the GPU against its
+    /// f64 twin and print max errors, NaN/∞ counts and failures per function.
+    Stability {
+        /// Inputs per function (adversarial cases first, then random).
+        #[arg(long, default_value_t = 1 << 20, value_parser = clap::value_parser!(u32).range(1..=4_194_240))]
+        inputs: u32,
+    },
 }
 
 fn parse_size(s: &str) -> Result<(u32, u32), String> {
@@ -166,6 +173,18 @@ fn run() -> Result<()> {
                 bail!("{}", failures.join("; "));
             }
             println!("default quality: on the Pareto front and within the accuracy bar");
+            Ok(())
+        }
+        Some(Command::Stability { inputs }) => {
+            let ctx = gpu::GpuContext::headless()?;
+            println!("adapter: {}\n", ctx.describe());
+            let reports = shadelab::stability::run(&ctx.device, &ctx.queue, inputs as usize)?;
+            println!("{}", shadelab::stability::table(&reports));
+            let bad: Vec<&str> =
+                reports.iter().filter(|r| r.failures + r.non_finite > 0).map(|r| r.function.name()).collect();
+            if !bad.is_empty() {
+                bail!("outside tolerance or not finite: {}", bad.join(", "));
+            }
             Ok(())
         }
     }

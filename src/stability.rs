@@ -240,41 +240,66 @@ pub fn inputs(f: Function, count: usize) -> Vec<Input> {
                 Function::GammaDecode => vec![1.0, 2.2, 3.0],
                 _ => exponents.iter().map(|e| *e as f32).collect(),
             };
-            bases.iter().flat_map(|b| ys.iter().map(move |y| {
-                let mut x = [0.0; 16];
-                x[0] = *b;
-                x[1] = *y;
-                x
-            })).collect()
-        }
-        Function::GammaEncode => [0.0, TINY, f32::MIN_POSITIVE, 1e-7, 0.003_130_8, 0.5, 1.0]
-            .iter()
-            .flat_map(|b| [1.0f32, 2.2, 3.0].map(|g| {
-                let mut x = [0.0; 16];
-                x[0] = *b;
-                x[1] = g;
-                x
-            }))
-            .collect(),
-        Function::LinearToSrgb | Function::SrgbToLinear => {
-            let knee = if f == Function::LinearToSrgb { 0.003_130_8f32 } else { 0.040_45 };
-            [0.0, TINY, f32::MIN_POSITIVE, knee, f32::from_bits(knee.to_bits() + 1), f32::from_bits(knee.to_bits() - 1), 1.0, 1.0 + ULP1, -1e-7]
+            bases
                 .iter()
-                .map(|b| {
-                    let mut x = [0.0; 16];
-                    x[0] = *b;
-                    x
+                .flat_map(|b| {
+                    ys.iter().map(move |y| {
+                        let mut x = [0.0; 16];
+                        x[0] = *b;
+                        x[1] = *y;
+                        x
+                    })
                 })
                 .collect()
         }
-        Function::SafeNormalize => [[0.0f32; 3], [TINY; 3], [1e-16, 0.0, 0.0], [1e-15, 1e-15, 0.0], [1e30, 0.0, 0.0], [1e19, 1e19, 1e19], [1.0, 0.0, 0.0]]
+        Function::GammaEncode => [0.0, TINY, f32::MIN_POSITIVE, 1e-7, 0.003_130_8, 0.5, 1.0]
             .iter()
-            .map(|v| {
-                let mut x = [0.0; 16];
-                x[..3].copy_from_slice(v);
-                x
+            .flat_map(|b| {
+                [1.0f32, 2.2, 3.0].map(|g| {
+                    let mut x = [0.0; 16];
+                    x[0] = *b;
+                    x[1] = g;
+                    x
+                })
             })
             .collect(),
+        Function::LinearToSrgb | Function::SrgbToLinear => {
+            let knee = if f == Function::LinearToSrgb { 0.003_130_8f32 } else { 0.040_45 };
+            [
+                0.0,
+                TINY,
+                f32::MIN_POSITIVE,
+                knee,
+                f32::from_bits(knee.to_bits() + 1),
+                f32::from_bits(knee.to_bits() - 1),
+                1.0,
+                1.0 + ULP1,
+                -1e-7,
+            ]
+            .iter()
+            .map(|b| {
+                let mut x = [0.0; 16];
+                x[0] = *b;
+                x
+            })
+            .collect()
+        }
+        Function::SafeNormalize => [
+            [0.0f32; 3],
+            [TINY; 3],
+            [1e-16, 0.0, 0.0],
+            [1e-15, 1e-15, 0.0],
+            [1e30, 0.0, 0.0],
+            [1e19, 1e19, 1e19],
+            [1.0, 0.0, 0.0],
+        ]
+        .iter()
+        .map(|v| {
+            let mut x = [0.0; 16];
+            x[..3].copy_from_slice(v);
+            x
+        })
+        .collect(),
         Function::Attenuation => {
             let ds = [0.0, TINY, 1e-7, 0.01, 0.5, 1.0, 100.0, 1e6];
             let ks = [[1.0f32, 0.09, 0.032], [0.0, 0.0, 0.0], [1.0, 0.0014, 0.000_007], [100.0, 100.0, 100.0]];
@@ -309,7 +334,15 @@ pub fn inputs(f: Function, count: usize) -> Vec<Input> {
                         let mut x = [0.0; 16];
                         put(&mut x, 0, n);
                         put(&mut x, 4, *a);
-                        put(&mut x, 8, if matches!(f, Function::RimLighting | Function::CelShading) { DVec3::new(64.0, 1.0, 0.0) } else { *b });
+                        put(
+                            &mut x,
+                            8,
+                            if matches!(f, Function::RimLighting | Function::CelShading) {
+                                DVec3::new(64.0, 1.0, 0.0)
+                            } else {
+                                *b
+                            },
+                        );
                         x[12] = *p;
                         cases.push(x);
                     }
@@ -406,7 +439,16 @@ pub struct Report {
 
 /// Compares GPU outputs with the f64 twin.
 pub fn check(f: Function, inputs: &[Input], outputs: &[[f32; 4]]) -> Report {
-    let mut rep = Report { function: f, inputs: inputs.len(), non_finite: 0, failures: 0, side_checked: 0, max_abs: 0.0, max_rel: 0.0, first_failure: None };
+    let mut rep = Report {
+        function: f,
+        inputs: inputs.len(),
+        non_finite: 0,
+        failures: 0,
+        side_checked: 0,
+        max_abs: 0.0,
+        max_rel: 0.0,
+        first_failure: None,
+    };
     for (x, out) in inputs.iter().zip(outputs) {
         if out.iter().any(|v| !v.is_finite()) {
             rep.non_finite += 1;
@@ -419,7 +461,8 @@ pub fn check(f: Function, inputs: &[Input], outputs: &[[f32; 4]]) -> Report {
         if !ok && let Some(core) = f.scalar_core(x) {
             // Any value the formula takes within the band around the scalar is right.
             let (s, band) = (core.s, core.band);
-            let samples: Vec<[f64; 3]> = (0..=16).map(|i| (core.f)(s - band + 2.0 * band * f64::from(i) / 16.0)).collect();
+            let samples: Vec<[f64; 3]> =
+                (0..=16).map(|i| (core.f)(s - band + 2.0 * band * f64::from(i) / 16.0)).collect();
             let within = (0..3).all(|c| {
                 let lo = samples.iter().map(|v| v[c]).fold(f64::INFINITY, f64::min);
                 let hi = samples.iter().map(|v| v[c]).fold(f64::NEG_INFINITY, f64::max);
@@ -518,7 +561,9 @@ pub fn run(device: &wgpu::Device, queue: &wgpu::Queue, count: usize) -> Result<V
             let _ = tx.send(r);
         });
         device.poll(wgpu::PollType::wait_indefinitely()).map_err(|e| RenderError::Readback(e.to_string()))?;
-        rx.recv().map_err(|e| RenderError::Readback(e.to_string()))?.map_err(|e| RenderError::Readback(e.to_string()))?;
+        rx.recv()
+            .map_err(|e| RenderError::Readback(e.to_string()))?
+            .map_err(|e| RenderError::Readback(e.to_string()))?;
         let view = slice.get_mapped_range().map_err(|e| RenderError::Readback(e.to_string()))?;
         let outputs: Vec<[f32; 4]> = bytemuck::cast_slice(&view).to_vec();
         drop(view);
@@ -530,11 +575,19 @@ pub fn run(device: &wgpu::Device, queue: &wgpu::Queue, count: usize) -> Result<V
 
 /// The per-function table (Markdown).
 pub fn table(reports: &[Report]) -> String {
-    let mut s = String::from("| function | inputs | NaN/∞ | failures | side-checked | max abs err | max rel err |\n|---|---:|---:|---:|---:|---:|---:|\n");
+    let mut s = String::from(
+        "| function | inputs | NaN/∞ | failures | side-checked | max abs err | max rel err |\n|---|---:|---:|---:|---:|---:|---:|\n",
+    );
     for r in reports {
         s.push_str(&format!(
             "| `{}` | {} | {} | {} | {} | {:.2e} | {:.2e} |\n",
-            r.function.name(), r.inputs, r.non_finite, r.failures, r.side_checked, r.max_abs, r.max_rel
+            r.function.name(),
+            r.inputs,
+            r.non_finite,
+            r.failures,
+            r.side_checked,
+            r.max_abs,
+            r.max_rel
         ));
     }
     s

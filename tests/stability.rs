@@ -26,10 +26,13 @@ fn the_harness_catches_a_wrong_result() {
     // A planted error of 1e-4 in one output must be reported.
     let f = FUNCTIONS[8];
     let inputs = stability::inputs(f, 1000);
-    let mut outputs: Vec<[f32; 4]> = inputs.iter().map(|x| {
-        let r = f.reference(x);
-        [r[0] as f32, r[1] as f32, r[2] as f32, 0.0]
-    }).collect();
+    let mut outputs: Vec<[f32; 4]> = inputs
+        .iter()
+        .map(|x| {
+            let r = f.reference(x);
+            [r[0] as f32, r[1] as f32, r[2] as f32, 0.0]
+        })
+        .collect();
     assert_eq!(stability::check(f, &inputs, &outputs).failures, 0);
     outputs[500][0] += 1e-4;
     outputs[501][0] = f32::NAN;
