@@ -241,8 +241,9 @@ fn texture_ui(app: &mut ShadelabApp, ui: &mut Ui) {
                 }
             };
             egui::ComboBox::from_label("Texture").selected_text(label).show_ui(ui, |ui| {
-                ui.selectable_value(&mut p.texture.source, None, "none (base colour)");
-                ui.selectable_value(&mut p.texture.source, Some(TextureSource::Wood), "wood");
+                ui.selectable_value(&mut p.texture.source, None, "none (base colour)").on_hover_text("Use the linear base colour");
+                ui.selectable_value(&mut p.texture.source, Some(TextureSource::Wood), "wood")
+                    .on_hover_text("The project's floor texture, painted in sRGB like any diffuse texture");
             });
         }
         ui.horizontal(|ui| {
@@ -256,12 +257,13 @@ fn texture_ui(app: &mut ShadelabApp, ui: &mut Ui) {
         ui.horizontal(|ui| {
             ui.label("Shader decode");
             let d = &mut p.texture.decode;
-            ui.selectable_value(d, Decode::None, "none");
+            ui.selectable_value(d, Decode::None, "none").on_hover_text("No shader decode");
             ui.selectable_value(d, Decode::Pow, "pow(γ)")
                 .on_hover_text("diffuseColor = pow(texture(diffuse, texCoords).rgb, vec3(gamma)): after filtering");
         });
         let (lo, hi) = GAMMA_RANGE;
-        ui.add(Slider::new(&mut p.texture.gamma, lo..=hi).text("γ (texture)"));
+        ui.add(Slider::new(&mut p.texture.gamma, lo..=hi).text("γ (texture)"))
+            .on_hover_text("γ of the shader decode pow(c, γ)");
         formula(ui, texture_formula(p));
         ui.horizontal(|ui| {
             ui.add(
@@ -281,7 +283,7 @@ fn attenuation_ui(p: &mut Params, ui: &mut Ui) {
     egui::CollapsingHeader::new("Attenuation").default_open(true).show(ui, |ui| {
         ui.horizontal(|ui| {
             let m = &mut p.attenuation.mode;
-            ui.selectable_value(m, AttenuationMode::None, "none");
+            ui.selectable_value(m, AttenuationMode::None, "none").on_hover_text("Light does not fall off with distance");
             ui.selectable_value(m, AttenuationMode::Linear, "1/d")
                 .on_hover_text("Looks right without gamma correction, because the monitor makes it (1/d)^2.2 (key L)");
             ui.selectable_value(m, AttenuationMode::Quadratic, "1/d²").on_hover_text(
@@ -291,9 +293,12 @@ fn attenuation_ui(p: &mut Params, ui: &mut Ui) {
                 .on_hover_text("The more advanced function of the lighting lecture: more control");
         });
         let a = &mut p.attenuation;
-        ui.add(Slider::new(&mut a.kc, 0.0..=4.0).text("Kc"));
-        ui.add(Slider::new(&mut a.kl, 0.0..=2.0).logarithmic(true).smallest_positive(1e-4).text("Kl"));
-        ui.add(Slider::new(&mut a.kq, 0.0..=4.0).logarithmic(true).smallest_positive(1e-6).text("Kq"));
+        ui.add(Slider::new(&mut a.kc, 0.0..=4.0).text("Kc"))
+            .on_hover_text("Constant term: keeps the denominator at least 1 so the light never gets brighter than its colour");
+        ui.add(Slider::new(&mut a.kl, 0.0..=2.0).logarithmic(true).smallest_positive(1e-4).text("Kl"))
+            .on_hover_text("Linear term: reduces the intensity linearly with distance");
+        ui.add(Slider::new(&mut a.kq, 0.0..=4.0).logarithmic(true).smallest_positive(1e-6).text("Kq"))
+            .on_hover_text("Quadratic term: takes over at larger distances, as physical light does");
         egui::ComboBox::from_label("Range table").selected_text("choose a range").show_ui(ui, |ui| {
             for [range, kc, kl, kq] in RANGE_TABLE {
                 if ui.selectable_label(false, format!("{range:>5}: Kc {kc}, Kl {kl}, Kq {kq}")).clicked() {
@@ -309,7 +314,8 @@ fn attenuation_ui(p: &mut Params, ui: &mut Ui) {
 fn lights_ui(p: &mut Params, ui: &mut Ui) {
     egui::CollapsingHeader::new("Lights").default_open(false).show(ui, |ui| {
         let mut count = p.lights.len();
-        ui.add(Slider::new(&mut count, 1..=MAX_LIGHTS).text("Light count")).on_hover_text("Point lights (1 to 8)");
+        ui.add(Slider::new(&mut count, 1..=MAX_LIGHTS).text("Light count"))
+            .on_hover_text("Point lights (1 to 8); the gamma figure uses four grey ones");
         while p.lights.len() < count {
             let i = p.lights.len() as f64;
             p.lights.push(Light { position: [2.0 - i, 2.0, 2.0], ..Light::default() });
@@ -318,15 +324,19 @@ fn lights_ui(p: &mut Params, ui: &mut Ui) {
         for (i, light) in p.lights.iter_mut().enumerate() {
             egui::CollapsingHeader::new(format!("Light {}", i + 1)).default_open(i == 0).show(ui, |ui| {
                 ui.horizontal(|ui| {
-                    ui.label("position");
+                    ui.label("position").on_hover_text("World position of the point light (x, y, z)");
                     for v in &mut light.position {
-                        ui.add(egui::DragValue::new(v).speed(0.05).range(-100.0..=100.0));
+                        ui.add(egui::DragValue::new(v).speed(0.05).range(-100.0..=100.0))
+                            .on_hover_text("Drag to move the light");
                     }
                 });
-                color_edit(ui, "colour", &mut light.color, "The light's colour");
-                ui.add(Slider::new(&mut light.ambient, 0.0..=4.0).text(format!("Light {} ambient", i + 1)));
-                ui.add(Slider::new(&mut light.diffuse, 0.0..=4.0).text(format!("Light {} diffuse", i + 1)));
-                ui.add(Slider::new(&mut light.specular, 0.0..=4.0).text(format!("Light {} specular", i + 1)));
+                color_edit(ui, "colour", &mut light.color, "The light's colour (multiplies every term)");
+                ui.add(Slider::new(&mut light.ambient, 0.0..=4.0).text(format!("Light {} ambient", i + 1)))
+                    .on_hover_text("I_a: this light's ambient intensity (0.2 in LearnOpenGL's point light)");
+                ui.add(Slider::new(&mut light.diffuse, 0.0..=4.0).text(format!("Light {} diffuse", i + 1)))
+                    .on_hover_text("I_d: this light's diffuse intensity (0.5 in LearnOpenGL's point light)");
+                ui.add(Slider::new(&mut light.specular, 0.0..=4.0).text(format!("Light {} specular", i + 1)))
+                    .on_hover_text("I_s: this light's specular intensity (1.0 in LearnOpenGL's point light)");
             });
         }
     });
@@ -337,19 +347,30 @@ fn scene_ui(app: &mut ShadelabApp, ui: &mut Ui) {
         let p = &mut app.params;
         ui.horizontal(|ui| {
             let o = &mut p.scene.object;
-            ui.selectable_value(o, Object::Sphere, "sphere");
-            ui.selectable_value(o, Object::Floor, "floor");
-            ui.selectable_value(o, Object::Spheres, "row of spheres");
+            ui.selectable_value(o, Object::Sphere, "sphere").on_hover_text("Unit sphere at the origin (the default scene)");
+            ui.selectable_value(o, Object::Floor, "floor").on_hover_text("LearnOpenGL's floor: a plane at y = −0.5, texture repeated 10×");
+            ui.selectable_value(o, Object::Spheres, "row of spheres").on_hover_text("Three spheres: rim and cel shading follow every contour");
         });
         ui.add(Slider::new(&mut p.scene.sphere_segments, 4..=512).logarithmic(true).text("Sphere segments"))
             .on_hover_text("UV sphere tessellation: fewer segments show facets at the silhouette");
-        ui.add(Slider::new(&mut p.scene.floor_subdivisions, 1..=256).logarithmic(true).text("Floor subdivisions"));
+        ui.add(Slider::new(&mut p.scene.floor_subdivisions, 1..=256).logarithmic(true).text("Floor subdivisions"))
+            .on_hover_text("Quads per side of the floor: matters for per-vertex (Gouraud) lighting");
+        ui.horizontal(|ui| {
+            let q = &mut p.quality;
+            ui.selectable_value(&mut q.lighting, crate::scene::Lighting::PerFragment, "per fragment")
+                .on_hover_text("Phong shading: the lecture's shaders light every fragment");
+            ui.selectable_value(&mut q.lighting, crate::scene::Lighting::PerVertex, "per vertex")
+                .on_hover_text("Gouraud shading: light at the vertices, interpolated (highlights smear)");
+            ui.selectable_value(&mut q.msaa, 1, "MSAA 1").on_hover_text("One sample per pixel");
+            ui.selectable_value(&mut q.msaa, 4, "MSAA 4").on_hover_text("Four samples per pixel: smoother silhouettes");
+        });
         color_edit(ui, "base colour (linear)", &mut p.base_color, "The material colour where there is no texture");
         let c = &mut p.camera;
-        ui.add(Slider::new(&mut c.distance, 0.05..=50.0).logarithmic(true).text("Camera distance"));
-        ui.add(Slider::new(&mut c.yaw, -180.0..=180.0).text("Yaw °"));
-        ui.add(Slider::new(&mut c.pitch, -89.0..=89.0).text("Pitch °"));
-        ui.add(Slider::new(&mut c.fov_y, 10.0..=120.0).text("Vertical FOV °"));
+        ui.add(Slider::new(&mut c.distance, 0.05..=50.0).logarithmic(true).text("Camera distance"))
+            .on_hover_text("Distance from the orbit target (mouse wheel)");
+        ui.add(Slider::new(&mut c.yaw, -180.0..=180.0).text("Yaw °")).on_hover_text("Orbit around the vertical axis (left-drag)");
+        ui.add(Slider::new(&mut c.pitch, -89.0..=89.0).text("Pitch °")).on_hover_text("Orbit up and down (left-drag)");
+        ui.add(Slider::new(&mut c.fov_y, 10.0..=120.0).text("Vertical FOV °")).on_hover_text("Field of view; the lecture uses 45°");
         if ui.button("Reset camera").on_hover_text("Also: double-click the viewport").clicked() {
             let preset = app.preset.as_deref().and_then(|n| crate::presets::load(n).ok());
             app.params.camera = preset.map(|p| p.camera).unwrap_or_default();
