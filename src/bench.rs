@@ -325,8 +325,11 @@ pub fn sweep(
             r.ratio_to_fastest = r.frame_ms / fastest;
         }
     }
-    // The noise margin: the largest run-to-run spread measured, at least 2%.
-    let noise_margin = rows.iter().map(|r| r.spread).fold(0.02, f64::max);
+    // The noise margin: the upper quartile of the configurations' run-to-run spreads (one
+    // configuration hit by a burst of machine load should not blur the whole front), ≥ 2%.
+    let mut spreads: Vec<f64> = rows.iter().map(|r| r.spread).collect();
+    spreads.sort_by(f64::total_cmp);
+    let noise_margin = spreads.get(spreads.len() * 3 / 4).copied().unwrap_or(0.0).max(0.02);
     mark_pareto(&mut rows, noise_margin);
     Ok(Sweep { rows, noise_margin, width, height })
 }
@@ -415,7 +418,7 @@ impl Sweep {
         }
         let _ = writeln!(
             s,
-            "\n{}×{}, errors against the {n}×{n}-supersampled f64 reference; noise margin {:.1}% (largest run-to-run spread).",
+            "\n{}×{}, errors against the {n}×{n}-supersampled f64 reference; noise margin {:.1}% (upper quartile of the run-to-run spreads, ± column).",
             self.width,
             self.height,
             100.0 * self.noise_margin,

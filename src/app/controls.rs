@@ -241,7 +241,8 @@ fn texture_ui(app: &mut ShadelabApp, ui: &mut Ui) {
                 }
             };
             egui::ComboBox::from_label("Texture").selected_text(label).show_ui(ui, |ui| {
-                ui.selectable_value(&mut p.texture.source, None, "none (base colour)").on_hover_text("Use the linear base colour");
+                ui.selectable_value(&mut p.texture.source, None, "none (base colour)")
+                    .on_hover_text("Use the linear base colour");
                 ui.selectable_value(&mut p.texture.source, Some(TextureSource::Wood), "wood")
                     .on_hover_text("The project's floor texture, painted in sRGB like any diffuse texture");
             });
@@ -283,7 +284,8 @@ fn attenuation_ui(p: &mut Params, ui: &mut Ui) {
     egui::CollapsingHeader::new("Attenuation").default_open(true).show(ui, |ui| {
         ui.horizontal(|ui| {
             let m = &mut p.attenuation.mode;
-            ui.selectable_value(m, AttenuationMode::None, "none").on_hover_text("Light does not fall off with distance");
+            ui.selectable_value(m, AttenuationMode::None, "none")
+                .on_hover_text("Light does not fall off with distance");
             ui.selectable_value(m, AttenuationMode::Linear, "1/d")
                 .on_hover_text("Looks right without gamma correction, because the monitor makes it (1/d)^2.2 (key L)");
             ui.selectable_value(m, AttenuationMode::Quadratic, "1/d²").on_hover_text(
@@ -293,8 +295,9 @@ fn attenuation_ui(p: &mut Params, ui: &mut Ui) {
                 .on_hover_text("The more advanced function of the lighting lecture: more control");
         });
         let a = &mut p.attenuation;
-        ui.add(Slider::new(&mut a.kc, 0.0..=4.0).text("Kc"))
-            .on_hover_text("Constant term: keeps the denominator at least 1 so the light never gets brighter than its colour");
+        ui.add(Slider::new(&mut a.kc, 0.0..=4.0).text("Kc")).on_hover_text(
+            "Constant term: keeps the denominator at least 1 so the light never gets brighter than its colour",
+        );
         ui.add(Slider::new(&mut a.kl, 0.0..=2.0).logarithmic(true).smallest_positive(1e-4).text("Kl"))
             .on_hover_text("Linear term: reduces the intensity linearly with distance");
         ui.add(Slider::new(&mut a.kq, 0.0..=4.0).logarithmic(true).smallest_positive(1e-6).text("Kq"))
@@ -347,9 +350,12 @@ fn scene_ui(app: &mut ShadelabApp, ui: &mut Ui) {
         let p = &mut app.params;
         ui.horizontal(|ui| {
             let o = &mut p.scene.object;
-            ui.selectable_value(o, Object::Sphere, "sphere").on_hover_text("Unit sphere at the origin (the default scene)");
-            ui.selectable_value(o, Object::Floor, "floor").on_hover_text("LearnOpenGL's floor: a plane at y = −0.5, texture repeated 10×");
-            ui.selectable_value(o, Object::Spheres, "row of spheres").on_hover_text("Three spheres: rim and cel shading follow every contour");
+            ui.selectable_value(o, Object::Sphere, "sphere")
+                .on_hover_text("Unit sphere at the origin (the default scene)");
+            ui.selectable_value(o, Object::Floor, "floor")
+                .on_hover_text("LearnOpenGL's floor: a plane at y = −0.5, texture repeated 10×");
+            ui.selectable_value(o, Object::Spheres, "row of spheres")
+                .on_hover_text("Three spheres: rim and cel shading follow every contour");
         });
         ui.add(Slider::new(&mut p.scene.sphere_segments, 4..=512).logarithmic(true).text("Sphere segments"))
             .on_hover_text("UV sphere tessellation: fewer segments show facets at the silhouette");
@@ -368,9 +374,11 @@ fn scene_ui(app: &mut ShadelabApp, ui: &mut Ui) {
         let c = &mut p.camera;
         ui.add(Slider::new(&mut c.distance, 0.05..=50.0).logarithmic(true).text("Camera distance"))
             .on_hover_text("Distance from the orbit target (mouse wheel)");
-        ui.add(Slider::new(&mut c.yaw, -180.0..=180.0).text("Yaw °")).on_hover_text("Orbit around the vertical axis (left-drag)");
+        ui.add(Slider::new(&mut c.yaw, -180.0..=180.0).text("Yaw °"))
+            .on_hover_text("Orbit around the vertical axis (left-drag)");
         ui.add(Slider::new(&mut c.pitch, -89.0..=89.0).text("Pitch °")).on_hover_text("Orbit up and down (left-drag)");
-        ui.add(Slider::new(&mut c.fov_y, 10.0..=120.0).text("Vertical FOV °")).on_hover_text("Field of view; the lecture uses 45°");
+        ui.add(Slider::new(&mut c.fov_y, 10.0..=120.0).text("Vertical FOV °"))
+            .on_hover_text("Field of view; the lecture uses 45°");
         if ui.button("Reset camera").on_hover_text("Also: double-click the viewport").clicked() {
             let preset = app.preset.as_deref().and_then(|n| crate::presets::load(n).ok());
             app.params.camera = preset.map(|p| p.camera).unwrap_or_default();

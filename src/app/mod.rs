@@ -429,7 +429,7 @@ impl ShadelabApp {
         }
     }
 
-    /// Asks egui for a screenshot of the whole window; it is written when it arrives.
+    /// Asks egui for a screenshot of the whole window as shown; it is written when it arrives.
     pub fn export_window(&mut self, ctx: &egui::Context) {
         let path = self.export_path("-window");
         let params = self.params.clone();
@@ -450,7 +450,6 @@ impl ShadelabApp {
             }
             ctx2.request_repaint();
         });
-        self.info("taking a screenshot of the window…");
     }
 
     fn viewport_ui(&mut self, ui: &mut egui::Ui) {
