@@ -33,16 +33,25 @@ fn lambert_diffuse(n: vec3f, l: vec3f) -> f32 {
     return max(dot(n, l), 0.0);
 }
 
-// Phong: cut off where the angle between v and the reflection passes 90 degrees.
-fn phong_specular(n: vec3f, l: vec3f, v: vec3f, shininess: f32) -> f32 {
+// Phong's cosine max(<v, reflect(-l, n)>, 0): 0 where the angle passes 90 degrees.
+fn phong_cosine(n: vec3f, l: vec3f, v: vec3f) -> f32 {
     let r = reflect(-l, n);
-    return safe_pow(max(dot(v, r), 0.0), shininess);
+    return max(dot(v, r), 0.0);
 }
 
-// Blinn-Phong: halfway vector h = (l + v) / |l + v|; at l = -v, h = 0 and the term is 0.
-fn blinn_phong_specular(n: vec3f, l: vec3f, v: vec3f, shininess: f32) -> f32 {
+// Phong: cut off where the angle between v and the reflection passes 90 degrees.
+fn phong_specular(n: vec3f, l: vec3f, v: vec3f, shininess: f32) -> f32 {
+    return safe_pow(phong_cosine(n, l, v), shininess);
+}
+
+// Blinn-Phong's cosine max(<n, h>, 0), h = (l + v) / |l + v|; at l = -v, h = 0 and it is 0.
+fn blinn_phong_cosine(n: vec3f, l: vec3f, v: vec3f) -> f32 {
     let h = safe_normalize(l + v);
-    return safe_pow(max(dot(n, h), 0.0), shininess);
+    return max(dot(n, h), 0.0);
+}
+
+fn blinn_phong_specular(n: vec3f, l: vec3f, v: vec3f, shininess: f32) -> f32 {
+    return safe_pow(blinn_phong_cosine(n, l, v), shininess);
 }
 
 // L_rim = C_rim * clamp(1 - <n,v>, 0, 1)^r; the clamp also removes an ulp overshoot past 1.

@@ -91,11 +91,19 @@ struct Lighting {
     added: vec3f,
 }
 
-fn specular_pow(x: f32, shininess: f32) -> f32 {
+// The lecture's specular terms, or their cosines through the fast-math pow.
+fn phong_term(n: vec3f, l: vec3f, v: vec3f, shininess: f32) -> f32 {
     if FAST_POW {
-        return spherical_gaussian_pow(x, shininess);
+        return spherical_gaussian_pow(phong_cosine(n, l, v), shininess);
     }
-    return safe_pow(x, shininess);
+    return phong_specular(n, l, v, shininess);
+}
+
+fn blinn_phong_term(n: vec3f, l: vec3f, v: vec3f, shininess: f32) -> f32 {
+    if FAST_POW {
+        return spherical_gaussian_pow(blinn_phong_cosine(n, l, v), shininess);
+    }
+    return blinn_phong_specular(n, l, v, shininess);
 }
 
 fn light_point(world: vec3f, normal: vec3f) -> Lighting {
@@ -138,14 +146,12 @@ fn light_point(world: vec3f, normal: vec3f) -> Lighting {
             var spec = 0.0;
             if USE_PHONG {
                 if model == 1u {
-                    let r = reflect(-l, n);
-                    spec = specular_pow(max(dot(v, r), 0.0), globals.terms.w);
+                    spec = phong_term(n, l, v, globals.terms.w);
                 }
             }
             if USE_BLINN {
                 if model == 2u {
-                    let h = safe_normalize(l + v);
-                    spec = specular_pow(max(dot(n, h), 0.0), globals.terms.w);
+                    spec = blinn_phong_term(n, l, v, globals.terms.w);
                 }
             }
             out.surface += k * light.color.rgb * surface;

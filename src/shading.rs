@@ -52,17 +52,25 @@ pub fn lambert_diffuse(n: DVec3, l: DVec3) -> f64 {
     n.dot(l).max(0.0)
 }
 
-/// Phong: `pow(max(⟨v, reflect(−l, n)⟩, 0), shininess)`, cut off where the angle passes 90°.
-pub fn phong_specular(n: DVec3, l: DVec3, v: DVec3, shininess: f64) -> f64 {
-    let r = reflect(-l, n);
-    safe_pow(v.dot(r).max(0.0), shininess)
+/// Phong's cosine `max(⟨v, reflect(−l, n)⟩, 0)`: 0 where the angle passes 90°.
+pub fn phong_cosine(n: DVec3, l: DVec3, v: DVec3) -> f64 {
+    v.dot(reflect(-l, n)).max(0.0)
 }
 
-/// Blinn-Phong: `pow(max(⟨n, h⟩, 0), shininess)` with `h = (l + v)/|l + v|`.
+/// Phong: `pow(max(⟨v, reflect(−l, n)⟩, 0), shininess)`, cut off where the angle passes 90°.
+pub fn phong_specular(n: DVec3, l: DVec3, v: DVec3, shininess: f64) -> f64 {
+    safe_pow(phong_cosine(n, l, v), shininess)
+}
+
+/// Blinn-Phong's cosine `max(⟨n, h⟩, 0)` with `h = (l + v)/|l + v|`.
 /// At `l = −v` the halfway vector is undefined; `h = 0` there gives 0, the right limit.
+pub fn blinn_phong_cosine(n: DVec3, l: DVec3, v: DVec3) -> f64 {
+    n.dot(safe_normalize(l + v)).max(0.0)
+}
+
+/// Blinn-Phong: `pow(max(⟨n, h⟩, 0), shininess)`.
 pub fn blinn_phong_specular(n: DVec3, l: DVec3, v: DVec3, shininess: f64) -> f64 {
-    let h = safe_normalize(l + v);
-    safe_pow(n.dot(h).max(0.0), shininess)
+    safe_pow(blinn_phong_cosine(n, l, v), shininess)
 }
 
 /// The lecture's rim term `C_rim · clamp(1 − ⟨n,v⟩, 0, 1)^r`.

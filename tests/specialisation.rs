@@ -13,7 +13,8 @@ use shadelab::{Params, presets};
 
 /// The lecture terms that a specialised shader must not reach when they are off, and the
 /// texture sample.
-const TERMS: &[&str] = &["rim_lighting", "cel_shading", "attenuation", "lambert_diffuse", "specular_pow"];
+const TERMS: &[&str] =
+    &["rim_lighting", "cel_shading", "attenuation", "lambert_diffuse", "phong_specular", "blinn_phong_specular"];
 
 /// What the entry points can reach once override constants are substituted: `if` on a
 /// constant takes one branch only, and nothing after a `return` runs.
@@ -115,9 +116,10 @@ fn a_disabled_term_is_not_in_the_specialised_shader() {
     all.rim.enabled = true;
     all.ambient = 0.1;
     let (calls, samples) = reachable(&all);
-    for term in ["rim_lighting", "attenuation", "lambert_diffuse", "specular_pow"] {
+    for term in ["rim_lighting", "attenuation", "lambert_diffuse", "blinn_phong_specular"] {
         assert!(calls.contains(term), "{term} missing with everything on: {calls:?}");
     }
+    assert!(!calls.contains("phong_specular"), "Phong reachable under Blinn-Phong: {calls:?}");
     assert!(samples, "texture not sampled with the texture on");
     // Then each term off on its own.
     type Off = fn(&mut Params);
@@ -125,7 +127,7 @@ fn a_disabled_term_is_not_in_the_specialised_shader() {
         ("rim_lighting", |p| p.rim.enabled = false),
         ("attenuation", |p| p.attenuation.mode = AttenuationMode::None),
         ("lambert_diffuse", |p| p.diffuse = false),
-        ("specular_pow", |p| p.specular.model = SpecularModel::Off),
+        ("blinn_phong_specular", |p| p.specular.model = SpecularModel::Off),
     ];
     for (term, off) in cases {
         let mut p = all.clone();
@@ -135,7 +137,7 @@ fn a_disabled_term_is_not_in_the_specialised_shader() {
     }
     // Cel replaces lighting: no lighting term at all; and no cel without cel.
     let (calls, samples) = reachable(&presets::load("cel-3").unwrap());
-    for term in ["attenuation", "lambert_diffuse", "specular_pow", "rim_lighting"] {
+    for term in ["attenuation", "lambert_diffuse", "phong_specular", "blinn_phong_specular", "rim_lighting"] {
         assert!(!calls.contains(term), "{term} reachable under cel: {calls:?}");
     }
     assert!(calls.contains("cel_shading") && !samples);
