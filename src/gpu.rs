@@ -68,9 +68,12 @@ impl GpuContext {
                 .await
                 .map_err(|_| RenderError::NoAdapter)?;
             let info = adapter.get_info();
+            // GPU timestamps for the benchmark, where the adapter has them.
+            let required_features = adapter.features() & wgpu::Features::TIMESTAMP_QUERY;
             let (device, queue) = adapter
                 .request_device(&wgpu::DeviceDescriptor {
                     label: Some("shadelab"),
+                    required_features,
                     required_limits: adapter.limits(),
                     ..Default::default()
                 })
@@ -520,6 +523,8 @@ pub struct Renderer {
     pub mode: PipelineMode,
     /// Whether the last `encode` used a specialised pipeline.
     pub last_specialised: bool,
+    /// When set, each render pass writes its begin and end GPU timestamps here (the benchmark).
+    pub timestamps: Option<wgpu::QuerySet>,
     meshes: HashMap<MeshKey, GpuMesh>,
     textures: HashMap<TextureKey, wgpu::TextureView>,
     /// Largest tile side; the device's texture limit unless a test forces a smaller one.
@@ -623,6 +628,7 @@ impl Renderer {
             compiler: Compiler { tx, rx: std::sync::Mutex::new(rx), pending: Default::default() },
             mode: PipelineMode::Specialised,
             last_specialised: true,
+            timestamps: None,
             meshes: HashMap::new(),
             textures: HashMap::new(),
             max_tile: device.limits().max_texture_dimension_2d,
@@ -809,7 +815,11 @@ impl Renderer {
                 depth_ops: Some(wgpu::Operations { load: wgpu::LoadOp::Clear(1.0), store: wgpu::StoreOp::Discard }),
                 stencil_ops: None,
             }),
-            timestamp_writes: None,
+            timestamp_writes: self.timestamps.as_ref().map(|query_set| wgpu::RenderPassTimestampWrites {
+                query_set,
+                beginning_of_pass_write_index: Some(0),
+                end_of_pass_write_index: Some(1),
+            }),
             occlusion_query_set: None,
             multiview_mask: None,
         });

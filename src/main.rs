@@ -151,6 +151,7 @@ fn run() -> Result<()> {
             let mut renderer = gpu::Renderer::new(&ctx.device, &ctx.queue)?;
             println!("adapter: {}", ctx.describe());
             println!("machine: {}", shadelab::bench::machine());
+            println!("timing: {}", shadelab::bench::Clock::of(&ctx.device).describe());
             let rounds = rounds.unwrap_or(if quick { 3 } else { 5 }).max(1);
             let frames = frames.unwrap_or(if quick { 8 } else { 15 }).max(1);
             let sweep = shadelab::bench::sweep(&mut renderer, quick, w, h, rounds, frames)?;

@@ -15,7 +15,9 @@ pub const WOOD_SIZE: u32 = 512;
 /// The shipped floor texture, made by [`generate_wood`] (a test keeps the two equal).
 pub const WOOD_PNG: &[u8] = include_bytes!("../assets/wood.png");
 /// Largest texture side accepted from a file (larger ones are refused with this limit named).
-pub const MAX_TEXTURE_SIDE: u32 = 16384;
+/// Refused from 16384 up: a 16384² texture is 1 GiB of RGBA before its mips, and no floor
+/// at playground sizes shows more than a few thousand texels across.
+pub const MAX_TEXTURE_SIDE: u32 = 8192;
 
 /// Loads or makes the texture a source names, as RGBA8 (the stored 8-bit codes).
 pub fn load(source: &TextureSource) -> Result<RgbaImage, TextureError> {

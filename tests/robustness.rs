@@ -151,10 +151,10 @@ fn bad_textures_get_a_clear_message_and_the_renderer_keeps_working() {
     std::fs::write(&text, "this is not an image").unwrap();
     let empty = dir.join("empty.png");
     std::fs::write(&empty, b"").unwrap();
-    // A header that claims 20000×20000 (refused before anything is decoded).
+    // A header that claims 16384×16384 (refused before anything is decoded).
     let huge = dir.join("huge.png");
     {
-        let mut enc = png::Encoder::new(std::fs::File::create(&huge).unwrap(), 20000, 20000);
+        let mut enc = png::Encoder::new(std::fs::File::create(&huge).unwrap(), 16384, 16384);
         enc.set_color(png::ColorType::Rgb);
         let mut w = enc.write_header().unwrap();
         // A token of image data: far too little, but the header is what must be refused.
@@ -168,7 +168,7 @@ fn bad_textures_get_a_clear_message_and_the_renderer_keeps_working() {
         (&corrupt, "not a readable PNG or JPEG"),
         (&text, "not a readable PNG or JPEG"),
         (&empty, "not a readable PNG or JPEG"),
-        (&huge, "20000×20000; allowed sizes are 1 to 16384"),
+        (&huge, "16384×16384; allowed sizes are 1 to 8192"),
         (&dir.join("missing.png"), "cannot read texture"),
     ] {
         let e = texture::load_file(path).err().map(|e| e.to_string()).unwrap_or_default();
