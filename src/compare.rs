@@ -50,30 +50,44 @@ impl std::fmt::Display for CodeStats {
     }
 }
 
+impl CodeStats {
+    /// Counts one compared pixel whose largest channel difference is `d`.
+    fn add(&mut self, d: u8) {
+        self.compared += 1;
+        self.max_diff = self.max_diff.max(d);
+        // Running sum until `finish` turns it into the mean.
+        self.mean_diff += f64::from(d);
+        if d <= 1 {
+            self.within_1 += 1;
+        } else {
+            self.over_1 += 1;
+        }
+        if d > 2 {
+            self.over_2 += 1;
+        }
+    }
+
+    fn finish(mut self) -> Self {
+        self.mean_diff /= self.compared.max(1) as f64;
+        self
+    }
+}
+
+fn channel_diff(a: &image::Rgba<u8>, b: &image::Rgba<u8>) -> u8 {
+    (0..3).map(|c| a[c].abs_diff(b[c])).max().unwrap_or(0)
+}
+
 /// Per-channel code differences of `a` and `b` where `exclude` is false (or everywhere).
 pub fn code_stats(a: &RgbaImage, b: &RgbaImage, exclude: Option<&[bool]>) -> CodeStats {
     let mut s = CodeStats::default();
-    let mut sum = 0.0;
     for (i, (pa, pb)) in a.pixels().zip(b.pixels()).enumerate() {
         if exclude.is_some_and(|m| m.get(i).copied().unwrap_or(false)) {
             s.excluded += 1;
-            continue;
-        }
-        let d = (0..3).map(|c| pa[c].abs_diff(pb[c])).max().unwrap_or(0);
-        s.compared += 1;
-        s.max_diff = s.max_diff.max(d);
-        sum += f64::from(d);
-        if d <= 1 {
-            s.within_1 += 1;
         } else {
-            s.over_1 += 1;
-        }
-        if d > 2 {
-            s.over_2 += 1;
+            s.add(channel_diff(pa, pb));
         }
     }
-    s.mean_diff = sum / s.compared.max(1) as f64;
-    s
+    s.finish()
 }
 
 /// Compares `actual` with a reference image the way the accuracy bar asks: pixels near a
@@ -86,9 +100,7 @@ pub fn reference_stats(actual: &RgbaImage, reference: &crate::reference::Referen
     let internal = reference.internal_edge_mask(radius);
     let (w, h) = (i64::from(expected.width()), i64::from(expected.height()));
     let r = i64::from(radius);
-    let diff = |a: &image::Rgba<u8>, b: &image::Rgba<u8>| (0..3).map(|c| a[c].abs_diff(b[c])).max().unwrap_or(0);
     let mut s = CodeStats::default();
-    let mut sum = 0.0;
     for (i, pa) in actual.pixels().enumerate() {
         if silhouettes[i] {
             s.excluded += 1;
@@ -100,27 +112,16 @@ pub fn reference_stats(actual: &RgbaImage, reference: &crate::reference::Referen
             let mut best = u8::MAX;
             for yy in (y - r).max(0)..=(y + r).min(h - 1) {
                 for xx in (x - r).max(0)..=(x + r).min(w - 1) {
-                    best = best.min(diff(pa, expected.get_pixel(xx as u32, yy as u32)));
+                    best = best.min(channel_diff(pa, expected.get_pixel(xx as u32, yy as u32)));
                 }
             }
             best
         } else {
-            diff(pa, expected.get_pixel(x as u32, y as u32))
+            channel_diff(pa, expected.get_pixel(x as u32, y as u32))
         };
-        s.compared += 1;
-        s.max_diff = s.max_diff.max(d);
-        sum += f64::from(d);
-        if d <= 1 {
-            s.within_1 += 1;
-        } else {
-            s.over_1 += 1;
-        }
-        if d > 2 {
-            s.over_2 += 1;
-        }
+        s.add(d);
     }
-    s.mean_diff = sum / s.compared.max(1) as f64;
-    s
+    s.finish()
 }
 
 /// Mean NVIDIA FLIP error (0 = identical, 1 = maximally different) at a typical viewing

@@ -857,7 +857,7 @@ impl Renderer {
                 let Some(t) = target.as_ref() else { continue };
                 let mut encoder = self.device.create_command_encoder(&Default::default());
                 self.encode(&mut encoder, params, t, Tile { full_width: width, full_height: height, x, y })?;
-                let readback = Readback::record(&self.device, &mut encoder, &t.color, tw, th);
+                let readback = Readback::record(&self.device, &mut encoder, &t.color, tw, th, 4);
                 self.queue.submit([encoder.finish()]);
                 let tile = readback.read(&self.device)?;
                 image::imageops::replace(&mut out, &tile, i64::from(x), i64::from(y));
@@ -891,48 +891,11 @@ impl Renderer {
         let target = RenderTarget::new(&self.device, width, height, FLOAT_FORMAT);
         let mut encoder = self.device.create_command_encoder(&Default::default());
         self.encode(&mut encoder, params, &target, Tile::whole(width, height))?;
-        let padded_row = (16 * width).div_ceil(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT) * wgpu::COPY_BYTES_PER_ROW_ALIGNMENT;
-        let buffer = self.device.create_buffer(&wgpu::BufferDescriptor {
-            label: Some("shadelab float readback"),
-            size: u64::from(padded_row) * u64::from(height),
-            usage: wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::COPY_DST,
-            mapped_at_creation: false,
-        });
-        encoder.copy_texture_to_buffer(
-            wgpu::TexelCopyTextureInfo {
-                texture: &target.color,
-                mip_level: 0,
-                origin: wgpu::Origin3d::ZERO,
-                aspect: wgpu::TextureAspect::All,
-            },
-            wgpu::TexelCopyBufferInfo {
-                buffer: &buffer,
-                layout: wgpu::TexelCopyBufferLayout {
-                    offset: 0,
-                    bytes_per_row: Some(padded_row),
-                    rows_per_image: Some(height),
-                },
-            },
-            wgpu::Extent3d { width, height, depth_or_array_layers: 1 },
-        );
+        let readback = Readback::record(&self.device, &mut encoder, &target.color, width, height, 16);
         self.queue.submit([encoder.finish()]);
-        let slice = buffer.slice(..);
-        let (tx, rx) = std::sync::mpsc::channel();
-        slice.map_async(wgpu::MapMode::Read, move |r| {
-            let _ = tx.send(r);
-        });
-        self.device.poll(wgpu::PollType::wait_indefinitely()).map_err(|e| RenderError::Readback(e.to_string()))?;
-        rx.recv()
-            .map_err(|e| RenderError::Readback(e.to_string()))?
-            .map_err(|e| RenderError::Readback(e.to_string()))?;
-        let data = slice.get_mapped_range().map_err(|e| RenderError::Readback(e.to_string()))?;
-        let mut out = Vec::with_capacity((width * height) as usize);
-        for row in data.chunks(padded_row as usize).take(height as usize) {
-            let floats: &[f32] = bytemuck::cast_slice(&row[..16 * width as usize]);
-            out.extend(floats.chunks_exact(4).map(|c| [c[0], c[1], c[2], c[3]]));
-        }
-        drop(data);
-        buffer.unmap();
+        let bytes = readback.read_bytes(&self.device)?;
+        let f = |b: &[u8], i: usize| f32::from_le_bytes([b[i], b[i + 1], b[i + 2], b[i + 3]]);
+        let out = bytes.chunks_exact(16).map(|b| [f(b, 0), f(b, 4), f(b, 8), f(b, 12)]).collect();
         Ok(out)
     }
 }
@@ -1008,11 +971,26 @@ fn upload_texture(
     texture.create_view(&Default::default())
 }
 
+/// Maps a `MAP_READ` buffer, waits for the GPU, and copies its bytes out.
+pub fn map_read(device: &wgpu::Device, buffer: &wgpu::Buffer) -> Result<Vec<u8>, RenderError> {
+    let slice = buffer.slice(..);
+    let (tx, rx) = std::sync::mpsc::channel();
+    slice.map_async(wgpu::MapMode::Read, move |r| {
+        let _ = tx.send(r);
+    });
+    device.poll(wgpu::PollType::wait_indefinitely()).map_err(|e| RenderError::Readback(e.to_string()))?;
+    rx.recv().map_err(|e| RenderError::Readback(e.to_string()))?.map_err(|e| RenderError::Readback(e.to_string()))?;
+    let bytes = slice.get_mapped_range().map_err(|e| RenderError::Readback(e.to_string()))?.to_vec();
+    buffer.unmap();
+    Ok(bytes)
+}
+
 /// A copy of a colour texture into a mappable buffer, with rows padded to 256 bytes.
 struct Readback {
     buffer: wgpu::Buffer,
     width: u32,
     height: u32,
+    bytes_per_pixel: u32,
     padded_row: u32,
 }
 
@@ -1023,8 +1001,10 @@ impl Readback {
         texture: &wgpu::Texture,
         width: u32,
         height: u32,
+        bytes_per_pixel: u32,
     ) -> Self {
-        let padded_row = (4 * width).div_ceil(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT) * wgpu::COPY_BYTES_PER_ROW_ALIGNMENT;
+        let padded_row =
+            (bytes_per_pixel * width).div_ceil(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT) * wgpu::COPY_BYTES_PER_ROW_ALIGNMENT;
         let buffer = device.create_buffer(&wgpu::BufferDescriptor {
             label: Some("shadelab readback"),
             size: u64::from(padded_row) * u64::from(height),
@@ -1048,28 +1028,23 @@ impl Readback {
             },
             wgpu::Extent3d { width, height, depth_or_array_layers: 1 },
         );
-        Self { buffer, width, height, padded_row }
+        Self { buffer, width, height, bytes_per_pixel, padded_row }
+    }
+
+    /// The texels, rows tightly packed.
+    fn read_bytes(self, device: &wgpu::Device) -> Result<Vec<u8>, RenderError> {
+        let data = map_read(device, &self.buffer)?;
+        let row = (self.bytes_per_pixel * self.width) as usize;
+        let mut out = Vec::with_capacity(row * self.height as usize);
+        for chunk in data.chunks(self.padded_row as usize).take(self.height as usize) {
+            out.extend_from_slice(&chunk[..row]);
+        }
+        Ok(out)
     }
 
     fn read(self, device: &wgpu::Device) -> Result<RgbaImage, RenderError> {
-        let slice = self.buffer.slice(..);
-        let (tx, rx) = std::sync::mpsc::channel();
-        slice.map_async(wgpu::MapMode::Read, move |r| {
-            let _ = tx.send(r);
-        });
-        device.poll(wgpu::PollType::wait_indefinitely()).map_err(|e| RenderError::Readback(e.to_string()))?;
-        rx.recv()
-            .map_err(|e| RenderError::Readback(e.to_string()))?
-            .map_err(|e| RenderError::Readback(e.to_string()))?;
-        let data = slice.get_mapped_range().map_err(|e| RenderError::Readback(e.to_string()))?;
-        let row = 4 * self.width as usize;
-        let mut pixels = Vec::with_capacity(row * self.height as usize);
-        for chunk in data.chunks(self.padded_row as usize).take(self.height as usize) {
-            pixels.extend_from_slice(&chunk[..row]);
-        }
-        drop(data);
-        self.buffer.unmap();
-        RgbaImage::from_raw(self.width, self.height, pixels)
+        let (w, h) = (self.width, self.height);
+        RgbaImage::from_raw(w, h, self.read_bytes(device)?)
             .ok_or_else(|| RenderError::Readback("readback size mismatch".into()))
     }
 }

@@ -555,19 +555,14 @@ pub fn run(device: &wgpu::Device, queue: &wgpu::Queue, count: usize) -> Result<V
         }
         encoder.copy_buffer_to_buffer(&output, 0, &readback, 0, size);
         queue.submit([encoder.finish()]);
-        let slice = readback.slice(..);
-        let (tx, rx) = std::sync::mpsc::channel();
-        slice.map_async(wgpu::MapMode::Read, move |r| {
-            let _ = tx.send(r);
-        });
-        device.poll(wgpu::PollType::wait_indefinitely()).map_err(|e| RenderError::Readback(e.to_string()))?;
-        rx.recv()
-            .map_err(|e| RenderError::Readback(e.to_string()))?
-            .map_err(|e| RenderError::Readback(e.to_string()))?;
-        let view = slice.get_mapped_range().map_err(|e| RenderError::Readback(e.to_string()))?;
-        let outputs: Vec<[f32; 4]> = bytemuck::cast_slice(&view).to_vec();
-        drop(view);
-        readback.unmap();
+        let bytes = crate::gpu::map_read(device, &readback)?;
+        let outputs: Vec<[f32; 4]> = bytes
+            .chunks_exact(16)
+            .map(|c| {
+                let f = |i: usize| f32::from_le_bytes([c[i], c[i + 1], c[i + 2], c[i + 3]]);
+                [f(0), f(4), f(8), f(12)]
+            })
+            .collect();
         reports.push(check(f, &data, &outputs));
     }
     Ok(reports)
