@@ -290,3 +290,31 @@ fn window_snapshot() {
     h.mask(egui::Rect::from_min_max(egui::pos2(0.0, 770.0), egui::pos2(1280.0, 800.0)));
     h.snapshot("window-default");
 }
+
+#[test]
+fn dropped_files_open_as_params_or_texture() {
+    let dir = std::env::temp_dir().join(format!("shadelab-drop-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let mut h = harness(Params::default());
+    // A params file.
+    let ron = dir.join("cel.ron");
+    std::fs::write(&ron, presets::source("cel-5").unwrap()).unwrap();
+    h.state_mut().open_dropped(&ron);
+    assert_eq!(h.state().params, presets::load("cel-5").unwrap());
+    // A PNG exported by shadelab: its embedded params.
+    let exported = dir.join("slide.png");
+    let img = image::RgbaImage::from_pixel(4, 4, image::Rgba([26, 26, 26, 255]));
+    shadelab::export::write_png(&exported, &img, Some(&presets::load("rim").unwrap())).unwrap();
+    h.state_mut().open_dropped(&exported);
+    assert_eq!(h.state().params, presets::load("rim").unwrap());
+    // Any other PNG: the texture.
+    let tex = dir.join("tex.png");
+    img.save(&tex).unwrap();
+    h.state_mut().open_dropped(&tex);
+    assert_eq!(h.state().params.texture.source, Some(shadelab::scene::TextureSource::File(tex.clone())));
+    // Something else: an error naming what is accepted, settings kept.
+    let before = h.state().params.clone();
+    h.state_mut().open_dropped(&dir.join("notes.txt"));
+    assert_eq!(h.state().params, before);
+    assert!(h.state().status.as_ref().unwrap().text.contains("drop a params file (.ron)"));
+}
