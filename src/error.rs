@@ -16,10 +16,12 @@ pub enum ParamsError {
     TooLarge { bytes: usize, max: usize },
     #[error("not a valid params file (RON): {0}")]
     Parse(String),
+    // The inner errors are part of the message, not `source`s, so that a chain printer
+    // (anyhow's `{:#}`) does not repeat them.
     #[error("cannot read {0}: {1}")]
-    Io(PathBuf, #[source] std::io::Error),
-    #[error("{path}: {source}")]
-    InFile { path: PathBuf, source: Box<ParamsError> },
+    Io(PathBuf, std::io::Error),
+    #[error("{path}: {error}")]
+    InFile { path: PathBuf, error: Box<ParamsError> },
     #[error("unknown preset '{name}'; available: {available}")]
     UnknownPreset { name: String, available: String },
 }
@@ -28,7 +30,7 @@ impl ParamsError {
     pub(crate) fn in_file(self, path: &std::path::Path) -> Self {
         match self {
             e @ (Self::Io(..) | Self::InFile { .. }) => e,
-            e => Self::InFile { path: path.to_owned(), source: Box::new(e) },
+            e => Self::InFile { path: path.to_owned(), error: Box::new(e) },
         }
     }
 }
@@ -36,7 +38,7 @@ impl ParamsError {
 #[derive(Debug, thiserror::Error)]
 pub enum TextureError {
     #[error("cannot read texture {0}: {1}")]
-    Io(PathBuf, #[source] std::io::Error),
+    Io(PathBuf, std::io::Error),
     #[error("texture {path} is not a readable PNG or JPEG image: {reason}")]
     Decode { path: PathBuf, reason: String },
     #[error("texture {path} is {width}×{height}; allowed sizes are 1 to {max} pixels per side")]
@@ -66,8 +68,8 @@ pub enum RenderError {
 
 #[derive(Debug, thiserror::Error)]
 pub enum ExportError {
-    #[error("cannot write {path}: {source}")]
-    Io { path: PathBuf, source: std::io::Error },
+    #[error("cannot write {path}: {error}")]
+    Io { path: PathBuf, error: std::io::Error },
     #[error("cannot encode PNG {path}: {reason}")]
     Encode { path: PathBuf, reason: String },
 }

@@ -14,9 +14,9 @@ pub const PARAMS_KEYWORD: &str = "shadelab-params";
 
 /// Writes `image` to `path` as PNG, with `params` embedded when given.
 pub fn write_png(path: &Path, image: &RgbaImage, params: Option<&Params>) -> Result<(), ExportError> {
-    let io = |source| ExportError::Io { path: path.to_owned(), source };
+    let io = |error| ExportError::Io { path: path.to_owned(), error };
     let enc = |e: png::EncodingError| match e {
-        png::EncodingError::IoError(source) => ExportError::Io { path: path.to_owned(), source },
+        png::EncodingError::IoError(error) => ExportError::Io { path: path.to_owned(), error },
         e => ExportError::Encode { path: path.to_owned(), reason: e.to_string() },
     };
     let file = std::fs::File::create(path).map_err(io)?;
@@ -36,7 +36,7 @@ pub fn write_png(path: &Path, image: &RgbaImage, params: Option<&Params>) -> Res
 pub fn read_png_params(path: &Path) -> Result<Params, ParamsError> {
     let file = std::fs::File::open(path).map_err(|e| ParamsError::Io(path.to_owned(), e))?;
     let bad =
-        |reason: String| ParamsError::InFile { path: path.to_owned(), source: Box::new(ParamsError::Parse(reason)) };
+        |reason: String| ParamsError::InFile { path: path.to_owned(), error: Box::new(ParamsError::Parse(reason)) };
     let decoder = png::Decoder::new(std::io::BufReader::new(file));
     let reader = decoder.read_info().map_err(|e| bad(format!("not a readable PNG: {e}")))?;
     let chunk = reader.info().utf8_text.iter().find(|c| c.keyword == PARAMS_KEYWORD).ok_or_else(|| {

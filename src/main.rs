@@ -141,7 +141,8 @@ fn run() -> Result<()> {
             } else {
                 gpu::render_headless(&p, w, h)?
             };
-            export::write_png(&out, &image, Some(&p)).with_context(|| format!("writing {}", out.display()))?;
+            // The error names the file already.
+            export::write_png(&out, &image, Some(&p))?;
             println!("{}", out.display());
             Ok(())
         }

@@ -43,7 +43,7 @@ pub fn load(name: &str) -> Result<Params, ParamsError> {
         });
     };
     Params::from_ron(text)
-        .map_err(|e| ParamsError::InFile { path: format!("assets/presets/{name}.ron").into(), source: Box::new(e) })
+        .map_err(|e| ParamsError::InFile { path: format!("assets/presets/{name}.ron").into(), error: Box::new(e) })
 }
 
 /// The first comment line of a preset: which lecture figure it reproduces.

@@ -17,6 +17,8 @@ use viewport::{SharedReport, ViewportCallback, ViewportResources};
 
 /// A frame slower than this while dragging makes the viewport render at reduced resolution.
 pub const SLOW_FRAME_MS: f64 = 30.0;
+/// Sphere segments of the ¼-resolution preview while dragging on a slow GPU.
+pub const PREVIEW_SPHERE_SEGMENTS: u32 = 48;
 /// Window size at start.
 pub const WINDOW_SIZE: [f32; 2] = [1280.0, 800.0];
 
@@ -489,15 +491,16 @@ impl ShadelabApp {
             ui.ctx().request_repaint();
         }
         let size = [px[2].div_ceil(self.scale), px[3].div_ceil(self.scale)];
+        let mut params = self.params.clone();
+        if self.scale >= 4 {
+            // At the lowest preview resolution the rasteriser's triangle setup dominates: a
+            // coarser sphere looks the same at ¼ resolution, and the full one returns on release.
+            params.scene.sphere_segments = params.scene.sphere_segments.min(PREVIEW_SPHERE_SEGMENTS);
+        }
         if self.render_state.is_some() {
             ui.painter().add(egui_wgpu::Callback::new_paint_callback(
                 rect,
-                ViewportCallback {
-                    params: self.params.clone(),
-                    size,
-                    origin_px: [px[0] as f32, px[1] as f32],
-                    scale: self.scale,
-                },
+                ViewportCallback { params, size, origin_px: [px[0] as f32, px[1] as f32], scale: self.scale },
             ));
         } else {
             ui.painter().rect_filled(rect, 0.0, egui::Color32::from_gray(26));
