@@ -10,7 +10,7 @@ use egui_kittest::kittest::Queryable;
 use shadelab::app::ShadelabApp;
 use shadelab::compare::code_stats;
 use shadelab::scene::{AttenuationMode, Encode, SpecularModel, TextureFormat};
-use shadelab::{Params, gpu, presets};
+use shadelab::{Params, presets};
 
 fn harness(params: Params) -> Harness<'static, ShadelabApp> {
     let mut h = Harness::builder()
@@ -159,7 +159,6 @@ fn viewport_shows_exactly_the_pixels_render_writes() {
         println!("{name}: viewport {w}×{hh} vs render: {stats}");
         assert!(stats.max_diff <= 1, "{name}: {stats}");
     }
-    let _ = gpu::MAX_PIXELS;
 }
 
 #[test]
