@@ -23,6 +23,11 @@ override NUM_LIGHTS: u32 = 8u;            // loop bound: the active lights (gene
 // Quality knobs (always specialised, part of every pipeline's key).
 override PER_VERTEX: bool = false;        // Gouraud: light at the vertices, interpolate
 override FAST_POW: bool = false;          // specular pow by the Spherical Gaussian
+// Debug output into a float target, for the render sweep (`gpu::DebugOutput`): 0 the image;
+// 1 the linear colour before the output encode; 2 the raw inputs of the terms before any
+// guard (sum of n.l, sum of the specular cosine, n.v, sum of attenuation), where a NaN that
+// max(x, 0) or safe_pow would turn into 0 is still seen.
+override DEBUG_OUTPUT: u32 = 0u;
 
 override USE_PHONG: bool = SPECULAR_MODEL == 1u || SPECULAR_MODEL == GENERAL;
 override USE_BLINN: bool = SPECULAR_MODEL == 2u || SPECULAR_MODEL == GENERAL;
@@ -89,6 +94,7 @@ struct Lighting {
     surface: vec3f,
     specular: vec3f,
     added: vec3f,
+    raw: vec4f, // DEBUG_OUTPUT 2 only
 }
 
 // The lecture's specular terms, or their cosines through the fast-math pow.
@@ -109,7 +115,10 @@ fn blinn_phong_term(n: vec3f, l: vec3f, v: vec3f, shininess: f32) -> f32 {
 fn light_point(world: vec3f, normal: vec3f) -> Lighting {
     let n = safe_normalize(normal);
     let v = safe_normalize(globals.eye.xyz - world);
-    var out = Lighting(vec3f(0.0), vec3f(0.0), vec3f(0.0));
+    var out = Lighting(vec3f(0.0), vec3f(0.0), vec3f(0.0), vec4f(0.0));
+    if DEBUG_OUTPUT == 2u {
+        out.raw.z = dot(n, v);
+    }
     var lit = true;
     if USE_CEL {
         if flag(FLAG_CEL) {
@@ -153,6 +162,11 @@ fn light_point(world: vec3f, normal: vec3f) -> Lighting {
                 if model == 2u {
                     spec = blinn_phong_term(n, l, v, globals.terms.w);
                 }
+            }
+            if DEBUG_OUTPUT == 2u {
+                out.raw.x += dot(n, l);
+                out.raw.y += select(dot(n, safe_normalize(l + v)), dot(v, reflect(-l, n)), model == 1u);
+                out.raw.w += k;
             }
             out.surface += k * light.color.rgb * surface;
             out.specular += k * light.color.rgb * (globals.terms.y * light.intensity.z * spec);
@@ -214,7 +228,10 @@ fn encode_output(c: vec3f) -> vec3f {
 
 @fragment
 fn fs_main(in: VertexOut) -> @location(0) vec4f {
-    var lighting = Lighting(in.surface_light, in.specular_light, in.added_light);
+    if DEBUG_OUTPUT == 2u {
+        return light_point(in.world, in.normal).raw;
+    }
+    var lighting = Lighting(in.surface_light, in.specular_light, in.added_light, vec4f(0.0));
     if !PER_VERTEX {
         lighting = light_point(in.world, in.normal);
     }
@@ -226,6 +243,9 @@ fn fs_main(in: VertexOut) -> @location(0) vec4f {
         }
     }
     let color = lighting.surface * base + specular + lighting.added;
+    if DEBUG_OUTPUT == 1u {
+        return vec4f(color, 1.0);
+    }
     return vec4f(encode_output(color), 1.0);
 }
 

@@ -363,21 +363,21 @@ pub fn sweep(
         let image = renderer.render_image(&config.params, width, height)?;
         let expected = reference.to_rgba();
         let (mean, max, over1) = code_errors(&image, &expected);
-        let flip = flip_mean(&image, &expected);
+        let flip = flip_mean(&image, &expected)?;
         let frame_ms = median(&all);
         let spread = {
             let lo = round_medians.iter().copied().fold(f64::INFINITY, f64::min);
             let hi = round_medians.iter().copied().fold(f64::NEG_INFINITY, f64::max);
             if frame_ms > 0.0 { (hi - lo) / frame_ms } else { 0.0 }
         };
-        let meets_bar = config.is_default.then(|| {
-            if config.group == "floor" {
-                flip <= FLOOR_FLIP_BAR
-            } else {
-                let s = reference_stats(&image, reference, 2);
-                s.fraction_within_1() >= 0.999 && s.over_2 == 0 && s.excluded_fraction() <= 0.10
+        let meets_bar = match (config.is_default, config.group) {
+            (false, _) => None,
+            (true, "floor") => Some(flip <= FLOOR_FLIP_BAR),
+            (true, _) => {
+                let s = reference_stats(&image, reference, 2)?;
+                Some(s.fraction_within_1() >= 0.999 && s.over_2 == 0 && s.excluded_fraction() <= 0.10)
             }
-        });
+        };
         rows.push(Row {
             config,
             frame_ms,

@@ -2,24 +2,40 @@
 
 use std::path::PathBuf;
 
+/// A number as people write it: `0.5`, `4096`, `1e300`, `-2.5e-7` (never 301 digits).
+pub fn compact(v: f64) -> String {
+    if v == 0.0 || !v.is_finite() || (1e-4..1e7).contains(&v.abs()) { format!("{v}") } else { format!("{v:e}") }
+}
+
 #[derive(Debug, thiserror::Error)]
 pub enum ParamsError {
-    #[error("{field} = {value} is not a finite number")]
+    #[error("{field} = {value} is not a finite number", value = compact(*.value))]
     NotFinite { field: String, value: f64 },
-    #[error("{field} = {value} is out of range: allowed {min} to {max}")]
+    #[error(
+        "{field} = {value} is out of range: allowed {min} to {max}",
+        value = compact(*.value), min = compact(*.min), max = compact(*.max)
+    )]
     OutOfRange { field: String, value: f64, min: f64, max: f64 },
     #[error("{0}")]
     Inconsistent(String),
     #[error("the params file is empty")]
     Empty,
-    #[error("the params text is {bytes} bytes; a params file is at most {max} bytes")]
+    #[error("the params text is {bytes} bytes; params are at most {max} bytes (1 MiB)")]
     TooLarge { bytes: usize, max: usize },
     #[error("not a valid params file (RON): {0}")]
     Parse(String),
-    // The inner errors are part of the message, not `source`s, so that a chain printer
-    // (anyhow's `{:#}`) does not repeat them.
-    #[error("cannot read {0}: {1}")]
-    Io(PathBuf, std::io::Error),
+    #[error(
+        "{path} is a PNG without shadelab params (no '{keyword}' text chunk): only PNGs exported by \
+         shadelab can be loaded as params",
+        path = .path.display(), keyword = crate::export::PARAMS_KEYWORD
+    )]
+    PngWithoutParams { path: PathBuf },
+    #[error("{path} is not a readable PNG: {reason}", path = .path.display())]
+    BadPng { path: PathBuf, reason: String },
+    #[error("the params in {path} use a texture that cannot be loaded: {error}", path = .path.display())]
+    MissingTexture { path: PathBuf, error: crate::files::FileError },
+    #[error(transparent)]
+    File(#[from] crate::files::FileError),
     #[error("{path}: {error}")]
     InFile { path: PathBuf, error: Box<ParamsError> },
     #[error("unknown preset '{name}'; available: {available}")]
@@ -29,7 +45,11 @@ pub enum ParamsError {
 impl ParamsError {
     pub(crate) fn in_file(self, path: &std::path::Path) -> Self {
         match self {
-            e @ (Self::Io(..) | Self::InFile { .. }) => e,
+            e @ (Self::File(..)
+            | Self::InFile { .. }
+            | Self::PngWithoutParams { .. }
+            | Self::BadPng { .. }
+            | Self::MissingTexture { .. }) => e,
             e => Self::InFile { path: path.to_owned(), error: Box::new(e) },
         }
     }
@@ -37,8 +57,8 @@ impl ParamsError {
 
 #[derive(Debug, thiserror::Error)]
 pub enum TextureError {
-    #[error("cannot read texture {0}: {1}")]
-    Io(PathBuf, std::io::Error),
+    #[error(transparent)]
+    File(#[from] crate::files::FileError),
     #[error("texture {path} is not a readable PNG or JPEG image: {reason}")]
     Decode { path: PathBuf, reason: String },
     #[error("texture {path} is {width}×{height}; allowed sizes are 1 to {max} pixels per side")]
@@ -48,10 +68,11 @@ pub enum TextureError {
 #[derive(Debug, thiserror::Error)]
 pub enum RenderError {
     #[error(
-        "no GPU adapter found (tried Vulkan and OpenGL). Install a driver, or the software \
-         rasteriser: `sudo apt-get install mesa-vulkan-drivers` (Debian/Ubuntu)"
+        "no GPU adapter found (tried {tried}{restricted}). Install a driver, or the software \
+         rasteriser: `sudo apt-get install mesa-vulkan-drivers` (Debian/Ubuntu)",
+        restricted = if *.restricted { "; WGPU_BACKEND restricted the search to these" } else { "" }
     )]
-    NoAdapter,
+    NoAdapter { tried: String, restricted: bool },
     #[error("could not open the GPU device: {0}")]
     Device(String),
     #[error("image size {width}×{height} is not allowed: {reason}")]
@@ -63,13 +84,15 @@ pub enum RenderError {
     #[error(transparent)]
     Texture(#[from] TextureError),
     #[error(transparent)]
+    Compare(#[from] crate::compare::CompareError),
+    #[error(transparent)]
     Params(#[from] ParamsError),
 }
 
 #[derive(Debug, thiserror::Error)]
 pub enum ExportError {
-    #[error("cannot write {path}: {error}")]
-    Io { path: PathBuf, error: std::io::Error },
+    #[error(transparent)]
+    File(#[from] crate::files::FileError),
     #[error("cannot encode PNG {path}: {reason}")]
     Encode { path: PathBuf, reason: String },
 }

@@ -1,49 +1,66 @@
 //! PNG output: images with the params that made them embedded as a text chunk, so an
 //! exported slide can be loaded back as a preset.
 
-use std::io::BufWriter;
 use std::path::{Path, PathBuf};
 
 use image::RgbaImage;
 
 use crate::error::{ExportError, ParamsError};
+use crate::files;
 use crate::scene::Params;
 
 /// The iTXt keyword that carries the params (RON) in exported PNGs.
 pub const PARAMS_KEYWORD: &str = "shadelab-params";
 
-/// Writes `image` to `path` as PNG, with `params` embedded when given.
+/// Writes `image` to `path` as PNG, with `params` embedded when given. The file is written
+/// atomically (temporary file, sync, rename): a failure leaves an existing file intact.
 pub fn write_png(path: &Path, image: &RgbaImage, params: Option<&Params>) -> Result<(), ExportError> {
-    let io = |error| ExportError::Io { path: path.to_owned(), error };
-    let enc = |e: png::EncodingError| match e {
-        png::EncodingError::IoError(error) => ExportError::Io { path: path.to_owned(), error },
-        e => ExportError::Encode { path: path.to_owned(), reason: e.to_string() },
-    };
-    let file = std::fs::File::create(path).map_err(io)?;
-    let mut encoder = png::Encoder::new(BufWriter::new(file), image.width(), image.height());
-    encoder.set_color(png::ColorType::Rgba);
-    encoder.set_depth(png::BitDepth::Eight);
-    if let Some(p) = params {
-        encoder.add_itxt_chunk(PARAMS_KEYWORD.to_owned(), p.to_ron()).map_err(enc)?;
+    let mut encode_error = None;
+    let result = files::write_atomic(path, |out| {
+        let to_io = |e: png::EncodingError| match e {
+            png::EncodingError::IoError(e) => e,
+            e => std::io::Error::other(e.to_string()),
+        };
+        let mut encoder = png::Encoder::new(out, image.width(), image.height());
+        encoder.set_color(png::ColorType::Rgba);
+        encoder.set_depth(png::BitDepth::Eight);
+        if let Some(p) = params {
+            encoder.add_itxt_chunk(PARAMS_KEYWORD.to_owned(), p.to_ron()).map_err(to_io)?;
+        }
+        let mut writer = encoder.write_header().map_err(to_io)?;
+        writer.write_image_data(image.as_raw()).map_err(|e| match e {
+            png::EncodingError::IoError(e) => e,
+            e => {
+                encode_error = Some(e.to_string());
+                std::io::Error::other("PNG encoding failed")
+            }
+        })?;
+        writer.finish().map_err(to_io)
+    });
+    match (result, encode_error) {
+        (Err(_), Some(reason)) => Err(ExportError::Encode { path: path.to_owned(), reason }),
+        (r, _) => r.map_err(ExportError::from),
     }
-    let mut writer = encoder.write_header().map_err(enc)?;
-    writer.write_image_data(image.as_raw()).map_err(enc)?;
-    writer.finish().map_err(enc)?;
-    Ok(())
 }
 
-/// Reads the params embedded in a PNG written by [`write_png`].
+/// Reads the params embedded in a PNG written by [`write_png`] (the file through the capped
+/// reader, the text chunk at most 1 MiB); relative texture paths are relative to the PNG.
 pub fn read_png_params(path: &Path) -> Result<Params, ParamsError> {
-    let file = std::fs::File::open(path).map_err(|e| ParamsError::Io(path.to_owned(), e))?;
-    let bad =
-        |reason: String| ParamsError::InFile { path: path.to_owned(), error: Box::new(ParamsError::Parse(reason)) };
-    let decoder = png::Decoder::new(std::io::BufReader::new(file));
-    let reader = decoder.read_info().map_err(|e| bad(format!("not a readable PNG: {e}")))?;
-    let chunk = reader.info().utf8_text.iter().find(|c| c.keyword == PARAMS_KEYWORD).ok_or_else(|| {
-        bad(format!("this PNG has no '{PARAMS_KEYWORD}' text chunk (it was not exported by shadelab)"))
-    })?;
-    let text = chunk.get_text().map_err(|e| bad(e.to_string()))?;
-    Params::from_ron(&text).map_err(|e| e.in_file(path))
+    let bytes = files::read(path, files::Kind::Png)?;
+    let bad = |reason: String| ParamsError::BadPng { path: path.to_owned(), reason };
+    let limits = png::Limits { bytes: files::PARAMS_LIMIT as usize * 4 };
+    let decoder = png::Decoder::new_with_limits(std::io::Cursor::new(bytes.as_slice()), limits);
+    let reader = decoder.read_info().map_err(|e| bad(e.to_string()))?;
+    let chunk = reader
+        .info()
+        .utf8_text
+        .iter()
+        .find(|c| c.keyword == PARAMS_KEYWORD)
+        .ok_or_else(|| ParamsError::PngWithoutParams { path: path.to_owned() })?;
+    let text = chunk.get_text().map_err(|e| bad(format!("its '{PARAMS_KEYWORD}' text chunk: {e}")))?;
+    let mut params = Params::from_ron(&text).map_err(|e| e.in_file(path))?;
+    params.resolve_paths(path)?;
+    Ok(params)
 }
 
 /// Loads params from a `.ron` file or from a PNG exported by shadelab.

@@ -57,6 +57,8 @@ impl GpuContext {
             // Debian's validation layer misreports every shader; keep wgpu's own validation.
             desc.flags = wgpu::InstanceFlags::VALIDATION_INDIRECT_CALL;
             let desc = desc.with_env();
+            let tried = backend_names(desc.backends);
+            let restricted = std::env::var_os("WGPU_BACKEND").is_some();
             let instance = wgpu::Instance::new(desc);
             let adapter = instance
                 .request_adapter(&wgpu::RequestAdapterOptions {
@@ -66,7 +68,7 @@ impl GpuContext {
                     apply_limit_buckets: false,
                 })
                 .await
-                .map_err(|_| RenderError::NoAdapter)?;
+                .map_err(|_| RenderError::NoAdapter { tried, restricted })?;
             let info = adapter.get_info();
             // GPU timestamps for the benchmark, where the adapter has them.
             let required_features = adapter.features() & wgpu::Features::TIMESTAMP_QUERY;
@@ -86,6 +88,26 @@ impl GpuContext {
     /// "llvmpipe (LLVM 15.0.6, 256 bits), Vulkan, software rasteriser".
     pub fn describe(&self) -> String {
         describe_adapter(&self.info)
+    }
+}
+
+/// "Vulkan and OpenGL": the backends a search covers, for the no-adapter message.
+pub fn backend_names(backends: wgpu::Backends) -> String {
+    let names: Vec<&str> = [
+        (wgpu::Backends::VULKAN, "Vulkan"),
+        (wgpu::Backends::GL, "OpenGL"),
+        (wgpu::Backends::METAL, "Metal"),
+        (wgpu::Backends::DX12, "DirectX 12"),
+        (wgpu::Backends::BROWSER_WEBGPU, "WebGPU"),
+    ]
+    .into_iter()
+    .filter(|(b, _)| backends.contains(*b))
+    .map(|(_, n)| n)
+    .collect();
+    match names.as_slice() {
+        [] => "no backend".into(),
+        [one] => (*one).into(),
+        [rest @ .., last] => format!("{} and {last}", rest.join(", ")),
     }
 }
 
@@ -432,6 +454,7 @@ struct PipelineKey {
     format: wgpu::TextureFormat,
     samples: u32,
     flat: bool,
+    debug: DebugOutput,
 }
 
 impl PipelineKey {
@@ -441,8 +464,24 @@ impl PipelineKey {
             fast_pow: self.fast_pow,
             ..Quality::default()
         };
-        self.features.constants(&quality)
+        let mut constants = self.features.constants(&quality);
+        constants.push(("DEBUG_OUTPUT", f64::from(self.debug as u32)));
+        constants
     }
+}
+
+/// What a float render writes (`DEBUG_OUTPUT` in `shaders/render.wgsl`): the render sweep
+/// checks the linear colour and the terms' raw inputs, where an 8-bit target's clamp, the
+/// output encode's `max(x, 0)` or a `safe_pow` guard would hide a NaN.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
+pub enum DebugOutput {
+    /// The image as any render writes it.
+    #[default]
+    Image = 0,
+    /// The linear colour before the output encode, unclamped.
+    Linear = 1,
+    /// Σ n·l, Σ specular cosine (r·v or n·h), n·v and Σ attenuation, before any guard.
+    Terms = 2,
 }
 
 fn create_pipeline(
@@ -529,6 +568,8 @@ pub struct Renderer {
     textures: HashMap<TextureKey, wgpu::TextureView>,
     /// Largest tile side; the device's texture limit unless a test forces a smaller one.
     pub max_tile: u32,
+    /// What the fragment shader writes ([`Renderer::render_float`] sets it for one render).
+    debug_output: DebugOutput,
 }
 
 impl Renderer {
@@ -614,6 +655,7 @@ impl Renderer {
             meshes: HashMap::new(),
             textures: HashMap::new(),
             max_tile: device.limits().max_texture_dimension_2d,
+            debug_output: DebugOutput::Image,
         })
     }
 
@@ -651,6 +693,7 @@ impl Renderer {
             format,
             samples,
             flat: false,
+            debug: self.debug_output,
         };
         let specialised = key(Features::of(params));
         let general = key(Features::general());
@@ -699,6 +742,7 @@ impl Renderer {
             format,
             samples,
             flat: false,
+            debug: self.debug_output,
         };
         self.pipelines.contains_key(&key)
     }
@@ -865,14 +909,23 @@ impl Renderer {
     /// Renders `params` into a float target and returns RGBA per pixel before any clamp, to
     /// prove the shader is finite everywhere (the render sweep's check). Single-sampled:
     /// float formats cannot be multisampled, and MSAA does not change what the shader computes.
-    pub fn render_float(&mut self, params: &Params, width: u32, height: u32) -> Result<Vec<[f32; 4]>, RenderError> {
+    pub fn render_float(
+        &mut self,
+        params: &Params,
+        width: u32,
+        height: u32,
+        output: DebugOutput,
+    ) -> Result<Vec<[f32; 4]>, RenderError> {
         check_size(width, height)?;
         if width > self.max_tile || height > self.max_tile {
             return Err(RenderError::Size { width, height, reason: "float renders are not tiled".into() });
         }
         let target = RenderTarget::new(&self.device, width, height, FLOAT_FORMAT);
         let mut encoder = self.device.create_command_encoder(&Default::default());
-        self.encode(&mut encoder, params, &target, Tile::whole(width, height))?;
+        self.debug_output = output;
+        let encoded = self.encode(&mut encoder, params, &target, Tile::whole(width, height));
+        self.debug_output = DebugOutput::Image;
+        encoded?;
         let readback = Readback::record(&self.device, &mut encoder, &target.color, width, height, 16);
         self.queue.submit([encoder.finish()]);
         let bytes = readback.read_bytes(&self.device)?;

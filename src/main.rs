@@ -48,8 +48,8 @@ enum Command {
         #[arg(long)]
         reference: bool,
         /// With --reference: rays per pixel side (1 = pixel centres; 4 = 4×4 supersampling).
-        #[arg(long, default_value_t = 1, value_parser = clap::value_parser!(u32).range(1..=16))]
-        samples: u32,
+        #[arg(long, requires = "reference", value_parser = clap::value_parser!(u32).range(1..=16))]
+        samples: Option<u32>,
     },
     /// Benchmark run time against error (a Pareto sweep of the quality knobs) and what
     /// specialising the shader buys. Exits non-zero if the default quality is off the
@@ -98,10 +98,64 @@ fn parse_size(s: &str) -> Result<(u32, u32), String> {
 }
 
 fn main() {
+    // A panic is a bug: one line saying what and where to report it, not a backtrace.
+    std::panic::set_hook(Box::new(|info| {
+        let what = info
+            .payload()
+            .downcast_ref::<&str>()
+            .map(|s| (*s).to_owned())
+            .or_else(|| info.payload().downcast_ref::<String>().cloned())
+            .unwrap_or_else(|| "unknown panic".into());
+        let at = info.location().map(|l| format!(" at {}:{}", l.file(), l.line())).unwrap_or_default();
+        eprintln!(
+            "shadelab: internal error{at}: {what}. This is a bug: please report it on the shadelab issue \
+             tracker with the command you ran"
+        );
+    }));
+    ensure_runtime_dir();
+    // Only the tests set this, to see the hook's output.
+    if std::env::var_os("SHADELAB_TEST_PANIC").is_some() {
+        panic!("SHADELAB_TEST_PANIC is set");
+    }
     if let Err(e) = run() {
         eprintln!("shadelab: {e:#}");
         std::process::exit(1);
     }
+}
+
+/// Mesa's Vulkan and EGL loaders print "error: XDG_RUNTIME_DIR is invalid or not set" to
+/// stderr when it is missing (headless machines, CI, ssh): with none set, the binary runs
+/// itself again with a private one (a 0700 folder of this user's under /tmp). Re-running is
+/// the only way to set it without `unsafe` (`set_var` is unsafe in Rust 2024).
+fn ensure_runtime_dir() {
+    use std::os::unix::fs::{DirBuilderExt, MetadataExt, PermissionsExt};
+    use std::os::unix::process::CommandExt;
+    let usable = |p: &std::path::Path| {
+        std::fs::metadata(p).is_ok_and(|m| m.is_dir() && m.uid() == uid() && m.permissions().mode() & 0o077 == 0)
+    };
+    if std::env::var_os("XDG_RUNTIME_DIR").is_some_and(|d| usable(std::path::Path::new(&d)))
+        || std::env::var_os("SHADELAB_RUNTIME_DIR_SET").is_some()
+    {
+        return;
+    }
+    let dir = std::env::temp_dir().join(format!("shadelab-xdg-{}", uid()));
+    let _ = std::fs::DirBuilder::new().mode(0o700).create(&dir);
+    if !usable(&dir) {
+        return;
+    }
+    let Ok(exe) = std::env::current_exe() else { return };
+    // `exec` returns only on failure; then carry on without the variable.
+    let _ = std::process::Command::new(exe)
+        .args(std::env::args_os().skip(1))
+        .env("XDG_RUNTIME_DIR", &dir)
+        .env("SHADELAB_RUNTIME_DIR_SET", "1")
+        .exec();
+}
+
+fn uid() -> u32 {
+    use std::os::unix::fs::MetadataExt;
+    // The owner of our own /proc entry is our uid, without libc's getuid (unsafe to call).
+    std::fs::metadata("/proc/self").map(|m| m.uid()).unwrap_or(u32::MAX)
 }
 
 fn run() -> Result<()> {
@@ -126,15 +180,19 @@ fn run() -> Result<()> {
             Ok(())
         }
         Some(Command::Render { preset, params, size: (w, h), out, reference, samples }) => {
+            // Every check before any work: a bad --out is reported before the render.
+            if out.extension().is_none_or(|e| !e.eq_ignore_ascii_case("png")) {
+                bail!("--out {} must name a .png file", out.display());
+            }
+            shadelab::files::check_output(&out).map_err(|e| anyhow::anyhow!("--out: {e}"))?;
+            gpu::check_size(w, h).map_err(|e| anyhow::anyhow!("--size: {e}"))?;
             let p = match (preset, params) {
                 (Some(name), _) => presets::load(&name)?,
                 (None, Some(path)) => export::load_params_file(&path)?,
                 (None, None) => Params::default(),
             };
-            if out.extension().is_none_or(|e| !e.eq_ignore_ascii_case("png")) {
-                bail!("--out {} must name a .png file", out.display());
-            }
             let image = if reference {
+                let samples = samples.unwrap_or(1);
                 let sampling =
                     if samples == 1 { reference::Sampling::Centre } else { reference::Sampling::Supersampled(samples) };
                 reference::render(&p, w, h, sampling)?.to_rgba()

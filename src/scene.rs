@@ -86,6 +86,7 @@ impl Default for Rim {
 pub struct Cel {
     pub enabled: bool,
     /// The lecture's `num`: how many colours the shading is quantised into.
+    #[serde(deserialize_with = "crate::scene_serde::bands")]
     pub bands: u32,
     pub color: [f64; 3],
 }
@@ -251,8 +252,10 @@ pub enum Object {
 pub struct SceneGeometry {
     pub object: Object,
     /// UV sphere segments around the equator (stacks are half as many).
+    #[serde(deserialize_with = "crate::scene_serde::sphere_segments")]
     pub sphere_segments: u32,
     /// Floor quads per side.
+    #[serde(deserialize_with = "crate::scene_serde::floor_subdivisions")]
     pub floor_subdivisions: u32,
 }
 
@@ -329,6 +332,7 @@ pub enum Filtering {
 #[serde(default, deny_unknown_fields)]
 pub struct Quality {
     /// Samples per pixel: 1 or 4 (WebGPU allows no others).
+    #[serde(deserialize_with = "crate::scene_serde::msaa")]
     pub msaa: u32,
     pub lighting: Lighting,
     pub filtering: Filtering,
@@ -520,14 +524,25 @@ impl Params {
         ron::ser::to_string_pretty(self, config).unwrap_or_else(|e| format!("// {e}"))
     }
 
-    /// Reads and validates a params file.
+    /// Reads and validates a params file (through the capped, regular-file-only reader);
+    /// relative texture paths in it are relative to the file's folder.
     pub fn load(path: &Path) -> Result<Self, ParamsError> {
-        let meta = std::fs::metadata(path).map_err(|e| ParamsError::Io(path.to_owned(), e))?;
-        if meta.len() > MAX_PARAMS_BYTES as u64 {
-            return Err(ParamsError::TooLarge { bytes: meta.len() as usize, max: MAX_PARAMS_BYTES });
+        let text = crate::files::read_text(path, crate::files::Kind::Params)?;
+        let mut params = Self::from_ron(&text).map_err(|e| e.in_file(path))?;
+        params.resolve_paths(path)?;
+        Ok(params)
+    }
+
+    /// Makes a relative texture path relative to the folder of `file` (the params file or
+    /// PNG it came from), and checks that the texture can be opened, naming it if not.
+    pub fn resolve_paths(&mut self, file: &Path) -> Result<(), ParamsError> {
+        let Some(TextureSource::File(texture)) = &mut self.texture.source else { return Ok(()) };
+        if texture.is_relative() {
+            let folder = file.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
+            *texture = folder.join(&*texture);
         }
-        let text = std::fs::read_to_string(path).map_err(|e| ParamsError::Io(path.to_owned(), e))?;
-        Self::from_ron(&text).map_err(|e| e.in_file(path))
+        crate::files::check_readable(texture, crate::files::Kind::Texture)
+            .map_err(|error| ParamsError::MissingTexture { path: file.to_owned(), error })
     }
 
     /// The eye position in world space.

@@ -500,7 +500,16 @@ pub fn check(f: Function, inputs: &[Input], outputs: &[[f32; 4]]) -> Report {
 
 /// Runs every function over `count` inputs on the GPU and checks the results.
 pub fn run(device: &wgpu::Device, queue: &wgpu::Queue, count: usize) -> Result<Vec<Report>, RenderError> {
-    use wgpu::util::DeviceExt;
+    run_chunked(device, queue, count, chunk_len(device))
+}
+
+/// [`run`] with at most `chunk` inputs per dispatch (the tests force small chunks).
+pub fn run_chunked(
+    device: &wgpu::Device,
+    queue: &wgpu::Queue,
+    count: usize,
+    chunk: usize,
+) -> Result<Vec<Report>, RenderError> {
     let source = format!("{}\n{STABILITY_WGSL}", crate::gpu::LECTURE_WGSL);
     let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
         label: Some("stability.wgsl"),
@@ -518,54 +527,76 @@ pub fn run(device: &wgpu::Device, queue: &wgpu::Queue, count: usize) -> Result<V
             compilation_options: wgpu::PipelineCompilationOptions { constants: &constants, ..Default::default() },
             cache: None,
         });
-        let input = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-            label: Some("stability inputs"),
-            contents: bytemuck::cast_slice(&data),
-            usage: wgpu::BufferUsages::STORAGE,
-        });
-        let size = (data.len() * 16) as u64;
-        let output = device.create_buffer(&wgpu::BufferDescriptor {
-            label: Some("stability outputs"),
-            size,
-            usage: wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_SRC,
-            mapped_at_creation: false,
-        });
-        let readback = device.create_buffer(&wgpu::BufferDescriptor {
-            label: Some("stability readback"),
-            size,
-            usage: wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::COPY_DST,
-            mapped_at_creation: false,
-        });
-        let bind = device.create_bind_group(&wgpu::BindGroupDescriptor {
-            label: None,
-            layout: &pipeline.get_bind_group_layout(0),
-            entries: &[
-                wgpu::BindGroupEntry { binding: 0, resource: input.as_entire_binding() },
-                wgpu::BindGroupEntry { binding: 1, resource: output.as_entire_binding() },
-            ],
-        });
-        let mut encoder = device.create_command_encoder(&Default::default());
-        {
-            let mut pass = encoder.begin_compute_pass(&Default::default());
-            pass.set_pipeline(&pipeline);
-            pass.set_bind_group(0, &bind, &[]);
-            // At most 65535 workgroups of 64 per dispatch: 4 194 240 inputs.
-            let groups = data.len().div_ceil(64).min(65535) as u32;
-            pass.dispatch_workgroups(groups, 1, 1);
+        let mut outputs: Vec<[f32; 4]> = Vec::with_capacity(data.len());
+        for part in data.chunks(chunk.clamp(1, chunk_len(device))) {
+            outputs.extend(dispatch(device, queue, &pipeline, part)?);
         }
-        encoder.copy_buffer_to_buffer(&output, 0, &readback, 0, size);
-        queue.submit([encoder.finish()]);
-        let bytes = crate::gpu::map_read(device, &readback)?;
-        let outputs: Vec<[f32; 4]> = bytes
-            .chunks_exact(16)
-            .map(|c| {
-                let f = |i: usize| f32::from_le_bytes([c[i], c[i + 1], c[i + 2], c[i + 3]]);
-                [f(0), f(4), f(8), f(12)]
-            })
-            .collect();
         reports.push(check(f, &data, &outputs));
     }
     Ok(reports)
+}
+
+/// Inputs per dispatch: within the device's storage-binding and buffer sizes and its
+/// workgroup count, so every `--inputs` the CLI accepts runs (in several dispatches).
+pub fn chunk_len(device: &wgpu::Device) -> usize {
+    let limits = device.limits();
+    let input_size = std::mem::size_of::<Input>() as u64;
+    let by_binding = u64::from(limits.max_storage_buffer_binding_size).min(limits.max_buffer_size) / input_size;
+    let by_groups = u64::from(limits.max_compute_workgroups_per_dimension) * 64;
+    by_binding.min(by_groups).max(64) as usize
+}
+
+/// Runs `pipeline` over one chunk of inputs and reads the outputs back.
+fn dispatch(
+    device: &wgpu::Device,
+    queue: &wgpu::Queue,
+    pipeline: &wgpu::ComputePipeline,
+    data: &[Input],
+) -> Result<Vec<[f32; 4]>, RenderError> {
+    use wgpu::util::DeviceExt;
+    let input = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+        label: Some("stability inputs"),
+        contents: bytemuck::cast_slice(data),
+        usage: wgpu::BufferUsages::STORAGE,
+    });
+    let size = (data.len() * 16) as u64;
+    let output = device.create_buffer(&wgpu::BufferDescriptor {
+        label: Some("stability outputs"),
+        size,
+        usage: wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_SRC,
+        mapped_at_creation: false,
+    });
+    let readback = device.create_buffer(&wgpu::BufferDescriptor {
+        label: Some("stability readback"),
+        size,
+        usage: wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::COPY_DST,
+        mapped_at_creation: false,
+    });
+    let bind = device.create_bind_group(&wgpu::BindGroupDescriptor {
+        label: None,
+        layout: &pipeline.get_bind_group_layout(0),
+        entries: &[
+            wgpu::BindGroupEntry { binding: 0, resource: input.as_entire_binding() },
+            wgpu::BindGroupEntry { binding: 1, resource: output.as_entire_binding() },
+        ],
+    });
+    let mut encoder = device.create_command_encoder(&Default::default());
+    {
+        let mut pass = encoder.begin_compute_pass(&Default::default());
+        pass.set_pipeline(pipeline);
+        pass.set_bind_group(0, &bind, &[]);
+        pass.dispatch_workgroups(data.len().div_ceil(64) as u32, 1, 1);
+    }
+    encoder.copy_buffer_to_buffer(&output, 0, &readback, 0, size);
+    queue.submit([encoder.finish()]);
+    let bytes = crate::gpu::map_read(device, &readback)?;
+    Ok(bytes
+        .chunks_exact(16)
+        .map(|c| {
+            let f = |i: usize| f32::from_le_bytes([c[i], c[i + 1], c[i + 2], c[i + 3]]);
+            [f(0), f(4), f(8), f(12)]
+        })
+        .collect())
 }
 
 /// The per-function table (Markdown).

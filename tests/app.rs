@@ -147,7 +147,7 @@ fn viewport_shows_exactly_the_pixels_render_writes() {
         let [x, y, w, hh] = h.state().viewport_px.expect("viewport");
         let shown = image::imageops::crop_imm(&window, x, y, w, hh).to_image();
         let rendered = renderer.render_image(&params, w, hh).unwrap();
-        let stats = code_stats(&shown, &rendered, None);
+        let stats = code_stats(&shown, &rendered, None).expect("comparable images");
         if stats.max_diff > 1 {
             shadelab::compare::write_failure_images(
                 &common::output_dir(),
@@ -209,7 +209,7 @@ fn the_specialised_shader_is_swapped_in_without_changing_a_pixel() {
     assert!(h.state().viewport_specialised(), "still on the general shader");
     let [x, y, w, hh] = h.state().viewport_px.unwrap();
     let crop = |img: &image::RgbaImage| image::imageops::crop_imm(img, x, y, w, hh).to_image();
-    let stats = code_stats(&crop(&first), &crop(&settled), None);
+    let stats = code_stats(&crop(&first), &crop(&settled), None).expect("comparable images");
     assert!(stats.max_diff <= 1, "general and specialised differ: {stats}");
 }
 

@@ -38,7 +38,7 @@ fn strict(renderer: &mut Renderer, name: &str, gpu_params: &Params, ref_params: 
     let gpu = renderer.render_image(gpu_params, W, H).unwrap_or_else(|e| panic!("{name}: {e}"));
     let reference = reference::render(ref_params, W, H, Sampling::Centre).unwrap_or_else(|e| panic!("{name}: {e}"));
     let expected = reference.to_rgba();
-    let stats = reference_stats(&gpu, &reference, BAND);
+    let stats = reference_stats(&gpu, &reference, BAND).expect("comparable images");
     let ok =
         stats.fraction_within_1() >= MIN_WITHIN_1 && stats.over_2 == 0 && stats.excluded_fraction() <= MAX_EXCLUDED;
     if !ok {
@@ -105,7 +105,7 @@ fn flip_against_supersampled(
     let gpu = renderer.render_image(gpu_params, W, H).expect("gpu");
     let expected =
         reference::render(ref_params, W, H, Sampling::Supersampled(SUPERSAMPLES)).expect("reference").to_rgba();
-    (flip_mean(&gpu, &expected), gpu, expected)
+    (flip_mean(&gpu, &expected).expect("comparable images"), gpu, expected)
 }
 
 /// A renderer whose shaders carry a planted bug.

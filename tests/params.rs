@@ -61,8 +61,8 @@ fn a_partial_file_fills_in_defaults() {
 
 #[test]
 fn load_names_the_file() {
-    let dir = std::env::temp_dir().join(format!("shadelab-params-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).expect("tmp");
+    let guard = tempfile::tempdir().expect("tmp");
+    let dir = guard.path();
     let path = dir.join("bad.ron");
     std::fs::write(&path, "(ambient: -1.0)").expect("write");
     let e = Params::load(&path).err().map(|e| e.to_string()).unwrap_or_default();

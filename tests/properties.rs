@@ -137,13 +137,11 @@ proptest! {
     /// Fuzz: mutated PNGs (exported with params) never panic the metadata loader.
     #[test]
     fn fuzz_png_params_loader(edits in proptest::collection::vec((any::<usize>(), any::<u8>()), 0..6), truncate in any::<u16>()) {
-        let dir = std::env::temp_dir().join(format!("shadelab-fuzz-{}", std::process::id()));
-        std::fs::create_dir_all(&dir).unwrap();
+        let guard = tempfile::tempdir().unwrap();
+        let dir = guard.path();
         let path = dir.join("seed.png");
-        if !path.exists() {
-            let img = image::RgbaImage::from_pixel(4, 3, image::Rgba([26, 26, 26, 255]));
-            export::write_png(&path, &img, Some(&Params::default())).unwrap();
-        }
+        let img = image::RgbaImage::from_pixel(4, 3, image::Rgba([26, 26, 26, 255]));
+        export::write_png(&path, &img, Some(&Params::default())).unwrap();
         let mut bytes = std::fs::read(&path).unwrap();
         for (at, b) in edits {
             let i = at % bytes.len();
@@ -152,7 +150,7 @@ proptest! {
         if truncate % 3 == 0 {
             bytes.truncate(usize::from(truncate) % bytes.len());
         }
-        let case = dir.join(format!("case-{}.png", std::thread::current().name().unwrap_or("t").len()));
+        let case = dir.join("case.png");
         std::fs::write(&case, &bytes).unwrap();
         if let Ok(p) = export::read_png_params(&case) {
             prop_assert!(p.validate().is_ok());

@@ -6,13 +6,13 @@ mod common;
 
 use std::path::{Path, PathBuf};
 
+use shadelab::gpu::{DebugOutput, Renderer};
 use shadelab::scene::*;
 use shadelab::{Params, export, presets, texture};
 
-fn tmp() -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("shadelab-robust-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
+/// A temporary folder, removed when the test ends (keep the guard alive).
+fn tmp() -> tempfile::TempDir {
+    tempfile::tempdir().unwrap()
 }
 
 /// Every numeric parameter at its minimum and maximum, one at a time, plus combinations.
@@ -111,6 +111,18 @@ fn extremes(base: &Params) -> Vec<(String, Params)> {
     out
 }
 
+/// Non-finite pixels of `p` in each float output: the image, the linear colour before the
+/// encode, and the terms' raw inputs before any guard.
+fn non_finite(r: &mut Renderer, p: &Params) -> Vec<(DebugOutput, usize)> {
+    [DebugOutput::Image, DebugOutput::Linear, DebugOutput::Terms]
+        .into_iter()
+        .map(|output| {
+            let pixels = r.render_float(p, 48, 36, output).unwrap_or_else(|e| panic!("{output:?}: {e}"));
+            (output, pixels.iter().filter(|px| px.iter().any(|c| !c.is_finite())).count())
+        })
+        .collect()
+}
+
 #[test]
 fn render_sweep_is_finite_before_the_clamp() {
     let ctx = common::gpu();
@@ -119,14 +131,32 @@ fn render_sweep_is_finite_before_the_clamp() {
     for base in [Params::default(), presets::load("gamma-on-quadratic").unwrap(), presets::load("spheres-rim").unwrap()]
     {
         for (name, p) in extremes(&base) {
-            let pixels = r.render_float(&p, 48, 36).unwrap_or_else(|e| panic!("{name}: {e}"));
-            let bad = pixels.iter().filter(|px| px.iter().any(|c| !c.is_finite())).count();
-            assert_eq!(bad, 0, "{name} ({:?}): {bad} non-finite pixels", p.scene.object);
+            for (output, bad) in non_finite(&mut r, &p) {
+                assert_eq!(bad, 0, "{name} ({:?}, {output:?}): {bad} non-finite pixels", p.scene.object);
+            }
             count += 1;
         }
     }
-    println!("{count} extreme parameter sets rendered, all finite");
+    println!("{count} extreme parameter sets rendered, all finite in the image, the linear colour and the raw terms");
     assert!(count > 90);
+}
+
+#[test]
+fn the_sweep_sees_a_nan_that_the_guards_hide() {
+    // Planted: l becomes NaN wherever the light is behind the surface. There max(n.l, 0),
+    // safe_pow and the encode's max(x, 0) turn it into 0, so the image alone looks fine.
+    let source = shadelab::gpu::render_shader_source();
+    let planted = source.replace(
+        "let l = safe_normalize(to_light);",
+        "let l = safe_normalize(to_light) * sqrt(sign(dot(normal, to_light)));",
+    );
+    assert_ne!(planted, source, "the planted line must exist");
+    let ctx = common::gpu();
+    let mut r = Renderer::with_shader_source(&ctx.device, &ctx.queue, &planted).unwrap();
+    let counts = non_finite(&mut r, &Params::default());
+    println!("planted NaN, non-finite pixels per output: {counts:?}");
+    let terms = counts.iter().find(|(o, _)| *o == DebugOutput::Terms).map_or(0, |(_, n)| *n);
+    assert!(terms > 100, "the raw-terms output must show the planted NaN: {counts:?}");
 }
 
 fn png(path: &Path, img: image::DynamicImage) {
@@ -135,7 +165,8 @@ fn png(path: &Path, img: image::DynamicImage) {
 
 #[test]
 fn bad_textures_get_a_clear_message_and_the_renderer_keeps_working() {
-    let dir = tmp();
+    let guard = tmp();
+    let dir = guard.path();
     let good = dir.join("good.png");
     png(&good, image::DynamicImage::ImageRgb8(image::RgbImage::from_pixel(64, 64, image::Rgb([200, 100, 50]))));
     let bytes = std::fs::read(&good).unwrap();
@@ -184,7 +215,8 @@ fn bad_textures_get_a_clear_message_and_the_renderer_keeps_working() {
 
 #[test]
 fn unusual_but_valid_textures_are_converted_on_load() {
-    let dir = tmp();
+    let guard = tmp();
+    let dir = guard.path();
     let cases: Vec<(&str, image::DynamicImage)> = vec![
         ("1x1.png", image::DynamicImage::ImageRgb8(image::RgbImage::from_pixel(1, 1, image::Rgb([10, 200, 30])))),
         ("grey.png", image::DynamicImage::ImageLuma8(image::GrayImage::from_pixel(8, 8, image::Luma([128])))),
@@ -221,14 +253,17 @@ fn unusual_but_valid_textures_are_converted_on_load() {
 
 #[test]
 fn exports_that_cannot_be_written_say_why() {
-    let dir = tmp();
+    let guard = tmp();
+    let dir = guard.path();
     let img = image::RgbaImage::from_pixel(4, 4, image::Rgba([26, 26, 26, 255]));
     let file = dir.join("a-file.txt");
     std::fs::write(&file, "x").unwrap();
     for (path, expect) in [
-        (PathBuf::from("/nonexistent-folder/out.png"), "No such file or directory"),
-        (file.join("out.png"), "Not a directory"),
-        (PathBuf::from("/dev/full"), "No space left on device"),
+        (PathBuf::from("/nonexistent-folder/out.png"), "the folder /nonexistent-folder does not exist"),
+        (file.join("out.png"), "is a file, not a folder"),
+        (dir.to_path_buf(), "it is a folder"),
+        // Never written through: the atomic writer replaces only regular files.
+        (PathBuf::from("/dev/full"), "it is a character device"),
     ] {
         let e =
             export::write_png(&path, &img, Some(&Params::default())).err().map(|e| e.to_string()).unwrap_or_default();
@@ -238,4 +273,66 @@ fn exports_that_cannot_be_written_say_why() {
     let first = dir.join("slide.png");
     export::write_png(&first, &img, None).unwrap();
     assert_eq!(export::unused_path(&first), dir.join("slide-2.png"));
+}
+
+#[test]
+fn a_write_that_fails_midway_keeps_the_old_file_and_leaves_nothing() {
+    let guard = tmp();
+    let dir = guard.path();
+    let target = dir.join("slide.png");
+    std::fs::write(&target, b"the old slide").unwrap();
+    // Half the bytes, then an error (a full disk, a crashed encoder).
+    let e = shadelab::files::write_atomic(&target, |w| {
+        w.write_all(&[7u8; 10_000])?;
+        Err(std::io::Error::other("planted failure"))
+    })
+    .unwrap_err();
+    assert!(e.to_string().contains("planted failure") && e.to_string().contains("slide.png"), "{e}");
+    assert_eq!(std::fs::read(&target).unwrap(), b"the old slide");
+    let left: Vec<_> = std::fs::read_dir(dir).unwrap().map(|e| e.unwrap().file_name()).collect();
+    assert_eq!(left, vec![std::ffi::OsString::from("slide.png")], "no temporary file is left");
+    // A successful write replaces it whole, with nothing else left.
+    shadelab::files::write_bytes(&target, b"new").unwrap();
+    assert_eq!(std::fs::read(&target).unwrap(), b"new");
+    assert_eq!(std::fs::read_dir(dir).unwrap().count(), 1);
+}
+
+#[test]
+fn a_full_disk_keeps_the_old_png() {
+    // A 64 KiB tmpfs that the new image cannot fit in; where mounting is not allowed (no
+    // root, a container without CAP_SYS_ADMIN), say so rather than pass silently.
+    let guard = tmp();
+    let mnt = guard.path().join("full");
+    std::fs::create_dir(&mnt).unwrap();
+    let mounted = std::process::Command::new("mount")
+        .args(["-t", "tmpfs", "-o", "size=64k", "tmpfs"])
+        .arg(&mnt)
+        .stderr(std::process::Stdio::null())
+        .status()
+        .is_ok_and(|s| s.success());
+    if !mounted {
+        println!("skipped: cannot mount tmpfs");
+        return;
+    }
+    struct Unmount<'a>(&'a Path);
+    impl Drop for Unmount<'_> {
+        fn drop(&mut self) {
+            let _ = std::process::Command::new("umount").arg(self.0).status();
+        }
+    }
+    let _unmount = Unmount(&mnt);
+    let target = mnt.join("render.png");
+    let small = image::RgbaImage::from_pixel(8, 8, image::Rgba([26, 26, 26, 255]));
+    export::write_png(&target, &small, None).unwrap();
+    let old = std::fs::read(&target).unwrap();
+    // Noise does not compress: far more than 64 KiB of PNG.
+    let mut state = 1u32;
+    let noisy = image::RgbaImage::from_fn(256, 256, |_, _| {
+        state = state.wrapping_mul(1_664_525).wrapping_add(1_013_904_223);
+        image::Rgba(state.to_le_bytes())
+    });
+    let e = export::write_png(&target, &noisy, Some(&Params::default())).unwrap_err();
+    assert!(e.to_string().contains("No space left on device"), "{e}");
+    assert_eq!(std::fs::read(&target).unwrap(), old, "the old file is intact");
+    assert_eq!(std::fs::read_dir(&mnt).unwrap().count(), 1, "no partial file is left");
 }

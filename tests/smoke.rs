@@ -116,7 +116,7 @@ fn real_window_starts_shows_the_default_scene_and_idles() {
     let [x, y, w, h] = rect;
     let shown = image::imageops::crop_imm(&screenshot, x, y, w, h).to_image();
     let rendered = shadelab::gpu::render_headless(&shadelab::Params::default(), w, h).unwrap();
-    let stats = shadelab::compare::code_stats(&shown, &rendered, None);
+    let stats = shadelab::compare::code_stats(&shown, &rendered, None).expect("comparable images");
     println!("window viewport vs headless render: {stats}");
     if stats.max_diff > 1 {
         shadelab::compare::write_failure_images(&common::output_dir(), "smoke-viewport", &shown, &rendered);

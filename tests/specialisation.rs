@@ -172,7 +172,7 @@ fn general_and_specialised_shaders_draw_the_same_image() {
         let p = presets::load(name).unwrap();
         let a = specialised.render_image(&p, 160, 120).unwrap();
         let b = general.render_image(&p, 160, 120).unwrap();
-        let stats = shadelab::compare::code_stats(&a, &b, None);
+        let stats = shadelab::compare::code_stats(&a, &b, None).expect("comparable images");
         assert!(stats.max_diff <= 1, "{name}: {stats}");
     }
 }
@@ -197,7 +197,7 @@ fn quality_variants_render_and_stay_close() {
             q.scene.floor_subdivisions = 64;
         }
         let img = r.render_image(&q, 160, 120).unwrap();
-        let stats = shadelab::compare::code_stats(&img, &base, None);
+        let stats = shadelab::compare::code_stats(&img, &base, None).expect("comparable images");
         println!("{quality:?}: {stats}");
         // Each differs somewhere, but stays the same picture.
         assert!(stats.max_diff > 0, "{quality:?} changed nothing");

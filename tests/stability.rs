@@ -39,3 +39,20 @@ fn the_harness_catches_a_wrong_result() {
     let r = stability::check(f, &inputs, &outputs);
     assert_eq!((r.failures, r.non_finite), (1, 1));
 }
+
+#[test]
+fn inputs_beyond_one_binding_run_in_chunks_with_the_same_results() {
+    // Chunked dispatches (as for `--inputs` past the device's storage-binding limit) give
+    // exactly the results of one dispatch.
+    let ctx = common::gpu();
+    let whole = stability::run_chunked(&ctx.device, &ctx.queue, 5000, usize::MAX).unwrap();
+    let parts = stability::run_chunked(&ctx.device, &ctx.queue, 5000, 777).unwrap();
+    for (a, b) in whole.iter().zip(&parts) {
+        assert_eq!(a.inputs, 5000);
+        assert_eq!((a.failures, a.non_finite, a.max_abs, a.max_rel), (b.failures, b.non_finite, b.max_abs, b.max_rel));
+    }
+    // The CLI's largest count fits the device only in several dispatches on lavapipe.
+    let per = stability::chunk_len(&ctx.device);
+    println!("inputs per dispatch on this device: {per}");
+    assert!(per >= 64);
+}

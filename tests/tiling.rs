@@ -17,7 +17,7 @@ fn tiled_render_equals_untiled() {
         renderer.max_tile = 64;
         let tiled = renderer.render_image(&p, 333, 250).expect("tiled");
         renderer.max_tile = u32::MAX;
-        let stats = code_stats(&tiled, &whole, None);
+        let stats = code_stats(&tiled, &whole, None).expect("comparable images");
         let differing = tiled.pixels().zip(whole.pixels()).filter(|(a, b)| a != b).count();
         println!("{name}: tiled vs untiled: {differing} pixels differ; {stats}");
         // Tiles interpolate from other vertex positions in clip space, so a value that lies

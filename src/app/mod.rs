@@ -3,6 +3,7 @@
 
 pub mod controls;
 pub mod plots;
+pub mod settings;
 pub mod viewport;
 
 use std::path::{Path, PathBuf};
@@ -13,6 +14,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::scene::{AttenuationMode, Decode, Encode, SpecularModel, TargetFormat, TextureFormat, TextureSource};
 use crate::{Params, export, gpu, presets};
+use settings::Saved;
 use viewport::{SharedReport, ViewportCallback, ViewportResources};
 
 /// A frame slower than this while dragging makes the viewport render at reduced resolution.
@@ -45,29 +47,6 @@ pub struct ExportSettings {
 impl Default for ExportSettings {
     fn default() -> Self {
         Self { size: ExportSize::FullHd, custom: [2560, 1440], folder: ".".into(), name: "shadelab".into() }
-    }
-}
-
-/// What comes back on the next start (eframe persistence).
-#[derive(Debug, Clone, Serialize, Deserialize)]
-#[serde(default)]
-struct Saved {
-    params: Params,
-    preset: Option<String>,
-    ui_scale: f32,
-    export: ExportSettings,
-    gamma_on_encode: Encode,
-}
-
-impl Default for Saved {
-    fn default() -> Self {
-        Self {
-            params: Params::default(),
-            preset: Some("default".into()),
-            ui_scale: 1.0,
-            export: ExportSettings::default(),
-            gamma_on_encode: Encode::Pow,
-        }
     }
 }
 
@@ -106,24 +85,25 @@ pub struct ShadelabApp {
     /// `SHADELAB_STATUS_FILE`: where the smoke test reads the viewport's place and renders.
     status_file: Option<(PathBuf, String)>,
     frames: u64,
+    /// Whether the settings are saved at exit (the real window; tests leave them alone).
+    persist: bool,
+    /// The settings as last saved, and when: saved again every 30 s while they change.
+    last_saved: Option<(Saved, std::time::Instant)>,
 }
 
 impl ShadelabApp {
     /// The app as eframe creates it: last run's settings, the viewport's GPU resources.
     pub fn new(cc: &eframe::CreationContext<'_>) -> Self {
         let mut status = None;
-        let saved = match cc.storage.and_then(|s| eframe::get_value::<Saved>(s, eframe::APP_KEY)) {
-            Some(saved) => match saved.params.validate() {
-                Ok(()) => saved,
-                Err(e) => {
-                    status = Some(Status {
-                        text: format!("last session's settings were invalid ({e}); using the default scene"),
-                        error: true,
-                    });
-                    Saved::default()
-                }
-            },
-            None => Saved::default(),
+        let saved = match settings::load() {
+            Ok(saved) => saved.unwrap_or_default(),
+            Err(e) => {
+                status = Some(Status {
+                    text: format!("last session's settings were not loaded ({e}); using the default scene"),
+                    error: true,
+                });
+                Saved::default()
+            }
         };
         let mut app = Self::with_params(cc, saved.params);
         app.preset = saved.preset;
@@ -134,7 +114,36 @@ impl ShadelabApp {
             app.status = status;
         }
         cc.egui_ctx.set_zoom_factor(app.ui_scale);
+        app.persist = true;
+        app.last_saved = Some((app.saved(), std::time::Instant::now()));
         app
+    }
+
+    /// The settings to keep for the next start.
+    fn saved(&self) -> Saved {
+        Saved {
+            params: self.params.clone(),
+            preset: self.preset.clone(),
+            ui_scale: self.ui_scale,
+            export: self.export.clone(),
+            gamma_on_encode: self.gamma_on_encode,
+        }
+    }
+
+    /// Saves changed settings at most every 30 s, so a crash loses little; only on frames
+    /// that happen anyway (an idle window never wakes up for it).
+    fn autosave(&mut self) {
+        if !self.persist || self.last_saved.as_ref().is_some_and(|(_, t)| t.elapsed().as_secs() < 30) {
+            return;
+        }
+        let saved = self.saved();
+        if self.last_saved.as_ref().is_some_and(|(s, _)| *s == saved) {
+            return;
+        }
+        if let Err(e) = settings::save(&saved) {
+            self.error(format!("settings not saved: {e}"));
+        }
+        self.last_saved = Some((saved, std::time::Instant::now()));
     }
 
     /// The app with the given settings and no persistence (tests).
@@ -174,6 +183,8 @@ impl ShadelabApp {
             reveal_panels: false,
             status_file: std::env::var_os("SHADELAB_STATUS_FILE").map(|p| (PathBuf::from(p), String::new())),
             frames: 0,
+            persist: false,
+            last_saved: None,
         }
     }
 
@@ -238,9 +249,9 @@ impl ShadelabApp {
         let path = if path.extension().is_none() { path.with_extension("ron") } else { path.to_owned() };
         let path = export::unused_path(&path);
         let text = format!("// Saved by shadelab.\n{}\n", self.params.to_ron());
-        match std::fs::write(&path, text) {
+        match crate::files::write_bytes(&path, text.as_bytes()) {
             Ok(()) => self.info(format!("saved {}", path.display())),
-            Err(e) => self.error(format!("could not save {}: {e}", path.display())),
+            Err(e) => self.error(format!("not saved: {e}")),
         }
     }
 
@@ -248,7 +259,9 @@ impl ShadelabApp {
     pub fn load_texture_file(&mut self, path: &Path) {
         match crate::texture::load_file(path) {
             Ok(img) => {
-                self.params.texture.source = Some(TextureSource::File(path.to_owned()));
+                // Absolute, so a params file saved elsewhere still finds it.
+                let path = std::path::absolute(path).unwrap_or_else(|_| path.to_owned());
+                self.params.texture.source = Some(TextureSource::File(path.clone()));
                 self.info(format!(
                     "texture {} ({}×{}, converted to 8-bit RGBA; treated as {})",
                     path.display(),
@@ -675,7 +688,7 @@ impl ShadelabApp {
         };
         if let Some((path, last)) = &mut self.status_file
             && *last != text
-            && std::fs::write(path.as_path(), &text).is_ok()
+            && crate::files::write_bytes(path.as_path(), text.as_bytes()).is_ok()
         {
             *last = text;
         }
@@ -809,6 +822,7 @@ impl eframe::App for ShadelabApp {
         self.keys_window(&ctx);
         self.export_window_ui(&ctx);
         self.write_status_file();
+        self.autosave();
         if self.scale > 1 || self.compiling() {
             // Come back for the full-resolution render once the drag has stopped, or to swap
             // in the specialised shader once its worker thread is done.
@@ -816,15 +830,13 @@ impl eframe::App for ShadelabApp {
         }
     }
 
-    fn save(&mut self, storage: &mut dyn eframe::Storage) {
-        let saved = Saved {
-            params: self.params.clone(),
-            preset: self.preset.clone(),
-            ui_scale: self.ui_scale,
-            export: self.export.clone(),
-            gamma_on_encode: self.gamma_on_encode,
-        };
-        eframe::set_value(storage, eframe::APP_KEY, &saved);
+    fn on_exit(&mut self) {
+        if self.persist {
+            // Nothing else can be told at exit: the message goes to the terminal.
+            if let Err(e) = settings::save(&self.saved()) {
+                eprintln!("shadelab: the settings were not saved: {e}");
+            }
+        }
     }
 }
 
