@@ -541,7 +541,7 @@ pub fn run_chunked(
 pub fn chunk_len(device: &wgpu::Device) -> usize {
     let limits = device.limits();
     let input_size = std::mem::size_of::<Input>() as u64;
-    let by_binding = u64::from(limits.max_storage_buffer_binding_size).min(limits.max_buffer_size) / input_size;
+    let by_binding = limits.max_storage_buffer_binding_size.min(limits.max_buffer_size) / input_size;
     let by_groups = u64::from(limits.max_compute_workgroups_per_dimension) * 64;
     by_binding.min(by_groups).max(64) as usize
 }

@@ -325,3 +325,14 @@ fn a_panic_is_one_line_saying_where_to_report_it() {
     assert_eq!(e.trim().lines().count(), 1, "{e}");
     assert!(e.contains("internal error") && e.contains("report it") && !e.contains("backtrace"), "{e}");
 }
+
+#[test]
+fn stability_runs_its_largest_input_count() {
+    // 4 194 240 inputs of 64 bytes exceed lavapipe's 128 MiB storage binding: chunked.
+    let r = run_with(&["stability", "--inputs", "4194240"], &[], Duration::from_secs(400));
+    assert!(r.status.success(), "{}", stderr(&r));
+    let table = String::from_utf8_lossy(&r.stdout);
+    assert!(table.contains("| `linear_to_srgb` | 4194240 | 0 | 0 |"), "{table}");
+    let r = run_with(&["stability", "--inputs", "4194241"], &[], QUICK);
+    assert!(!r.status.success() && stderr(&r).contains("4194241"), "{}", stderr(&r));
+}
