@@ -15,7 +15,6 @@ pub mod mesh;
 pub mod presets;
 pub mod reference;
 pub mod scene;
-mod scene_serde;
 pub mod shading;
 pub mod stability;
 pub mod texture;

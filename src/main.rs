@@ -201,6 +201,9 @@ fn run() -> Result<()> {
             };
             // The error names the file already.
             export::write_png(&out, &image, Some(&p))?;
+            for w in p.warnings() {
+                eprintln!("shadelab: warning: {w}");
+            }
             println!("{}", out.display());
             Ok(())
         }

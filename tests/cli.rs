@@ -336,3 +336,12 @@ fn stability_runs_its_largest_input_count() {
     let r = run_with(&["stability", "--inputs", "4194241"], &[], QUICK);
     assert!(!r.status.success() && stderr(&r).contains("4194241"), "{}", stderr(&r));
 }
+
+#[test]
+fn render_names_the_lectures_mistakes_as_warnings() {
+    let dir = tmpdir();
+    let out = dir.path().join("off.png");
+    let r = run_with(&["render", "--preset", "srgb-texture-off", "--size", "16x12", "--out", text(&out)], &[], QUICK);
+    assert!(r.status.success(), "{}", stderr(&r));
+    assert!(stderr(&r).contains("warning: sRGB texture never decoded"), "{}", stderr(&r));
+}

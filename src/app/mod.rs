@@ -12,7 +12,7 @@ use std::sync::{Arc, Mutex};
 use egui::{Key, Modifiers};
 use serde::{Deserialize, Serialize};
 
-use crate::scene::{AttenuationMode, Decode, Encode, SpecularModel, TargetFormat, TextureFormat, TextureSource};
+use crate::scene::{AttenuationMode, Encode, SpecularModel, TextureFormat, TextureSource};
 use crate::{Params, export, gpu, presets};
 use settings::Saved;
 use viewport::{SharedReport, ViewportCallback, ViewportResources};
@@ -322,28 +322,9 @@ impl ShadelabApp {
         };
     }
 
-    /// Warnings about conversions applied twice or never.
+    /// Warnings about conversions applied twice or never ([`Params::warnings`]).
     pub fn warnings(&self) -> Vec<&'static str> {
-        let p = &self.params;
-        let mut w = Vec::new();
-        if p.output.encode != Encode::None && p.output.target == TargetFormat::Srgb {
-            w.push("gamma applied twice (shader encode and sRGB target)");
-        }
-        if p.texture.source.is_some() && !p.cel.enabled {
-            let decoded = p.texture.format == TextureFormat::Srgb;
-            if decoded && p.texture.decode == Decode::Pow {
-                w.push("texture decoded twice (sRGB format and shader pow)");
-            }
-            let encoded = p.output.encode != Encode::None || p.output.target == TargetFormat::Srgb;
-            if encoded
-                && !decoded
-                && p.texture.decode == Decode::None
-                && !matches!(p.texture.source, Some(TextureSource::Solid(_)))
-            {
-                w.push("sRGB texture never decoded (output is gamma-corrected)");
-            }
-        }
-        w
+        self.params.warnings()
     }
 
     fn handle_keys(&mut self, ctx: &egui::Context) {

@@ -5,8 +5,8 @@
 use serde::Deserializer;
 use serde::de::{self, Visitor};
 
+use super::{BANDS_RANGE, SEGMENTS_RANGE, SUBDIVISIONS_RANGE};
 use crate::error::compact;
-use crate::scene::{BANDS_RANGE, SEGMENTS_RANGE, SUBDIVISIONS_RANGE};
 
 /// Any number the file holds, kept exactly enough to judge it against a `u32` range.
 struct AnyNumber;

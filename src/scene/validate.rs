@@ -1,0 +1,142 @@
+//! Validation of [`Params`]: every number finite and inside its range, with the field, the
+//! value and the range named on failure.
+
+use crate::error::ParamsError;
+use crate::scene::{MAX_LIGHTS, Params};
+
+/// Allowed range of one numeric field, inclusive.
+struct Range {
+    field: &'static str,
+    min: f64,
+    max: f64,
+}
+
+const fn range(field: &'static str, min: f64, max: f64) -> Range {
+    Range { field, min, max }
+}
+
+pub const SHININESS_RANGE: (f64, f64) = (0.5, 4096.0);
+pub const GAMMA_RANGE: (f64, f64) = (1.0, 3.0);
+pub const BANDS_RANGE: (u32, u32) = (1, 64);
+pub const RIM_POWER_RANGE: (f64, f64) = (0.0, 32.0);
+pub const STRENGTH_RANGE: (f64, f64) = (0.0, 16.0);
+pub const COLOR_RANGE: (f64, f64) = (0.0, 64.0);
+pub const SEGMENTS_RANGE: (u32, u32) = (4, 1024);
+pub const SUBDIVISIONS_RANGE: (u32, u32) = (1, 512);
+pub const POSITION_LIMIT: f64 = 1000.0;
+
+impl Params {
+    /// Checks every value: finite and inside its range, with the field named on failure.
+    pub fn validate(&self) -> Result<(), ParamsError> {
+        let (s0, s1) = SHININESS_RANGE;
+        let (g0, g1) = GAMMA_RANGE;
+        let (r0, r1) = RIM_POWER_RANGE;
+        let (k0, k1) = STRENGTH_RANGE;
+        let (c0, c1) = COLOR_RANGE;
+        let p = POSITION_LIMIT;
+        let mut checks: Vec<(Range, f64)> = vec![
+            (range("specular.phong_exponent", s0, s1), self.specular.phong_exponent),
+            (range("specular.blinn_exponent", s0, s1), self.specular.blinn_exponent),
+            (range("specular.strength", k0, k1), self.specular.strength),
+            (range("ambient", k0, k1), self.ambient),
+            (range("rim.power", r0, r1), self.rim.power),
+            (range("rim.strength", k0, k1), self.rim.strength),
+            (range("output.gamma", g0, g1), self.output.gamma),
+            (range("texture.gamma", g0, g1), self.texture.gamma),
+            (range("attenuation.kc", 0.0, 100.0), self.attenuation.kc),
+            (range("attenuation.kl", 0.0, 100.0), self.attenuation.kl),
+            (range("attenuation.kq", 0.0, 100.0), self.attenuation.kq),
+            (range("camera.distance", 0.01, 500.0), self.camera.distance),
+            (range("camera.yaw", -3600.0, 3600.0), self.camera.yaw),
+            (range("camera.pitch", -89.0, 89.0), self.camera.pitch),
+            (range("camera.fov_y", 1.0, 170.0), self.camera.fov_y),
+            (range("camera.near", 1e-3, 10.0), self.camera.near),
+            (range("camera.far", 1.0, 10_000.0), self.camera.far),
+        ];
+        for (i, c) in self.rim.color.iter().enumerate() {
+            checks.push((range(["rim.color[0]", "rim.color[1]", "rim.color[2]"][i], c0, c1), *c));
+        }
+        for (i, c) in self.cel.color.iter().enumerate() {
+            checks.push((range(["cel.color[0]", "cel.color[1]", "cel.color[2]"][i], c0, c1), *c));
+        }
+        for (i, c) in self.base_color.iter().enumerate() {
+            checks.push((range(["base_color[0]", "base_color[1]", "base_color[2]"][i], 0.0, 1.0), *c));
+        }
+        for (i, c) in self.camera.target.iter().enumerate() {
+            checks.push((range(["camera.target[0]", "camera.target[1]", "camera.target[2]"][i], -p, p), *c));
+        }
+        for (range, value) in &checks {
+            check(range.field, *value, range.min, range.max)?;
+        }
+        self.validate_counts()?;
+        self.validate_lights()
+    }
+
+    /// The integer fields and the relations between fields.
+    fn validate_counts(&self) -> Result<(), ParamsError> {
+        let int = |field: &str, value: u32, (min, max): (u32, u32)| {
+            if (min..=max).contains(&value) {
+                Ok(())
+            } else {
+                Err(ParamsError::OutOfRange {
+                    field: field.to_owned(),
+                    value: f64::from(value),
+                    min: f64::from(min),
+                    max: f64::from(max),
+                })
+            }
+        };
+        int("cel.bands", self.cel.bands, BANDS_RANGE)?;
+        int("scene.sphere_segments", self.scene.sphere_segments, SEGMENTS_RANGE)?;
+        int("scene.floor_subdivisions", self.scene.floor_subdivisions, SUBDIVISIONS_RANGE)?;
+        if !matches!(self.quality.msaa, 1 | 4) {
+            return Err(ParamsError::Inconsistent(format!(
+                "quality.msaa = {} is not allowed: use 1 or 4 samples per pixel",
+                self.quality.msaa
+            )));
+        }
+        if self.camera.near >= self.camera.far {
+            return Err(ParamsError::Inconsistent(format!(
+                "camera.near ({}) must be less than camera.far ({})",
+                self.camera.near, self.camera.far
+            )));
+        }
+        if self.lights.is_empty() || self.lights.len() > MAX_LIGHTS {
+            return Err(ParamsError::OutOfRange {
+                field: "lights (count)".into(),
+                value: self.lights.len() as f64,
+                min: 1.0,
+                max: MAX_LIGHTS as f64,
+            });
+        }
+        Ok(())
+    }
+
+    fn validate_lights(&self) -> Result<(), ParamsError> {
+        let (k0, k1) = STRENGTH_RANGE;
+        let (c0, c1) = COLOR_RANGE;
+        let p = POSITION_LIMIT;
+        for (i, light) in self.lights.iter().enumerate() {
+            for (axis, v) in light.position.iter().enumerate() {
+                check(&format!("lights[{i}].position[{axis}]"), *v, -p, p)?;
+            }
+            for (ch, v) in light.color.iter().enumerate() {
+                check(&format!("lights[{i}].color[{ch}]"), *v, c0, c1)?;
+            }
+            check(&format!("lights[{i}].ambient"), light.ambient, k0, k1)?;
+            check(&format!("lights[{i}].diffuse"), light.diffuse, k0, k1)?;
+            check(&format!("lights[{i}].specular"), light.specular, k0, k1)?;
+        }
+        Ok(())
+    }
+}
+
+fn check(field: &str, value: f64, min: f64, max: f64) -> Result<(), ParamsError> {
+    if !value.is_finite() {
+        return Err(ParamsError::NotFinite { field: field.to_owned(), value });
+    }
+    if value < min || value > max {
+        return Err(ParamsError::OutOfRange { field: field.to_owned(), value, min, max });
+    }
+    Ok(())
+}
