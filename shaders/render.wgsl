@@ -7,9 +7,19 @@
 // to "on" (and GENERAL for the modes), so the uniforms alone decide: it is always ready
 // while a specialised one compiles on a worker thread.
 
+// The interface with the Rust side (`src/gpu/uniforms.rs`): every name, value and field
+// offset below is checked against it by `tests/shaders.rs`.
 const GENERAL: u32 = 99u;
+const SPECULAR_OFF: u32 = 0u;
+const SPECULAR_PHONG: u32 = 1u;
+const SPECULAR_BLINN_PHONG: u32 = 2u;
+const ENCODE_NONE: u32 = 0u;
+const ENCODE_POW: u32 = 1u;
+const ENCODE_SRGB: u32 = 2u;
+const DECODE_NONE: u32 = 0u;
+const DECODE_POW: u32 = 1u;
 
-override SPECULAR_MODEL: u32 = GENERAL;  // 0 off, 1 Phong, 2 Blinn-Phong, GENERAL: uniform
+override SPECULAR_MODEL: u32 = GENERAL;  // SPECULAR_*, or GENERAL: the uniform decides
 override USE_DIFFUSE: bool = true;
 override USE_AMBIENT: bool = true;
 override SPECULAR_TINTED: bool = true;
@@ -17,8 +27,8 @@ override USE_RIM: bool = true;
 override USE_CEL: bool = true;
 override ATTENUATION_MODE: u32 = GENERAL; // ATTENUATION_* in lecture.wgsl, or GENERAL
 override USE_TEXTURE: bool = true;
-override TEXTURE_DECODE: u32 = GENERAL;   // 0 none, 1 pow(c, gamma), GENERAL
-override OUTPUT_ENCODE: u32 = GENERAL;    // 0 none, 1 pow(c, 1/gamma), 2 exact sRGB, GENERAL
+override TEXTURE_DECODE: u32 = GENERAL;   // DECODE_*, or GENERAL
+override OUTPUT_ENCODE: u32 = GENERAL;    // ENCODE_*, or GENERAL
 override NUM_LIGHTS: u32 = 8u;            // loop bound: the active lights (general: all 8)
 // Quality knobs (always specialised, part of every pipeline's key).
 override PER_VERTEX: bool = false;        // Gouraud: light at the vertices, interpolate
@@ -29,13 +39,13 @@ override FAST_POW: bool = false;          // specular pow by the Spherical Gauss
 // max(x, 0) or safe_pow would turn into 0 is still seen.
 override DEBUG_OUTPUT: u32 = 0u;
 
-override USE_PHONG: bool = SPECULAR_MODEL == 1u || SPECULAR_MODEL == GENERAL;
-override USE_BLINN: bool = SPECULAR_MODEL == 2u || SPECULAR_MODEL == GENERAL;
+override USE_PHONG: bool = SPECULAR_MODEL == SPECULAR_PHONG || SPECULAR_MODEL == GENERAL;
+override USE_BLINN: bool = SPECULAR_MODEL == SPECULAR_BLINN_PHONG || SPECULAR_MODEL == GENERAL;
 override USE_ATTENUATION: bool = ATTENUATION_MODE != ATTENUATION_NONE;
 
 const MAX_LIGHTS: u32 = 8u;
 
-// Bits of Globals.flags.y.
+// Bits of Globals.flags.
 const FLAG_DIFFUSE: u32 = 1u;
 const FLAG_AMBIENT: u32 = 2u;
 const FLAG_TINTED: u32 = 4u;
@@ -44,22 +54,40 @@ const FLAG_CEL: u32 = 16u;
 const FLAG_TEXTURE: u32 = 32u;
 
 struct Light {
-    position: vec4f,
-    color: vec4f,
-    intensity: vec4f, // ambient, diffuse, specular, unused
+    position: vec3f,
+    ambient: f32,
+    color: vec3f,
+    diffuse: f32,
+    specular: f32,
+    _pad0: f32,
+    _pad1: f32,
+    _pad2: f32,
 }
 
 struct Globals {
     clip_from_world: mat4x4f,
-    eye: vec4f,
-    base_color: vec4f,
-    rim: vec4f,           // rgb colour, w power
-    cel: vec4f,           // rgb colour, w bands
-    terms: vec4f,         // ambient, specular strength, rim strength, shininess
-    attenuation_k: vec4f, // Kc, Kl, Kq, unused
-    gamma: vec4f,         // output gamma, texture gamma, unused, unused
-    flags: vec4<u32>,     // specular model, FLAG_* bits, attenuation mode, light count
-    modes: vec4<u32>,     // texture decode, output encode, unused, unused
+    eye: vec3f,
+    shininess: f32,
+    base_color: vec3f,
+    ambient: f32,
+    rim_color: vec3f,
+    rim_power: f32,
+    cel_color: vec3f,
+    cel_bands: f32,
+    attenuation_k: vec3f, // Kc, Kl, Kq
+    specular_strength: f32,
+    rim_strength: f32,
+    output_gamma: f32,
+    texture_gamma: f32,
+    flags: u32,           // FLAG_* bits
+    specular_model: u32,  // SPECULAR_*
+    attenuation_mode: u32, // ATTENUATION_*
+    light_count: u32,
+    texture_decode: u32,  // DECODE_*
+    output_encode: u32,   // ENCODE_*
+    _pad0: u32,
+    _pad1: u32,
+    _pad2: u32,
     lights: array<Light, MAX_LIGHTS>,
 }
 
@@ -68,7 +96,7 @@ struct Globals {
 @group(0) @binding(2) var material_sampler: sampler;
 
 fn flag(bit: u32) -> bool {
-    return (globals.flags.y & bit) != 0u;
+    return (globals.flags & bit) != 0u;
 }
 
 struct VertexIn {
@@ -114,7 +142,7 @@ fn blinn_phong_term(n: vec3f, l: vec3f, v: vec3f, shininess: f32) -> f32 {
 
 fn light_point(world: vec3f, normal: vec3f) -> Lighting {
     let n = safe_normalize(normal);
-    let v = safe_normalize(globals.eye.xyz - world);
+    let v = safe_normalize(globals.eye - world);
     var out = Lighting(vec3f(0.0), vec3f(0.0), vec3f(0.0), vec4f(0.0));
     if DEBUG_OUTPUT == 2u {
         out.raw.z = dot(n, v);
@@ -122,59 +150,59 @@ fn light_point(world: vec3f, normal: vec3f) -> Lighting {
     var lit = true;
     if USE_CEL {
         if flag(FLAG_CEL) {
-            out.added = cel_shading(n, v, globals.cel.rgb, globals.cel.w);
+            out.added = cel_shading(n, v, globals.cel_color, globals.cel_bands);
             lit = false;
         }
     }
     if lit {
-        let model = select(SPECULAR_MODEL, globals.flags.x, SPECULAR_MODEL == GENERAL);
-        let mode = select(ATTENUATION_MODE, globals.flags.z, ATTENUATION_MODE == GENERAL);
+        let model = select(SPECULAR_MODEL, globals.specular_model, SPECULAR_MODEL == GENERAL);
+        let mode = select(ATTENUATION_MODE, globals.attenuation_mode, ATTENUATION_MODE == GENERAL);
         for (var i = 0u; i < NUM_LIGHTS; i++) {
-            if i >= globals.flags.w {
+            if i >= globals.light_count {
                 break;
             }
             let light = globals.lights[i];
-            let to_light = light.position.xyz - world;
+            let to_light = light.position - world;
             let l = safe_normalize(to_light);
             var k = 1.0;
             if USE_ATTENUATION {
-                k = attenuation(mode, length(to_light), globals.attenuation_k.x, globals.attenuation_k.y,
-                    globals.attenuation_k.z);
+                let kq = globals.attenuation_k;
+                k = attenuation(mode, length(to_light), kq.x, kq.y, kq.z);
             }
             var surface = 0.0;
             if USE_AMBIENT {
                 if flag(FLAG_AMBIENT) {
-                    surface += globals.terms.x * light.intensity.x;
+                    surface += globals.ambient * light.ambient;
                 }
             }
             if USE_DIFFUSE {
                 if flag(FLAG_DIFFUSE) {
-                    surface += light.intensity.y * lambert_diffuse(n, l);
+                    surface += light.diffuse * lambert_diffuse(n, l);
                 }
             }
             var spec = 0.0;
             if USE_PHONG {
-                if model == 1u {
-                    spec = phong_term(n, l, v, globals.terms.w);
+                if model == SPECULAR_PHONG {
+                    spec = phong_term(n, l, v, globals.shininess);
                 }
             }
             if USE_BLINN {
-                if model == 2u {
-                    spec = blinn_phong_term(n, l, v, globals.terms.w);
+                if model == SPECULAR_BLINN_PHONG {
+                    spec = blinn_phong_term(n, l, v, globals.shininess);
                 }
             }
             if DEBUG_OUTPUT == 2u {
                 out.raw.x += dot(n, l);
-                out.raw.y += select(dot(n, safe_normalize(l + v)), dot(v, reflect(-l, n)), model == 1u);
+                out.raw.y += select(dot(n, safe_normalize(l + v)), dot(v, reflect(-l, n)), model == SPECULAR_PHONG);
                 out.raw.w += k;
             }
-            out.surface += k * light.color.rgb * surface;
-            out.specular += k * light.color.rgb * (globals.terms.y * light.intensity.z * spec);
+            out.surface += k * light.color * surface;
+            out.specular += k * light.color * (globals.specular_strength * light.specular * spec);
         }
     }
     if USE_RIM {
         if flag(FLAG_RIM) {
-            out.added += globals.terms.z * rim_lighting(n, v, globals.rim.rgb, globals.rim.w);
+            out.added += globals.rim_strength * rim_lighting(n, v, globals.rim_color, globals.rim_power);
         }
     }
     return out;
@@ -205,22 +233,22 @@ fn material_base(uv: vec2f) -> vec3f {
             // A hardware sRGB decode (texture format) has already happened per texel; the
             // shader decode applies after filtering, as the lecture's pow(texture(...), 2.2).
             let c = textureSample(material_texture, material_sampler, uv).rgb;
-            let decode = select(TEXTURE_DECODE, globals.modes.x, TEXTURE_DECODE == GENERAL);
-            if decode == 1u {
-                return safe_pow3(c, globals.gamma.y);
+            let decode = select(TEXTURE_DECODE, globals.texture_decode, TEXTURE_DECODE == GENERAL);
+            if decode == DECODE_POW {
+                return safe_pow3(c, globals.texture_gamma);
             }
             return c;
         }
     }
-    return globals.base_color.rgb;
+    return globals.base_color;
 }
 
 fn encode_output(c: vec3f) -> vec3f {
-    let encode = select(OUTPUT_ENCODE, globals.modes.y, OUTPUT_ENCODE == GENERAL);
-    if encode == 1u {
-        let g = globals.gamma.x;
+    let encode = select(OUTPUT_ENCODE, globals.output_encode, OUTPUT_ENCODE == GENERAL);
+    if encode == ENCODE_POW {
+        let g = globals.output_gamma;
         return vec3f(gamma_encode(c.x, g), gamma_encode(c.y, g), gamma_encode(c.z, g));
-    } else if encode == 2u {
+    } else if encode == ENCODE_SRGB {
         return vec3f(linear_to_srgb(c.x), linear_to_srgb(c.y), linear_to_srgb(c.z));
     }
     return c;
@@ -252,5 +280,5 @@ fn fs_main(in: VertexOut) -> @location(0) vec4f {
 // The floor no shader can beat: the same geometry in one flat colour (`shadelab bench`).
 @fragment
 fn fs_flat(in: VertexOut) -> @location(0) vec4f {
-    return vec4f(globals.base_color.rgb, 1.0);
+    return vec4f(globals.base_color, 1.0);
 }

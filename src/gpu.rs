@@ -16,6 +16,12 @@ use crate::scene::{
 use crate::shading::srgb_to_linear;
 use crate::texture;
 
+mod uniforms;
+pub use uniforms::{
+    AttenuationCode, DecodeCode, EncodeCode, GENERAL, GLOBALS_LAYOUT, Globals, GpuLight, LIGHT_LAYOUT,
+    SHADER_CONSTANTS, SpecularCode, flag,
+};
+
 /// The lecture's formulas, composed in front of every shader that uses them.
 pub const LECTURE_WGSL: &str = include_str!("../shaders/lecture.wgsl");
 /// The viewport's composite into egui's pass.
@@ -125,9 +131,6 @@ pub fn describe_adapter(info: &wgpu::AdapterInfo) -> String {
     format!("{}, {:?}, {kind}", info.name, info.backend)
 }
 
-/// The value of a mode constant that leaves the choice to the uniforms.
-pub const GENERAL: u32 = 99;
-
 /// Which terms the fragment shader computes: each becomes a pipeline-overridable constant,
 /// so a disabled term is folded out before the backend compiles the shader.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -150,14 +153,14 @@ impl Features {
     pub fn of(params: &Params) -> Self {
         let lit = !params.cel.enabled;
         let specular_model = match params.specular.model {
-            _ if !lit => 0,
-            SpecularModel::Off => 0,
-            SpecularModel::Phong => 1,
-            SpecularModel::BlinnPhong => 2,
-        };
+            _ if !lit => SpecularCode::Off,
+            SpecularModel::Off => SpecularCode::Off,
+            SpecularModel::Phong => SpecularCode::Phong,
+            SpecularModel::BlinnPhong => SpecularCode::BlinnPhong,
+        } as u32;
         let ambient = lit && params.ambient > 0.0 && params.lights.iter().any(|l| l.ambient > 0.0);
         let diffuse = lit && params.diffuse;
-        let tinted = specular_model != 0 && params.specular.tinted;
+        let tinted = specular_model != SpecularCode::Off as u32 && params.specular.tinted;
         let texture = params.texture.source.is_some() && (ambient || diffuse || tinted);
         Self {
             specular_model,
@@ -167,21 +170,25 @@ impl Features {
             rim: params.rim.enabled,
             cel: params.cel.enabled,
             attenuation: match params.attenuation.mode {
-                _ if !lit => 0,
-                AttenuationMode::None => 0,
-                AttenuationMode::Linear => 1,
-                AttenuationMode::Quadratic => 2,
-                AttenuationMode::ConstantLinearQuadratic => 3,
-            },
+                _ if !lit => AttenuationCode::None,
+                AttenuationMode::None => AttenuationCode::None,
+                AttenuationMode::Linear => AttenuationCode::Linear,
+                AttenuationMode::Quadratic => AttenuationCode::Quadratic,
+                AttenuationMode::ConstantLinearQuadratic => AttenuationCode::ConstantLinearQuadratic,
+            } as u32,
             texture,
-            texture_decode: u32::from(texture && params.texture.decode == Decode::Pow),
+            texture_decode: if texture && params.texture.decode == Decode::Pow {
+                DecodeCode::Pow
+            } else {
+                DecodeCode::None
+            } as u32,
             output_encode: match params.output.encode {
-                Encode::None => 0,
-                Encode::Pow => 1,
-                Encode::Srgb => 2,
-            },
+                Encode::None => EncodeCode::None,
+                Encode::Pow => EncodeCode::Pow,
+                Encode::Srgb => EncodeCode::Srgb,
+            } as u32,
             // The loop runs over the active lights, and not at all when no term uses them.
-            lights: if ambient || diffuse || specular_model != 0 {
+            lights: if ambient || diffuse || specular_model != SpecularCode::Off as u32 {
                 params.lights.len().clamp(1, MAX_LIGHTS) as u32
             } else {
                 0
@@ -241,33 +248,8 @@ pub enum PipelineMode {
     Flat,
 }
 
-#[repr(C)]
-#[derive(Debug, Clone, Copy, Pod, Zeroable)]
-struct GpuLight {
-    position: [f32; 4],
-    color: [f32; 4],
-    intensity: [f32; 4],
-}
-
-/// Mirrors `Globals` in `shaders/render.wgsl`.
-#[repr(C)]
-#[derive(Debug, Clone, Copy, Pod, Zeroable)]
-struct Globals {
-    clip_from_world: [[f32; 4]; 4],
-    eye: [f32; 4],
-    base_color: [f32; 4],
-    rim: [f32; 4],
-    cel: [f32; 4],
-    terms: [f32; 4],
-    attenuation_k: [f32; 4],
-    gamma: [f32; 4],
-    flags: [u32; 4],
-    modes: [u32; 4],
-    lights: [GpuLight; MAX_LIGHTS],
-}
-
-fn v4(v: [f64; 3], w: f64) -> [f32; 4] {
-    [v[0] as f32, v[1] as f32, v[2] as f32, w as f32]
+fn v3(v: [f64; 3]) -> [f32; 3] {
+    [v[0] as f32, v[1] as f32, v[2] as f32]
 }
 
 /// Where a tile sits in the full image, in pixels.
@@ -319,38 +301,48 @@ pub fn clip_from_world(params: &Params, tile: Tile, width: u32, height: u32) -> 
 fn globals(params: &Params, clip: DMat4) -> Globals {
     // The uniform flags carry exactly the specialised features, so both shaders agree.
     let f = Features::of(params);
-    let bits = u32::from(f.diffuse)
-        | u32::from(f.ambient) << 1
-        | u32::from(f.specular_tinted) << 2
-        | u32::from(f.rim) << 3
-        | u32::from(f.cel) << 4
-        | u32::from(f.texture) << 5;
+    let bit = |on: bool, b: u32| if on { b } else { 0 };
+    let flags = bit(f.diffuse, flag::DIFFUSE)
+        | bit(f.ambient, flag::AMBIENT)
+        | bit(f.specular_tinted, flag::TINTED)
+        | bit(f.rim, flag::RIM)
+        | bit(f.cel, flag::CEL)
+        | bit(f.texture, flag::TEXTURE);
     let mut lights = [GpuLight::zeroed(); MAX_LIGHTS];
     for (dst, l) in lights.iter_mut().zip(&params.lights) {
         *dst = GpuLight {
-            position: v4(l.position, 1.0),
-            color: v4(l.color, 1.0),
-            intensity: [l.ambient as f32, l.diffuse as f32, l.specular as f32, 0.0],
+            position: v3(l.position),
+            ambient: l.ambient as f32,
+            color: v3(l.color),
+            diffuse: l.diffuse as f32,
+            specular: l.specular as f32,
+            ..GpuLight::zeroed()
         };
     }
     let eye: DVec3 = params.eye();
     Globals {
         clip_from_world: clip.as_mat4().to_cols_array_2d(),
-        eye: v4(eye.to_array(), 1.0),
-        base_color: v4(params.base_color, 1.0),
-        rim: v4(params.rim.color, params.rim.power),
-        cel: v4(params.cel.color, f64::from(params.cel.bands)),
-        terms: [
-            params.ambient as f32,
-            params.specular.strength as f32,
-            params.rim.strength as f32,
-            params.specular.exponent() as f32,
-        ],
-        attenuation_k: v4([params.attenuation.kc, params.attenuation.kl, params.attenuation.kq], 0.0),
-        gamma: [params.output.gamma as f32, params.texture.gamma as f32, 0.0, 0.0],
-        flags: [f.specular_model, bits, f.attenuation, f.lights],
-        modes: [f.texture_decode, f.output_encode, 0, 0],
+        eye: v3(eye.to_array()),
+        shininess: params.specular.exponent() as f32,
+        base_color: v3(params.base_color),
+        ambient: params.ambient as f32,
+        rim_color: v3(params.rim.color),
+        rim_power: params.rim.power as f32,
+        cel_color: v3(params.cel.color),
+        cel_bands: params.cel.bands as f32,
+        attenuation_k: v3([params.attenuation.kc, params.attenuation.kl, params.attenuation.kq]),
+        specular_strength: params.specular.strength as f32,
+        rim_strength: params.rim.strength as f32,
+        output_gamma: params.output.gamma as f32,
+        texture_gamma: params.texture.gamma as f32,
+        flags,
+        specular_model: f.specular_model,
+        attenuation_mode: f.attenuation,
+        light_count: f.lights,
+        texture_decode: f.texture_decode,
+        output_encode: f.output_encode,
         lights,
+        ..Globals::zeroed()
     }
 }
 

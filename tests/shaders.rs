@@ -39,3 +39,78 @@ fn a_broken_shader_is_reported() {
     let broken = shadelab::gpu::render_shader_source().replace("fn safe_pow(", "fn safe_pow_typo(");
     assert!(naga::front::wgsl::parse_str(&broken).is_err());
 }
+
+/// A struct's members (name, offset) and size in the composed render shader.
+fn wgsl_struct(module: &naga::Module, name: &str) -> (Vec<(String, usize)>, usize) {
+    let (_, ty) = module.types.iter().find(|(_, t)| t.name.as_deref() == Some(name)).expect(name);
+    let naga::TypeInner::Struct { members, span } = &ty.inner else { panic!("{name} is not a struct") };
+    let fields = members.iter().map(|m| (m.name.clone().unwrap_or_default(), m.offset as usize)).collect();
+    (fields, *span as usize)
+}
+
+fn rust_layout(table: &[(&str, usize)]) -> Vec<(String, usize)> {
+    table.iter().map(|(n, o)| ((*n).to_owned(), *o)).collect()
+}
+
+/// The `u32` value of every named WGSL constant.
+fn wgsl_constants(module: &naga::Module) -> std::collections::HashMap<String, u32> {
+    module
+        .constants
+        .iter()
+        .filter_map(|(_, c)| match module.global_expressions[c.init] {
+            naga::Expression::Literal(naga::Literal::U32(v)) => Some((c.name.clone()?, v)),
+            _ => None,
+        })
+        .collect()
+}
+
+fn check_interface(source: &str) -> Result<(), String> {
+    use shadelab::gpu::{GLOBALS_LAYOUT, Globals, GpuLight, LIGHT_LAYOUT, SHADER_CONSTANTS};
+    let module = naga::front::wgsl::parse_str(source).map_err(|e| e.emit_to_string(source))?;
+    for (name, rust, size) in [
+        ("Globals", GLOBALS_LAYOUT, std::mem::size_of::<Globals>()),
+        ("Light", LIGHT_LAYOUT, std::mem::size_of::<GpuLight>()),
+    ] {
+        let (fields, span) = wgsl_struct(&module, name);
+        if fields != rust_layout(rust) {
+            return Err(format!("{name}: WGSL fields {fields:?} differ from Rust {rust:?}"));
+        }
+        if span != size {
+            return Err(format!("{name}: WGSL size {span} differs from Rust size {size}"));
+        }
+    }
+    let constants = wgsl_constants(&module);
+    for (name, value) in SHADER_CONSTANTS {
+        match constants.get(*name) {
+            Some(v) if v == value => {}
+            other => return Err(format!("{name}: Rust {value}, WGSL {other:?}")),
+        }
+    }
+    // Every interface-looking WGSL constant is known to Rust.
+    for name in constants.keys() {
+        let interface =
+            ["FLAG_", "SPECULAR_", "ATTENUATION_", "ENCODE_", "DECODE_"].iter().any(|p| name.starts_with(p));
+        if interface && !SHADER_CONSTANTS.iter().any(|(n, _)| n == name) {
+            return Err(format!("{name} is in the WGSL but not in gpu::SHADER_CONSTANTS"));
+        }
+    }
+    Ok(())
+}
+
+#[test]
+fn the_shader_interface_matches_the_rust_side() {
+    let source = shadelab::gpu::render_shader_source();
+    check_interface(&source).unwrap();
+    // Planted drifts are caught: a moved field, a changed flag value, a new mode constant.
+    for (from, to) in [
+        ("    shininess: f32,\n    base_color: vec3f,", "    base_color: vec3f,\n    shininess: f32,"),
+        ("const FLAG_CEL: u32 = 16u;", "const FLAG_CEL: u32 = 64u;"),
+        ("const ENCODE_SRGB: u32 = 2u;", "const ENCODE_SRGB: u32 = 2u;\nconst ENCODE_PQ: u32 = 3u;"),
+        ("    _pad2: f32,\n}", "    _pad2: f32,\n    extra: f32,\n}"),
+    ] {
+        let planted = source.replacen(from, to, 1);
+        assert_ne!(planted, source, "planted text {from:?} not found");
+        let e = check_interface(&planted).expect_err(from);
+        println!("planted drift caught: {e}");
+    }
+}
