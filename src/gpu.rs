@@ -3,7 +3,7 @@
 
 use std::collections::HashMap;
 
-use bytemuck::{Pod, Zeroable};
+use bytemuck::Zeroable;
 use glam::{DMat4, DVec3};
 use image::RgbaImage;
 
