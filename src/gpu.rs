@@ -3,23 +3,28 @@
 
 use std::collections::HashMap;
 
-use bytemuck::Zeroable;
-use glam::{DMat4, DVec3};
 use image::RgbaImage;
 
 use crate::error::RenderError;
 use crate::mesh::{Mesh, Vertex};
-use crate::scene::{
-    AttenuationMode, BACKGROUND_CODE, Decode, Encode, Filtering, Lighting, MAX_LIGHTS, Object, Params, Quality,
-    SceneGeometry, SpecularModel, TargetFormat, TextureFormat, TextureSource,
-};
-use crate::shading::srgb_to_linear;
+use crate::scene::{Filtering, Lighting, Object, Params, Quality, SceneGeometry, TextureFormat, TextureSource};
 use crate::texture;
 
+mod context;
+mod readback;
+mod specialise;
+mod targets;
 mod uniforms;
+pub use context::{GpuContext, backend_names, describe_adapter};
+use readback::Readback;
+pub use readback::map_read;
+pub use specialise::{DebugOutput, Features, PipelineMode};
+use targets::clear_color;
+pub use targets::{DEPTH_FORMAT, FLOAT_FORMAT, MAX_PIXELS, RenderTarget, check_size, color_format};
+use uniforms::globals;
 pub use uniforms::{
     AttenuationCode, DecodeCode, EncodeCode, GENERAL, GLOBALS_LAYOUT, Globals, GpuLight, LIGHT_LAYOUT,
-    SHADER_CONSTANTS, SpecularCode, flag,
+    SHADER_CONSTANTS, SpecularCode, Tile, clip_from_world, flag,
 };
 
 /// The lecture's formulas, composed in front of every shader that uses them.
@@ -28,393 +33,9 @@ pub const LECTURE_WGSL: &str = include_str!("../shaders/lecture.wgsl");
 pub const COMPOSITE_WGSL: &str = include_str!("../shaders/composite.wgsl");
 /// The scene's vertex and fragment shaders.
 pub const RENDER_WGSL: &str = include_str!("../shaders/render.wgsl");
-/// Depth buffer format of every target.
-pub const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
-/// Largest image the renderer accepts, in pixels (a 16384×16384 RGBA8 image is 1 GiB).
-pub const MAX_PIXELS: u64 = 16384 * 16384;
-
 /// The render shader as compiled: `lecture.wgsl` followed by `render.wgsl`.
 pub fn render_shader_source() -> String {
     format!("{LECTURE_WGSL}\n{RENDER_WGSL}")
-}
-
-/// The colour format of a target in the given output mode.
-pub fn color_format(target: TargetFormat) -> wgpu::TextureFormat {
-    match target {
-        TargetFormat::Unorm => wgpu::TextureFormat::Rgba8Unorm,
-        TargetFormat::Srgb => wgpu::TextureFormat::Rgba8UnormSrgb,
-    }
-}
-
-/// A device and queue with what we know about the adapter.
-pub struct GpuContext {
-    pub device: wgpu::Device,
-    pub queue: wgpu::Queue,
-    pub info: wgpu::AdapterInfo,
-}
-
-impl GpuContext {
-    /// Opens a GPU with no window: Vulkan (lavapipe on machines without a GPU) or OpenGL.
-    /// `WGPU_BACKEND` and `WGPU_ADAPTER_NAME` choose another one, as in wgpu's examples.
-    pub fn headless() -> Result<Self, RenderError> {
-        pollster::block_on(async {
-            let mut desc = wgpu::InstanceDescriptor::new_without_display_handle();
-            desc.backends = wgpu::Backends::VULKAN | wgpu::Backends::GL;
-            // Debian's validation layer misreports every shader; keep wgpu's own validation.
-            desc.flags = wgpu::InstanceFlags::VALIDATION_INDIRECT_CALL;
-            let desc = desc.with_env();
-            let tried = backend_names(desc.backends);
-            let restricted = std::env::var_os("WGPU_BACKEND").is_some();
-            let instance = wgpu::Instance::new(desc);
-            let adapter = instance
-                .request_adapter(&wgpu::RequestAdapterOptions {
-                    power_preference: wgpu::PowerPreference::HighPerformance,
-                    force_fallback_adapter: false,
-                    compatible_surface: None,
-                    apply_limit_buckets: false,
-                })
-                .await
-                .map_err(|_| RenderError::NoAdapter { tried, restricted })?;
-            let info = adapter.get_info();
-            // GPU timestamps for the benchmark, where the adapter has them.
-            let required_features = adapter.features() & wgpu::Features::TIMESTAMP_QUERY;
-            let (device, queue) = adapter
-                .request_device(&wgpu::DeviceDescriptor {
-                    label: Some("shadelab"),
-                    required_features,
-                    required_limits: adapter.limits(),
-                    ..Default::default()
-                })
-                .await
-                .map_err(|e| RenderError::Device(e.to_string()))?;
-            Ok(Self { device, queue, info })
-        })
-    }
-
-    /// "llvmpipe (LLVM 15.0.6, 256 bits), Vulkan, software rasteriser".
-    pub fn describe(&self) -> String {
-        describe_adapter(&self.info)
-    }
-}
-
-/// "Vulkan and OpenGL": the backends a search covers, for the no-adapter message.
-pub fn backend_names(backends: wgpu::Backends) -> String {
-    let names: Vec<&str> = [
-        (wgpu::Backends::VULKAN, "Vulkan"),
-        (wgpu::Backends::GL, "OpenGL"),
-        (wgpu::Backends::METAL, "Metal"),
-        (wgpu::Backends::DX12, "DirectX 12"),
-        (wgpu::Backends::BROWSER_WEBGPU, "WebGPU"),
-    ]
-    .into_iter()
-    .filter(|(b, _)| backends.contains(*b))
-    .map(|(_, n)| n)
-    .collect();
-    match names.as_slice() {
-        [] => "no backend".into(),
-        [one] => (*one).into(),
-        [rest @ .., last] => format!("{} and {last}", rest.join(", ")),
-    }
-}
-
-/// A one-line description of an adapter that says plainly when it is a software rasteriser.
-pub fn describe_adapter(info: &wgpu::AdapterInfo) -> String {
-    let kind = match info.device_type {
-        wgpu::DeviceType::Cpu => "software rasteriser",
-        wgpu::DeviceType::DiscreteGpu => "discrete GPU",
-        wgpu::DeviceType::IntegratedGpu => "integrated GPU",
-        wgpu::DeviceType::VirtualGpu => "virtual GPU",
-        wgpu::DeviceType::Other => "GPU",
-    };
-    let software = info.name.contains("llvmpipe") || info.name.contains("SwiftShader");
-    let kind = if software { "software rasteriser" } else { kind };
-    format!("{}, {:?}, {kind}", info.name, info.backend)
-}
-
-/// Which terms the fragment shader computes: each becomes a pipeline-overridable constant,
-/// so a disabled term is folded out before the backend compiles the shader.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-pub struct Features {
-    pub specular_model: u32,
-    pub diffuse: bool,
-    pub ambient: bool,
-    pub specular_tinted: bool,
-    pub rim: bool,
-    pub cel: bool,
-    pub attenuation: u32,
-    pub texture: bool,
-    pub texture_decode: u32,
-    pub output_encode: u32,
-    pub lights: u32,
-}
-
-impl Features {
-    /// Exactly what `params` needs: the specialised shader.
-    pub fn of(params: &Params) -> Self {
-        let lit = !params.cel.enabled;
-        let specular_model = match params.specular.model {
-            _ if !lit => SpecularCode::Off,
-            SpecularModel::Off => SpecularCode::Off,
-            SpecularModel::Phong => SpecularCode::Phong,
-            SpecularModel::BlinnPhong => SpecularCode::BlinnPhong,
-        } as u32;
-        let ambient = lit && params.ambient > 0.0 && params.lights.iter().any(|l| l.ambient > 0.0);
-        let diffuse = lit && params.diffuse;
-        let tinted = specular_model != SpecularCode::Off as u32 && params.specular.tinted;
-        let texture = params.texture.source.is_some() && (ambient || diffuse || tinted);
-        Self {
-            specular_model,
-            diffuse,
-            ambient,
-            specular_tinted: tinted && texture,
-            rim: params.rim.enabled,
-            cel: params.cel.enabled,
-            attenuation: match params.attenuation.mode {
-                _ if !lit => AttenuationCode::None,
-                AttenuationMode::None => AttenuationCode::None,
-                AttenuationMode::Linear => AttenuationCode::Linear,
-                AttenuationMode::Quadratic => AttenuationCode::Quadratic,
-                AttenuationMode::ConstantLinearQuadratic => AttenuationCode::ConstantLinearQuadratic,
-            } as u32,
-            texture,
-            texture_decode: if texture && params.texture.decode == Decode::Pow {
-                DecodeCode::Pow
-            } else {
-                DecodeCode::None
-            } as u32,
-            output_encode: match params.output.encode {
-                Encode::None => EncodeCode::None,
-                Encode::Pow => EncodeCode::Pow,
-                Encode::Srgb => EncodeCode::Srgb,
-            } as u32,
-            // The loop runs over the active lights, and not at all when no term uses them.
-            lights: if ambient || diffuse || specular_model != SpecularCode::Off as u32 {
-                params.lights.len().clamp(1, MAX_LIGHTS) as u32
-            } else {
-                0
-            },
-        }
-    }
-
-    /// Every term on, every mode left to the uniforms: the general shader.
-    pub fn general() -> Self {
-        Self {
-            specular_model: GENERAL,
-            diffuse: true,
-            ambient: true,
-            specular_tinted: true,
-            rim: true,
-            cel: true,
-            attenuation: GENERAL,
-            texture: true,
-            texture_decode: GENERAL,
-            output_encode: GENERAL,
-            lights: MAX_LIGHTS as u32,
-        }
-    }
-
-    /// The override constants of `shaders/render.wgsl`, quality knobs included.
-    pub fn constants(&self, quality: &Quality) -> Vec<(&'static str, f64)> {
-        let b = |x: bool| if x { 1.0 } else { 0.0 };
-        vec![
-            ("SPECULAR_MODEL", f64::from(self.specular_model)),
-            ("USE_DIFFUSE", b(self.diffuse)),
-            ("USE_AMBIENT", b(self.ambient)),
-            ("SPECULAR_TINTED", b(self.specular_tinted)),
-            ("USE_RIM", b(self.rim)),
-            ("USE_CEL", b(self.cel)),
-            ("ATTENUATION_MODE", f64::from(self.attenuation)),
-            ("USE_TEXTURE", b(self.texture)),
-            ("TEXTURE_DECODE", f64::from(self.texture_decode)),
-            ("OUTPUT_ENCODE", f64::from(self.output_encode)),
-            ("NUM_LIGHTS", f64::from(self.lights)),
-            ("PER_VERTEX", b(quality.lighting == Lighting::PerVertex)),
-            ("FAST_POW", b(quality.fast_pow)),
-        ]
-    }
-}
-
-/// Which pipeline a render uses.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum PipelineMode {
-    /// The specialised pipeline, compiled on the spot if needed (headless renders, tests).
-    Specialised,
-    /// The general pipeline only (to measure what specialisation buys).
-    General,
-    /// The specialised pipeline when ready, else the general one while a worker thread
-    /// compiles it: toggling a term never stalls a frame (the window).
-    Async,
-    /// A flat colour on the same geometry: the bound no shading can beat (benchmarks).
-    Flat,
-}
-
-fn v3(v: [f64; 3]) -> [f32; 3] {
-    [v[0] as f32, v[1] as f32, v[2] as f32]
-}
-
-/// Where a tile sits in the full image, in pixels.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub struct Tile {
-    pub full_width: u32,
-    pub full_height: u32,
-    pub x: u32,
-    pub y: u32,
-}
-
-impl Tile {
-    /// The whole image as one tile.
-    pub fn whole(width: u32, height: u32) -> Self {
-        Self { full_width: width, full_height: height, x: 0, y: 0 }
-    }
-}
-
-/// `clip_from_world` for a `width × height` tile of the full image: the full projection
-/// followed by a scale and shift in clip space, so pixel centres land exactly where the
-/// untiled render puts them.
-pub fn clip_from_world(params: &Params, tile: Tile, width: u32, height: u32) -> DMat4 {
-    let (fw, fh) = (f64::from(tile.full_width), f64::from(tile.full_height));
-    let (tw, th) = (f64::from(width), f64::from(height));
-    let cx = (2.0 * f64::from(tile.x) + tw) / fw - 1.0;
-    let cy = 1.0 - (2.0 * f64::from(tile.y) + th) / fh;
-    let (sx, sy) = (fw / tw, fh / th);
-    let tile_from_full = DMat4::from_cols_array(&[
-        sx,
-        0.0,
-        0.0,
-        0.0, //
-        0.0,
-        sy,
-        0.0,
-        0.0, //
-        0.0,
-        0.0,
-        1.0,
-        0.0, //
-        -cx * sx,
-        -cy * sy,
-        0.0,
-        1.0,
-    ]);
-    tile_from_full * params.camera.projection_from_view(fw / fh) * params.camera.view_from_world()
-}
-
-fn globals(params: &Params, clip: DMat4) -> Globals {
-    // The uniform flags carry exactly the specialised features, so both shaders agree.
-    let f = Features::of(params);
-    let bit = |on: bool, b: u32| if on { b } else { 0 };
-    let flags = bit(f.diffuse, flag::DIFFUSE)
-        | bit(f.ambient, flag::AMBIENT)
-        | bit(f.specular_tinted, flag::TINTED)
-        | bit(f.rim, flag::RIM)
-        | bit(f.cel, flag::CEL)
-        | bit(f.texture, flag::TEXTURE);
-    let mut lights = [GpuLight::zeroed(); MAX_LIGHTS];
-    for (dst, l) in lights.iter_mut().zip(&params.lights) {
-        *dst = GpuLight {
-            position: v3(l.position),
-            ambient: l.ambient as f32,
-            color: v3(l.color),
-            diffuse: l.diffuse as f32,
-            specular: l.specular as f32,
-            ..GpuLight::zeroed()
-        };
-    }
-    let eye: DVec3 = params.eye();
-    Globals {
-        clip_from_world: clip.as_mat4().to_cols_array_2d(),
-        eye: v3(eye.to_array()),
-        shininess: params.specular.exponent() as f32,
-        base_color: v3(params.base_color),
-        ambient: params.ambient as f32,
-        rim_color: v3(params.rim.color),
-        rim_power: params.rim.power as f32,
-        cel_color: v3(params.cel.color),
-        cel_bands: params.cel.bands as f32,
-        attenuation_k: v3([params.attenuation.kc, params.attenuation.kl, params.attenuation.kq]),
-        specular_strength: params.specular.strength as f32,
-        rim_strength: params.rim.strength as f32,
-        output_gamma: params.output.gamma as f32,
-        texture_gamma: params.texture.gamma as f32,
-        flags,
-        specular_model: f.specular_model,
-        attenuation_mode: f.attenuation,
-        light_count: f.lights,
-        texture_decode: f.texture_decode,
-        output_encode: f.output_encode,
-        lights,
-        ..Globals::zeroed()
-    }
-}
-
-/// A colour + depth target that a scene is rendered into (with a multisampled colour
-/// buffer resolved into `color` when `samples` > 1).
-pub struct RenderTarget {
-    pub color: wgpu::Texture,
-    pub color_view: wgpu::TextureView,
-    /// The colour texture viewed as plain `Rgba8Unorm`: the stored codes, never decoded.
-    pub codes_view: wgpu::TextureView,
-    msaa_view: Option<wgpu::TextureView>,
-    pub depth_view: wgpu::TextureView,
-    pub width: u32,
-    pub height: u32,
-    pub format: wgpu::TextureFormat,
-    pub samples: u32,
-}
-
-impl RenderTarget {
-    pub fn new(device: &wgpu::Device, width: u32, height: u32, format: wgpu::TextureFormat) -> Self {
-        Self::with_samples(device, width, height, format, 1)
-    }
-
-    pub fn with_samples(
-        device: &wgpu::Device,
-        width: u32,
-        height: u32,
-        format: wgpu::TextureFormat,
-        samples: u32,
-    ) -> Self {
-        let size = wgpu::Extent3d { width, height, depth_or_array_layers: 1 };
-        let texture = |label, sample_count, format, usage, view_formats: &[wgpu::TextureFormat]| {
-            device.create_texture(&wgpu::TextureDescriptor {
-                label: Some(label),
-                size,
-                mip_level_count: 1,
-                sample_count,
-                dimension: wgpu::TextureDimension::D2,
-                format,
-                usage,
-                view_formats,
-            })
-        };
-        let codes_format = [format.remove_srgb_suffix()];
-        let color = texture(
-            "shadelab colour",
-            1,
-            format,
-            wgpu::TextureUsages::RENDER_ATTACHMENT
-                | wgpu::TextureUsages::COPY_SRC
-                | wgpu::TextureUsages::TEXTURE_BINDING,
-            if format.is_srgb() { &codes_format } else { &[] },
-        );
-        let msaa_view = (samples > 1).then(|| {
-            texture("shadelab colour (MSAA)", samples, format, wgpu::TextureUsages::RENDER_ATTACHMENT, &[])
-                .create_view(&Default::default())
-        });
-        let depth = texture("shadelab depth", samples, DEPTH_FORMAT, wgpu::TextureUsages::RENDER_ATTACHMENT, &[]);
-        let codes_view =
-            color.create_view(&wgpu::TextureViewDescriptor { format: Some(codes_format[0]), ..Default::default() });
-        Self {
-            codes_view,
-            color_view: color.create_view(&Default::default()),
-            msaa_view,
-            depth_view: depth.create_view(&Default::default()),
-            color,
-            width,
-            height,
-            format,
-            samples,
-        }
-    }
 }
 
 struct GpuMesh {
@@ -460,20 +81,6 @@ impl PipelineKey {
         constants.push(("DEBUG_OUTPUT", f64::from(self.debug as u32)));
         constants
     }
-}
-
-/// What a float render writes (`DEBUG_OUTPUT` in `shaders/render.wgsl`): the render sweep
-/// checks the linear colour and the terms' raw inputs, where an 8-bit target's clamp, the
-/// output encode's `max(x, 0)` or a `safe_pow` guard would hide a NaN.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
-pub enum DebugOutput {
-    /// The image as any render writes it.
-    #[default]
-    Image = 0,
-    /// The linear colour before the output encode, unclamped.
-    Linear = 1,
-    /// Σ n·l, Σ specular cosine (r·v or n·h), n·v and Σ attenuation, before any guard.
-    Terms = 2,
 }
 
 fn create_pipeline(
@@ -893,10 +500,6 @@ fn filtering_index(f: Filtering) -> usize {
     }
 }
 
-/// Float target format of [`Renderer::render_float`]: keeps NaN and ∞, which an 8-bit target
-/// would clamp away.
-pub const FLOAT_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba32Float;
-
 impl Renderer {
     /// Renders `params` into a float target and returns RGBA per pixel before any clamp, to
     /// prove the shader is finite everywhere (the render sweep's check). Single-sampled:
@@ -955,28 +558,6 @@ pub fn texture_layout_entry(binding: u32, filterable: bool) -> wgpu::BindGroupLa
     }
 }
 
-/// Refuses sizes that are empty or would not fit in memory, naming the limit.
-pub fn check_size(width: u32, height: u32) -> Result<(), RenderError> {
-    if width == 0 || height == 0 {
-        return Err(RenderError::Size { width, height, reason: "width and height must be at least 1".into() });
-    }
-    if u64::from(width) * u64::from(height) > MAX_PIXELS {
-        return Err(RenderError::Size {
-            width,
-            height,
-            reason: format!("at most {MAX_PIXELS} pixels (16384×16384, 1 GiB of RGBA) are allowed"),
-        });
-    }
-    Ok(())
-}
-
-/// The clear value that stores background code 26 in either target format.
-fn clear_color(format: wgpu::TextureFormat) -> wgpu::Color {
-    let code = f64::from(BACKGROUND_CODE) / 255.0;
-    let c = if format.is_srgb() { srgb_to_linear(code) } else { code };
-    wgpu::Color { r: c, g: c, b: c, a: 1.0 }
-}
-
 /// Halves a texture until it fits the device (mips make the smaller copy look the same at
 /// the floor's distances).
 fn fit_to_limit(image: RgbaImage, max_side: u32) -> RgbaImage {
@@ -1024,84 +605,6 @@ fn upload_texture(
         );
     }
     texture.create_view(&Default::default())
-}
-
-/// Maps a `MAP_READ` buffer, waits for the GPU, and copies its bytes out.
-pub fn map_read(device: &wgpu::Device, buffer: &wgpu::Buffer) -> Result<Vec<u8>, RenderError> {
-    let slice = buffer.slice(..);
-    let (tx, rx) = std::sync::mpsc::channel();
-    slice.map_async(wgpu::MapMode::Read, move |r| {
-        let _ = tx.send(r);
-    });
-    device.poll(wgpu::PollType::wait_indefinitely()).map_err(|e| RenderError::Readback(e.to_string()))?;
-    rx.recv().map_err(|e| RenderError::Readback(e.to_string()))?.map_err(|e| RenderError::Readback(e.to_string()))?;
-    let bytes = slice.get_mapped_range().map_err(|e| RenderError::Readback(e.to_string()))?.to_vec();
-    buffer.unmap();
-    Ok(bytes)
-}
-
-/// A copy of a colour texture into a mappable buffer, with rows padded to 256 bytes.
-struct Readback {
-    buffer: wgpu::Buffer,
-    width: u32,
-    height: u32,
-    bytes_per_pixel: u32,
-    padded_row: u32,
-}
-
-impl Readback {
-    fn record(
-        device: &wgpu::Device,
-        encoder: &mut wgpu::CommandEncoder,
-        texture: &wgpu::Texture,
-        width: u32,
-        height: u32,
-        bytes_per_pixel: u32,
-    ) -> Self {
-        let padded_row =
-            (bytes_per_pixel * width).div_ceil(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT) * wgpu::COPY_BYTES_PER_ROW_ALIGNMENT;
-        let buffer = device.create_buffer(&wgpu::BufferDescriptor {
-            label: Some("shadelab readback"),
-            size: u64::from(padded_row) * u64::from(height),
-            usage: wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::COPY_DST,
-            mapped_at_creation: false,
-        });
-        encoder.copy_texture_to_buffer(
-            wgpu::TexelCopyTextureInfo {
-                texture,
-                mip_level: 0,
-                origin: wgpu::Origin3d::ZERO,
-                aspect: wgpu::TextureAspect::All,
-            },
-            wgpu::TexelCopyBufferInfo {
-                buffer: &buffer,
-                layout: wgpu::TexelCopyBufferLayout {
-                    offset: 0,
-                    bytes_per_row: Some(padded_row),
-                    rows_per_image: Some(height),
-                },
-            },
-            wgpu::Extent3d { width, height, depth_or_array_layers: 1 },
-        );
-        Self { buffer, width, height, bytes_per_pixel, padded_row }
-    }
-
-    /// The texels, rows tightly packed.
-    fn read_bytes(self, device: &wgpu::Device) -> Result<Vec<u8>, RenderError> {
-        let data = map_read(device, &self.buffer)?;
-        let row = (self.bytes_per_pixel * self.width) as usize;
-        let mut out = Vec::with_capacity(row * self.height as usize);
-        for chunk in data.chunks(self.padded_row as usize).take(self.height as usize) {
-            out.extend_from_slice(&chunk[..row]);
-        }
-        Ok(out)
-    }
-
-    fn read(self, device: &wgpu::Device) -> Result<RgbaImage, RenderError> {
-        let (w, h) = (self.width, self.height);
-        RgbaImage::from_raw(w, h, self.read_bytes(device)?)
-            .ok_or_else(|| RenderError::Readback("readback size mismatch".into()))
-    }
 }
 
 /// Renders one image headlessly: open a GPU, render, read back. For the CLI and tests.

@@ -4,8 +4,10 @@
 //! and size against the tables below, so the two cannot drift apart.
 
 use bytemuck::{Pod, Zeroable};
+use glam::{DMat4, DVec3};
 
-use crate::scene::MAX_LIGHTS;
+use super::Features;
+use crate::scene::{MAX_LIGHTS, Params};
 
 /// The value of a mode override constant that leaves the choice to the uniforms.
 pub const GENERAL: u32 = 99;
@@ -143,3 +145,101 @@ pub const GLOBALS_LAYOUT: &[(&str, usize)] = layout!(Globals:
 /// Field names and byte offsets of [`GpuLight`], in order.
 pub const LIGHT_LAYOUT: &[(&str, usize)] =
     layout!(GpuLight: position, ambient, color, diffuse, specular, _pad0, _pad1, _pad2);
+
+fn v3(v: [f64; 3]) -> [f32; 3] {
+    [v[0] as f32, v[1] as f32, v[2] as f32]
+}
+
+/// Where a tile sits in the full image, in pixels.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Tile {
+    pub full_width: u32,
+    pub full_height: u32,
+    pub x: u32,
+    pub y: u32,
+}
+
+impl Tile {
+    /// The whole image as one tile.
+    pub fn whole(width: u32, height: u32) -> Self {
+        Self { full_width: width, full_height: height, x: 0, y: 0 }
+    }
+}
+
+/// `clip_from_world` for a `width × height` tile of the full image: the full projection
+/// followed by a scale and shift in clip space, so pixel centres land exactly where the
+/// untiled render puts them.
+pub fn clip_from_world(params: &Params, tile: Tile, width: u32, height: u32) -> DMat4 {
+    let (fw, fh) = (f64::from(tile.full_width), f64::from(tile.full_height));
+    let (tw, th) = (f64::from(width), f64::from(height));
+    let cx = (2.0 * f64::from(tile.x) + tw) / fw - 1.0;
+    let cy = 1.0 - (2.0 * f64::from(tile.y) + th) / fh;
+    let (sx, sy) = (fw / tw, fh / th);
+    let tile_from_full = DMat4::from_cols_array(&[
+        sx,
+        0.0,
+        0.0,
+        0.0, //
+        0.0,
+        sy,
+        0.0,
+        0.0, //
+        0.0,
+        0.0,
+        1.0,
+        0.0, //
+        -cx * sx,
+        -cy * sy,
+        0.0,
+        1.0,
+    ]);
+    tile_from_full * params.camera.projection_from_view(fw / fh) * params.camera.view_from_world()
+}
+
+pub(super) fn globals(params: &Params, clip: DMat4) -> Globals {
+    // The uniform flags carry exactly the specialised features, so both shaders agree.
+    let f = Features::of(params);
+    let bit = |on: bool, b: u32| if on { b } else { 0 };
+    let flags = bit(f.diffuse, flag::DIFFUSE)
+        | bit(f.ambient, flag::AMBIENT)
+        | bit(f.specular_tinted, flag::TINTED)
+        | bit(f.rim, flag::RIM)
+        | bit(f.cel, flag::CEL)
+        | bit(f.texture, flag::TEXTURE);
+    let mut lights = [GpuLight::zeroed(); MAX_LIGHTS];
+    for (dst, l) in lights.iter_mut().zip(&params.lights) {
+        *dst = GpuLight {
+            position: v3(l.position),
+            ambient: l.ambient as f32,
+            color: v3(l.color),
+            diffuse: l.diffuse as f32,
+            specular: l.specular as f32,
+            ..GpuLight::zeroed()
+        };
+    }
+    let eye: DVec3 = params.eye();
+    Globals {
+        clip_from_world: clip.as_mat4().to_cols_array_2d(),
+        eye: v3(eye.to_array()),
+        shininess: params.specular.exponent() as f32,
+        base_color: v3(params.base_color),
+        ambient: params.ambient as f32,
+        rim_color: v3(params.rim.color),
+        rim_power: params.rim.power as f32,
+        cel_color: v3(params.cel.color),
+        cel_bands: params.cel.bands as f32,
+        attenuation_k: v3([params.attenuation.kc, params.attenuation.kl, params.attenuation.kq]),
+        specular_strength: params.specular.strength as f32,
+        rim_strength: params.rim.strength as f32,
+        output_gamma: params.output.gamma as f32,
+        texture_gamma: params.texture.gamma as f32,
+        flags,
+        specular_model: f.specular_model,
+        attenuation_mode: f.attenuation,
+        light_count: f.lights,
+        texture_decode: f.texture_decode,
+        output_encode: f.output_encode,
+        lights,
+        ..Globals::zeroed()
+    }
+}

@@ -1,0 +1,88 @@
+//! Opening a GPU without a window, and saying which one it is.
+
+use crate::error::RenderError;
+
+/// A device and queue with what we know about the adapter.
+pub struct GpuContext {
+    pub device: wgpu::Device,
+    pub queue: wgpu::Queue,
+    pub info: wgpu::AdapterInfo,
+}
+
+impl GpuContext {
+    /// Opens a GPU with no window: Vulkan (lavapipe on machines without a GPU) or OpenGL.
+    /// `WGPU_BACKEND` and `WGPU_ADAPTER_NAME` choose another one, as in wgpu's examples.
+    pub fn headless() -> Result<Self, RenderError> {
+        pollster::block_on(async {
+            let mut desc = wgpu::InstanceDescriptor::new_without_display_handle();
+            desc.backends = wgpu::Backends::VULKAN | wgpu::Backends::GL;
+            // Debian's validation layer misreports every shader; keep wgpu's own validation.
+            desc.flags = wgpu::InstanceFlags::VALIDATION_INDIRECT_CALL;
+            let desc = desc.with_env();
+            let tried = backend_names(desc.backends);
+            let restricted = std::env::var_os("WGPU_BACKEND").is_some();
+            let instance = wgpu::Instance::new(desc);
+            let adapter = instance
+                .request_adapter(&wgpu::RequestAdapterOptions {
+                    power_preference: wgpu::PowerPreference::HighPerformance,
+                    force_fallback_adapter: false,
+                    compatible_surface: None,
+                    apply_limit_buckets: false,
+                })
+                .await
+                .map_err(|_| RenderError::NoAdapter { tried, restricted })?;
+            let info = adapter.get_info();
+            // GPU timestamps for the benchmark, where the adapter has them.
+            let required_features = adapter.features() & wgpu::Features::TIMESTAMP_QUERY;
+            let (device, queue) = adapter
+                .request_device(&wgpu::DeviceDescriptor {
+                    label: Some("shadelab"),
+                    required_features,
+                    required_limits: adapter.limits(),
+                    ..Default::default()
+                })
+                .await
+                .map_err(|e| RenderError::Device(e.to_string()))?;
+            Ok(Self { device, queue, info })
+        })
+    }
+
+    /// "llvmpipe (LLVM 15.0.6, 256 bits), Vulkan, software rasteriser".
+    pub fn describe(&self) -> String {
+        describe_adapter(&self.info)
+    }
+}
+
+/// "Vulkan and OpenGL": the backends a search covers, for the no-adapter message.
+pub fn backend_names(backends: wgpu::Backends) -> String {
+    let names: Vec<&str> = [
+        (wgpu::Backends::VULKAN, "Vulkan"),
+        (wgpu::Backends::GL, "OpenGL"),
+        (wgpu::Backends::METAL, "Metal"),
+        (wgpu::Backends::DX12, "DirectX 12"),
+        (wgpu::Backends::BROWSER_WEBGPU, "WebGPU"),
+    ]
+    .into_iter()
+    .filter(|(b, _)| backends.contains(*b))
+    .map(|(_, n)| n)
+    .collect();
+    match names.as_slice() {
+        [] => "no backend".into(),
+        [one] => (*one).into(),
+        [rest @ .., last] => format!("{} and {last}", rest.join(", ")),
+    }
+}
+
+/// A one-line description of an adapter that says plainly when it is a software rasteriser.
+pub fn describe_adapter(info: &wgpu::AdapterInfo) -> String {
+    let kind = match info.device_type {
+        wgpu::DeviceType::Cpu => "software rasteriser",
+        wgpu::DeviceType::DiscreteGpu => "discrete GPU",
+        wgpu::DeviceType::IntegratedGpu => "integrated GPU",
+        wgpu::DeviceType::VirtualGpu => "virtual GPU",
+        wgpu::DeviceType::Other => "GPU",
+    };
+    let software = info.name.contains("llvmpipe") || info.name.contains("SwiftShader");
+    let kind = if software { "software rasteriser" } else { kind };
+    format!("{}, {:?}, {kind}", info.name, info.backend)
+}

@@ -1,0 +1,135 @@
+//! Which terms a scene needs, as the override constants that compile the others out.
+
+use super::{AttenuationCode, DecodeCode, EncodeCode, GENERAL, SpecularCode};
+use crate::scene::{AttenuationMode, Decode, Encode, Lighting, MAX_LIGHTS, Params, Quality, SpecularModel};
+
+/// Which terms the fragment shader computes: each becomes a pipeline-overridable constant,
+/// so a disabled term is folded out before the backend compiles the shader.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub struct Features {
+    pub specular_model: u32,
+    pub diffuse: bool,
+    pub ambient: bool,
+    pub specular_tinted: bool,
+    pub rim: bool,
+    pub cel: bool,
+    pub attenuation: u32,
+    pub texture: bool,
+    pub texture_decode: u32,
+    pub output_encode: u32,
+    pub lights: u32,
+}
+
+impl Features {
+    /// Exactly what `params` needs: the specialised shader.
+    pub fn of(params: &Params) -> Self {
+        let lit = !params.cel.enabled;
+        let specular_model = match params.specular.model {
+            _ if !lit => SpecularCode::Off,
+            SpecularModel::Off => SpecularCode::Off,
+            SpecularModel::Phong => SpecularCode::Phong,
+            SpecularModel::BlinnPhong => SpecularCode::BlinnPhong,
+        } as u32;
+        let ambient = lit && params.ambient > 0.0 && params.lights.iter().any(|l| l.ambient > 0.0);
+        let diffuse = lit && params.diffuse;
+        let tinted = specular_model != SpecularCode::Off as u32 && params.specular.tinted;
+        let texture = params.texture.source.is_some() && (ambient || diffuse || tinted);
+        Self {
+            specular_model,
+            diffuse,
+            ambient,
+            specular_tinted: tinted && texture,
+            rim: params.rim.enabled,
+            cel: params.cel.enabled,
+            attenuation: match params.attenuation.mode {
+                _ if !lit => AttenuationCode::None,
+                AttenuationMode::None => AttenuationCode::None,
+                AttenuationMode::Linear => AttenuationCode::Linear,
+                AttenuationMode::Quadratic => AttenuationCode::Quadratic,
+                AttenuationMode::ConstantLinearQuadratic => AttenuationCode::ConstantLinearQuadratic,
+            } as u32,
+            texture,
+            texture_decode: if texture && params.texture.decode == Decode::Pow {
+                DecodeCode::Pow
+            } else {
+                DecodeCode::None
+            } as u32,
+            output_encode: match params.output.encode {
+                Encode::None => EncodeCode::None,
+                Encode::Pow => EncodeCode::Pow,
+                Encode::Srgb => EncodeCode::Srgb,
+            } as u32,
+            // The loop runs over the active lights, and not at all when no term uses them.
+            lights: if ambient || diffuse || specular_model != SpecularCode::Off as u32 {
+                params.lights.len().clamp(1, MAX_LIGHTS) as u32
+            } else {
+                0
+            },
+        }
+    }
+
+    /// Every term on, every mode left to the uniforms: the general shader.
+    pub fn general() -> Self {
+        Self {
+            specular_model: GENERAL,
+            diffuse: true,
+            ambient: true,
+            specular_tinted: true,
+            rim: true,
+            cel: true,
+            attenuation: GENERAL,
+            texture: true,
+            texture_decode: GENERAL,
+            output_encode: GENERAL,
+            lights: MAX_LIGHTS as u32,
+        }
+    }
+
+    /// The override constants of `shaders/render.wgsl`, quality knobs included.
+    pub fn constants(&self, quality: &Quality) -> Vec<(&'static str, f64)> {
+        let b = |x: bool| if x { 1.0 } else { 0.0 };
+        vec![
+            ("SPECULAR_MODEL", f64::from(self.specular_model)),
+            ("USE_DIFFUSE", b(self.diffuse)),
+            ("USE_AMBIENT", b(self.ambient)),
+            ("SPECULAR_TINTED", b(self.specular_tinted)),
+            ("USE_RIM", b(self.rim)),
+            ("USE_CEL", b(self.cel)),
+            ("ATTENUATION_MODE", f64::from(self.attenuation)),
+            ("USE_TEXTURE", b(self.texture)),
+            ("TEXTURE_DECODE", f64::from(self.texture_decode)),
+            ("OUTPUT_ENCODE", f64::from(self.output_encode)),
+            ("NUM_LIGHTS", f64::from(self.lights)),
+            ("PER_VERTEX", b(quality.lighting == Lighting::PerVertex)),
+            ("FAST_POW", b(quality.fast_pow)),
+        ]
+    }
+}
+
+/// Which pipeline a render uses.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum PipelineMode {
+    /// The specialised pipeline, compiled on the spot if needed (headless renders, tests).
+    Specialised,
+    /// The general pipeline only (to measure what specialisation buys).
+    General,
+    /// The specialised pipeline when ready, else the general one while a worker thread
+    /// compiles it: toggling a term never stalls a frame (the window).
+    Async,
+    /// A flat colour on the same geometry: the bound no shading can beat (benchmarks).
+    Flat,
+}
+
+/// What a float render writes (`DEBUG_OUTPUT` in `shaders/render.wgsl`): the render sweep
+/// checks the linear colour and the terms' raw inputs, where an 8-bit target's clamp, the
+/// output encode's `max(x, 0)` or a `safe_pow` guard would hide a NaN.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
+pub enum DebugOutput {
+    /// The image as any render writes it.
+    #[default]
+    Image = 0,
+    /// The linear colour before the output encode, unclamped.
+    Linear = 1,
+    /// Σ n·l, Σ specular cosine (r·v or n·h), n·v and Σ attenuation, before any guard.
+    Terms = 2,
+}

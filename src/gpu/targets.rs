@@ -1,0 +1,115 @@
+//! Colour + depth targets, their formats, and the sizes the renderer accepts.
+
+use crate::error::RenderError;
+use crate::scene::{BACKGROUND_CODE, TargetFormat};
+use crate::shading::srgb_to_linear;
+
+/// Depth buffer format of every target.
+pub const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
+/// Largest image the renderer accepts, in pixels (a 16384×16384 RGBA8 image is 1 GiB).
+pub const MAX_PIXELS: u64 = 16384 * 16384;
+
+/// A colour + depth target that a scene is rendered into (with a multisampled colour
+/// buffer resolved into `color` when `samples` > 1).
+pub struct RenderTarget {
+    pub color: wgpu::Texture,
+    pub color_view: wgpu::TextureView,
+    /// The colour texture viewed as plain `Rgba8Unorm`: the stored codes, never decoded.
+    pub codes_view: wgpu::TextureView,
+    pub(super) msaa_view: Option<wgpu::TextureView>,
+    pub depth_view: wgpu::TextureView,
+    pub width: u32,
+    pub height: u32,
+    pub format: wgpu::TextureFormat,
+    pub samples: u32,
+}
+
+impl RenderTarget {
+    pub fn new(device: &wgpu::Device, width: u32, height: u32, format: wgpu::TextureFormat) -> Self {
+        Self::with_samples(device, width, height, format, 1)
+    }
+
+    pub fn with_samples(
+        device: &wgpu::Device,
+        width: u32,
+        height: u32,
+        format: wgpu::TextureFormat,
+        samples: u32,
+    ) -> Self {
+        let size = wgpu::Extent3d { width, height, depth_or_array_layers: 1 };
+        let texture = |label, sample_count, format, usage, view_formats: &[wgpu::TextureFormat]| {
+            device.create_texture(&wgpu::TextureDescriptor {
+                label: Some(label),
+                size,
+                mip_level_count: 1,
+                sample_count,
+                dimension: wgpu::TextureDimension::D2,
+                format,
+                usage,
+                view_formats,
+            })
+        };
+        let codes_format = [format.remove_srgb_suffix()];
+        let color = texture(
+            "shadelab colour",
+            1,
+            format,
+            wgpu::TextureUsages::RENDER_ATTACHMENT
+                | wgpu::TextureUsages::COPY_SRC
+                | wgpu::TextureUsages::TEXTURE_BINDING,
+            if format.is_srgb() { &codes_format } else { &[] },
+        );
+        let msaa_view = (samples > 1).then(|| {
+            texture("shadelab colour (MSAA)", samples, format, wgpu::TextureUsages::RENDER_ATTACHMENT, &[])
+                .create_view(&Default::default())
+        });
+        let depth = texture("shadelab depth", samples, DEPTH_FORMAT, wgpu::TextureUsages::RENDER_ATTACHMENT, &[]);
+        let codes_view =
+            color.create_view(&wgpu::TextureViewDescriptor { format: Some(codes_format[0]), ..Default::default() });
+        Self {
+            codes_view,
+            color_view: color.create_view(&Default::default()),
+            msaa_view,
+            depth_view: depth.create_view(&Default::default()),
+            color,
+            width,
+            height,
+            format,
+            samples,
+        }
+    }
+}
+
+/// The colour format of a target in the given output mode.
+pub fn color_format(target: TargetFormat) -> wgpu::TextureFormat {
+    match target {
+        TargetFormat::Unorm => wgpu::TextureFormat::Rgba8Unorm,
+        TargetFormat::Srgb => wgpu::TextureFormat::Rgba8UnormSrgb,
+    }
+}
+
+/// Float target format of [`Renderer::render_float`]: keeps NaN and ∞, which an 8-bit target
+/// would clamp away.
+pub const FLOAT_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba32Float;
+
+/// Refuses sizes that are empty or would not fit in memory, naming the limit.
+pub fn check_size(width: u32, height: u32) -> Result<(), RenderError> {
+    if width == 0 || height == 0 {
+        return Err(RenderError::Size { width, height, reason: "width and height must be at least 1".into() });
+    }
+    if u64::from(width) * u64::from(height) > MAX_PIXELS {
+        return Err(RenderError::Size {
+            width,
+            height,
+            reason: format!("at most {MAX_PIXELS} pixels (16384×16384, 1 GiB of RGBA) are allowed"),
+        });
+    }
+    Ok(())
+}
+
+/// The clear value that stores background code 26 in either target format.
+pub(super) fn clear_color(format: wgpu::TextureFormat) -> wgpu::Color {
+    let code = f64::from(BACKGROUND_CODE) / 255.0;
+    let c = if format.is_srgb() { srgb_to_linear(code) } else { code };
+    wgpu::Color { r: c, g: c, b: c, a: 1.0 }
+}
