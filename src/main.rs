@@ -52,27 +52,31 @@ enum Command {
         samples: Option<u32>,
     },
     /// Benchmark run time against error (a Pareto sweep of the quality knobs) and what
-    /// specialising the shader buys. Exits non-zero if the default quality is off the
-    /// Pareto front or misses the accuracy bar.
+    /// specialising the shader buys. Exit status 1 if the default quality is off the Pareto
+    /// front or misses the accuracy bar; 2 if the timings stay too noisy to judge (a noise
+    /// margin over 10 % after 3× the rounds): run it again on a quieter machine.
     Bench {
         /// A reduced sweep (9 configurations, fewer frames) that runs in under a minute.
         #[arg(long)]
         quick: bool,
-        /// Write one CSV row per configuration to FILE.
+        /// Write one CSV row per configuration to FILE (checked before the sweep).
         #[arg(long, value_name = "FILE")]
         csv: Option<PathBuf>,
-        /// Write the Pareto plot (time against error) to FILE.png.
+        /// Write the Pareto plot (time against error) to FILE.png (checked before the sweep).
         #[arg(long, value_name = "FILE.png")]
         plot: Option<PathBuf>,
-        /// Size of the sweep's images, WIDTHxHEIGHT.
+        /// Size of the sweep's images, WIDTHxHEIGHT: each is one render target, so at most the
+        /// GPU's largest texture per side (16384 on lavapipe) and 4096×4096 pixels in all.
         #[arg(long, default_value = "640x480", value_parser = parse_size)]
         size: (u32, u32),
-        /// Timing rounds (configurations interleaved in each); default 5, or 3 with --quick.
-        #[arg(long)]
-        rounds: Option<usize>,
-        /// Frames per configuration and round; default 15, or 8 with --quick.
-        #[arg(long)]
-        frames: Option<usize>,
+        /// Timing rounds (configurations interleaved in each), 2 to 100 (the noise margin is
+        /// the spread between rounds); default 5, or 3 with --quick. Up to 3× as many are
+        /// measured while the latest ones are too noisy to judge.
+        #[arg(long, value_parser = clap::value_parser!(u64).range(2..=100))]
+        rounds: Option<u64>,
+        /// Frames per configuration and round, 1 to 1000; default 15, or 8 with --quick.
+        #[arg(long, value_parser = clap::value_parser!(u64).range(1..=1000))]
+        frames: Option<u64>,
         /// Skip the specialisation measurement (run by default without --quick).
         #[arg(long)]
         no_specialisation: bool,
@@ -205,34 +209,54 @@ fn run() -> Result<()> {
             Ok(())
         }
         Some(Command::Bench { quick, csv, plot, size: (w, h), rounds, frames, no_specialisation }) => {
+            use shadelab::bench::{self, Verdict};
+            // Every check before any work: the sweep takes 10 s or more.
+            if let Some(p) = &plot
+                && p.extension().is_none_or(|e| !e.eq_ignore_ascii_case("png"))
+            {
+                bail!("--plot {} must name a .png file", p.display());
+            }
+            for (option, path) in [("--csv", &csv), ("--plot", &plot)] {
+                if let Some(p) = path {
+                    shadelab::files::check_output(p).context(option)?;
+                }
+            }
+            gpu::check_size(w, h).context("--size")?;
             let started = std::time::Instant::now();
             let ctx = gpu::GpuContext::headless()?;
+            bench::check_size(&ctx.device, w, h).context("--size")?;
             let mut renderer = gpu::Renderer::new(&ctx.device, &ctx.queue)?;
             println!("adapter: {}", ctx.describe());
-            println!("machine: {}", shadelab::bench::machine());
-            println!("timing: {}", shadelab::bench::Clock::of(&ctx.device).describe());
-            let rounds = rounds.unwrap_or(if quick { 3 } else { 5 }).max(1);
-            let frames = frames.unwrap_or(if quick { 8 } else { 15 }).max(1);
-            let sweep = shadelab::bench::sweep(&mut renderer, quick, w, h, rounds, frames)?;
+            println!("machine: {}", bench::machine());
+            println!("timing: {}", bench::Clock::of(&ctx.device).describe());
+            let rounds = rounds.unwrap_or(if quick { 3 } else { 5 }) as usize;
+            let frames = frames.unwrap_or(if quick { 8 } else { 15 }) as usize;
+            let sweep = bench::sweep(&mut renderer, quick, w, h, rounds, frames)?;
             println!("\n{}", sweep.table());
             if let Some(path) = csv {
-                std::fs::write(&path, sweep.csv()).with_context(|| format!("writing {}", path.display()))?;
+                sweep.write_csv(&path).context("--csv")?;
                 println!("wrote {}", path.display());
             }
             if let Some(path) = plot {
-                sweep.plot_png(&path).map_err(|e| anyhow::anyhow!("writing the plot: {e}"))?;
+                sweep.plot_png(&path).context("--plot")?;
                 println!("wrote {}", path.display());
             }
             if !quick && !no_specialisation {
-                let spec = shadelab::bench::specialisation(&mut renderer, 1280, 720, rounds, frames)?;
+                let spec = bench::specialisation(&mut renderer, 1280, 720, rounds, frames)?;
                 println!("\n{}", spec.table());
             }
             println!("bench took {:.1} s", started.elapsed().as_secs_f64());
-            let failures = sweep.failures();
-            if !failures.is_empty() {
-                bail!("{}", failures.join("; "));
+            match sweep.verdict() {
+                Verdict::Pass => println!("{}", Verdict::Pass),
+                v @ Verdict::Fail(_) => bail!("{v}"),
+                v @ Verdict::TooNoisy { .. } => {
+                    // Status 2, not 1: the machine, not shadelab, failed (scripts/test reruns once).
+                    eprintln!("shadelab: {v}");
+                    drop(renderer);
+                    drop(ctx);
+                    std::process::exit(2);
+                }
             }
-            println!("default quality: on the Pareto front and within the accuracy bar");
             Ok(())
         }
         Some(Command::Stability { inputs }) => {

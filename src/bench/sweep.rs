@@ -1,0 +1,262 @@
+//! The sweep: its configurations, their errors against the f64 reference, and interleaved
+//! timing rounds until the verdict is decided (see [`super::pareto`]).
+
+use crate::compare::{flip_mean, reference_stats};
+use crate::error::RenderError;
+use crate::gpu::{PipelineMode, RenderTarget, Renderer, color_format};
+use crate::presets;
+use crate::reference::{self, ReferenceImage, Sampling};
+use crate::scene::{DEFAULT_QUALITY, Encode, Filtering, Lighting, Params, TargetFormat, TextureSource};
+
+use super::pareto::{Round, measure_and_judge};
+use super::timing::time_frames;
+use super::{Config, FLOOR_FLIP_BAR, REFERENCE_SUPERSAMPLES, Row, Sweep, check_size, code_errors};
+
+pub(super) fn with(base: &Params, f: impl FnOnce(&mut Params)) -> Params {
+    let mut p = base.clone();
+    f(&mut p);
+    p
+}
+
+/// The sphere group's scene: the default params.
+pub fn sphere_base() -> Params {
+    Params::default()
+}
+
+/// The floor group's scene: the textured floor with exact sRGB output.
+pub fn floor_base() -> Result<Params, RenderError> {
+    let mut p = presets::load("srgb-texture-on")?;
+    p.texture.source = Some(TextureSource::Wood);
+    p.output.encode = Encode::Srgb;
+    Ok(p)
+}
+
+/// The sweep: sphere tessellation, per-vertex vs per-fragment, MSAA, output encoding and
+/// fast pow on the default sphere; filtering, MSAA and tessellated per-vertex lighting on
+/// the textured floor. `quick` keeps 9 of them.
+pub fn configs(quick: bool) -> Result<Vec<Config>, RenderError> {
+    let s = sphere_base();
+    let f = floor_base()?;
+    let c = |name: &str, group, params: Params| Config {
+        is_default: params.quality == DEFAULT_QUALITY && name.ends_with("default"),
+        name: name.to_owned(),
+        group,
+        params,
+    };
+    let tess = |n: u32| with(&s, |p| p.scene.sphere_segments = n);
+    let mut all = vec![
+        c("sphere-tess16", "sphere", tess(16)),
+        c("sphere-tess32", "sphere", tess(32)),
+        c("sphere-tess64", "sphere", tess(64)),
+        c("sphere-tess96", "sphere", tess(96)),
+        c("sphere-default", "sphere", s.clone()),
+        c("sphere-tess256", "sphere", tess(256)),
+        c("sphere-msaa4", "sphere", with(&s, |p| p.quality.msaa = 4)),
+        c(
+            "sphere-msaa4-tess256",
+            "sphere",
+            with(&s, |p| {
+                p.quality.msaa = 4;
+                p.scene.sphere_segments = 256;
+            }),
+        ),
+        c(
+            "sphere-pervertex-tess32",
+            "sphere",
+            with(&s, |p| {
+                p.quality.lighting = Lighting::PerVertex;
+                p.scene.sphere_segments = 32;
+            }),
+        ),
+        c("sphere-pervertex-tess128", "sphere", with(&s, |p| p.quality.lighting = Lighting::PerVertex)),
+        c(
+            "sphere-pervertex-tess512",
+            "sphere",
+            with(&s, |p| {
+                p.quality.lighting = Lighting::PerVertex;
+                p.scene.sphere_segments = 512;
+            }),
+        ),
+        c("sphere-fastpow", "sphere", with(&s, |p| p.quality.fast_pow = true)),
+        c("sphere-encode-pow22", "sphere", with(&s, |p| p.output.encode = Encode::Pow)),
+        c(
+            "sphere-encode-hardware",
+            "sphere",
+            with(&s, |p| {
+                p.output.encode = Encode::None;
+                p.output.target = TargetFormat::Srgb;
+            }),
+        ),
+        c("floor-default", "floor", f.clone()),
+        c("floor-nomips", "floor", with(&f, |p| p.quality.filtering = Filtering::NoMips)),
+        c("floor-anisotropic", "floor", with(&f, |p| p.quality.filtering = Filtering::Anisotropic)),
+        c("floor-msaa4", "floor", with(&f, |p| p.quality.msaa = 4)),
+        c("floor-pervertex-sub1", "floor", with(&f, |p| p.quality.lighting = Lighting::PerVertex)),
+        c(
+            "floor-pervertex-sub16",
+            "floor",
+            with(&f, |p| {
+                p.quality.lighting = Lighting::PerVertex;
+                p.scene.floor_subdivisions = 16;
+            }),
+        ),
+        c(
+            "floor-pervertex-sub128",
+            "floor",
+            with(&f, |p| {
+                p.quality.lighting = Lighting::PerVertex;
+                p.scene.floor_subdivisions = 128;
+            }),
+        ),
+        c("floor-perfragment-sub128", "floor", with(&f, |p| p.scene.floor_subdivisions = 128)),
+    ];
+    if quick {
+        let keep = [
+            "sphere-tess32",
+            "sphere-default",
+            "sphere-msaa4",
+            "sphere-pervertex-tess128",
+            "sphere-fastpow",
+            "sphere-encode-pow22",
+            "floor-default",
+            "floor-nomips",
+            "floor-pervertex-sub16",
+        ];
+        all.retain(|c| keep.contains(&c.name.as_str()));
+    }
+    Ok(all)
+}
+
+/// The renderer that draws each configuration: one for all in `shadelab bench`; a test can
+/// route one configuration to a planted (slow or wrong) shader.
+pub trait Renderers {
+    fn for_config(&mut self, config: &Config) -> &mut Renderer;
+}
+
+impl Renderers for Renderer {
+    fn for_config(&mut self, _: &Config) -> &mut Renderer {
+        self
+    }
+}
+
+/// Runs the sweep (see [`configs`]) at `width × height`.
+pub fn sweep(
+    renderer: &mut Renderer,
+    quick: bool,
+    width: u32,
+    height: u32,
+    rounds: usize,
+    frames: usize,
+) -> Result<Sweep, RenderError> {
+    sweep_configs(renderer, configs(quick)?, width, height, rounds, frames)
+}
+
+/// Measures `configs`: errors first (deterministic), then timing rounds, interleaved, until
+/// the verdict is decided. Refuses a size one render target cannot hold before any work.
+pub fn sweep_configs(
+    renderers: &mut impl Renderers,
+    configs: Vec<Config>,
+    width: u32,
+    height: u32,
+    rounds: usize,
+    frames: usize,
+) -> Result<Sweep, RenderError> {
+    let first = configs.first().ok_or_else(|| RenderError::Device("the sweep has no configurations".into()))?;
+    check_size(renderers.for_config(first).device(), width, height)?;
+    let mut rows = Vec::with_capacity(configs.len());
+    let mut references: Vec<(&'static str, ReferenceImage)> = Vec::new();
+    for config in configs {
+        let index = match references.iter().position(|(g, _)| *g == config.group) {
+            Some(i) => i,
+            None => {
+                // The truth is the group's default params, exactly: what every knob approximates.
+                let base = if config.group == "floor" { floor_base()? } else { sphere_base() };
+                let r = reference::render(&base, width, height, Sampling::Supersampled(REFERENCE_SUPERSAMPLES))?;
+                references.push((config.group, r));
+                references.len() - 1
+            }
+        };
+        rows.push(measure_errors(renderers, config, &references[index].1, width, height)?);
+    }
+    let mut targets = Targets::default();
+    let configs: Vec<Config> = rows.iter().map(|r| r.config.clone()).collect();
+    // Warm-up: compile pipelines, upload meshes and textures.
+    for c in &configs {
+        let target = targets.get(renderers.for_config(c).device(), c, width, height);
+        let renderer = renderers.for_config(c);
+        renderer.mode = PipelineMode::Specialised;
+        time_frames(renderer, &c.params, target, 2)?;
+    }
+    let judged = measure_and_judge(&mut rows, rounds, || -> Result<Round, RenderError> {
+        let mut round = Vec::with_capacity(configs.len());
+        for c in &configs {
+            let target = targets.get(renderers.for_config(c).device(), c, width, height);
+            round.push(time_frames(renderers.for_config(c), &c.params, target, frames)?);
+        }
+        Ok(round)
+    })?;
+    Ok(Sweep {
+        rows,
+        noise_margin: judged.noise_margin,
+        rounds_measured: judged.rounds_measured,
+        rounds_judged: judged.rounds_judged,
+        width,
+        height,
+    })
+}
+
+/// A row with the configuration's errors against `reference` (timings still to come).
+fn measure_errors(
+    renderers: &mut impl Renderers,
+    config: Config,
+    reference: &ReferenceImage,
+    width: u32,
+    height: u32,
+) -> Result<Row, RenderError> {
+    let renderer = renderers.for_config(&config);
+    renderer.mode = PipelineMode::Specialised;
+    let image = renderer.render_image(&config.params, width, height)?;
+    let expected = reference.to_rgba();
+    let (mean, max, over1) = code_errors(&image, &expected);
+    let flip = flip_mean(&image, &expected)?;
+    let meets_bar = match (config.is_default, config.group) {
+        (false, _) => None,
+        (true, "floor") => Some(flip <= FLOOR_FLIP_BAR),
+        (true, _) => {
+            let s = reference_stats(&image, reference, 2)?;
+            Some(s.fraction_within_1() >= 0.999 && s.over_2 == 0 && s.excluded_fraction() <= 0.10)
+        }
+    };
+    Ok(Row {
+        config,
+        frame_ms: f64::NAN,
+        spread: 0.0,
+        ratio_to_fastest: f64::NAN,
+        mean_code_err: mean,
+        max_code_err: max,
+        pct_over_1: over1,
+        flip_mean: flip,
+        pareto: false,
+        meets_bar,
+    })
+}
+
+/// Render targets shared by the configurations with the same format and sample count (each
+/// timed frame is waited for, so they never overlap): three at most, whatever the sweep.
+#[derive(Default)]
+struct Targets(Vec<RenderTarget>);
+
+impl Targets {
+    fn get(&mut self, device: &wgpu::Device, c: &Config, width: u32, height: u32) -> &RenderTarget {
+        let format = color_format(c.params.output.target);
+        let samples = c.params.quality.msaa;
+        let index = match self.0.iter().position(|t| t.format == format && t.samples == samples) {
+            Some(i) => i,
+            None => {
+                self.0.push(RenderTarget::with_samples(device, width, height, format, samples));
+                self.0.len() - 1
+            }
+        };
+        &self.0[index]
+    }
+}
