@@ -11,7 +11,10 @@ use shadelab::gpu::{Renderer, render_shader_source};
 /// Size of the sweep's images: small enough for a debug build's f64 reference.
 const SIZE: (u32, u32) = (320, 240);
 
-/// Iterations of the planted busy loop per fragment.
+/// Iterations of the planted busy loop per fragment: 5.7–6.0× the honest default's time at
+/// 320×240 on llvmpipe (measured on the loaded 2-core machine). MSAA 4 costs 3.2× the honest
+/// default here, so a merely tripled default would not be beaten; at 6× MSAA 4 beats it by
+/// about 45 %, beyond the 38–39 % margins measured under load.
 const BUSY_ITERATIONS: u32 = 400;
 
 /// `shaders/render.wgsl` with a busy loop in the fragment shader that changes no pixel.
