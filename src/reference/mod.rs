@@ -1,16 +1,26 @@
 //! The f64 reference renderer: ray-casts the exact shapes (analytic spheres and plane, exact
 //! normals) through the pixel centres the rasteriser uses, coloured by [`crate::shading`].
 //! No wgpu here.
+//!
+//! An oracle must not share the code it checks: the rays come from the camera's definition
+//! ([`camera`], no view or projection matrix), the UVs from the shapes' definitions
+//! ([`shapes`], not `mesh.rs`), the mips and the filter from the decoded base image
+//! ([`texture`], not `texture::mip_chain` or `texture::Sampled`). Only the lecture's formulas
+//! (`shading.rs`, checked on their own by the stability harness and hand-computed pixels),
+//! the scene's constants and the image loader are shared with the GPU path.
 
-use glam::{DMat4, DVec3, DVec4};
+pub mod camera;
+pub mod shapes;
+pub mod texture;
+
+pub use camera::Rays;
+
+use glam::DVec3;
 use image::RgbaImage;
 
-use crate::mesh::{floor_uv, sphere_uv};
-use crate::scene::{
-    BACKGROUND_CODE, FLOOR_HALF, FLOOR_Y, Object, Params, ROW_CENTRES, ROW_RADIUS, SpecularModel, TargetFormat,
-};
+use crate::scene::{BACKGROUND_CODE, Object, Params, ROW_CENTRES, ROW_RADIUS, SpecularModel, TargetFormat};
 use crate::shading::{self, Surface, decode_texture, encode_output, linear_to_srgb, srgb_to_linear};
-use crate::texture::{self, Sampled};
+use texture::MipTexture;
 
 /// How each pixel is sampled.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -101,76 +111,35 @@ struct Hit {
 /// Ray setup and scene intersection, shared by every sample.
 struct Caster<'a> {
     params: &'a Params,
-    world_from_clip: DMat4,
-    eye: DVec3,
-    forward: DVec3,
-    width: f64,
-    height: f64,
-    texture: Option<Sampled>,
-}
-
-fn intersect_sphere(origin: DVec3, dir: DVec3, centre: DVec3, radius: f64) -> Option<f64> {
-    let oc = origin - centre;
-    let b = oc.dot(dir);
-    let c = oc.length_squared() - radius * radius;
-    let disc = b * b - c;
-    if disc < 0.0 {
-        return None;
-    }
-    let s = disc.sqrt();
-    // The nearer root first; from inside, the farther one.
-    [-b - s, -b + s].into_iter().find(|t| *t >= 0.0)
+    rays: Rays,
+    texture: Option<MipTexture>,
 }
 
 impl<'a> Caster<'a> {
     fn new(params: &'a Params, width: u32, height: u32) -> Result<Self, crate::error::TextureError> {
-        let aspect = f64::from(width) / f64::from(height);
-        let clip_from_world = params.camera.projection_from_view(aspect) * params.camera.view_from_world();
-        let eye = params.eye();
         let texture = match &params.texture.source {
             Some(source) => {
                 let t = &params.texture;
-                let image = texture::load(source)?;
-                let levels = texture::mip_chain(&image, texture::mips_in_linear_light(t.format, t.decode));
-                Some(Sampled::new(&levels, t.format))
+                // Loading is shared with the GPU path (it is not what is checked); the mips
+                // and the filter are the reference's own.
+                let base = crate::texture::load(source)?;
+                Some(MipTexture::new(&base, t.format, texture::mips_average_light(t.format, t.decode)))
             }
             None => None,
         };
-        Ok(Self {
-            params,
-            world_from_clip: clip_from_world.inverse(),
-            eye,
-            forward: (DVec3::from(params.camera.target) - eye).normalize_or_zero(),
-            width: f64::from(width),
-            height: f64::from(height),
-            texture,
-        })
+        Ok(Self { params, rays: Rays::new(&params.camera, width, height), texture })
     }
 
-    /// The ray through image point (px, py) in pixels from the top-left corner: from the near
-    /// plane towards the far plane, as the rasteriser's frustum.
-    fn ray(&self, px: f64, py: f64) -> (DVec3, DVec3) {
-        let ndc_x = 2.0 * px / self.width - 1.0;
-        let ndc_y = 1.0 - 2.0 * py / self.height;
-        let unproject = |z: f64| {
-            let p = self.world_from_clip * DVec4::new(ndc_x, ndc_y, z, 1.0);
-            p.truncate() / p.w
-        };
-        let near = unproject(0.0);
-        let far = unproject(1.0);
-        (near, (far - near).normalize_or_zero())
-    }
-
-    /// The nearest hit within the near..far depth range.
+    /// The nearest hit between the near and far planes through image point (px, py); with
+    /// `bounded` false the floor's plane extends past the quad (for texture derivatives).
     fn cast(&self, px: f64, py: f64, bounded: bool) -> Option<Hit> {
-        let (origin, dir) = self.ray(px, py);
-        let far = self.params.camera.far;
+        let origin = self.rays.eye;
+        let dir = self.rays.direction(px, py);
+        let visible = |t: f64| t >= 0.0 && self.rays.visible(origin + t * dir);
         let mut best: Option<Hit> = None;
         let mut consider = |t: f64, normal: DVec3, uv: [f64; 2], id: u32| {
-            let position = origin + t * dir;
-            let depth = (position - self.eye).dot(self.forward);
-            if depth <= far && best.as_ref().is_none_or(|b| t < b.t) {
-                best = Some(Hit { t, position, normal, uv, id });
+            if best.as_ref().is_none_or(|b| t < b.t) {
+                best = Some(Hit { t, position: origin + t * dir, normal, uv, id });
             }
         };
         match self.params.scene.object {
@@ -181,19 +150,21 @@ impl<'a> Caster<'a> {
                     ROW_CENTRES.iter().map(|x| (DVec3::new(*x, 0.0, 0.0), ROW_RADIUS)).collect()
                 };
                 for (i, (c, r)) in spheres.into_iter().enumerate() {
-                    if let Some(t) = intersect_sphere(origin, dir, c, r) {
-                        let n = ((origin + t * dir) - c) / r;
-                        consider(t, n, sphere_uv(n.to_array()), 1 + i as u32);
-                    }
+                    // The nearer visible root: past the near plane, the sphere's far side.
+                    let Some(t) =
+                        shapes::sphere_hits(origin, dir, c, r).and_then(|ts| ts.into_iter().find(|t| visible(*t)))
+                    else {
+                        continue;
+                    };
+                    let n = ((origin + t * dir) - c) / r;
+                    consider(t, n, shapes::sphere_uv(n), 1 + i as u32);
                 }
             }
             Object::Floor => {
-                if dir.y.abs() > 1e-300 {
-                    let t = (FLOOR_Y - origin.y) / dir.y;
+                if let Some(t) = shapes::floor_hit(origin, dir).filter(|t| visible(*t)) {
                     let p = origin + t * dir;
-                    let inside = p.x.abs() <= FLOOR_HALF && p.z.abs() <= FLOOR_HALF;
-                    if t >= 0.0 && (inside || !bounded) {
-                        consider(t, DVec3::Y, floor_uv(p.x, p.z), 1);
+                    if shapes::on_floor(p) || !bounded {
+                        consider(t, DVec3::Y, shapes::floor_uv(p), 1);
                     }
                 }
             }
@@ -202,16 +173,18 @@ impl<'a> Caster<'a> {
     }
 
     /// The texture's level of detail for a sample of `scale` pixels' footprint, from the
-    /// analytic UV derivatives (what the GPU estimates from neighbouring fragments).
-    fn lod(&self, px: f64, py: f64, uv: [f64; 2], scale: f64) -> f64 {
-        let Some(tex) = &self.texture else { return 0.0 };
-        let size = tex.levels.first().map_or((1.0, 1.0), |l| (f64::from(l.width), f64::from(l.height)));
+    /// analytic UVs one footprint to the right and below (what the GPU estimates from
+    /// neighbouring fragments), the larger of the two as in isotropic filtering.
+    fn lod(&self, tex: &MipTexture, px: f64, py: f64, uv: [f64; 2], scale: f64) -> f64 {
+        let (w, h) = tex.size();
+        let wraps = self.params.scene.object != Object::Floor;
         let d = |ox: f64, oy: f64| -> f64 {
-            let Some(h) = self.cast(px + ox, py + oy, false) else { return 0.0 };
-            let du = h.uv[0] - uv[0];
-            let du = du - du.round() * f64::from(u8::from(self.params.scene.object != Object::Floor));
-            let dv = h.uv[1] - uv[1];
-            ((du * size.0).powi(2) + (dv * size.1).powi(2)).sqrt() / scale
+            let Some(hit) = self.cast(px + ox, py + oy, false) else { return 0.0 };
+            let du = hit.uv[0] - uv[0];
+            // Across the sphere's seam u jumps by 1; the mesh repeats the seam's vertices.
+            let du = if wraps { du - du.round() } else { du };
+            let dv = hit.uv[1] - uv[1];
+            ((du * w).powi(2) + (dv * h).powi(2)).sqrt() / scale
         };
         let rho = d(scale, 0.0).max(d(0.0, scale));
         if rho > 0.0 { rho.log2() } else { 0.0 }
@@ -231,7 +204,7 @@ impl<'a> Caster<'a> {
         };
         let base = match &self.texture {
             Some(tex) => {
-                let lod = self.lod(px, py, hit.uv, scale);
+                let lod = self.lod(tex, px, py, hit.uv, scale);
                 decode_texture(tex.trilinear(hit.uv, lod), p.texture.decode, p.texture.gamma)
             }
             None => DVec3::from(p.base_color),
@@ -245,7 +218,7 @@ impl<'a> Caster<'a> {
     /// Cel band and Phong cut-off side at a hit: the discontinuities inside one object.
     fn sub_region(&self, hit: &Hit) -> u32 {
         let p = self.params;
-        let v = shading::safe_normalize(self.eye - hit.position);
+        let v = shading::safe_normalize(self.rays.eye - hit.position);
         let n = hit.normal;
         if p.cel.enabled {
             let bands = f64::from(p.cel.bands);
