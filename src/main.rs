@@ -163,7 +163,19 @@ fn uid() -> u32 {
 }
 
 fn run() -> Result<()> {
-    let cli = Cli::parse();
+    // Status 2 means "too noisy to judge" for `bench` (scripts/test reruns once on it), so a
+    // usage error exits 1 here, not with clap's usual 2.
+    let cli = match Cli::try_parse() {
+        Ok(cli) => cli,
+        Err(e) if e.use_stderr() => {
+            let _ = e.print();
+            std::process::exit(1);
+        }
+        Err(e) => {
+            let _ = e.print();
+            return Ok(());
+        }
+    };
     match cli.command {
         None => {
             let start = match (cli.preset, cli.params) {
@@ -183,96 +195,122 @@ fn run() -> Result<()> {
             }
             Ok(())
         }
-        Some(Command::Render { preset, params, size: (w, h), out, reference, samples }) => {
-            // Every check before any work: a bad --out is reported before the render.
-            if out.extension().is_none_or(|e| !e.eq_ignore_ascii_case("png")) {
-                bail!("--out {} must name a .png file", out.display());
-            }
-            shadelab::files::check_output(&out).map_err(|e| anyhow::anyhow!("--out: {e}"))?;
-            gpu::check_size(w, h).map_err(|e| anyhow::anyhow!("--size: {e}"))?;
-            let p = match (preset, params) {
-                (Some(name), _) => presets::load(&name)?,
-                (None, Some(path)) => export::load_params_file(&path)?,
-                (None, None) => Params::default(),
-            };
-            let image = if reference {
-                let samples = samples.unwrap_or(1);
-                let sampling =
-                    if samples == 1 { reference::Sampling::Centre } else { reference::Sampling::Supersampled(samples) };
-                reference::render(&p, w, h, sampling)?.to_rgba()
-            } else {
-                gpu::render_headless(&p, w, h)?
-            };
-            // The error names the file already.
-            export::write_png(&out, &image, Some(&p))?;
-            for w in p.warnings() {
-                eprintln!("shadelab: warning: {w}");
-            }
-            println!("{}", out.display());
-            Ok(())
+        Some(Command::Render { preset, params, size, out, reference, samples }) => {
+            render(preset, params, size, &out, reference.then(|| samples.unwrap_or(1)))
         }
-        Some(Command::Bench { quick, csv, plot, size: (w, h), rounds, frames, no_specialisation }) => {
-            use shadelab::bench::{self, Verdict};
-            // Every check before any work: the sweep takes 10 s or more.
-            if let Some(p) = &plot
-                && p.extension().is_none_or(|e| !e.eq_ignore_ascii_case("png"))
-            {
-                bail!("--plot {} must name a .png file", p.display());
-            }
-            for (option, path) in [("--csv", &csv), ("--plot", &plot)] {
-                if let Some(p) = path {
-                    shadelab::files::check_output(p).context(option)?;
-                }
-            }
-            gpu::check_size(w, h).context("--size")?;
-            let started = std::time::Instant::now();
-            let ctx = gpu::GpuContext::headless()?;
-            bench::check_size(&ctx.device, w, h).context("--size")?;
-            let mut renderer = gpu::Renderer::new(&ctx.device, &ctx.queue)?;
-            println!("adapter: {}", ctx.describe());
-            println!("machine: {}", bench::machine());
-            println!("timing: {}", bench::Clock::of(&ctx.device).describe());
-            let rounds = rounds.unwrap_or(if quick { 3 } else { 5 }) as usize;
-            let frames = frames.unwrap_or(if quick { 8 } else { 15 }) as usize;
-            let sweep = bench::sweep(&mut renderer, quick, w, h, rounds, frames)?;
-            println!("\n{}", sweep.table());
-            if let Some(path) = csv {
-                sweep.write_csv(&path).context("--csv")?;
-                println!("wrote {}", path.display());
-            }
-            if let Some(path) = plot {
-                sweep.plot_png(&path).context("--plot")?;
-                println!("wrote {}", path.display());
-            }
-            if !quick && !no_specialisation {
-                let spec = bench::specialisation(&mut renderer, 1280, 720, rounds, frames)?;
-                println!("\n{}", spec.table());
-            }
-            println!("bench took {:.1} s", started.elapsed().as_secs_f64());
-            match sweep.verdict() {
-                Verdict::Pass => println!("{}", Verdict::Pass),
-                v @ Verdict::Fail(_) => bail!("{v}"),
-                v @ Verdict::TooNoisy { .. } => {
-                    // Status 2, not 1: the machine, not shadelab, failed (scripts/test reruns once).
-                    eprintln!("shadelab: {v}");
-                    drop(renderer);
-                    drop(ctx);
-                    std::process::exit(2);
-                }
-            }
-            Ok(())
+        Some(Command::Bench { quick, csv, plot, size, rounds, frames, no_specialisation }) => {
+            bench(BenchArgs { quick, csv, plot, size, rounds, frames, no_specialisation })
         }
-        Some(Command::Stability { inputs }) => {
-            let ctx = gpu::GpuContext::headless()?;
-            println!("adapter: {}\n", ctx.describe());
-            let reports = shadelab::stability::run(&ctx.device, &ctx.queue, inputs as usize)?;
-            println!("{}", shadelab::stability::table(&reports));
-            let bad: Vec<&str> =
-                reports.iter().filter(|r| r.failures + r.non_finite > 0).map(|r| r.function.name()).collect();
-            if !bad.is_empty() {
-                bail!("outside tolerance or not finite: {}", bad.join(", "));
-            }
-            Ok(())
+        Some(Command::Stability { inputs }) => stability(inputs),
+    }
+}
+
+/// `shadelab render`; `reference` is the rays per pixel side when the CPU reference renders.
+fn render(
+    preset: Option<String>,
+    params: Option<PathBuf>,
+    (w, h): (u32, u32),
+    out: &std::path::Path,
+    reference: Option<u32>,
+) -> Result<()> {
+    // Every check before any work: a bad --out is reported before the render.
+    if out.extension().is_none_or(|e| !e.eq_ignore_ascii_case("png")) {
+        bail!("--out {} must name a .png file", out.display());
+    }
+    shadelab::files::check_output(out).map_err(|e| anyhow::anyhow!("--out: {e}"))?;
+    gpu::check_size(w, h).map_err(|e| anyhow::anyhow!("--size: {e}"))?;
+    let p = match (preset, params) {
+        (Some(name), _) => presets::load(&name)?,
+        (None, Some(path)) => export::load_params_file(&path)?,
+        (None, None) => Params::default(),
+    };
+    let image = match reference {
+        Some(1) => reference::render(&p, w, h, reference::Sampling::Centre)?.to_rgba(),
+        Some(n) => reference::render(&p, w, h, reference::Sampling::Supersampled(n))?.to_rgba(),
+        None => gpu::render_headless(&p, w, h)?,
+    };
+    // The error names the file already.
+    export::write_png(out, &image, Some(&p))?;
+    for w in p.warnings() {
+        eprintln!("shadelab: warning: {w}");
+    }
+    println!("{}", out.display());
+    Ok(())
+}
+
+struct BenchArgs {
+    quick: bool,
+    csv: Option<PathBuf>,
+    plot: Option<PathBuf>,
+    size: (u32, u32),
+    rounds: Option<u64>,
+    frames: Option<u64>,
+    no_specialisation: bool,
+}
+
+/// `shadelab bench`: exits 2 when the machine is too noisy to judge.
+fn bench(args: BenchArgs) -> Result<()> {
+    use shadelab::bench::{self, Verdict};
+    let BenchArgs { quick, csv, plot, size: (w, h), rounds, frames, no_specialisation } = args;
+    // Every check before any work: the sweep takes 10 s or more.
+    if let Some(p) = &plot
+        && p.extension().is_none_or(|e| !e.eq_ignore_ascii_case("png"))
+    {
+        bail!("--plot {} must name a .png file", p.display());
+    }
+    for (option, path) in [("--csv", &csv), ("--plot", &plot)] {
+        if let Some(p) = path {
+            shadelab::files::check_output(p).context(option)?;
         }
     }
+    gpu::check_size(w, h).context("--size")?;
+    let started = std::time::Instant::now();
+    let ctx = gpu::GpuContext::headless()?;
+    bench::check_size(&ctx.device, w, h).context("--size")?;
+    let mut renderer = gpu::Renderer::new(&ctx.device, &ctx.queue)?;
+    println!("adapter: {}", ctx.describe());
+    println!("machine: {}", bench::machine());
+    println!("timing: {}", bench::Clock::of(&ctx.device).describe());
+    let rounds = rounds.unwrap_or(if quick { 3 } else { 5 }) as usize;
+    let frames = frames.unwrap_or(if quick { 8 } else { 15 }) as usize;
+    let sweep = bench::sweep(&mut renderer, quick, w, h, rounds, frames)?;
+    println!("\n{}", sweep.table());
+    if let Some(path) = csv {
+        sweep.write_csv(&path).context("--csv")?;
+        println!("wrote {}", path.display());
+    }
+    if let Some(path) = plot {
+        sweep.plot_png(&path).context("--plot")?;
+        println!("wrote {}", path.display());
+    }
+    if !quick && !no_specialisation {
+        let spec = bench::specialisation(&mut renderer, 1280, 720, rounds, frames)?;
+        println!("\n{}", spec.table());
+    }
+    println!("bench took {:.1} s", started.elapsed().as_secs_f64());
+    match sweep.verdict() {
+        Verdict::Pass => println!("{}", Verdict::Pass),
+        v @ Verdict::Fail(_) => bail!("{v}"),
+        v @ Verdict::TooNoisy { .. } => {
+            // Status 2, not 1: the machine, not shadelab, failed (scripts/test reruns once).
+            eprintln!("shadelab: {v}");
+            drop(renderer);
+            drop(ctx);
+            std::process::exit(2);
+        }
+    }
+    Ok(())
+}
+
+/// `shadelab stability`.
+fn stability(inputs: u32) -> Result<()> {
+    let ctx = gpu::GpuContext::headless()?;
+    println!("adapter: {}\n", ctx.describe());
+    let reports = shadelab::stability::run(&ctx.device, &ctx.queue, inputs as usize)?;
+    println!("{}", shadelab::stability::table(&reports));
+    let bad: Vec<&str> = reports.iter().filter(|r| r.failures + r.non_finite > 0).map(|r| r.function.name()).collect();
+    if !bad.is_empty() {
+        bail!("outside tolerance or not finite: {}", bad.join(", "));
+    }
+    Ok(())
 }

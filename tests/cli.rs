@@ -433,3 +433,14 @@ fn bench_csv_and_plot_are_written_whole_with_no_temporary_file_left() {
     names.sort();
     assert_eq!(names, ["quick.csv", "quick.png"]);
 }
+
+#[test]
+fn usage_errors_exit_1_so_that_2_only_means_too_noisy() {
+    let r = shadelab(&["bench", "--rounds", "0"]);
+    assert_eq!(r.status.code(), Some(1), "{}", stderr(&r));
+    let r = shadelab(&["render", "--no-such-option"]);
+    assert_eq!(r.status.code(), Some(1), "{}", stderr(&r));
+    let r = shadelab(&["--help"]);
+    assert_eq!(r.status.code(), Some(0));
+    assert!(String::from_utf8_lossy(&r.stdout).contains("render"));
+}
