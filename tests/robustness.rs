@@ -16,6 +16,7 @@ fn tmp() -> tempfile::TempDir {
 }
 
 /// Every numeric parameter at its minimum and maximum, one at a time, plus combinations.
+#[allow(clippy::too_many_lines)] // A table of cases, one per parameter extreme.
 fn extremes(base: &Params) -> Vec<(String, Params)> {
     let mut out = Vec::new();
     let mut push = |name: &str, f: &dyn Fn(&mut Params)| {

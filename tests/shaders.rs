@@ -114,3 +114,32 @@ fn the_shader_interface_matches_the_rust_side() {
         println!("planted drift caught: {e}");
     }
 }
+
+/// Source files allowed past the limit: data tables only (none today).
+const LONG_FILES_ALLOWED: &[&str] = &[];
+/// No file under `src/` over this many lines: one job per file.
+const MAX_LINES: usize = 500;
+
+#[test]
+fn no_source_file_is_over_500_lines() {
+    fn walk(dir: &Path, out: &mut Vec<(String, usize)>) {
+        for entry in std::fs::read_dir(dir).expect("src/") {
+            let path = entry.expect("entry").path();
+            if path.is_dir() {
+                walk(&path, out);
+            } else if path.extension().is_some_and(|e| e == "rs") {
+                let lines = std::fs::read_to_string(&path).expect("read").lines().count();
+                out.push((path.display().to_string(), lines));
+            }
+        }
+    }
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let mut files = Vec::new();
+    walk(&root.join("src"), &mut files);
+    assert!(files.len() > 20, "found only {} files", files.len());
+    let long: Vec<_> = files
+        .iter()
+        .filter(|(f, n)| *n > MAX_LINES && !LONG_FILES_ALLOWED.iter().any(|a| f.ends_with(a)))
+        .collect();
+    assert!(long.is_empty(), "over {MAX_LINES} lines: {long:?}");
+}

@@ -35,81 +35,8 @@ pub fn floor_base() -> Result<Params, RenderError> {
 /// fast pow on the default sphere; filtering, MSAA and tessellated per-vertex lighting on
 /// the textured floor. `quick` keeps 9 of them.
 pub fn configs(quick: bool) -> Result<Vec<Config>, RenderError> {
-    let s = sphere_base();
-    let f = floor_base()?;
-    let c = |name: &str, group, params: Params| Config {
-        is_default: params.quality == DEFAULT_QUALITY && name.ends_with("default"),
-        name: name.to_owned(),
-        group,
-        params,
-    };
-    let tess = |n: u32| with(&s, |p| p.scene.sphere_segments = n);
-    let mut all = vec![
-        c("sphere-tess16", "sphere", tess(16)),
-        c("sphere-tess32", "sphere", tess(32)),
-        c("sphere-tess64", "sphere", tess(64)),
-        c("sphere-tess96", "sphere", tess(96)),
-        c("sphere-default", "sphere", s.clone()),
-        c("sphere-tess256", "sphere", tess(256)),
-        c("sphere-msaa4", "sphere", with(&s, |p| p.quality.msaa = 4)),
-        c(
-            "sphere-msaa4-tess256",
-            "sphere",
-            with(&s, |p| {
-                p.quality.msaa = 4;
-                p.scene.sphere_segments = 256;
-            }),
-        ),
-        c(
-            "sphere-pervertex-tess32",
-            "sphere",
-            with(&s, |p| {
-                p.quality.lighting = Lighting::PerVertex;
-                p.scene.sphere_segments = 32;
-            }),
-        ),
-        c("sphere-pervertex-tess128", "sphere", with(&s, |p| p.quality.lighting = Lighting::PerVertex)),
-        c(
-            "sphere-pervertex-tess512",
-            "sphere",
-            with(&s, |p| {
-                p.quality.lighting = Lighting::PerVertex;
-                p.scene.sphere_segments = 512;
-            }),
-        ),
-        c("sphere-fastpow", "sphere", with(&s, |p| p.quality.fast_pow = true)),
-        c("sphere-encode-pow22", "sphere", with(&s, |p| p.output.encode = Encode::Pow)),
-        c(
-            "sphere-encode-hardware",
-            "sphere",
-            with(&s, |p| {
-                p.output.encode = Encode::None;
-                p.output.target = TargetFormat::Srgb;
-            }),
-        ),
-        c("floor-default", "floor", f.clone()),
-        c("floor-nomips", "floor", with(&f, |p| p.quality.filtering = Filtering::NoMips)),
-        c("floor-anisotropic", "floor", with(&f, |p| p.quality.filtering = Filtering::Anisotropic)),
-        c("floor-msaa4", "floor", with(&f, |p| p.quality.msaa = 4)),
-        c("floor-pervertex-sub1", "floor", with(&f, |p| p.quality.lighting = Lighting::PerVertex)),
-        c(
-            "floor-pervertex-sub16",
-            "floor",
-            with(&f, |p| {
-                p.quality.lighting = Lighting::PerVertex;
-                p.scene.floor_subdivisions = 16;
-            }),
-        ),
-        c(
-            "floor-pervertex-sub128",
-            "floor",
-            with(&f, |p| {
-                p.quality.lighting = Lighting::PerVertex;
-                p.scene.floor_subdivisions = 128;
-            }),
-        ),
-        c("floor-perfragment-sub128", "floor", with(&f, |p| p.scene.floor_subdivisions = 128)),
-    ];
+    let mut all = sphere_configs();
+    all.extend(floor_configs()?);
     if quick {
         let keep = [
             "sphere-tess32",
@@ -125,6 +52,78 @@ pub fn configs(quick: bool) -> Result<Vec<Config>, RenderError> {
         all.retain(|c| keep.contains(&c.name.as_str()));
     }
     Ok(all)
+}
+
+fn config(name: &str, group: &'static str, params: Params) -> Config {
+    Config {
+        is_default: params.quality == DEFAULT_QUALITY && name.ends_with("default"),
+        name: name.to_owned(),
+        group,
+        params,
+    }
+}
+
+/// Tessellation, MSAA, per-vertex lighting, fast pow and the output encodings on the sphere.
+fn sphere_configs() -> Vec<Config> {
+    let s = sphere_base();
+    let c = |name: &str, params: Params| config(name, "sphere", params);
+    let tess = |n: u32| with(&s, |p| p.scene.sphere_segments = n);
+    let per_vertex = |n: u32| {
+        with(&s, |p| {
+            p.quality.lighting = Lighting::PerVertex;
+            p.scene.sphere_segments = n;
+        })
+    };
+    vec![
+        c("sphere-tess16", tess(16)),
+        c("sphere-tess32", tess(32)),
+        c("sphere-tess64", tess(64)),
+        c("sphere-tess96", tess(96)),
+        c("sphere-default", s.clone()),
+        c("sphere-tess256", tess(256)),
+        c("sphere-msaa4", with(&s, |p| p.quality.msaa = 4)),
+        c(
+            "sphere-msaa4-tess256",
+            with(&s, |p| {
+                p.quality.msaa = 4;
+                p.scene.sphere_segments = 256;
+            }),
+        ),
+        c("sphere-pervertex-tess32", per_vertex(32)),
+        c("sphere-pervertex-tess128", per_vertex(128)),
+        c("sphere-pervertex-tess512", per_vertex(512)),
+        c("sphere-fastpow", with(&s, |p| p.quality.fast_pow = true)),
+        c("sphere-encode-pow22", with(&s, |p| p.output.encode = Encode::Pow)),
+        c(
+            "sphere-encode-hardware",
+            with(&s, |p| {
+                p.output.encode = Encode::None;
+                p.output.target = TargetFormat::Srgb;
+            }),
+        ),
+    ]
+}
+
+/// Filtering, MSAA and subdivided per-vertex lighting on the textured floor.
+fn floor_configs() -> Result<Vec<Config>, RenderError> {
+    let f = floor_base()?;
+    let c = |name: &str, params: Params| config(name, "floor", params);
+    let subdivided = |n: u32, lighting: Lighting| {
+        with(&f, |p| {
+            p.quality.lighting = lighting;
+            p.scene.floor_subdivisions = n;
+        })
+    };
+    Ok(vec![
+        c("floor-default", f.clone()),
+        c("floor-nomips", with(&f, |p| p.quality.filtering = Filtering::NoMips)),
+        c("floor-anisotropic", with(&f, |p| p.quality.filtering = Filtering::Anisotropic)),
+        c("floor-msaa4", with(&f, |p| p.quality.msaa = 4)),
+        c("floor-pervertex-sub1", with(&f, |p| p.quality.lighting = Lighting::PerVertex)),
+        c("floor-pervertex-sub16", subdivided(16, Lighting::PerVertex)),
+        c("floor-pervertex-sub128", subdivided(128, Lighting::PerVertex)),
+        c("floor-perfragment-sub128", subdivided(128, Lighting::PerFragment)),
+    ])
 }
 
 /// The renderer that draws each configuration: one for all in `shadelab bench`; a test can
