@@ -1,20 +1,20 @@
 //! The wgpu renderer: one path that draws any [`Params`] into a texture view, used by the
 //! window's viewport, export, the `render` command, the benchmark and the tests. No egui here.
 
-use std::collections::HashMap;
-
 use bytemuck::{Pod, Zeroable};
 use glam::{DMat4, DVec3};
 use image::RgbaImage;
 
+mod cache;
+
 use crate::error::RenderError;
-use crate::mesh::{Mesh, Vertex};
+use crate::mesh::Vertex;
 use crate::scene::{
-    AttenuationMode, BACKGROUND_CODE, Decode, Encode, Filtering, Lighting, MAX_LIGHTS, Object, Params, Quality,
-    SceneGeometry, SpecularModel, TargetFormat, TextureFormat, TextureSource,
+    AttenuationMode, BACKGROUND_CODE, Decode, Encode, Filtering, Lighting, MAX_LIGHTS, Params, Quality, SpecularModel,
+    TargetFormat, TextureFormat,
 };
 use crate::shading::srgb_to_linear;
-use crate::texture;
+use cache::{Caches, Compiler};
 
 /// The lecture's formulas, composed in front of every shader that uses them.
 pub const LECTURE_WGSL: &str = include_str!("../shaders/lecture.wgsl");
@@ -425,27 +425,6 @@ impl RenderTarget {
     }
 }
 
-struct GpuMesh {
-    vertices: wgpu::Buffer,
-    indices: wgpu::Buffer,
-    count: u32,
-}
-
-#[derive(Debug, Clone, PartialEq, Eq, Hash)]
-struct MeshKey(Object, u32);
-
-impl MeshKey {
-    fn of(g: &SceneGeometry) -> Self {
-        match g.object {
-            Object::Floor => Self(g.object, g.floor_subdivisions),
-            _ => Self(g.object, g.sphere_segments),
-        }
-    }
-}
-
-#[derive(Debug, Clone, PartialEq, Eq, Hash)]
-struct TextureKey(TextureSource, TextureFormat, bool);
-
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 struct PipelineKey {
     features: Features,
@@ -534,17 +513,6 @@ fn create_pipeline(
     })
 }
 
-/// Specialised pipelines compiled on worker threads, collected when they are done.
-struct Compiler {
-    tx: std::sync::mpsc::Sender<(PipelineKey, wgpu::RenderPipeline)>,
-    // In a Mutex only so the renderer is Sync (egui's callback resources need it).
-    rx: std::sync::Mutex<std::sync::mpsc::Receiver<(PipelineKey, wgpu::RenderPipeline)>>,
-    pending: std::collections::HashSet<PipelineKey>,
-}
-
-/// Keeps at most this many meshes / textures / pipelines alive (the viewport's working set).
-const CACHE_LIMIT: usize = 16;
-
 /// Owns every GPU resource the scene needs and renders [`Params`] into a [`RenderTarget`].
 pub struct Renderer {
     device: wgpu::Device,
@@ -556,7 +524,7 @@ pub struct Renderer {
     /// One sampler per `Filtering`, in its order.
     samplers: [wgpu::Sampler; 3],
     white: wgpu::TextureView,
-    pipelines: HashMap<PipelineKey, wgpu::RenderPipeline>,
+    caches: Caches,
     compiler: Compiler,
     /// Which pipeline `encode` uses.
     pub mode: PipelineMode,
@@ -564,8 +532,6 @@ pub struct Renderer {
     pub last_specialised: bool,
     /// When set, each render pass writes its begin and end GPU timestamps here (the benchmark).
     pub timestamps: Option<wgpu::QuerySet>,
-    meshes: HashMap<MeshKey, GpuMesh>,
-    textures: HashMap<TextureKey, wgpu::TextureView>,
     /// Largest tile side; the device's texture limit unless a test forces a smaller one.
     pub max_tile: u32,
     /// What the fragment shader writes ([`Renderer::render_float`] sets it for one render).
@@ -635,7 +601,6 @@ impl Renderer {
             sampler(wgpu::MipmapFilterMode::Linear, 32.0, 1),
             sampler(wgpu::MipmapFilterMode::Linear, 32.0, 16),
         ];
-        let (tx, rx) = std::sync::mpsc::channel();
         let white =
             upload_texture(device, queue, &[RgbaImage::from_pixel(1, 1, image::Rgba([255; 4]))], TextureFormat::Unorm);
         Ok(Self {
@@ -647,13 +612,11 @@ impl Renderer {
             uniforms,
             samplers,
             white,
-            pipelines: HashMap::new(),
-            compiler: Compiler { tx, rx: std::sync::Mutex::new(rx), pending: Default::default() },
+            caches: Caches::new(),
+            compiler: Compiler::new(),
             mode: PipelineMode::Specialised,
             last_specialised: true,
             timestamps: None,
-            meshes: HashMap::new(),
-            textures: HashMap::new(),
             max_tile: device.limits().max_texture_dimension_2d,
             debug_output: DebugOutput::Image,
         })
@@ -665,129 +628,6 @@ impl Renderer {
 
     pub fn queue(&self) -> &wgpu::Queue {
         &self.queue
-    }
-
-    /// Moves pipelines the workers finished into the cache.
-    fn collect_compiled(&mut self) {
-        let done: Vec<_> = match self.compiler.rx.lock() {
-            Ok(rx) => rx.try_iter().collect(),
-            Err(_) => Vec::new(),
-        };
-        for (key, pipeline) in done {
-            self.compiler.pending.remove(&key);
-            self.pipelines.insert(key, pipeline);
-        }
-    }
-
-    /// The pipeline for `params` under the current mode, and whether it is specialised.
-    fn pipeline(&mut self, params: &Params, format: wgpu::TextureFormat, samples: u32) -> (wgpu::RenderPipeline, bool) {
-        self.collect_compiled();
-        if self.pipelines.len() > 4 * CACHE_LIMIT {
-            self.pipelines.retain(|k, _| k.features == Features::general());
-        }
-        let q = &params.quality;
-        let key = |features| PipelineKey {
-            features,
-            per_vertex: q.lighting == Lighting::PerVertex,
-            fast_pow: q.fast_pow,
-            format,
-            samples,
-            flat: false,
-            debug: self.debug_output,
-        };
-        let specialised = key(Features::of(params));
-        let general = key(Features::general());
-        let flat = PipelineKey { flat: true, ..key(Features::of(params)) };
-        if self.mode == PipelineMode::Async
-            && let Some(p) = self.pipelines.get(&specialised)
-        {
-            return (p.clone(), true);
-        }
-        let Self { device, module, pipeline_layout, pipelines, compiler, .. } = self;
-        let mut get = |k: PipelineKey| {
-            pipelines.entry(k).or_insert_with(|| create_pipeline(device, module, pipeline_layout, &k)).clone()
-        };
-        match self.mode {
-            PipelineMode::Specialised => (get(specialised), true),
-            PipelineMode::General => (get(general), false),
-            PipelineMode::Flat => (get(flat), true),
-            PipelineMode::Async => {
-                if compiler.pending.insert(specialised) {
-                    let (device, module, layout, tx) =
-                        (device.clone(), module.clone(), pipeline_layout.clone(), compiler.tx.clone());
-                    std::thread::spawn(move || {
-                        let pipeline = create_pipeline(&device, &module, &layout, &specialised);
-                        let _ = tx.send((specialised, pipeline));
-                    });
-                }
-                (get(general), false)
-            }
-        }
-    }
-
-    /// Whether a specialised pipeline is still being compiled (the window then asks for
-    /// another frame to swap it in).
-    pub fn compiling(&self) -> bool {
-        !self.compiler.pending.is_empty()
-    }
-
-    /// Whether the specialised pipeline for `params` is ready (compiled and collected).
-    pub fn specialised_ready(&mut self, params: &Params, format: wgpu::TextureFormat, samples: u32) -> bool {
-        self.collect_compiled();
-        let q = &params.quality;
-        let key = PipelineKey {
-            features: Features::of(params),
-            per_vertex: q.lighting == Lighting::PerVertex,
-            fast_pow: q.fast_pow,
-            format,
-            samples,
-            flat: false,
-            debug: self.debug_output,
-        };
-        self.pipelines.contains_key(&key)
-    }
-
-    fn ensure_mesh(&mut self, geometry: &SceneGeometry) -> MeshKey {
-        let key = MeshKey::of(geometry);
-        if self.meshes.len() >= CACHE_LIMIT && !self.meshes.contains_key(&key) {
-            self.meshes.clear();
-        }
-        let device = &self.device;
-        self.meshes.entry(key.clone()).or_insert_with(|| {
-            use wgpu::util::DeviceExt;
-            let mesh = Mesh::for_scene(geometry);
-            GpuMesh {
-                vertices: device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-                    label: Some("shadelab vertices"),
-                    contents: bytemuck::cast_slice(&mesh.vertices),
-                    usage: wgpu::BufferUsages::VERTEX,
-                }),
-                indices: device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-                    label: Some("shadelab indices"),
-                    contents: bytemuck::cast_slice(&mesh.indices),
-                    usage: wgpu::BufferUsages::INDEX,
-                }),
-                count: mesh.indices.len() as u32,
-            }
-        });
-        key
-    }
-
-    fn ensure_texture(&mut self, params: &Params) -> Result<Option<TextureKey>, RenderError> {
-        let Some(source) = &params.texture.source else { return Ok(None) };
-        let t = &params.texture;
-        let key = TextureKey(source.clone(), t.format, texture::mips_in_linear_light(t.format, t.decode));
-        if !self.textures.contains_key(&key) {
-            let image = texture::load(source)?;
-            let image = fit_to_limit(image, self.device.limits().max_texture_dimension_2d);
-            let levels = texture::mip_chain(&image, key.2);
-            if self.textures.len() >= CACHE_LIMIT {
-                self.textures.clear();
-            }
-            let view = upload_texture(&self.device, &self.queue, &levels, t.format);
-            self.textures.insert(key.clone(), view);
-        }
-        Ok(Some(key))
     }
 
     /// Records the scene's render pass into `encoder`, drawing `params` into `target` as the
@@ -806,7 +646,7 @@ impl Renderer {
         let texture_key = if features.texture { self.ensure_texture(params)? } else { None };
         let clip = clip_from_world(params, tile, target.width, target.height);
         self.queue.write_buffer(&self.uniforms, 0, bytemuck::bytes_of(&globals(params, clip)));
-        let texture_view = texture_key.and_then(|k| self.textures.get(&k)).unwrap_or(&self.white).clone();
+        let texture_view = texture_key.and_then(|k| self.caches.textures.get(&k)).unwrap_or(&self.white).clone();
         let bind_group = self.device.create_bind_group(&wgpu::BindGroupDescriptor {
             label: Some("shadelab globals"),
             layout: &self.bind_group_layout,
@@ -821,7 +661,7 @@ impl Renderer {
         });
         let (pipeline, specialised) = self.pipeline(params, target.format, target.samples);
         self.last_specialised = specialised;
-        let Some(mesh) = self.meshes.get(&mesh_key) else {
+        let Some(mesh) = self.caches.meshes.get(&mesh_key) else {
             return Err(RenderError::Device("mesh cache lost its entry".into()));
         };
         let clear = clear_color(target.format);
