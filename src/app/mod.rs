@@ -424,7 +424,7 @@ impl ShadelabApp {
         let image = {
             let mut guard = rs.renderer.write();
             match guard.callback_resources.get_mut::<ViewportResources>() {
-                Some(res) => res.renderer.render_image(&self.params, w, h),
+                Some(res) => res.render_export(&self.params, w, h),
                 None => Err(crate::RenderError::Device("the viewport renderer is unavailable".into())),
             }
         };
@@ -675,9 +675,9 @@ impl ShadelabApp {
             return;
         }
         self.frames += 1;
-        let ms = self.last_render_ms().unwrap_or(0.0);
+        let (ms, compiling) = (self.last_render_ms().unwrap_or(0.0), u8::from(self.compiling()));
         let rest = format!(
-            "renders {}\nframes {}\nrender_ms {ms:.2}\nscale {}\n",
+            "renders {}\nframes {}\nrender_ms {ms:.2}\nscale {}\ncompiling {compiling}\n",
             self.viewport_renders(),
             self.frames,
             self.scale
@@ -728,12 +728,12 @@ impl ShadelabApp {
                 });
             }
             ui.horizontal(|ui| {
-                ui.label("Folder");
-                ui.text_edit_singleline(&mut self.export.folder);
+                let label = ui.label("Folder");
+                ui.text_edit_singleline(&mut self.export.folder).labelled_by(label.id);
             });
             ui.horizontal(|ui| {
-                ui.label("Name");
-                ui.text_edit_singleline(&mut self.export.name);
+                let label = ui.label("Name");
+                ui.text_edit_singleline(&mut self.export.name).labelled_by(label.id);
                 ui.label(".png");
             });
             ui.label(format!("Next file: {}", self.export_path("").display()));
@@ -804,15 +804,15 @@ impl eframe::App for ShadelabApp {
         egui::CentralPanel::default().frame(egui::Frame::NONE).show(ui, |ui| self.viewport_ui(ui));
         if self.presentation && self.reveal_panels {
             // Over the viewport, so revealing the controls neither moves nor re-renders it.
-            let height = ctx.content_rect().height();
+            let height = (ctx.content_rect().height() - 20.0).max(0.0); // < 0 makes egui panic
             egui::Area::new(egui::Id::unique("presentation controls")).fixed_pos(egui::pos2(0.0, 0.0)).show(
                 &ctx,
                 |ui| {
                     egui::Frame::popup(ui.style()).show(ui, |ui| {
                         ui.set_width(340.0);
-                        ui.set_height(height - 20.0);
+                        ui.set_height(height);
                         egui::ScrollArea::vertical()
-                            .max_height(height - 20.0)
+                            .max_height(height)
                             .auto_shrink([false; 2])
                             .show(ui, |ui| controls::controls_ui(self, ui));
                     });

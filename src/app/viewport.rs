@@ -174,7 +174,26 @@ impl ViewportResources {
     }
 }
 
+/// Side of the tiles an export is rendered in. Untiled, a 3840×2160 export with MSAA 4 needs
+/// 300 MB of targets for one frame, and the allocator keeps much of it after each new size;
+/// in tiles every export reuses the same few targets (tiling is exact: tests/tiling.rs).
+pub const EXPORT_TILE: u32 = 1024;
+
 impl ViewportResources {
+    /// Renders `params` at `width × height` for an export, in tiles of at most [`EXPORT_TILE`].
+    pub fn render_export(
+        &mut self,
+        params: &Params,
+        width: u32,
+        height: u32,
+    ) -> Result<image::RgbaImage, crate::RenderError> {
+        let max_tile = self.renderer.max_tile;
+        self.renderer.max_tile = max_tile.min(EXPORT_TILE);
+        let image = self.renderer.render_image(params, width, height);
+        self.renderer.max_tile = max_tile;
+        image
+    }
+
     fn set_compiling(&self) {
         let mut report = self.report.lock().unwrap_or_else(std::sync::PoisonError::into_inner);
         report.compiling = self.renderer.compiling();
