@@ -115,8 +115,8 @@ fn presets_are_picked_and_reset() {
 #[test]
 fn a_bad_file_shows_its_error_and_keeps_the_settings() {
     let mut h = harness(presets::load("rim").unwrap());
-    let dir = std::env::temp_dir().join(format!("shadelab-app-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let tmp = tempfile::tempdir().unwrap();
+    let dir = tmp.path();
     let bad = dir.join("bad.ron");
     std::fs::write(&bad, "(cel: (bands: 0))").unwrap();
     let before = h.state().params.clone();
@@ -258,8 +258,8 @@ fn zero_size_and_tiny_windows_do_not_panic() {
 
 #[test]
 fn export_writes_numbered_pngs_with_params_and_reports_bad_folders() {
-    let dir = std::env::temp_dir().join(format!("shadelab-export-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let tmp = tempfile::tempdir().unwrap();
+    let dir = tmp.path();
     let mut h = harness(presets::load("cel-5").unwrap());
     h.render().unwrap();
     let app = h.state_mut();
@@ -292,8 +292,8 @@ fn window_snapshot() {
 
 #[test]
 fn dropped_files_open_as_params_or_texture() {
-    let dir = std::env::temp_dir().join(format!("shadelab-drop-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let tmp = tempfile::tempdir().unwrap();
+    let dir = tmp.path();
     let mut h = harness(Params::default());
     // A params file.
     let ron = dir.join("cel.ron");

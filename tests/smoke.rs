@@ -8,6 +8,9 @@ use std::path::Path;
 use std::process::{Child, Command, Stdio};
 use std::time::{Duration, Instant};
 
+/// CPU ticks (10 ms each) an idle window may use in 10 s.
+const IDLE_TICKS: u64 = 2;
+
 struct Killed(Child);
 
 impl Drop for Killed {
@@ -33,27 +36,60 @@ fn wait_for(mut ok: impl FnMut() -> bool, secs: u64, what: &str) {
     }
 }
 
-fn status(path: &Path) -> Option<([u32; 4], u64)> {
+/// What the app writes to `SHADELAB_STATUS_FILE` after each frame.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct AppStatus {
+    viewport: [u32; 4],
+    renders: u64,
+    /// Frames painted so far.
+    frames: u64,
+    /// A specialised shader is still compiling (the app then asks for frames until it is in).
+    compiling: bool,
+}
+
+fn status(path: &Path) -> Option<AppStatus> {
     let text = std::fs::read_to_string(path).ok()?;
-    let mut rect = None;
-    let mut renders = None;
+    let (mut viewport, mut renders, mut frames, mut compiling) = (None, None, None, None);
     for line in text.lines() {
         let parts: Vec<&str> = line.split_whitespace().collect();
         match parts.as_slice() {
             ["viewport", x, y, w, h] => {
-                rect = Some([x.parse().ok()?, y.parse().ok()?, w.parse().ok()?, h.parse().ok()?])
+                viewport = Some([x.parse().ok()?, y.parse().ok()?, w.parse().ok()?, h.parse().ok()?])
             }
             ["renders", n] => renders = n.parse().ok(),
+            ["frames", n] => frames = n.parse().ok(),
+            ["compiling", c] => compiling = Some(*c == "1"),
             _ => {}
         }
     }
-    Some((rect?, renders?))
+    Some(AppStatus { viewport: viewport?, renders: renders?, frames: frames?, compiling: compiling? })
+}
+
+/// Waits until no shader is compiling and no frame has been painted for 1 s: from then on
+/// only input or an animation may paint (an idle test that starts earlier measures the
+/// compile's last frames, which a loaded machine can delay by seconds).
+fn wait_until_settled(path: &Path) -> AppStatus {
+    let start = Instant::now();
+    let mut last = status(path).expect("status file");
+    let mut since = Instant::now();
+    loop {
+        assert!(start.elapsed() < Duration::from_secs(60), "the window never settled: {last:?}");
+        std::thread::sleep(Duration::from_millis(50));
+        let now = status(path).unwrap_or(last);
+        if now.frames != last.frames || now.compiling {
+            since = Instant::now();
+        }
+        last = now;
+        if !last.compiling && since.elapsed() >= Duration::from_secs(1) {
+            return last;
+        }
+    }
 }
 
 #[test]
 fn real_window_starts_shows_the_default_scene_and_idles() {
-    let tmp = std::env::temp_dir().join(format!("shadelab-smoke-{}", std::process::id()));
-    std::fs::create_dir_all(&tmp).unwrap();
+    let dir = tempfile::tempdir().unwrap();
+    let tmp = dir.path();
     let display = format!(":{}", 50 + std::process::id() % 200);
     let _xvfb = Killed(
         Command::new("Xvfb")
@@ -94,12 +130,12 @@ fn real_window_starts_shows_the_default_scene_and_idles() {
         || {
             xdotool(&["mousemove", "700", "450"]);
             xdotool(&["mousemove", "705", "455"]);
-            status(&status_file).is_some_and(|(_, n)| n >= 1)
+            status(&status_file).is_some_and(|s| s.renders >= 1)
         },
         30,
         "the first viewport render",
     );
-    let (rect, _) = status(&status_file).unwrap();
+    let rect = status(&status_file).unwrap().viewport;
     println!("startup to first frame: {:.0} ms; viewport {rect:?}", first_frame.as_secs_f64() * 1e3);
 
     let out = xdotool(&["search", "--name", "shadelab"]);
@@ -123,15 +159,18 @@ fn real_window_starts_shows_the_default_scene_and_idles() {
     }
     assert!(stats.max_diff <= 1, "{stats}");
 
-    // Idle: no input, no animation, so no frames and no CPU.
+    // Idle: no input, no animation, so no frames and (almost) no CPU.
     xdotool(&["mousemove", "1390", "890"]);
-    std::thread::sleep(Duration::from_secs(1));
+    let settled = wait_until_settled(&status_file);
     let pid = app.0.id();
     let before = cpu_ticks(pid);
     std::thread::sleep(Duration::from_secs(10));
     let ticks = cpu_ticks(pid) - before;
-    println!("idle CPU over 10 s: {ticks} ticks");
-    assert_eq!(ticks, 0, "the idle window used {ticks} CPU ticks in 10 s");
-    let (_, renders_after) = status(&status_file).unwrap();
-    assert!(renders_after >= 1);
+    let after = status(&status_file).unwrap();
+    let painted = after.frames - settled.frames;
+    println!("idle over 10 s: {painted} frames painted, {ticks} CPU ticks");
+    assert_eq!(painted, 0, "the idle window painted {painted} frames in 10 s");
+    // A tick is 10 ms; a loaded machine has been seen charging one to a sleeping process.
+    assert!(ticks <= IDLE_TICKS, "the idle window used {ticks} CPU ticks in 10 s (at most {IDLE_TICKS})");
+    assert!(after.renders >= 1);
 }
