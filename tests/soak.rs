@@ -259,7 +259,9 @@ impl Soak {
         });
         let render_state = slot.lock().unwrap().take().expect("render state");
         let mut checker = Renderer::new(&render_state.device, &render_state.queue).unwrap();
-        checker.mode = PipelineMode::Specialised;
+        // The general shader computes every term the params enable, from the uniforms: two
+        // pipelines for the whole run instead of a compile for nearly every check.
+        checker.mode = PipelineMode::General;
         let fx = Fixtures::new();
         let mut soak = Self {
             h,
@@ -747,6 +749,55 @@ impl Soak {
     }
 }
 
+impl Soak {
+    /// `SHADELAB_SOAK_TRACE`: prints each step after which resident memory rose by over 4 MB.
+    fn trace(&self, step: Step, last_rss: u64) -> u64 {
+        let now = rss_bytes();
+        if now > last_rss + 4_000_000 {
+            let app = self.app();
+            println!(
+                "trace: step {} {step:?} +{:.1} MB -> {:.1} MB; export {:?} {:?}, UI scale {}, window {:?}, msaa {}",
+                self.step,
+                (now - last_rss) as f64 / 1e6,
+                now as f64 / 1e6,
+                app.export.size,
+                app.export.custom,
+                app.ui_scale,
+                self.size,
+                app.params.quality.msaa
+            );
+        }
+        now
+    }
+
+    /// Visits the largest states once before the random steps: the viewport at 1600×1000
+    /// pixels with MSAA 4 and a 512-segment row of spheres, at the largest UI scale, and a
+    /// 3840×2160 export. The allocator keeps a freed peak for reuse, so without this the
+    /// baseline depends on whether the random walk met them in its first 20 %.
+    fn visit_the_largest_states(&mut self) {
+        let mut params = Params::default();
+        params.quality.msaa = 4;
+        params.scene.object = shadelab::scene::Object::Spheres;
+        params.scene.sphere_segments = 512;
+        self.size = egui::vec2(1600.0, 1000.0);
+        for zoom in [2.5, 1.0] {
+            self.h.ctx.set_zoom_factor(zoom);
+            self.h.state_mut().ui_scale = zoom;
+            self.h.state_mut().params = params.clone();
+            self.settle();
+            self.fit_zoom();
+            self.settle();
+            self.paint();
+        }
+        let app = self.h.state_mut();
+        app.export.size = ExportSize::Uhd;
+        let exported = app.export_viewport();
+        assert!(exported.is_some(), "the 3840×2160 export failed: {:?}", app.status);
+        app.params = Params::default();
+        self.settle();
+    }
+}
+
 /// The checks catch what they are there for: a wgpu validation error reaches the handler, a
 /// shader that divides by zero fails the float check, and 5 % growth fails the memory check.
 fn planted_bugs_are_caught(soak: &mut Soak) {
@@ -767,6 +818,7 @@ fn planted_bugs_are_caught(soak: &mut Soak) {
     assert_ne!(planted, good, "the planted line is no longer in lecture.wgsl: {line}");
     let rs = &soak.render_state;
     let mut broken = Renderer::with_shader_source(&rs.device, &rs.queue, &planted).unwrap();
+    broken.mode = soak.checker.mode;
     let mut params = Params::default();
     params.attenuation.mode = AttenuationMode::Linear;
     assert!(check_finite(&mut soak.checker, &params).is_ok(), "the float check fails on the real shader");
@@ -786,6 +838,7 @@ fn soak_the_window() {
     println!("soak: seed {seed:#x}, {steps} steps (SHADELAB_SOAK_SEED, SHADELAB_SOAK_STEPS)");
     let mut soak = Soak::new(seed);
     planted_bugs_are_caught(&mut soak);
+    soak.visit_the_largest_states();
     let warm_up_step = (steps as f64 * WARM_UP).ceil() as usize;
     let every = (steps / RSS_SAMPLES).max(1);
     let mut curve = vec![(0, soak.sample_rss())];
@@ -806,21 +859,7 @@ fn soak_the_window() {
             }
         }));
         if trace {
-            let now = rss_bytes();
-            if now > last_rss + 4_000_000 {
-                let app = soak.app();
-                println!(
-                    "trace: step {i} {step:?} +{:.1} MB -> {:.1} MB; export {:?} {:?}, ui_scale {}, size {:?}, segs {}",
-                    (now - last_rss) as f64 / 1e6,
-                    now as f64 / 1e6,
-                    app.export.size,
-                    app.export.custom,
-                    app.ui_scale,
-                    soak.size,
-                    app.params.scene.sphere_segments
-                );
-            }
-            last_rss = now;
+            last_rss = soak.trace(step, last_rss);
         }
         if let Err(panic) = checked {
             // Panics inside egui or wgpu do not know the seed.
