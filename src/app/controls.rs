@@ -151,7 +151,7 @@ fn specular_ui(p: &mut Params, ui: &mut Ui) {
                 "Specular between view and reflection direction; cut off where their angle passes 90° (key B)",
             );
             ui.selectable_value(m, SpecularModel::BlinnPhong, "Blinn-Phong").on_hover_text(
-                "Blinn 1977: the halfway vector h = (l+v)/‖l+v‖ against the normal; its angle never exceeds 90° (key B)",
+                "Blinn 1977: the halfway vector h = (l+v)/|l+v| against the normal; its angle never exceeds 90° (key B)",
             );
         });
         let (lo, hi) = SHININESS_RANGE;
