@@ -75,13 +75,14 @@ fn rss_bytes() -> u64 {
     pages * 4096
 }
 
-/// `Err` when a sample after the warm-up exceeds the sample at its end by the limit or more.
+/// `Err` when a sample after the warm-up exceeds the highest sample of the warm-up by the
+/// limit or more. The warm-up's peak, not its last sample, is the baseline: resident memory
+/// dips whenever the allocator returns a large freed block, and a dip is not the level.
 fn check_growth(curve: &[(usize, u64)], warm_up_step: usize) -> Result<(), String> {
-    let Some(&(at, base)) = curve.iter().find(|(step, _)| *step >= warm_up_step) else {
-        return Err("no memory sample after the warm-up".into());
-    };
-    let Some(&(peak_step, peak)) = curve.iter().filter(|(s, _)| *s >= at).max_by_key(|(_, rss)| *rss) else {
-        return Err("no memory sample".into());
+    let peak =
+        |after: bool| curve.iter().filter(|(s, _)| (*s > warm_up_step) == after).max_by_key(|(_, rss)| *rss).copied();
+    let (Some((at, base)), Some((peak_step, peak))) = (peak(false), peak(true)) else {
+        return Err("no memory samples on both sides of the warm-up".into());
     };
     let growth = peak as f64 / base as f64 - 1.0;
     if growth >= RSS_GROWTH_LIMIT {
@@ -825,8 +826,9 @@ fn planted_bugs_are_caught(soak: &mut Soak) {
     assert!(check_finite(&mut broken, &params).is_err(), "the float check missed 1/0 in attenuation");
 
     let mb = 1_000_000;
-    assert!(check_growth(&[(0, 100 * mb), (20, 200 * mb), (50, 209 * mb), (99, 200 * mb)], 20).is_ok());
-    assert!(check_growth(&[(0, 100 * mb), (20, 200 * mb), (50, 210 * mb), (99, 200 * mb)], 20).is_err());
+    let curve = |after: u64| [(0, 100 * mb), (10, 200 * mb), (20, 150 * mb), (50, after * mb), (99, 150 * mb)];
+    assert!(check_growth(&curve(209), 20).is_ok(), "the memory check fails at 4.5 % growth");
+    assert!(check_growth(&curve(210), 20).is_err(), "the memory check misses 5 % growth");
 }
 
 #[test]
