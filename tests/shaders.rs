@@ -137,9 +137,7 @@ fn no_source_file_is_over_500_lines() {
     let mut files = Vec::new();
     walk(&root.join("src"), &mut files);
     assert!(files.len() > 20, "found only {} files", files.len());
-    let long: Vec<_> = files
-        .iter()
-        .filter(|(f, n)| *n > MAX_LINES && !LONG_FILES_ALLOWED.iter().any(|a| f.ends_with(a)))
-        .collect();
+    let long: Vec<_> =
+        files.iter().filter(|(f, n)| *n > MAX_LINES && !LONG_FILES_ALLOWED.iter().any(|a| f.ends_with(a))).collect();
     assert!(long.is_empty(), "over {MAX_LINES} lines: {long:?}");
 }
