@@ -1,0 +1,106 @@
+//! The top bar, the status line and the status file the smoke test reads.
+
+use super::*;
+
+impl ShadelabApp {
+    pub(super) fn status_ui(&mut self, ui: &mut egui::Ui) {
+        ui.horizontal_wrapped(|ui| {
+            ui.label(format!("GPU: {}", self.adapter));
+            ui.separator();
+            match self.last_render_ms() {
+                Some(ms) => ui.label(format!("viewport render {ms:.1} ms")),
+                None => ui.label("viewport render –"),
+            };
+            if self.scale > 1 {
+                ui.label(format!("(1/{} resolution while dragging)", self.scale));
+            }
+            if self.compiling() {
+                ui.label("(general shader while the specialised one compiles)");
+            }
+            for w in self.warnings() {
+                ui.separator();
+                ui.colored_label(egui::Color32::from_rgb(255, 190, 60), format!("warning: {w}"));
+            }
+            let render_error = self.report.lock().ok().and_then(|r| r.error.clone());
+            if let Some(e) = render_error {
+                ui.separator();
+                ui.colored_label(egui::Color32::from_rgb(255, 110, 110), format!("render error: {e}"));
+            }
+            if let Some(s) = &self.status {
+                ui.separator();
+                let color = if s.error { egui::Color32::from_rgb(255, 110, 110) } else { ui.visuals().text_color() };
+                ui.colored_label(color, &s.text);
+            }
+        });
+    }
+
+    pub(super) fn top_bar_ui(&mut self, ui: &mut egui::Ui) {
+        ui.horizontal(|ui| {
+            ui.strong("shadelab");
+            ui.separator();
+            let current = self.preset.clone().unwrap_or_else(|| "(custom)".into());
+            egui::ComboBox::from_label("Preset").selected_text(current).show_ui(ui, |ui| {
+                for name in presets::names() {
+                    if ui
+                        .selectable_label(self.preset.as_deref() == Some(name), name)
+                        .on_hover_text(presets::description(name))
+                        .clicked()
+                    {
+                        self.apply_preset(name);
+                    }
+                }
+            });
+            if ui.button("Reset to preset").on_hover_text("Back to the chosen preset's settings").clicked() {
+                let name = self.preset.clone().unwrap_or_else(|| "default".into());
+                self.apply_preset(&name);
+            }
+            ui.separator();
+            if ui.button("Export…").on_hover_text("Save the viewport or the window as PNG (Ctrl+S)").clicked() {
+                self.show_export = !self.show_export;
+            }
+            if ui
+                .button("Presentation")
+                .on_hover_text("Viewport fills the window, formulas overlaid large (F11)")
+                .clicked()
+            {
+                self.presentation = true;
+            }
+            if ui.button("Keys").on_hover_text("All keyboard shortcuts (F1 or ?)").clicked() {
+                self.show_keys = !self.show_keys;
+            }
+            ui.separator();
+            ui.label("UI scale");
+            let r = ui
+                .add(egui::Slider::new(&mut self.ui_scale, 0.75..=2.5).step_by(0.05))
+                .on_hover_text("Size of the panels' text and widgets (for projectors)");
+            if r.drag_stopped() || (r.changed() && !r.dragged()) {
+                ui.ctx().set_zoom_factor(self.ui_scale);
+            }
+        });
+    }
+
+    /// For the smoke test: the viewport's rectangle in physical pixels and the render count.
+    pub(super) fn write_status_file(&mut self) {
+        if self.status_file.is_none() {
+            return;
+        }
+        self.frames += 1;
+        let (ms, compiling) = (self.last_render_ms().unwrap_or(0.0), u8::from(self.compiling()));
+        let rest = format!(
+            "renders {}\nframes {}\nrender_ms {ms:.2}\nscale {}\ncompiling {compiling}\n",
+            self.viewport_renders(),
+            self.frames,
+            self.scale
+        );
+        let text = match self.viewport_px {
+            Some([x, y, w, h]) => format!("viewport {x} {y} {w} {h}\n{rest}"),
+            None => format!("viewport none\n{rest}"),
+        };
+        if let Some((path, last)) = &mut self.status_file
+            && *last != text
+            && crate::files::write_bytes(path.as_path(), text.as_bytes()).is_ok()
+        {
+            *last = text;
+        }
+    }
+}

@@ -1,0 +1,112 @@
+//! Keyboard shortcuts: the lecture's toggles (B, Space, L) and the Keys window.
+
+use super::*;
+
+impl ShadelabApp {
+    /// B: Phong ↔ Blinn-Phong, each keeping its own exponent.
+    pub fn toggle_specular_model(&mut self) {
+        self.params.specular.model = match self.params.specular.model {
+            SpecularModel::Phong => SpecularModel::BlinnPhong,
+            _ => SpecularModel::Phong,
+        };
+    }
+
+    /// Space: the lecture's gamma switch, output encode and texture sRGB decode together.
+    pub fn toggle_gamma(&mut self) {
+        let on = self.params.output.encode != Encode::None || self.params.texture.format == TextureFormat::Srgb;
+        if on {
+            if self.params.output.encode != Encode::None {
+                self.gamma_on_encode = self.params.output.encode;
+            }
+            self.params.output.encode = Encode::None;
+            self.params.texture.format = TextureFormat::Unorm;
+        } else {
+            self.params.output.encode = self.gamma_on_encode;
+            self.params.texture.format = TextureFormat::Srgb;
+        }
+    }
+
+    /// L: 1/d ↔ 1/d²; from none or Kc-Kl-Kq it selects 1/d.
+    pub fn toggle_attenuation(&mut self) {
+        self.params.attenuation.mode = match self.params.attenuation.mode {
+            AttenuationMode::Linear => AttenuationMode::Quadratic,
+            _ => AttenuationMode::Linear,
+        };
+    }
+
+    pub(super) fn handle_keys(&mut self, ctx: &egui::Context) {
+        // Shortcuts only when no widget has keyboard focus: Space must not also press a
+        // focused button or type into a field.
+        if ctx.memory(|m| m.focused().is_some()) {
+            return;
+        }
+        let (b, space, l, help, save, f11, esc) = ctx.input_mut(|i| {
+            let question = i.events.iter().any(|e| matches!(e, egui::Event::Text(t) if t == "?"));
+            (
+                i.consume_key(Modifiers::NONE, Key::B),
+                i.consume_key(Modifiers::NONE, Key::Space),
+                i.consume_key(Modifiers::NONE, Key::L),
+                i.consume_key(Modifiers::NONE, Key::F1) || i.key_pressed(Key::Questionmark) || question,
+                i.consume_key(Modifiers::COMMAND, Key::S),
+                i.consume_key(Modifiers::NONE, Key::F11),
+                i.consume_key(Modifiers::NONE, Key::Escape),
+            )
+        });
+        if b {
+            self.toggle_specular_model();
+            let model = self.params.specular.model;
+            self.info(format!("B: {model:?}, exponent {}", self.params.specular.exponent()));
+        }
+        if space {
+            self.toggle_gamma();
+            let on = self.params.output.encode != Encode::None;
+            self.info(format!("Space: gamma correction {}", if on { "on" } else { "off" }));
+        }
+        if l {
+            self.toggle_attenuation();
+            self.info(format!("L: attenuation {}", controls::attenuation_name(self.params.attenuation.mode)));
+        }
+        if help {
+            self.show_keys = !self.show_keys;
+        }
+        if save {
+            self.export_viewport();
+        }
+        if f11 {
+            self.presentation = !self.presentation;
+        }
+        if esc {
+            self.show_keys = false;
+            self.presentation = false;
+        }
+    }
+
+    pub(super) fn keys_window(&mut self, ctx: &egui::Context) {
+        let mut open = self.show_keys;
+        egui::Window::new("Keys").open(&mut open).collapsible(false).resizable(false).show(ctx, |ui| {
+            egui::Grid::new("keys").striped(true).show(ui, |ui| {
+                for (k, what) in KEYS {
+                    ui.monospace(*k);
+                    ui.label(*what);
+                    ui.end_row();
+                }
+            });
+            ui.label("Shortcuts work when no text field or button has keyboard focus.");
+        });
+        self.show_keys = open && self.show_keys;
+    }
+}
+
+/// Every shortcut, for the Keys window and the README.
+pub const KEYS: &[(&str, &str)] = &[
+    ("B", "toggle Phong / Blinn-Phong (each keeps its exponent: 8 and 32)"),
+    ("Space", "toggle gamma correction: output encode and the texture's sRGB decode together"),
+    ("L", "toggle attenuation 1/d / 1/d² (from none or Kc-Kl-Kq: 1/d)"),
+    ("F1 or ?", "show or hide this list"),
+    ("Ctrl+S", "export the viewport as PNG at the export resolution"),
+    ("F11", "presentation mode (Esc leaves it)"),
+    ("left-drag", "orbit the camera"),
+    ("right-drag", "pan"),
+    ("wheel", "zoom"),
+    ("double-click", "reset the camera to the preset's"),
+];

@@ -1,0 +1,132 @@
+//! The viewport widget: its size in physical pixels, reduced resolution while dragging,
+//! the camera's mouse controls and the presentation overlay.
+
+use super::*;
+
+impl ShadelabApp {
+    pub(super) fn viewport_ui(&mut self, ui: &mut egui::Ui) {
+        let ppp = ui.ctx().pixels_per_point();
+        let avail = ui.available_rect_before_wrap();
+        // Snap to physical pixels so each texel lands on exactly one pixel.
+        let snap = |v: egui::Pos2| egui::pos2((v.x * ppp).round() / ppp, (v.y * ppp).round() / ppp);
+        let rect = egui::Rect::from_min_max(snap(avail.min), snap(avail.max));
+        let response = ui.allocate_rect(rect, egui::Sense::click_and_drag());
+        let px = [
+            (rect.min.x * ppp).round() as u32,
+            (rect.min.y * ppp).round() as u32,
+            (rect.width() * ppp).round() as u32,
+            (rect.height() * ppp).round() as u32,
+        ];
+        self.camera_input(ui, &response);
+        if px[2] == 0 || px[3] == 0 {
+            // Minimised or squeezed to nothing: nothing to render.
+            self.viewport_px = None;
+            return;
+        }
+        self.viewport_px = Some(px);
+        let dragging = ui.ctx().dragged_id().is_some() || response.dragged();
+        let last = self.last_render_ms().unwrap_or(0.0);
+        // The whole frame counts (egui's own drawing too): while dragging, frames are paced by
+        // input, so the time since the last one is what the user feels.
+        let frame_ms = f64::from(ui.input(|i| i.unstable_dt)) * 1e3;
+        if dragging {
+            if (last > SLOW_FRAME_MS || frame_ms > SLOW_FRAME_MS) && self.scale < 4 {
+                self.scale *= 2;
+            } else if last < SLOW_FRAME_MS / 8.0 && frame_ms < SLOW_FRAME_MS / 2.0 && self.scale > 1 {
+                self.scale /= 2;
+            }
+        } else if self.scale != 1 {
+            // Full resolution again once the input stops.
+            self.scale = 1;
+            ui.ctx().request_repaint();
+        }
+        let size = [px[2].div_ceil(self.scale), px[3].div_ceil(self.scale)];
+        let mut params = self.params.clone();
+        if self.scale >= 4 {
+            // At the lowest preview resolution the rasteriser's triangle setup dominates: a
+            // coarser sphere looks the same at ¼ resolution, and the full one returns on release.
+            params.scene.sphere_segments = params.scene.sphere_segments.min(PREVIEW_SPHERE_SEGMENTS);
+        }
+        if self.render_state.is_some() {
+            ui.painter().add(egui_wgpu::Callback::new_paint_callback(
+                rect,
+                ViewportCallback { params, size, origin_px: [px[0] as f32, px[1] as f32], scale: self.scale },
+            ));
+        } else {
+            ui.painter().rect_filled(rect, 0.0, egui::Color32::from_gray(26));
+            ui.painter().text(
+                rect.center(),
+                egui::Align2::CENTER_CENTER,
+                "no GPU renderer",
+                egui::FontId::proportional(20.0),
+                egui::Color32::WHITE,
+            );
+        }
+        if self.presentation {
+            self.presentation_overlay(ui, rect);
+        }
+    }
+
+    /// Orbit with left-drag, pan with right-drag, zoom with the wheel, reset on double-click.
+    pub(super) fn camera_input(&mut self, ui: &egui::Ui, response: &egui::Response) {
+        let cam = &mut self.params.camera;
+        if response.double_clicked() {
+            let preset = self.preset.as_deref().and_then(|n| presets::load(n).ok());
+            *cam = preset.map(|p| p.camera).unwrap_or_default();
+            return;
+        }
+        if response.dragged_by(egui::PointerButton::Primary) {
+            let d = response.drag_delta();
+            cam.yaw = (cam.yaw - f64::from(d.x) * 0.4).clamp(-3600.0, 3600.0);
+            cam.pitch = (cam.pitch + f64::from(d.y) * 0.4).clamp(-89.0, 89.0);
+        }
+        if response.dragged_by(egui::PointerButton::Secondary) {
+            let d = response.drag_delta();
+            let view = cam.view_from_world();
+            let right = glam::DVec3::new(view.x_axis.x, view.y_axis.x, view.z_axis.x);
+            let up = glam::DVec3::new(view.x_axis.y, view.y_axis.y, view.z_axis.y);
+            let k = cam.distance * 0.002;
+            let t = glam::DVec3::from(cam.target) - right * f64::from(d.x) * k + up * f64::from(d.y) * k;
+            let lim = crate::scene::POSITION_LIMIT;
+            cam.target = t.clamp(glam::DVec3::splat(-lim), glam::DVec3::splat(lim)).to_array();
+        }
+        if response.hovered() {
+            // Straight from the wheel events: one zoom step per event, no smoothing frames.
+            let scroll: f32 = ui.input(|i| {
+                i.events
+                    .iter()
+                    .map(|e| match e {
+                        egui::Event::MouseWheel { unit, delta, .. } => match unit {
+                            egui::MouseWheelUnit::Point => delta.y,
+                            egui::MouseWheelUnit::Line => delta.y * 40.0,
+                            egui::MouseWheelUnit::Page => delta.y * 400.0,
+                        },
+                        _ => 0.0,
+                    })
+                    .sum()
+            });
+            if scroll != 0.0 {
+                cam.distance = (cam.distance * (-f64::from(scroll) * 0.002).exp()).clamp(0.05, 500.0);
+            }
+        }
+    }
+
+    pub(super) fn presentation_overlay(&self, ui: &egui::Ui, rect: egui::Rect) {
+        let painter = ui.painter_at(rect);
+        let big = egui::FontId::monospace(26.0);
+        let shadow = egui::Color32::from_black_alpha(170);
+        let mut y = rect.top() + 20.0;
+        for line in controls::formula_summary(&self.params) {
+            let galley = painter.layout_no_wrap(line, big.clone(), egui::Color32::WHITE);
+            let r = egui::Rect::from_min_size(egui::pos2(rect.left() + 20.0, y), galley.size()).expand(6.0);
+            painter.rect_filled(r, 4.0, shadow);
+            painter.galley(egui::pos2(rect.left() + 20.0, y), galley, egui::Color32::WHITE);
+            y += 42.0;
+        }
+        let hint = "B Phong/Blinn · Space gamma · L 1/d or 1/d² · F1 keys · Ctrl+S export · F11 exit";
+        let galley = painter.layout_no_wrap(hint.into(), egui::FontId::proportional(22.0), egui::Color32::WHITE);
+        let pos = egui::pos2(rect.left() + 20.0, rect.bottom() - galley.size().y - 20.0);
+        painter.rect_filled(egui::Rect::from_min_size(pos, galley.size()).expand(6.0), 4.0, shadow);
+        painter.galley(pos, galley, egui::Color32::WHITE);
+    }
+}
