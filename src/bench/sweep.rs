@@ -187,10 +187,14 @@ pub fn sweep_configs(
         time_frames(renderer, &c.params, target, 2)?;
     }
     let judged = measure_and_judge(&mut rows, rounds, || -> Result<Round, RenderError> {
-        let mut round = Vec::with_capacity(configs.len());
-        for c in &configs {
-            let target = targets.get(renderers.for_config(c).device(), c, width, height);
-            round.push(time_frames(renderers.for_config(c), &c.params, target, frames)?);
+        // Frame by frame across the configurations: a burst of load on this shared machine
+        // then lands on all of them alike instead of on one configuration's whole batch.
+        let mut round: Round = vec![Vec::with_capacity(frames); configs.len()];
+        for _ in 0..frames {
+            for (times, c) in round.iter_mut().zip(&configs) {
+                let target = targets.get(renderers.for_config(c).device(), c, width, height);
+                times.extend(time_frames(renderers.for_config(c), &c.params, target, 1)?);
+            }
         }
         Ok(round)
     })?;
