@@ -5,6 +5,7 @@ mod bars;
 pub mod controls;
 mod exporting;
 mod keys;
+mod pace;
 pub mod plots;
 pub mod settings;
 mod view;
@@ -66,6 +67,8 @@ pub struct ShadelabApp {
     /// `SHADELAB_STATUS_FILE`: where the smoke test reads the viewport's place and renders.
     status_file: Option<(PathBuf, String)>,
     frames: u64,
+    /// Intervals between painted frames, for the status file.
+    pace: pace::FramePace,
     /// Whether the settings are saved at exit (the real window; tests leave them alone).
     persist: bool,
     /// The settings as last saved, and when: saved again every 30 s while they change.
@@ -164,6 +167,7 @@ impl ShadelabApp {
             reveal_panels: false,
             status_file: std::env::var_os("SHADELAB_STATUS_FILE").map(|p| (PathBuf::from(p), String::new())),
             frames: 0,
+            pace: pace::FramePace::default(),
             persist: false,
             last_saved: None,
         }
