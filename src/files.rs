@@ -103,7 +103,7 @@ fn file_type_name(meta: &std::fs::Metadata) -> &'static str {
 }
 
 /// Opens `path` for reading without blocking and checks that it is a regular file.
-fn open_regular(path: &Path, kind: Kind) -> Result<File, FileError> {
+fn open_regular(path: &Path, kind: Kind) -> Result<(File, std::fs::Metadata), FileError> {
     let read_err = |error| FileError::Read { kind, path: path.to_owned(), error };
     let mut options = std::fs::OpenOptions::new();
     options.read(true);
@@ -119,7 +119,7 @@ fn open_regular(path: &Path, kind: Kind) -> Result<File, FileError> {
     if !meta.is_file() {
         return Err(FileError::NotRegular { kind, path: path.to_owned(), what: file_type_name(&meta) });
     }
-    Ok(file)
+    Ok((file, meta))
 }
 
 /// Checks that `path` opens as a regular file without reading it.
@@ -135,10 +135,10 @@ pub fn read(path: &Path, kind: Kind) -> Result<Vec<u8>, FileError> {
 /// Reads a whole regular file of at most `limit` bytes (the cap is enforced on the bytes
 /// read, not on the size the file system reports).
 pub fn read_limited(path: &Path, kind: Kind, limit: u64) -> Result<Vec<u8>, FileError> {
-    let file = open_regular(path, kind)?;
+    let (file, meta) = open_regular(path, kind)?;
     // The reported size refuses a large file at once; `take` still bounds one that grows
     // or reports less than it holds.
-    if file.metadata().is_ok_and(|m| m.len() > limit) {
+    if meta.len() > limit {
         return Err(FileError::TooLarge { kind, path: path.to_owned(), limit });
     }
     let mut bytes = Vec::new();

@@ -34,27 +34,25 @@ pub fn load(source: &TextureSource) -> Result<RgbaImage, TextureError> {
 /// file goes through the capped reader (at most 256 MiB, regular files only) and is decoded
 /// under `image::Limits` of [`MAX_TEXTURE_SIDE`]² pixels.
 pub fn load_file(path: &Path) -> Result<RgbaImage, TextureError> {
+    use image::ImageDecoder as _;
     let bytes = crate::files::read(path, crate::files::Kind::Texture)?;
     let decode = |e: image::ImageError| TextureError::Decode { path: path.to_owned(), reason: e.to_string() };
-    let mut reader = image::ImageReader::new(std::io::Cursor::new(&bytes))
+    let reader = image::ImageReader::new(std::io::Cursor::new(&bytes))
         .with_guessed_format()
         .map_err(|e| TextureError::Decode { path: path.to_owned(), reason: e.to_string() })?;
+    let mut decoder = reader.into_decoder().map_err(decode)?;
+    // The header alone says the size: refused with the limit named before anything is decoded.
+    let (width, height) = decoder.dimensions();
+    if width == 0 || height == 0 || width > MAX_TEXTURE_SIDE || height > MAX_TEXTURE_SIDE {
+        return Err(TextureError::Size { path: path.to_owned(), width, height, max: MAX_TEXTURE_SIDE });
+    }
     let mut limits = image::Limits::default();
     limits.max_image_width = Some(MAX_TEXTURE_SIDE);
     limits.max_image_height = Some(MAX_TEXTURE_SIDE);
     // RGBA8 at the largest side, plus the decoder's own buffers.
     limits.max_alloc = Some(2 * 4 * u64::from(MAX_TEXTURE_SIDE) * u64::from(MAX_TEXTURE_SIDE));
-    reader.limits(limits);
-    let (width, height) = {
-        let probe = image::ImageReader::new(std::io::Cursor::new(&bytes))
-            .with_guessed_format()
-            .map_err(|e| TextureError::Decode { path: path.to_owned(), reason: e.to_string() })?;
-        probe.into_dimensions().map_err(decode)?
-    };
-    if width == 0 || height == 0 || width > MAX_TEXTURE_SIDE || height > MAX_TEXTURE_SIDE {
-        return Err(TextureError::Size { path: path.to_owned(), width, height, max: MAX_TEXTURE_SIDE });
-    }
-    Ok(reader.decode().map_err(decode)?.to_rgba8())
+    decoder.set_limits(limits).map_err(decode)?;
+    Ok(image::DynamicImage::from_decoder(decoder).map_err(decode)?.to_rgba8())
 }
 
 /// Integer hash to [0, 1) for the wood's lattice noise (deterministic across machines).

@@ -39,16 +39,12 @@ const FLOAT_SIZE: [u32; 2] = [48, 32];
 /// Window sizes a resize picks from besides random ones (0×0: a minimised window).
 const SIZES: [[f32; 2]; 6] = [[0.0, 0.0], [1.0, 1.0], [0.0, 600.0], [320.0, 200.0], [1280.0, 800.0], [1600.0, 1000.0]];
 
-/// SplitMix64: small, deterministic and good enough to pick steps.
-struct Rng(u64);
+/// Steps are picked with the stability harness's SplitMix64 (same seed, same steps).
+struct Rng(shadelab::stability::Rng);
 
 impl Rng {
     fn next(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
+        self.0.next_u64()
     }
 
     fn below(&mut self, n: usize) -> usize {
@@ -56,7 +52,7 @@ impl Rng {
     }
 
     fn unit(&mut self) -> f64 {
-        (self.next() >> 11) as f64 / (1u64 << 53) as f64
+        self.0.f()
     }
 
     fn pick<'a, T>(&mut self, items: &'a [T]) -> &'a T {
@@ -270,7 +266,7 @@ impl Soak {
             errors,
             checker,
             fx,
-            rng: Rng(seed),
+            rng: Rng(shadelab::stability::Rng(seed)),
             seed,
             step: 0,
             size,

@@ -449,4 +449,4 @@ impl Params {
 }
 
 /// A params file is a few kilobytes; anything this large is not one.
-pub const MAX_PARAMS_BYTES: usize = 1 << 20;
+pub const MAX_PARAMS_BYTES: usize = crate::files::PARAMS_LIMIT as usize;

@@ -5,21 +5,25 @@ use glam::DVec3;
 
 use super::{Function, Input};
 
-/// SplitMix64: deterministic inputs, the same on every machine.
-struct Rng(u64);
+/// SplitMix64: deterministic pseudo-random numbers, the same on every machine (the
+/// harness's inputs; the window's soak test picks its steps with it too).
+#[derive(Debug, Clone)]
+pub struct Rng(pub u64);
 
 impl Rng {
-    fn next(&mut self) -> u64 {
+    pub fn next_u64(&mut self) -> u64 {
         self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
         let mut z = self.0;
         z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
         z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
         z ^ (z >> 31)
     }
+
     /// Uniform in [0, 1).
-    fn f(&mut self) -> f64 {
-        (self.next() >> 11) as f64 / (1u64 << 53) as f64
+    pub fn f(&mut self) -> f64 {
+        (self.next_u64() >> 11) as f64 / (1u64 << 53) as f64
     }
+
     fn range(&mut self, a: f64, b: f64) -> f64 {
         a + (b - a) * self.f()
     }
@@ -237,7 +241,7 @@ fn random(f: Function, rng: &mut Rng) -> Input {
         }
         Function::Attenuation => {
             x[0] = rng.log_range(1e-6, 1e4) as f32;
-            x[1] = (rng.next() % 4) as f32;
+            x[1] = (rng.next_u64() % 4) as f32;
             x[4] = rng.range(0.0, 4.0) as f32;
             x[5] = rng.range(0.0, 2.0) as f32;
             x[6] = rng.range(0.0, 4.0) as f32;
@@ -252,7 +256,7 @@ fn random(f: Function, rng: &mut Rng) -> Input {
             };
             put(&mut x, 8, c);
             x[12] = match f {
-                Function::CelShading => (1 + rng.next() % 64) as f32,
+                Function::CelShading => (1 + rng.next_u64() % 64) as f32,
                 Function::RimLighting => rng.range(0.0, 32.0) as f32,
                 _ => rng.log_range(0.5, 4096.0) as f32,
             };

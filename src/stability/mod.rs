@@ -24,7 +24,7 @@ use crate::scene::AttenuationMode;
 use crate::shading;
 
 mod inputs;
-pub use inputs::inputs;
+pub use inputs::{Rng, inputs};
 
 pub const STABILITY_WGSL: &str = include_str!("../../shaders/stability.wgsl");
 
