@@ -73,14 +73,28 @@ pub enum RenderError {
         restricted = if *.restricted { "; WGPU_BACKEND restricted the search to these" } else { "" }
     )]
     NoAdapter { tried: String, restricted: bool },
-    #[error("could not open the GPU device: {0}")]
-    Device(String),
+    #[error("could not open the GPU device")]
+    Device(#[source] wgpu::RequestDeviceError),
     #[error("image size {width}×{height} is not allowed: {reason}")]
     Size { width: u32, height: u32, reason: String },
     #[error("shader error: {0}")]
     Shader(String),
-    #[error("GPU readback failed: {0}")]
-    Readback(String),
+    #[error("the GPU rejected the shader module")]
+    ShaderModule(#[source] wgpu::Error),
+    #[error("waiting for the GPU failed")]
+    Poll(#[from] wgpu::PollError),
+    #[error("GPU readback failed")]
+    Map(#[from] wgpu::BufferAsyncError),
+    #[error("GPU readback failed")]
+    MappedRange(#[from] wgpu::MapRangeError),
+    #[error("GPU readback failed: wgpu dropped the mapping before it finished")]
+    ReadbackLost,
+    #[error("GPU readback failed: {got} bytes came back where {expected} were expected")]
+    ReadbackSize { expected: usize, got: usize },
+    #[error("the benchmark sweep has no configurations")]
+    EmptySweep,
+    #[error("probe ({x}, {y}) is outside the {width}×{height} target")]
+    Probe { x: u32, y: u32, width: u32, height: u32 },
     #[error(transparent)]
     Texture(#[from] TextureError),
     #[error(transparent)]

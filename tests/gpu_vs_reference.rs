@@ -303,12 +303,12 @@ fn the_reference_rays_and_the_gpu_matrices_agree_on_every_preset() {
         let mut p = presets::load(name).expect("preset");
         p.camera.yaw = 30.0;
         p.camera.pitch = -20.0;
-        let clip = shadelab::gpu::clip_from_world(&p, shadelab::gpu::Tile::whole(w, h), w, h);
+        let clip = shadelab::gpu::clip_from_world(&p.camera, shadelab::gpu::Tile::whole(w, h), w, h);
         let off = worst(&p, clip);
         assert!(off < 1e-9, "{name}: reference rays {off} px off the GPU's projection");
         let mut wrong = p.clone();
         wrong.camera.fov_y *= 1.02;
-        let planted = worst(&p, shadelab::gpu::clip_from_world(&wrong, shadelab::gpu::Tile::whole(w, h), w, h));
+        let planted = worst(&p, shadelab::gpu::clip_from_world(&wrong.camera, shadelab::gpu::Tile::whole(w, h), w, h));
         assert!(planted > 0.3, "{name}: a 2 % wrong field of view moved the rays by only {planted} px");
     }
 }

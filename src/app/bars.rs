@@ -7,10 +7,12 @@ impl ShadelabApp {
         ui.horizontal_wrapped(|ui| {
             ui.label(format!("GPU: {}", self.adapter));
             ui.separator();
+            let clock = self.report.lock().map(|r| r.clock).unwrap_or_default();
             match self.last_render_ms() {
                 Some(ms) => ui.label(format!("viewport render {ms:.1} ms")),
                 None => ui.label("viewport render –"),
-            };
+            }
+            .on_hover_text(format!("measured with {clock}, read back without waiting for the GPU"));
             if self.scale > 1 {
                 ui.label(format!("(1/{} resolution while dragging)", self.scale));
             }

@@ -59,10 +59,11 @@ impl ShadelabApp {
         }
         let image = {
             let mut guard = rs.renderer.write();
-            match guard.callback_resources.get_mut::<ViewportResources>() {
-                Some(res) => res.render_export(&self.params, w, h),
-                None => Err(crate::RenderError::Device("the viewport renderer is unavailable".into())),
-            }
+            guard.callback_resources.get_mut::<ViewportResources>().map(|res| res.render_export(&self.params, w, h))
+        };
+        let Some(image) = image else {
+            self.error("export failed: the viewport's renderer did not start (see the status line)");
+            return None;
         };
         let path = self.export_path("");
         match image

@@ -183,6 +183,11 @@ impl ShadelabApp {
         self.report.lock().ok().and_then(|r| r.last_render_ms)
     }
 
+    /// A render's GPU time has not come back yet.
+    fn timing_pending(&self) -> bool {
+        self.report.lock().map(|r| r.timing_pending).unwrap_or(false)
+    }
+
     /// A specialised shader is compiling on a worker thread.
     pub fn compiling(&self) -> bool {
         self.report.lock().map(|r| r.compiling).unwrap_or(false)
@@ -338,6 +343,10 @@ impl eframe::App for ShadelabApp {
             // Come back for the full-resolution render once the drag has stopped, or to swap
             // in the specialised shader once its worker thread is done.
             ctx.request_repaint_after(std::time::Duration::from_millis(100));
+        } else if self.timing_pending() {
+            // The last render's time is read back without waiting: one or two more frames
+            // (which render nothing) collect it for the status line.
+            ctx.request_repaint_after(std::time::Duration::from_millis(30));
         }
     }
 
@@ -351,6 +360,14 @@ impl eframe::App for ShadelabApp {
     }
 }
 
+/// eframe's device, asked for what the headless one gets: the adapter's limits and GPU
+/// timestamps where it has them (eframe's default is wgpu's default limits, no features).
+fn wgpu_options() -> egui_wgpu::WgpuConfiguration {
+    let mut setup = egui_wgpu::WgpuSetupCreateNew::without_display_handle();
+    setup.device_descriptor = std::sync::Arc::new(crate::gpu::device_descriptor);
+    egui_wgpu::WgpuConfiguration { wgpu_setup: egui_wgpu::WgpuSetup::CreateNew(setup), ..Default::default() }
+}
+
 /// Opens the window with the given params (and the preset they came from), or with the last
 /// session's settings (the default scene the first time).
 pub fn run_window(start: Option<(Params, Option<String>)>) -> anyhow::Result<()> {
@@ -360,6 +377,7 @@ pub fn run_window(start: Option<(Params, Option<String>)>) -> anyhow::Result<()>
             .with_min_inner_size([640.0, 400.0])
             .with_title("shadelab — Advanced Lighting playground")
             .with_drag_and_drop(true),
+        wgpu_options: wgpu_options(),
         ..Default::default()
     };
 

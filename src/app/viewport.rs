@@ -1,20 +1,26 @@
-//! The 3D viewport: the core renderer draws into its own colour + depth target in the
-//! egui_wgpu callback's `prepare`, and `paint` only composites it, one texel per physical
-//! pixel. The only place besides `app` that names egui_wgpu.
+//! The 3D viewport: the core renderer records its view into egui's own encoder in the
+//! egui_wgpu callback's `prepare` (egui submits it with its frame; nothing here waits for the
+//! GPU), and `paint` only composites it, one texel per physical pixel. The only place
+//! besides `app` that names egui_wgpu.
 
 use std::sync::{Arc, Mutex};
-use std::time::Instant;
 
 use bytemuck::{Pod, Zeroable};
 
-use crate::gpu::{COMPOSITE_WGSL, LECTURE_WGSL, RenderTarget, Renderer, color_format};
+use crate::gpu::{COMPOSITE_WGSL, FrameTimer, LECTURE_WGSL, RenderTarget, Renderer, View, ViewSlot, color_format};
 use crate::scene::Params;
 
 /// What the viewport tells the app after each render.
 #[derive(Debug, Clone, Default)]
 pub struct ViewportReport {
-    /// Wall time of the last viewport render, submit to completion, in milliseconds.
+    /// The GPU time of a recent viewport render in milliseconds, read back a frame or two
+    /// after it was drawn (see `clock`).
     pub last_render_ms: Option<f64>,
+    /// How `last_render_ms` is measured: "GPU timestamps", or CPU time to work done where
+    /// the device has no timestamp queries.
+    pub clock: &'static str,
+    /// A render's time is still on its way back (the app paints once more to collect it).
+    pub timing_pending: bool,
     /// Renders so far (a test sees that idle frames render nothing).
     pub renders: u64,
     /// The last render error (e.g. a texture file that vanished); the last image stays.
@@ -38,6 +44,8 @@ struct CompositeUniform {
 /// Long-lived GPU state of the viewport, kept in egui_wgpu's callback resources.
 pub struct ViewportResources {
     pub renderer: Renderer,
+    slot: ViewSlot,
+    timer: FrameTimer,
     target: Option<RenderTarget>,
     last: Option<(Params, [u32; 2])>,
     pipeline: wgpu::RenderPipeline,
@@ -106,8 +114,12 @@ impl ViewportResources {
             usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
             mapped_at_creation: false,
         });
+        let timer = FrameTimer::new(device, queue);
+        report.lock().unwrap_or_else(std::sync::PoisonError::into_inner).clock = timer.describe();
         Ok(Self {
+            slot: renderer.view_slot(),
             renderer,
+            timer,
             target: None,
             last: None,
             pipeline,
@@ -120,15 +132,25 @@ impl ViewportResources {
         })
     }
 
-    /// Renders `params` at `size` unless that is what the target already holds.
-    fn update(&mut self, device: &wgpu::Device, queue: &wgpu::Queue, params: &Params, size: [u32; 2]) {
+    /// Records `params` at `size` into egui's `encoder` unless that is what the target
+    /// already holds, and collects the time of earlier renders without waiting.
+    fn update(
+        &mut self,
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        encoder: &mut wgpu::CommandEncoder,
+        params: &Params,
+        size: [u32; 2],
+    ) {
+        // Every encoder recorded in an earlier frame has been submitted by egui.
+        let timed = self.timer.begin_frame(device, queue);
         let format = color_format(params.output.target);
         let samples = params.quality.msaa;
         let unchanged = self.last.as_ref().is_some_and(|(p, s)| p == params && *s == size);
         // Once its specialised shader is ready, the same image is drawn again with it.
         let upgrade = !self.last_specialised && self.renderer.specialised_ready(params, format, samples);
         if unchanged && self.target.is_some() && !upgrade {
-            self.set_compiling();
+            self.report_state(timed, None);
             return;
         }
         if self
@@ -136,40 +158,59 @@ impl ViewportResources {
             .as_ref()
             .is_none_or(|t| [t.width, t.height] != size || t.format != format || t.samples != samples)
         {
-            let target = RenderTarget::with_samples(device, size[0], size[1], format, samples);
-            self.bind_group = Some(device.create_bind_group(&wgpu::BindGroupDescriptor {
-                label: Some("shadelab composite"),
-                layout: &self.layout,
-                entries: &[
-                    wgpu::BindGroupEntry { binding: 0, resource: self.uniform.as_entire_binding() },
-                    wgpu::BindGroupEntry {
-                        binding: 1,
-                        resource: wgpu::BindingResource::TextureView(&target.codes_view),
-                    },
-                ],
-            }));
-            self.target = Some(target);
+            self.set_target(device, RenderTarget::with_samples(device, size[0], size[1], format, samples));
         }
         let Some(target) = &self.target else { return };
-        let start = Instant::now();
-        let mut encoder = device.create_command_encoder(&Default::default());
-        let result = self.renderer.encode(&mut encoder, params, target, crate::gpu::Tile::whole(size[0], size[1]));
-        let index = queue.submit([encoder.finish()]);
-        // Wait for this render only, so the reported time is the GPU's, not the encoder's.
-        let _ = device.poll(wgpu::PollType::Wait { submission_index: Some(index), timeout: None });
-        let ms = start.elapsed().as_secs_f64() * 1e3;
+        let timestamps = match &mut self.timer {
+            FrameTimer::Gpu(t) => t.writes(),
+            FrameTimer::WorkDone(_) => None,
+        };
+        let view = View { timestamps, ..View::new(params, target) };
+        let result = self.renderer.encode_view(encoder, &view, &mut self.slot).map(|_| ());
+        match &mut self.timer {
+            FrameTimer::Gpu(t) => t.record(encoder),
+            FrameTimer::WorkDone(t) => t.record(),
+        }
         self.last_specialised = self.renderer.last_specialised;
+        if result.is_ok() {
+            self.last = Some((params.clone(), size));
+        }
+        self.report_state(timed, Some(result));
+    }
+
+    /// The composite's bind group follows the target: made only when the target changes.
+    fn set_target(&mut self, device: &wgpu::Device, target: RenderTarget) {
+        self.bind_group = Some(device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("shadelab composite"),
+            layout: &self.layout,
+            entries: &[
+                wgpu::BindGroupEntry { binding: 0, resource: self.uniform.as_entire_binding() },
+                wgpu::BindGroupEntry { binding: 1, resource: wgpu::BindingResource::TextureView(&target.codes_view) },
+            ],
+        }));
+        self.target = Some(target);
+    }
+
+    /// Tells the app what happened: a render (and its result), a time that came back, a
+    /// shader still compiling.
+    fn report_state(&self, timed: Option<f64>, rendered: Option<Result<(), crate::RenderError>>) {
         let mut report = self.report.lock().unwrap_or_else(std::sync::PoisonError::into_inner);
-        report.renders += 1;
         report.compiling = self.renderer.compiling();
-        report.specialised = self.last_specialised;
-        match result {
-            Ok(()) => {
-                report.last_render_ms = Some(ms);
+        report.timing_pending = self.timer.pending();
+        if let Some(ms) = timed {
+            report.last_render_ms = Some(ms);
+        }
+        match rendered {
+            None => {}
+            Some(Ok(())) => {
+                report.renders += 1;
+                report.specialised = self.last_specialised;
                 report.error = None;
-                self.last = Some((params.clone(), size));
             }
-            Err(e) => report.error = Some(e.to_string()),
+            Some(Err(e)) => {
+                report.renders += 1;
+                report.error = Some(e.to_string());
+            }
         }
     }
 }
@@ -193,11 +234,6 @@ impl ViewportResources {
         self.renderer.max_tile = max_tile;
         image
     }
-
-    fn set_compiling(&self) {
-        let mut report = self.report.lock().unwrap_or_else(std::sync::PoisonError::into_inner);
-        report.compiling = self.renderer.compiling();
-    }
 }
 
 /// One frame's request: these params at this size, composited at `origin_px`.
@@ -217,11 +253,11 @@ impl egui_wgpu::CallbackTrait for ViewportCallback {
         device: &wgpu::Device,
         queue: &wgpu::Queue,
         _screen: &egui_wgpu::ScreenDescriptor,
-        _encoder: &mut wgpu::CommandEncoder,
+        encoder: &mut wgpu::CommandEncoder,
         resources: &mut egui_wgpu::CallbackResources,
     ) -> Vec<wgpu::CommandBuffer> {
         if let Some(res) = resources.get_mut::<ViewportResources>() {
-            res.update(device, queue, &self.params, self.size);
+            res.update(device, queue, encoder, &self.params, self.size);
             let uniform = CompositeUniform {
                 origin: self.origin_px,
                 scale: self.scale as f32,

@@ -160,7 +160,7 @@ pub fn sweep_configs(
     rounds: usize,
     frames: usize,
 ) -> Result<Sweep, RenderError> {
-    let first = configs.first().ok_or_else(|| RenderError::Device("the sweep has no configurations".into()))?;
+    let first = configs.first().ok_or(RenderError::EmptySweep)?;
     check_size(renderers.for_config(first).device(), width, height)?;
     let mut rows = Vec::with_capacity(configs.len());
     let mut references: Vec<(&'static str, ReferenceImage)> = Vec::new();

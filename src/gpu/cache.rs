@@ -21,6 +21,10 @@ const TEXTURE_LIMIT: (usize, u64) = (4, 96 << 20);
 /// Pipelines kept; their size is not known, so the bound is a count.
 const PIPELINE_LIMIT: usize = 16;
 
+/// The id of the 1×1 white texture bound where a scene has none.
+pub(super) const WHITE_TEXTURE: u64 = 0;
+
+#[derive(Clone)]
 pub(super) struct GpuMesh {
     pub(super) vertices: wgpu::Buffer,
     pub(super) indices: wgpu::Buffer,
@@ -42,7 +46,16 @@ impl MeshKey {
 #[derive(Debug, Clone, PartialEq, Eq, Hash)]
 pub(super) struct TextureKey(TextureSource, TextureFormat, bool);
 
-type Compiled = (PipelineKey, Option<wgpu::RenderPipeline>);
+/// What became of one request to the worker.
+pub(super) enum Outcome<P> {
+    Built(P),
+    /// Overtaken by a newer request while it waited.
+    Skipped,
+    /// The compile panicked (a driver bug): the general pipeline keeps drawing.
+    Panicked,
+}
+
+type Compiled = (PipelineKey, Outcome<wgpu::RenderPipeline>);
 
 /// Specialised pipelines compiled on one worker thread, collected when they are done. One
 /// long-lived thread rather than one per request: a burst of toggles neither starts several
@@ -56,33 +69,34 @@ pub(super) struct Compiler {
     // In a Mutex only so the renderer is Sync (egui's callback resources need it).
     done: Mutex<mpsc::Receiver<Compiled>>,
     pending: HashSet<PipelineKey>,
+    /// Requests whose compile panicked: not asked for again (the general pipeline draws).
+    failed: HashSet<PipelineKey>,
 }
 
 impl Compiler {
     pub(super) fn new() -> Self {
         let (done_tx, done) = mpsc::channel();
-        Self { jobs: None, done_tx, done: Mutex::new(done), pending: HashSet::new() }
+        Self { jobs: None, done_tx, done: Mutex::new(done), pending: HashSet::new(), failed: HashSet::new() }
     }
 }
 
 /// The worker: compiles the newest request, reports the ones it skipped, and ends when the
-/// renderer (the only sender) is dropped.
-fn compile_worker(
-    device: wgpu::Device,
-    module: wgpu::ShaderModule,
-    layout: wgpu::PipelineLayout,
-    jobs: mpsc::Receiver<PipelineKey>,
-    done: mpsc::Sender<Compiled>,
-) {
+/// renderer (the only sender) is dropped. A compile that panics is reported as not built
+/// (the general pipeline keeps drawing) and the worker goes on: `compiling()` never stays
+/// true for a request that will not come.
+fn compile_worker<K, P>(compile: impl Fn(&K) -> P, jobs: mpsc::Receiver<K>, done: mpsc::Sender<(K, Outcome<P>)>) {
     while let Ok(mut key) = jobs.recv() {
         for newer in jobs.try_iter() {
-            if done.send((key, None)).is_err() {
+            if done.send((key, Outcome::Skipped)).is_err() {
                 return;
             }
             key = newer;
         }
-        let pipeline = create_pipeline(&device, &module, &layout, &key);
-        if done.send((key, Some(pipeline))).is_err() {
+        let outcome = match std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| compile(&key))) {
+            Ok(p) => Outcome::Built(p),
+            Err(_) => Outcome::Panicked,
+        };
+        if done.send((key, outcome)).is_err() {
             return;
         }
     }
@@ -92,7 +106,9 @@ fn compile_worker(
 pub(super) struct Caches {
     pub(super) pipelines: Lru<PipelineKey, wgpu::RenderPipeline>,
     pub(super) meshes: Lru<MeshKey, GpuMesh>,
-    pub(super) textures: Lru<TextureKey, wgpu::TextureView>,
+    pub(super) textures: Lru<TextureKey, (u64, wgpu::TextureView)>,
+    /// The id the next uploaded texture gets (bind groups are keyed by it).
+    next_texture: u64,
 }
 
 impl Caches {
@@ -101,6 +117,7 @@ impl Caches {
             pipelines: Lru::new(PIPELINE_LIMIT, u64::MAX),
             meshes: Lru::new(MESH_LIMIT.0, MESH_LIMIT.1),
             textures: Lru::new(TEXTURE_LIMIT.0, TEXTURE_LIMIT.1),
+            next_texture: WHITE_TEXTURE + 1,
         }
     }
 }
@@ -114,8 +131,13 @@ impl Renderer {
         };
         for (key, pipeline) in done {
             self.compiler.pending.remove(&key);
-            if let Some(p) = pipeline {
-                self.caches.pipelines.insert(key, p, 0);
+            match pipeline {
+                Outcome::Built(p) => self.caches.pipelines.insert(key, p, 0),
+                // Asked for again if the params come back to it.
+                Outcome::Skipped => {}
+                Outcome::Panicked => {
+                    self.compiler.failed.insert(key);
+                }
             }
         }
     }
@@ -152,7 +174,7 @@ impl Renderer {
     /// Asks the worker for `key`'s pipeline unless it is already asked for; without a worker
     /// thread it is compiled here.
     fn request(&mut self, key: PipelineKey) {
-        if !self.compiler.pending.insert(key) {
+        if self.compiler.failed.contains(&key) || !self.compiler.pending.insert(key) {
             return;
         }
         if self.compiler.jobs.is_none() {
@@ -161,7 +183,7 @@ impl Renderer {
             let done = self.compiler.done_tx.clone();
             let spawned = std::thread::Builder::new()
                 .name("shadelab shader compiler".into())
-                .spawn(move || compile_worker(device, module, layout, rx, done));
+                .spawn(move || compile_worker(|key| create_pipeline(&device, &module, &layout, key), rx, done));
             self.compiler.jobs = spawned.ok().map(|_| tx);
         }
         let sent = self.compiler.jobs.as_ref().is_some_and(|jobs| jobs.send(key).is_ok());
@@ -209,11 +231,11 @@ impl Renderer {
         self.caches.pipelines.contains(&key)
     }
 
-    pub(super) fn ensure_mesh(&mut self, geometry: &SceneGeometry) -> MeshKey {
+    pub(super) fn ensure_mesh(&mut self, geometry: &SceneGeometry) -> GpuMesh {
         use wgpu::util::DeviceExt;
         let key = MeshKey::of(geometry);
-        if self.caches.meshes.contains(&key) {
-            return key;
+        if let Some(mesh) = self.caches.meshes.get(&key) {
+            return mesh.clone();
         }
         let mesh = Mesh::for_scene(geometry);
         let buffer = |label, contents: &[u8], usage| {
@@ -223,23 +245,27 @@ impl Renderer {
         let indices = buffer("shadelab indices", bytemuck::cast_slice(&mesh.indices), wgpu::BufferUsages::INDEX);
         let bytes = vertices.size() + indices.size();
         let gpu = GpuMesh { vertices, indices, count: mesh.indices.len() as u32 };
-        self.caches.meshes.insert(key.clone(), gpu, bytes);
-        key
+        self.caches.meshes.insert(key, gpu.clone(), bytes);
+        gpu
     }
 
-    pub(super) fn ensure_texture(&mut self, params: &Params) -> Result<Option<TextureKey>, RenderError> {
+    /// The scene's texture and its id, uploaded on first use.
+    pub(super) fn ensure_texture(&mut self, params: &Params) -> Result<Option<(u64, wgpu::TextureView)>, RenderError> {
         let Some(source) = &params.texture.source else { return Ok(None) };
         let t = &params.texture;
         let key = TextureKey(source.clone(), t.format, texture::mips_in_linear_light(t.format, t.decode));
-        if !self.caches.textures.contains(&key) {
-            let image = texture::load(source)?;
-            let image = fit_to_limit(image, self.device.limits().max_texture_dimension_2d);
-            let levels = texture::mip_chain(&image, key.2);
-            let bytes = levels.iter().map(|l| l.as_raw().len() as u64).sum();
-            let view = upload_texture(&self.device, &self.queue, &levels, t.format);
-            self.caches.textures.insert(key.clone(), view, bytes);
+        if let Some(cached) = self.caches.textures.get(&key) {
+            return Ok(Some(cached.clone()));
         }
-        Ok(Some(key))
+        let image = texture::load(source)?;
+        let image = fit_to_limit(image, self.device.limits().max_texture_dimension_2d);
+        let levels = texture::mip_chain(&image, key.2);
+        let bytes = levels.iter().map(|l| l.as_raw().len() as u64).sum();
+        let view = upload_texture(&self.device, &self.queue, &levels, t.format);
+        let id = self.caches.next_texture;
+        self.caches.next_texture += 1;
+        self.caches.textures.insert(key, (id, view.clone()), bytes);
+        Ok(Some((id, view)))
     }
 }
 
@@ -314,7 +340,27 @@ impl<K: Eq + Hash + Clone, V> Lru<K, V> {
 
 #[cfg(test)]
 mod tests {
-    use super::Lru;
+    use super::{Lru, Outcome, compile_worker};
+
+    #[test]
+    fn a_compile_that_panics_is_reported_and_the_worker_goes_on() {
+        let (jobs_tx, jobs) = std::sync::mpsc::channel();
+        let (done, results) = std::sync::mpsc::channel();
+        let worker = std::thread::spawn(move || {
+            compile_worker(
+                |k: &u32| if *k == 1 { panic!("planted: the driver crashed compiling {k}") } else { k * 10 },
+                jobs,
+                done,
+            )
+        });
+        jobs_tx.send(1).unwrap();
+        let first = results.recv().unwrap();
+        assert!(matches!(first, (1, Outcome::Panicked)), "the panic is reported, not lost");
+        jobs_tx.send(2).unwrap();
+        assert!(matches!(results.recv().unwrap(), (2, Outcome::Built(20))), "the worker survives its panic");
+        drop(jobs_tx);
+        worker.join().unwrap();
+    }
 
     #[test]
     fn evicts_the_least_recently_used_by_count() {

@@ -32,17 +32,8 @@ impl GpuContext {
                 .await
                 .map_err(|_| RenderError::NoAdapter { tried, restricted })?;
             let info = adapter.get_info();
-            // GPU timestamps for the benchmark, where the adapter has them.
-            let required_features = adapter.features() & wgpu::Features::TIMESTAMP_QUERY;
-            let (device, queue) = adapter
-                .request_device(&wgpu::DeviceDescriptor {
-                    label: Some("shadelab"),
-                    required_features,
-                    required_limits: adapter.limits(),
-                    ..Default::default()
-                })
-                .await
-                .map_err(|e| RenderError::Device(e.to_string()))?;
+            let (device, queue) =
+                adapter.request_device(&device_descriptor(&adapter)).await.map_err(RenderError::Device)?;
             Ok(Self { device, queue, info })
         })
     }
@@ -50,6 +41,18 @@ impl GpuContext {
     /// "llvmpipe (LLVM 15.0.6, 256 bits), Vulkan, software rasteriser".
     pub fn describe(&self) -> String {
         describe_adapter(&self.info)
+    }
+}
+
+/// What shadelab asks of every device, headless or the window's (eframe's `wgpu_options`):
+/// the adapter's own limits (a 16384² export, not wgpu's 8192 default) and GPU timestamps
+/// where the adapter has them (the benchmark and the window's render time).
+pub fn device_descriptor(adapter: &wgpu::Adapter) -> wgpu::DeviceDescriptor<'static> {
+    wgpu::DeviceDescriptor {
+        label: Some("shadelab"),
+        required_features: adapter.features() & wgpu::Features::TIMESTAMP_QUERY,
+        required_limits: adapter.limits(),
+        ..Default::default()
     }
 }
 

@@ -1,26 +1,107 @@
-//! Copies of GPU textures and buffers back to the CPU.
+//! Copies of GPU textures and buffers back to the CPU: blocking for the CLI, export and
+//! tests, or started after a submit and collected frames later (the window never waits).
+
+use std::sync::{Arc, Mutex, PoisonError};
 
 use image::RgbaImage;
 
 use crate::error::RenderError;
 
+type MapResult = Result<(), wgpu::BufferAsyncError>;
+
+/// A `MAP_READ` buffer on its way back: mapping starts after the submit that fills it, and
+/// its bytes are taken once wgpu's callback has run (during some later `poll`).
+pub(crate) struct MapRead {
+    buffer: wgpu::Buffer,
+    done: Arc<Mutex<Option<MapResult>>>,
+    mapping: bool,
+}
+
+impl MapRead {
+    pub(crate) fn new(buffer: wgpu::Buffer) -> Self {
+        Self { buffer, done: Arc::new(Mutex::new(None)), mapping: false }
+    }
+
+    /// Starts mapping; the submit that writes the buffer must have happened.
+    pub(crate) fn start(&mut self) {
+        if self.mapping {
+            return;
+        }
+        self.mapping = true;
+        let done = Arc::clone(&self.done);
+        self.buffer.map_async(wgpu::MapMode::Read, .., move |r| {
+            *done.lock().unwrap_or_else(PoisonError::into_inner) = Some(r);
+        });
+    }
+
+    /// The bytes once the mapping is done, `None` before; never waits.
+    pub(crate) fn try_take(&mut self) -> Option<Result<Vec<u8>, RenderError>> {
+        let result = self.done.lock().unwrap_or_else(PoisonError::into_inner).take()?;
+        self.mapping = false;
+        Some(result.map_err(RenderError::from).and_then(|()| {
+            let bytes = self.buffer.get_mapped_range(..)?.to_vec();
+            self.buffer.unmap();
+            Ok(bytes)
+        }))
+    }
+
+    /// Starts mapping if needed and waits for the GPU.
+    pub(crate) fn wait(&mut self, device: &wgpu::Device) -> Result<Vec<u8>, RenderError> {
+        self.start();
+        if let Some(r) = self.try_take() {
+            return r;
+        }
+        device.poll(wgpu::PollType::wait_indefinitely())?;
+        // A finished wait has run every map callback; none means wgpu dropped it.
+        self.try_take().unwrap_or(Err(RenderError::ReadbackLost))
+    }
+}
+
 /// Maps a `MAP_READ` buffer, waits for the GPU, and copies its bytes out.
 pub fn map_read(device: &wgpu::Device, buffer: &wgpu::Buffer) -> Result<Vec<u8>, RenderError> {
-    let slice = buffer.slice(..);
-    let (tx, rx) = std::sync::mpsc::channel();
-    slice.map_async(wgpu::MapMode::Read, move |r| {
-        let _ = tx.send(r);
-    });
-    device.poll(wgpu::PollType::wait_indefinitely()).map_err(|e| RenderError::Readback(e.to_string()))?;
-    rx.recv().map_err(|e| RenderError::Readback(e.to_string()))?.map_err(|e| RenderError::Readback(e.to_string()))?;
-    let bytes = slice.get_mapped_range().map_err(|e| RenderError::Readback(e.to_string()))?.to_vec();
-    buffer.unmap();
-    Ok(bytes)
+    MapRead::new(buffer.clone()).wait(device)
+}
+
+fn padded_row(bytes: u32) -> u32 {
+    bytes.div_ceil(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT) * wgpu::COPY_BYTES_PER_ROW_ALIGNMENT
+}
+
+fn copy_region(
+    encoder: &mut wgpu::CommandEncoder,
+    texture: &wgpu::Texture,
+    origin: [u32; 2],
+    size: [u32; 2],
+    buffer: &wgpu::Buffer,
+    offset: u64,
+    row: u32,
+) {
+    encoder.copy_texture_to_buffer(
+        wgpu::TexelCopyTextureInfo {
+            texture,
+            mip_level: 0,
+            origin: wgpu::Origin3d { x: origin[0], y: origin[1], z: 0 },
+            aspect: wgpu::TextureAspect::All,
+        },
+        wgpu::TexelCopyBufferInfo {
+            buffer,
+            layout: wgpu::TexelCopyBufferLayout { offset, bytes_per_row: Some(row), rows_per_image: Some(size[1]) },
+        },
+        wgpu::Extent3d { width: size[0], height: size[1], depth_or_array_layers: 1 },
+    );
+}
+
+fn read_buffer(device: &wgpu::Device, size: u64, label: &str) -> wgpu::Buffer {
+    device.create_buffer(&wgpu::BufferDescriptor {
+        label: Some(label),
+        size,
+        usage: wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::COPY_DST,
+        mapped_at_creation: false,
+    })
 }
 
 /// A copy of a colour texture into a mappable buffer, with rows padded to 256 bytes.
 pub(super) struct Readback {
-    buffer: wgpu::Buffer,
+    read: MapRead,
     width: u32,
     height: u32,
     bytes_per_pixel: u32,
@@ -36,37 +117,15 @@ impl Readback {
         height: u32,
         bytes_per_pixel: u32,
     ) -> Self {
-        let padded_row =
-            (bytes_per_pixel * width).div_ceil(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT) * wgpu::COPY_BYTES_PER_ROW_ALIGNMENT;
-        let buffer = device.create_buffer(&wgpu::BufferDescriptor {
-            label: Some("shadelab readback"),
-            size: u64::from(padded_row) * u64::from(height),
-            usage: wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::COPY_DST,
-            mapped_at_creation: false,
-        });
-        encoder.copy_texture_to_buffer(
-            wgpu::TexelCopyTextureInfo {
-                texture,
-                mip_level: 0,
-                origin: wgpu::Origin3d::ZERO,
-                aspect: wgpu::TextureAspect::All,
-            },
-            wgpu::TexelCopyBufferInfo {
-                buffer: &buffer,
-                layout: wgpu::TexelCopyBufferLayout {
-                    offset: 0,
-                    bytes_per_row: Some(padded_row),
-                    rows_per_image: Some(height),
-                },
-            },
-            wgpu::Extent3d { width, height, depth_or_array_layers: 1 },
-        );
-        Self { buffer, width, height, bytes_per_pixel, padded_row }
+        let padded_row = padded_row(bytes_per_pixel * width);
+        let buffer = read_buffer(device, u64::from(padded_row) * u64::from(height), "shadelab readback");
+        copy_region(encoder, texture, [0, 0], [width, height], &buffer, 0, padded_row);
+        Self { read: MapRead::new(buffer), width, height, bytes_per_pixel, padded_row }
     }
 
     /// The texels, rows tightly packed.
-    pub(super) fn read_bytes(self, device: &wgpu::Device) -> Result<Vec<u8>, RenderError> {
-        let data = map_read(device, &self.buffer)?;
+    pub(super) fn read_bytes(mut self, device: &wgpu::Device) -> Result<Vec<u8>, RenderError> {
+        let data = self.read.wait(device)?;
         let row = (self.bytes_per_pixel * self.width) as usize;
         let mut out = Vec::with_capacity(row * self.height as usize);
         for chunk in data.chunks(self.padded_row as usize).take(self.height as usize) {
@@ -77,7 +136,72 @@ impl Readback {
 
     pub(super) fn read(self, device: &wgpu::Device) -> Result<RgbaImage, RenderError> {
         let (w, h) = (self.width, self.height);
-        RgbaImage::from_raw(w, h, self.read_bytes(device)?)
-            .ok_or_else(|| RenderError::Readback("readback size mismatch".into()))
+        let bytes = self.read_bytes(device)?;
+        let got = bytes.len();
+        RgbaImage::from_raw(w, h, bytes).ok_or(RenderError::ReadbackSize { expected: 4 * w as usize * h as usize, got })
+    }
+}
+
+/// Single texels of a view's target copied back (the inspector's probes): recorded with the
+/// view, started after its submit, taken when ready.
+pub struct ProbeReadback {
+    read: MapRead,
+    pixels: Vec<[u32; 2]>,
+    bytes_per_pixel: usize,
+}
+
+impl ProbeReadback {
+    pub(super) fn record(
+        device: &wgpu::Device,
+        encoder: &mut wgpu::CommandEncoder,
+        texture: &wgpu::Texture,
+        pixels: &[[u32; 2]],
+        bytes_per_pixel: u32,
+    ) -> Self {
+        let stride = u64::from(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT);
+        let buffer = read_buffer(device, stride * pixels.len() as u64, "shadelab probes");
+        for (i, &p) in pixels.iter().enumerate() {
+            copy_region(encoder, texture, p, [1, 1], &buffer, stride * i as u64, wgpu::COPY_BYTES_PER_ROW_ALIGNMENT);
+        }
+        Self { read: MapRead::new(buffer), pixels: pixels.to_vec(), bytes_per_pixel: bytes_per_pixel as usize }
+    }
+
+    /// The probed pixels, in the order asked for.
+    pub fn pixels(&self) -> &[[u32; 2]] {
+        &self.pixels
+    }
+
+    /// Starts the copy back; call after the submit of the encoder the view was recorded in.
+    pub fn start(&mut self) {
+        self.read.start();
+    }
+
+    /// Each probe's stored bytes (4 for 8-bit targets, 16 for float) once they are back;
+    /// `None` while the GPU is not done. Never waits.
+    pub fn try_take(&mut self) -> Option<Result<Vec<Vec<u8>>, RenderError>> {
+        let bytes = self.read.try_take()?;
+        Some(bytes.map(|b| self.split(&b)))
+    }
+
+    /// Waits for the probes (the CLI and tests).
+    pub fn wait(mut self, device: &wgpu::Device) -> Result<Vec<Vec<u8>>, RenderError> {
+        let bytes = self.read.wait(device)?;
+        Ok(self.split(&bytes))
+    }
+
+    fn split(&self, bytes: &[u8]) -> Vec<Vec<u8>> {
+        let stride = wgpu::COPY_BYTES_PER_ROW_ALIGNMENT as usize;
+        bytes.chunks(stride).take(self.pixels.len()).map(|c| c[..self.bytes_per_pixel].to_vec()).collect()
+    }
+}
+
+/// Timestamp buffers resolved in the encoder and mapped later, for [`super::timing`].
+pub(super) fn timestamp_buffer(device: &wgpu::Device) -> MapRead {
+    MapRead::new(read_buffer(device, 16, "shadelab timestamps readback"))
+}
+
+impl MapRead {
+    pub(super) fn buffer(&self) -> &wgpu::Buffer {
+        &self.buffer
     }
 }

@@ -80,6 +80,17 @@ impl RenderTarget {
     }
 }
 
+impl RenderTarget {
+    /// Copies the stored 8-bit codes back, waiting for the GPU (tests, and views read after
+    /// the fact; the window never calls it).
+    pub fn read(&self, device: &wgpu::Device, queue: &wgpu::Queue) -> Result<image::RgbaImage, RenderError> {
+        let mut encoder = device.create_command_encoder(&Default::default());
+        let readback = super::readback::Readback::record(device, &mut encoder, &self.color, self.width, self.height, 4);
+        queue.submit([encoder.finish()]);
+        readback.read(device)
+    }
+}
+
 /// The colour format of a target in the given output mode.
 pub fn color_format(target: TargetFormat) -> wgpu::TextureFormat {
     match target {

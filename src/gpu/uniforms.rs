@@ -7,7 +7,7 @@ use bytemuck::{Pod, Zeroable};
 use glam::{DMat4, DVec3};
 
 use super::Features;
-use crate::scene::{MAX_LIGHTS, Params};
+use crate::scene::{Camera, MAX_LIGHTS, Params};
 
 /// The value of a mode override constant that leaves the choice to the uniforms.
 pub const GENERAL: u32 = 99;
@@ -169,7 +169,7 @@ impl Tile {
 /// `clip_from_world` for a `width × height` tile of the full image: the full projection
 /// followed by a scale and shift in clip space, so pixel centres land exactly where the
 /// untiled render puts them.
-pub fn clip_from_world(params: &Params, tile: Tile, width: u32, height: u32) -> DMat4 {
+pub fn clip_from_world(camera: &Camera, tile: Tile, width: u32, height: u32) -> DMat4 {
     let (fw, fh) = (f64::from(tile.full_width), f64::from(tile.full_height));
     let (tw, th) = (f64::from(width), f64::from(height));
     let cx = (2.0 * f64::from(tile.x) + tw) / fw - 1.0;
@@ -193,10 +193,10 @@ pub fn clip_from_world(params: &Params, tile: Tile, width: u32, height: u32) -> 
         0.0,
         1.0,
     ]);
-    tile_from_full * params.camera.projection_from_view(fw / fh) * params.camera.view_from_world()
+    tile_from_full * camera.projection_from_view(fw / fh) * camera.view_from_world()
 }
 
-pub(super) fn globals(params: &Params, clip: DMat4) -> Globals {
+pub(super) fn globals(params: &Params, camera: &Camera, clip: DMat4) -> Globals {
     // The uniform flags carry exactly the specialised features, so both shaders agree.
     let f = Features::of(params);
     let bit = |on: bool, b: u32| if on { b } else { 0 };
@@ -217,7 +217,7 @@ pub(super) fn globals(params: &Params, clip: DMat4) -> Globals {
             ..GpuLight::zeroed()
         };
     }
-    let eye: DVec3 = params.eye();
+    let eye: DVec3 = camera.eye();
     Globals {
         clip_from_world: clip.as_mat4().to_cols_array_2d(),
         eye: v3(eye.to_array()),

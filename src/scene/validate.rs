@@ -2,7 +2,7 @@
 //! value and the range named on failure.
 
 use crate::error::ParamsError;
-use crate::scene::{MAX_LIGHTS, Params};
+use crate::scene::{Camera, MAX_LIGHTS, Params};
 
 /// Allowed range of one numeric field, inclusive.
 struct Range {
@@ -33,7 +33,6 @@ impl Params {
         let (r0, r1) = RIM_POWER_RANGE;
         let (k0, k1) = STRENGTH_RANGE;
         let (c0, c1) = COLOR_RANGE;
-        let p = POSITION_LIMIT;
         let mut checks: Vec<(Range, f64)> = vec![
             (range("specular.phong_exponent", s0, s1), self.specular.phong_exponent),
             (range("specular.blinn_exponent", s0, s1), self.specular.blinn_exponent),
@@ -46,12 +45,6 @@ impl Params {
             (range("attenuation.kc", 0.0, 100.0), self.attenuation.kc),
             (range("attenuation.kl", 0.0, 100.0), self.attenuation.kl),
             (range("attenuation.kq", 0.0, 100.0), self.attenuation.kq),
-            (range("camera.distance", 0.01, 500.0), self.camera.distance),
-            (range("camera.yaw", -3600.0, 3600.0), self.camera.yaw),
-            (range("camera.pitch", -89.0, 89.0), self.camera.pitch),
-            (range("camera.fov_y", 1.0, 170.0), self.camera.fov_y),
-            (range("camera.near", 1e-3, 10.0), self.camera.near),
-            (range("camera.far", 1.0, 10_000.0), self.camera.far),
         ];
         for (i, c) in self.rim.color.iter().enumerate() {
             checks.push((range(["rim.color[0]", "rim.color[1]", "rim.color[2]"][i], c0, c1), *c));
@@ -62,12 +55,10 @@ impl Params {
         for (i, c) in self.base_color.iter().enumerate() {
             checks.push((range(["base_color[0]", "base_color[1]", "base_color[2]"][i], 0.0, 1.0), *c));
         }
-        for (i, c) in self.camera.target.iter().enumerate() {
-            checks.push((range(["camera.target[0]", "camera.target[1]", "camera.target[2]"][i], -p, p), *c));
-        }
         for (range, value) in &checks {
             check(range.field, *value, range.min, range.max)?;
         }
+        self.camera.validate()?;
         self.validate_counts()?;
         self.validate_lights()
     }
@@ -95,12 +86,6 @@ impl Params {
                 self.quality.msaa
             )));
         }
-        if self.camera.near >= self.camera.far {
-            return Err(ParamsError::Inconsistent(format!(
-                "camera.near ({}) must be less than camera.far ({})",
-                self.camera.near, self.camera.far
-            )));
-        }
         if self.lights.is_empty() || self.lights.len() > MAX_LIGHTS {
             return Err(ParamsError::OutOfRange {
                 field: "lights (count)".into(),
@@ -126,6 +111,34 @@ impl Params {
             check(&format!("lights[{i}].ambient"), light.ambient, k0, k1)?;
             check(&format!("lights[{i}].diffuse"), light.diffuse, k0, k1)?;
             check(&format!("lights[{i}].specular"), light.specular, k0, k1)?;
+        }
+        Ok(())
+    }
+}
+
+impl Camera {
+    /// The camera's ranges (a view may bring its own camera, so it is checked on its own).
+    pub fn validate(&self) -> Result<(), ParamsError> {
+        let checks = [
+            (range("camera.distance", 0.01, 500.0), self.distance),
+            (range("camera.yaw", -3600.0, 3600.0), self.yaw),
+            (range("camera.pitch", -89.0, 89.0), self.pitch),
+            (range("camera.fov_y", 1.0, 170.0), self.fov_y),
+            (range("camera.near", 1e-3, 10.0), self.near),
+            (range("camera.far", 1.0, 10_000.0), self.far),
+        ];
+        for (range, value) in &checks {
+            check(range.field, *value, range.min, range.max)?;
+        }
+        let p = POSITION_LIMIT;
+        for (field, c) in ["camera.target[0]", "camera.target[1]", "camera.target[2]"].into_iter().zip(self.target) {
+            check(field, c, -p, p)?;
+        }
+        if self.near >= self.far {
+            return Err(ParamsError::Inconsistent(format!(
+                "camera.near ({}) must be less than camera.far ({})",
+                self.near, self.far
+            )));
         }
         Ok(())
     }

@@ -1,0 +1,282 @@
+//! The renderer: records [`View`]s into a caller's encoder. Nothing here submits or waits
+//! except the one-shot helpers at the end (`render`, `render_image`, `render_float`), which
+//! the CLI, export, benchmark and tests use.
+
+use image::RgbaImage;
+
+use super::cache::{Caches, Compiler, WHITE_TEXTURE};
+use super::readback::{ProbeReadback, Readback};
+use super::targets::clear_color;
+use super::uniforms::globals;
+use super::view::{BindKey, Encoded, View, ViewSlot};
+use super::{
+    DebugOutput, FLOAT_FORMAT, Features, PipelineMode, RenderTarget, Tile, check_size, clip_from_world, color_format,
+    render_shader_source, texture_layout_entry, uniform_layout_entry, upload_texture,
+};
+use crate::error::RenderError;
+use crate::scene::{Filtering, Params, TextureFormat};
+
+/// Owns every GPU resource the scene needs and records views of [`Params`].
+pub struct Renderer {
+    pub(super) device: wgpu::Device,
+    pub(super) queue: wgpu::Queue,
+    pub(super) module: wgpu::ShaderModule,
+    bind_group_layout: wgpu::BindGroupLayout,
+    pub(super) pipeline_layout: wgpu::PipelineLayout,
+    /// One sampler per `Filtering`, in its order.
+    samplers: [wgpu::Sampler; 3],
+    white: wgpu::TextureView,
+    pub(super) caches: Caches,
+    pub(super) compiler: Compiler,
+    /// Which pipeline `encode` uses.
+    pub mode: PipelineMode,
+    /// Whether the last `encode` used a specialised pipeline.
+    pub last_specialised: bool,
+    /// Largest tile side; the device's texture limit unless a test forces a smaller one.
+    pub max_tile: u32,
+    /// What the fragment shader writes ([`Renderer::render_float`] sets it for one render).
+    pub(super) debug_output: DebugOutput,
+    /// The slot of the one-shot renders, each submitted before the next is recorded.
+    own_slot: Option<ViewSlot>,
+    bind_groups_made: u64,
+}
+
+impl Renderer {
+    pub fn new(device: &wgpu::Device, queue: &wgpu::Queue) -> Result<Self, RenderError> {
+        Self::with_shader_source(device, queue, &render_shader_source())
+    }
+
+    /// A renderer compiled from other shader text (the tests plant bugs this way).
+    pub fn with_shader_source(device: &wgpu::Device, queue: &wgpu::Queue, source: &str) -> Result<Self, RenderError> {
+        // Validate with naga first: wgpu would only report a bad module at first use.
+        let parsed = naga::front::wgsl::parse_str(source).map_err(|e| RenderError::Shader(e.emit_to_string(source)))?;
+        naga::valid::Validator::new(naga::valid::ValidationFlags::all(), naga::valid::Capabilities::empty())
+            .validate(&parsed)
+            .map_err(|e| RenderError::Shader(e.emit_to_string(source)))?;
+        let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
+        let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+            label: Some("render.wgsl"),
+            source: wgpu::ShaderSource::Wgsl(source.into()),
+        });
+        if let Some(e) = pollster::block_on(scope.pop()) {
+            return Err(RenderError::ShaderModule(e));
+        }
+        let bind_group_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("shadelab globals"),
+            entries: &[
+                uniform_layout_entry(0, wgpu::ShaderStages::VERTEX_FRAGMENT),
+                texture_layout_entry(1, true),
+                wgpu::BindGroupLayoutEntry {
+                    binding: 2,
+                    visibility: wgpu::ShaderStages::FRAGMENT,
+                    ty: wgpu::BindingType::Sampler(wgpu::SamplerBindingType::Filtering),
+                    count: None,
+                },
+            ],
+        });
+        let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+            label: Some("shadelab"),
+            bind_group_layouts: &[Some(&bind_group_layout)],
+            immediate_size: 0,
+        });
+        let white =
+            upload_texture(device, queue, &[RgbaImage::from_pixel(1, 1, image::Rgba([255; 4]))], TextureFormat::Unorm);
+        Ok(Self {
+            device: device.clone(),
+            queue: queue.clone(),
+            module,
+            bind_group_layout,
+            pipeline_layout,
+            samplers: samplers(device),
+            white,
+            caches: Caches::new(),
+            compiler: Compiler::new(),
+            mode: PipelineMode::Specialised,
+            last_specialised: true,
+            max_tile: device.limits().max_texture_dimension_2d,
+            debug_output: DebugOutput::Image,
+            own_slot: None,
+            bind_groups_made: 0,
+        })
+    }
+
+    pub fn device(&self) -> &wgpu::Device {
+        &self.device
+    }
+
+    pub fn queue(&self) -> &wgpu::Queue {
+        &self.queue
+    }
+
+    /// A new view's uniforms and bind group: one per view encoded before a submit.
+    pub fn view_slot(&self) -> ViewSlot {
+        ViewSlot::new(&self.device)
+    }
+
+    /// Bind groups made so far: one per change of a view's texture or sampler, none per frame.
+    pub fn bind_groups_made(&self) -> u64 {
+        self.bind_groups_made
+    }
+
+    /// Records `view` into `encoder`: its render pass, then the copies of its probes. Several
+    /// views, each with its own `slot`, may go into one encoder and one submit.
+    pub fn encode_view(
+        &mut self,
+        encoder: &mut wgpu::CommandEncoder,
+        view: &View<'_>,
+        slot: &mut ViewSlot,
+    ) -> Result<Encoded, RenderError> {
+        let (params, target) = (view.params, view.target);
+        params.validate()?;
+        view.camera.validate()?;
+        if let Some(&[x, y]) = view.probes.iter().find(|p| p[0] >= target.width || p[1] >= target.height) {
+            return Err(RenderError::Probe { x, y, width: target.width, height: target.height });
+        }
+        let features = Features::of(params);
+        let mesh = self.ensure_mesh(&params.scene);
+        let texture = if features.texture { self.ensure_texture(params)? } else { None };
+        let (texture_id, texture_view) = texture.unwrap_or((WHITE_TEXTURE, self.white.clone()));
+        let clip = clip_from_world(view.camera, view.tile, target.width, target.height);
+        self.queue.write_buffer(&slot.uniforms, 0, bytemuck::bytes_of(&globals(params, view.camera, clip)));
+        let sampler = filtering_index(params.quality.filtering);
+        let key = BindKey { texture: texture_id, sampler };
+        let (bind_group, made) =
+            slot.bind_group(&self.device, &self.bind_group_layout, key, &texture_view, &self.samplers[sampler]);
+        self.bind_groups_made += u64::from(made);
+        let (pipeline, specialised) = self.pipeline(params, target.format, target.samples);
+        self.last_specialised = specialised;
+        let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+            label: Some("shadelab scene"),
+            color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                view: target.msaa_view.as_ref().unwrap_or(&target.color_view),
+                depth_slice: None,
+                resolve_target: target.msaa_view.as_ref().map(|_| &target.color_view),
+                ops: wgpu::Operations {
+                    load: wgpu::LoadOp::Clear(clear_color(target.format)),
+                    store: if target.msaa_view.is_some() { wgpu::StoreOp::Discard } else { wgpu::StoreOp::Store },
+                },
+            })],
+            depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
+                view: &target.depth_view,
+                depth_ops: Some(wgpu::Operations { load: wgpu::LoadOp::Clear(1.0), store: wgpu::StoreOp::Discard }),
+                stencil_ops: None,
+            }),
+            timestamp_writes: view.timestamps.clone(),
+            occlusion_query_set: None,
+            multiview_mask: None,
+        });
+        pass.set_pipeline(&pipeline);
+        pass.set_bind_group(0, &bind_group, &[]);
+        pass.set_vertex_buffer(0, mesh.vertices.slice(..));
+        pass.set_index_buffer(mesh.indices.slice(..), wgpu::IndexFormat::Uint32);
+        pass.draw_indexed(0..mesh.count, 0, 0..1);
+        drop(pass);
+        let probes = (!view.probes.is_empty()).then(|| {
+            let bytes = target.format.block_copy_size(None).unwrap_or(4);
+            ProbeReadback::record(&self.device, encoder, &target.color, view.probes, bytes)
+        });
+        Ok(Encoded { specialised, probes })
+    }
+
+    /// Renders `params` into `target` (the whole target is the whole image) and submits.
+    pub fn render(&mut self, params: &Params, target: &RenderTarget) -> Result<(), RenderError> {
+        let mut encoder = self.device.create_command_encoder(&Default::default());
+        self.encode_own(&mut encoder, &View::new(params, target))?;
+        self.queue.submit([encoder.finish()]);
+        Ok(())
+    }
+
+    /// Renders `params` at `width × height` and reads the image back, in tiles when the size
+    /// exceeds the device's texture limit.
+    pub fn render_image(&mut self, params: &Params, width: u32, height: u32) -> Result<RgbaImage, RenderError> {
+        check_size(width, height)?;
+        params.validate()?;
+        let format = color_format(params.output.target);
+        let tile_side = self.max_tile.max(1);
+        let mut out = RgbaImage::new(width, height);
+        let mut target: Option<RenderTarget> = None;
+        for y in (0..height).step_by(tile_side as usize) {
+            for x in (0..width).step_by(tile_side as usize) {
+                let (tw, th) = (tile_side.min(width - x), tile_side.min(height - y));
+                if target.as_ref().is_none_or(|t| t.width != tw || t.height != th || t.samples != params.quality.msaa) {
+                    target = Some(RenderTarget::with_samples(&self.device, tw, th, format, params.quality.msaa));
+                }
+                let Some(t) = target.as_ref() else { continue };
+                let tile = Tile { full_width: width, full_height: height, x, y };
+                let mut encoder = self.device.create_command_encoder(&Default::default());
+                self.encode_own(&mut encoder, &View { tile, ..View::new(params, t) })?;
+                let readback = Readback::record(&self.device, &mut encoder, &t.color, tw, th, 4);
+                self.queue.submit([encoder.finish()]);
+                let tile = readback.read(&self.device)?;
+                image::imageops::replace(&mut out, &tile, i64::from(x), i64::from(y));
+            }
+        }
+        Ok(out)
+    }
+
+    /// Renders `params` into a float target and returns RGBA per pixel before any clamp, to
+    /// prove the shader is finite everywhere (the render sweep's check). Single-sampled:
+    /// float formats cannot be multisampled, and MSAA does not change what the shader computes.
+    pub fn render_float(
+        &mut self,
+        params: &Params,
+        width: u32,
+        height: u32,
+        output: DebugOutput,
+    ) -> Result<Vec<[f32; 4]>, RenderError> {
+        check_size(width, height)?;
+        if width > self.max_tile || height > self.max_tile {
+            return Err(RenderError::Size { width, height, reason: "float renders are not tiled".into() });
+        }
+        let target = RenderTarget::new(&self.device, width, height, FLOAT_FORMAT);
+        let mut encoder = self.device.create_command_encoder(&Default::default());
+        self.debug_output = output;
+        let encoded = self.encode_own(&mut encoder, &View::new(params, &target));
+        self.debug_output = DebugOutput::Image;
+        encoded?;
+        let readback = Readback::record(&self.device, &mut encoder, &target.color, width, height, 16);
+        self.queue.submit([encoder.finish()]);
+        let bytes = readback.read_bytes(&self.device)?;
+        let f = |b: &[u8], i: usize| f32::from_le_bytes([b[i], b[i + 1], b[i + 2], b[i + 3]]);
+        let out = bytes.chunks_exact(16).map(|b| [f(b, 0), f(b, 4), f(b, 8), f(b, 12)]).collect();
+        Ok(out)
+    }
+
+    /// Encodes with the renderer's own slot (the caller submits before the next one).
+    fn encode_own(&mut self, encoder: &mut wgpu::CommandEncoder, view: &View<'_>) -> Result<Encoded, RenderError> {
+        let mut slot = self.own_slot.take().unwrap_or_else(|| ViewSlot::new(&self.device));
+        let encoded = self.encode_view(encoder, view, &mut slot);
+        self.own_slot = Some(slot);
+        encoded
+    }
+}
+
+fn samplers(device: &wgpu::Device) -> [wgpu::Sampler; 3] {
+    // Repeat addressing as the lecture's floor; trilinear is its filtering.
+    let sampler = |mipmap_filter, lod_max_clamp, anisotropy_clamp| {
+        device.create_sampler(&wgpu::SamplerDescriptor {
+            label: Some("shadelab material"),
+            address_mode_u: wgpu::AddressMode::Repeat,
+            address_mode_v: wgpu::AddressMode::Repeat,
+            mag_filter: wgpu::FilterMode::Linear,
+            min_filter: wgpu::FilterMode::Linear,
+            mipmap_filter,
+            lod_max_clamp,
+            anisotropy_clamp,
+            ..Default::default()
+        })
+    };
+    [
+        sampler(wgpu::MipmapFilterMode::Nearest, 0.0, 1),
+        sampler(wgpu::MipmapFilterMode::Linear, 32.0, 1),
+        sampler(wgpu::MipmapFilterMode::Linear, 32.0, 16),
+    ]
+}
+
+fn filtering_index(f: Filtering) -> usize {
+    match f {
+        Filtering::NoMips => 0,
+        Filtering::Trilinear => 1,
+        Filtering::Anisotropic => 2,
+    }
+}
