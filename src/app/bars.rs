@@ -90,13 +90,18 @@ impl ShadelabApp {
         self.pace.frame(std::time::Instant::now());
         let (ms, compiling) = (self.last_render_ms().unwrap_or(0.0), u8::from(self.compiling()));
         let p = |q| self.pace.percentile(q).unwrap_or(0.0);
+        let prepare = self.report.lock().map(|r| r.prepare.clone()).unwrap_or_default();
+        let pp = |q| prepare.percentile(q).unwrap_or(0.0);
         let rest = format!(
-            "renders {}\nframes {}\nrender_ms {ms:.2}\nscale {}\ncompiling {compiling}\nframe_ms_p50 {:.2}\nframe_ms_p95 {:.2}\n",
+            "renders {}\nframes {}\nrender_ms {ms:.2}\nscale {}\ncompiling {compiling}\nframe_ms_p50 {:.2}\nframe_ms_p95 {:.2}\n\
+             prepare_ms_p50 {:.2}\nprepare_ms_p95 {:.2}\n",
             self.viewport_renders(),
             self.frames,
             self.scale,
             p(0.5),
-            p(0.95)
+            p(0.95),
+            pp(0.5),
+            pp(0.95),
         );
         let text = match self.viewport_px {
             Some([x, y, w, h]) => format!("viewport {x} {y} {w} {h}\n{rest}"),

@@ -7,7 +7,7 @@ use std::time::Instant;
 /// How many intervals the percentiles are taken over.
 pub const FRAMES: usize = 300;
 
-#[derive(Debug, Default)]
+#[derive(Debug, Default, Clone)]
 pub struct FramePace {
     last: Option<Instant>,
     intervals_ms: VecDeque<f64>,
@@ -23,6 +23,14 @@ impl FramePace {
             self.intervals_ms.push_back(now.saturating_duration_since(last).as_secs_f64() * 1e3);
         }
         self.last = Some(now);
+    }
+
+    /// Records one duration directly (the viewport's time in egui's `prepare`).
+    pub fn push(&mut self, ms: f64) {
+        if self.intervals_ms.len() == FRAMES {
+            self.intervals_ms.pop_front();
+        }
+        self.intervals_ms.push_back(ms);
     }
 
     /// The `q`-quantile (0..1, nearest rank) of the recorded intervals in milliseconds.

@@ -21,6 +21,9 @@ pub struct ViewportReport {
     pub clock: &'static str,
     /// A render's time is still on its way back (the app paints once more to collect it).
     pub timing_pending: bool,
+    /// CPU time of the viewport's part of egui's `prepare` over the last frames that had
+    /// one: recording (and, before, waiting); the status file's `prepare_ms_p50`.
+    pub prepare: super::pace::FramePace,
     /// Renders so far (a test sees that idle frames render nothing).
     pub renders: u64,
     /// The last render error (e.g. a texture file that vanished); the last image stays.
@@ -257,7 +260,10 @@ impl egui_wgpu::CallbackTrait for ViewportCallback {
         resources: &mut egui_wgpu::CallbackResources,
     ) -> Vec<wgpu::CommandBuffer> {
         if let Some(res) = resources.get_mut::<ViewportResources>() {
+            let start = std::time::Instant::now();
             res.update(device, queue, encoder, &self.params, self.size);
+            let ms = start.elapsed().as_secs_f64() * 1e3;
+            res.report.lock().unwrap_or_else(std::sync::PoisonError::into_inner).prepare.push(ms);
             let uniform = CompositeUniform {
                 origin: self.origin_px,
                 scale: self.scale as f32,
