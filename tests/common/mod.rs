@@ -2,13 +2,16 @@
 #![allow(dead_code)]
 
 use std::path::PathBuf;
+use std::sync::OnceLock;
 
 use shadelab::gpu::{GpuContext, Renderer};
 
-/// The software GPU (lavapipe) the test command installs; a test without it fails with
-/// wgpu's own explanation.
-pub fn gpu() -> GpuContext {
-    match GpuContext::headless() {
+/// The software GPU (lavapipe) the test command installs, opened once for the whole test
+/// binary (its tests share it from parallel threads); without it, every test that asks fails
+/// with wgpu's own explanation.
+pub fn gpu() -> &'static GpuContext {
+    static GPU: OnceLock<Result<GpuContext, String>> = OnceLock::new();
+    match GPU.get_or_init(|| GpuContext::headless().map_err(|e| e.to_string())) {
         Ok(ctx) => ctx,
         Err(e) => panic!("{e}"),
     }

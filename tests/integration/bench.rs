@@ -3,7 +3,7 @@
 //! `src/bench/pareto.rs`).
 #![allow(clippy::unwrap_used, clippy::expect_used)] // Tests: a panic is the failure report.
 
-mod common;
+use crate::common;
 
 use shadelab::bench::{self, Config, Renderers, Verdict};
 use shadelab::gpu::{Renderer, render_shader_source};
@@ -26,7 +26,7 @@ fn slow_shader() -> String {
     planted
         + &format!(
             "
-// Planted by tests/bench.rs: x stays in [0, 1), so this adds 0, but the compiler cannot know.
+// Planted by tests/integration/bench.rs: x stays in [0, 1), so this adds 0, but the compiler cannot know.
 fn busy(p: vec2f) -> vec3f {{
     var x = fract(p.x * 0.001 + p.y * 0.0007);
     for (var i = 0u; i < {BUSY_ITERATIONS}u; i++) {{
@@ -54,7 +54,7 @@ impl Renderers for Planted {
 fn a_planted_slow_default_is_reported_off_the_front() {
     let ctx = common::gpu();
     let slow = Renderer::with_shader_source(&ctx.device, &ctx.queue, &slow_shader()).unwrap();
-    let mut planted = Planted { honest: common::renderer(&ctx), slow };
+    let mut planted = Planted { honest: common::renderer(ctx), slow };
     let (w, h) = SIZE;
     // The quick sweep's sphere group: what `bench --quick` judges the default sphere against.
     let mut configs: Vec<Config> = bench::configs(true).unwrap().into_iter().filter(|c| c.group == "sphere").collect();

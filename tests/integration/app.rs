@@ -2,11 +2,15 @@
 //! and label, keys, presets, and the viewport's pixels against `shadelab render`'s.
 #![allow(clippy::unwrap_used, clippy::expect_used)] // Tests: a panic is the failure report.
 
-mod common;
+use crate::common;
+
+use std::sync::OnceLock;
 
 use egui::accesskit::Role;
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable;
+use egui_kittest::wgpu::{WgpuTestRenderer, create_render_state, default_wgpu_setup};
+use egui_wgpu::{RendererOptions, WgpuSetup, WgpuSetupExisting};
 use shadelab::app::ShadelabApp;
 use shadelab::compare::code_stats;
 use shadelab::scene::{AttenuationMode, Encode, SpecularModel, TextureFormat};
@@ -15,10 +19,24 @@ use shadelab::{Params, presets};
 fn harness(params: Params) -> Harness<'static, ShadelabApp> {
     let mut h = Harness::builder()
         .with_size(egui::vec2(1280.0, 800.0))
-        .wgpu()
+        .renderer(kittest_renderer())
         .build_eframe(move |cc| ShadelabApp::with_params(cc, params));
     h.run();
     h
+}
+
+/// Kittest's wgpu renderer on one device for every harness of the binary. Each harness needs
+/// its own egui renderer (kittest refuses a used `RenderState`) but not its own instance,
+/// adapter and device. This device is kittest's, not `common::gpu()`'s: egui-wgpu's
+/// `WgpuSetupExisting` needs the instance and adapter, which `GpuContext` does not keep.
+fn kittest_renderer() -> WgpuTestRenderer {
+    static DEVICE: OnceLock<WgpuSetupExisting> = OnceLock::new();
+    let existing = DEVICE.get_or_init(|| {
+        // The setup `Harness::builder().wgpu()` uses, opened once.
+        let rs = create_render_state(default_wgpu_setup(), RendererOptions::PREDICTABLE);
+        WgpuSetupExisting { instance: rs.instance, adapter: rs.adapter, device: rs.device, queue: rs.queue }
+    });
+    WgpuTestRenderer::from_setup(WgpuSetup::Existing(existing.clone()))
 }
 
 fn slider(h: &mut Harness<'static, ShadelabApp>, label: &str, value: f64) {
@@ -133,7 +151,7 @@ fn a_bad_file_shows_its_error_and_keeps_the_settings() {
 #[test]
 fn viewport_shows_exactly_the_pixels_render_writes() {
     let ctx = common::gpu();
-    let mut renderer = common::renderer(&ctx);
+    let mut renderer = common::renderer(ctx);
     let mut srgb_target = Params::default();
     srgb_target.output.target = shadelab::scene::TargetFormat::Srgb;
     srgb_target.output.encode = Encode::None;

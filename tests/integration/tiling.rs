@@ -2,7 +2,7 @@
 //! same image as one pass. Sizes that would not fit in memory are refused.
 #![allow(clippy::unwrap_used, clippy::expect_used)] // Tests: a panic is the failure report.
 
-mod common;
+use crate::common;
 
 use shadelab::compare::code_stats;
 use shadelab::presets;
@@ -10,7 +10,7 @@ use shadelab::presets;
 #[test]
 fn tiled_render_equals_untiled() {
     let ctx = common::gpu();
-    let mut renderer = common::renderer(&ctx);
+    let mut renderer = common::renderer(ctx);
     for name in ["default", "gamma-on-quadratic", "cel-5"] {
         let p = presets::load(name).expect("preset");
         let whole = renderer.render_image(&p, 333, 250).expect("untiled");
@@ -30,7 +30,7 @@ fn tiled_render_equals_untiled() {
 #[test]
 fn sizes_that_do_not_fit_are_refused_with_the_limit() {
     let ctx = common::gpu();
-    let mut renderer = common::renderer(&ctx);
+    let mut renderer = common::renderer(ctx);
     let p = shadelab::Params::default();
     let e = renderer.render_image(&p, 65535, 65535).err().map(|e| e.to_string()).unwrap_or_default();
     assert!(e.contains("65535×65535") && e.contains("268435456 pixels"), "{e}");

@@ -11,7 +11,7 @@
 //! hand-computed pixels pin both renderers to the lecture's formulas.
 #![allow(clippy::unwrap_used, clippy::expect_used)] // Tests: a panic is the failure report.
 
-mod common;
+use crate::common;
 
 use glam::DVec3;
 use image::RgbaImage;
@@ -70,7 +70,7 @@ fn with_solid_texture(p: &Params) -> Params {
 #[test]
 fn every_preset_matches_the_centre_sampled_reference() {
     let ctx = common::gpu();
-    let mut renderer = common::renderer(&ctx);
+    let mut renderer = common::renderer(ctx);
     let mut failures = Vec::new();
     println!("adapter: {}", ctx.describe());
     for name in presets::names() {
@@ -87,7 +87,7 @@ fn every_preset_matches_the_centre_sampled_reference() {
 #[test]
 fn real_texture_presets_meet_the_flip_bar() {
     let ctx = common::gpu();
-    let mut renderer = common::renderer(&ctx);
+    let mut renderer = common::renderer(ctx);
     let mut failures = Vec::new();
     for name in presets::names() {
         let p = presets::load(name).expect("preset");
@@ -128,7 +128,7 @@ fn the_strict_comparison_catches_planted_bugs() {
     let ctx = common::gpu();
     // pow(1/2.2) in place of the exact sRGB curve, on the default scene.
     let mut r = planted(
-        &ctx,
+        ctx,
         "return select(1.055 * pow(max(c, MIN_POSITIVE), 1.0 / 2.4) - 0.055, 12.92 * c, c <= 0.0031308);",
         "return pow(max(c, MIN_POSITIVE), 1.0 / 2.2);",
     );
@@ -136,18 +136,18 @@ fn the_strict_comparison_catches_planted_bugs() {
     let (stats, ok) = strict(&mut r, "planted-pow22", &p, &p);
     assert!(!ok, "pow 2.2 for sRGB passed: {stats}");
     // Phong's R taken as reflect(l, n).
-    let mut r = planted(&ctx, "let r = reflect(-l, n);", "let r = reflect(l, n);");
+    let mut r = planted(ctx, "let r = reflect(-l, n);", "let r = reflect(l, n);");
     let p = with_solid_texture(&presets::load("phong-8").expect("preset"));
     assert_eq!(p.specular.model, SpecularModel::Phong);
     let (stats, ok) = strict(&mut r, "planted-reflect", &p, &p);
     assert!(!ok, "reflect(l, n) passed: {stats}");
     // Rim without its clamp's upper end being respected: rim power ignored.
-    let mut r = planted(&ctx, "return safe_pow(res, rim_power) * rim_color;", "return res * rim_color;");
+    let mut r = planted(ctx, "return safe_pow(res, rim_power) * rim_color;", "return res * rim_color;");
     let p = presets::load("rim").expect("preset");
     let (stats, ok) = strict(&mut r, "planted-rim", &p, &p);
     assert!(!ok, "rim power ignored passed: {stats}");
     // A missed hardware decode: the GPU samples the sRGB texture as linear.
-    let mut r = common::renderer(&ctx);
+    let mut r = common::renderer(ctx);
     let reference_params = with_solid_texture(&presets::load("gamma-on-linear").expect("preset"));
     let mut gpu_params = reference_params.clone();
     gpu_params.texture.format = TextureFormat::Unorm;
@@ -158,7 +158,7 @@ fn the_strict_comparison_catches_planted_bugs() {
 #[test]
 fn the_flip_comparison_catches_a_missed_texture_decode() {
     let ctx = common::gpu();
-    let mut r = common::renderer(&ctx);
+    let mut r = common::renderer(ctx);
     let reference_params = presets::load("srgb-texture-on").expect("preset");
     let mut gpu_params = reference_params.clone();
     gpu_params.texture.format = TextureFormat::Unorm;
@@ -173,7 +173,7 @@ fn the_flip_comparison_catches_a_missed_texture_decode() {
 #[test]
 fn default_tessellation_meets_the_bar_and_half_of_it_does_not() {
     let ctx = common::gpu();
-    let mut renderer = common::renderer(&ctx);
+    let mut renderer = common::renderer(ctx);
     let default = shadelab::scene::DEFAULT_SPHERE_SEGMENTS;
     for (segments, should_pass) in [(default / 2, false), (default, true)] {
         let mut p = presets::load("rim").expect("preset");
@@ -190,7 +190,7 @@ fn default_tessellation_meets_the_bar_and_half_of_it_does_not() {
 fn every_output_mode_matches_the_reference() {
     use shadelab::scene::{Encode, TargetFormat};
     let ctx = common::gpu();
-    let mut renderer = common::renderer(&ctx);
+    let mut renderer = common::renderer(ctx);
     for encode in [Encode::None, Encode::Pow, Encode::Srgb] {
         for target in [TargetFormat::Unorm, TargetFormat::Srgb] {
             let mut p = Params::default();
@@ -219,7 +219,7 @@ fn the_strict_comparison_catches_a_wrong_aspect_or_field_of_view() {
     for (name, scale) in
         [("planted-aspect", "out.clip.x *= 1.02;"), ("planted-fov", "out.clip.x *= 1.02;\n    out.clip.y *= 1.02;")]
     {
-        let mut r = planted(&ctx, CLIP_LINE, &format!("{CLIP_LINE}\n    {scale}"));
+        let mut r = planted(ctx, CLIP_LINE, &format!("{CLIP_LINE}\n    {scale}"));
         let (stats, ok) = strict(&mut r, name, &p, &p);
         println!("{name:20} {stats}");
         assert!(!ok, "{name} passed: {stats}");
@@ -229,7 +229,7 @@ fn the_strict_comparison_catches_a_wrong_aspect_or_field_of_view() {
 #[test]
 fn the_flip_comparison_catches_floor_uvs_scaled_by_1_percent() {
     let ctx = common::gpu();
-    let mut r = planted(&ctx, "out.uv = in.uv;", "out.uv = in.uv * 1.01;");
+    let mut r = planted(ctx, "out.uv = in.uv;", "out.uv = in.uv * 1.01;");
     let p = presets::load("srgb-texture-on").expect("preset");
     let (flip, gpu, expected) = flip_against_supersampled(&mut r, &p, &p);
     println!("floor UVs × 1.01: mean FLIP {flip:.4} (bar {MAX_FLIP})");
@@ -402,7 +402,7 @@ fn check_hand_pixels(
     by_hand: fn(u32, u32) -> [f64; 3],
 ) {
     let ctx = common::gpu();
-    let gpu = common::renderer(&ctx).render_image(p, HAND_W, HAND_H).expect("gpu");
+    let gpu = common::renderer(ctx).render_image(p, HAND_W, HAND_H).expect("gpu");
     let reference = reference::render(p, HAND_W, HAND_H, Sampling::Centre).expect("reference").to_rgba();
     for (pixel, (x, y), codes) in pixels {
         let hand = by_hand(*x, *y);

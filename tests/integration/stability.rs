@@ -2,7 +2,7 @@
 //! f64 twins (see `src/stability.rs` for the tolerances and why).
 #![allow(clippy::unwrap_used, clippy::expect_used)] // Tests: a panic is the failure report.
 
-mod common;
+use crate::common;
 
 use shadelab::stability::{self, FUNCTIONS};
 

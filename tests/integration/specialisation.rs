@@ -2,7 +2,7 @@
 //! general and quality variants all draw what they should.
 #![allow(clippy::unwrap_used, clippy::expect_used)] // Tests: a panic is the failure report.
 
-mod common;
+use crate::common;
 
 use std::collections::{BTreeSet, HashSet};
 
@@ -165,8 +165,8 @@ fn the_light_loop_runs_over_the_active_lights_only() {
 #[test]
 fn general_and_specialised_shaders_draw_the_same_image() {
     let ctx = common::gpu();
-    let mut specialised = common::renderer(&ctx);
-    let mut general = common::renderer(&ctx);
+    let mut specialised = common::renderer(ctx);
+    let mut general = common::renderer(ctx);
     general.mode = PipelineMode::General;
     for name in presets::names() {
         let p = presets::load(name).unwrap();
@@ -180,7 +180,7 @@ fn general_and_specialised_shaders_draw_the_same_image() {
 #[test]
 fn quality_variants_render_and_stay_close() {
     let ctx = common::gpu();
-    let mut r = common::renderer(&ctx);
+    let mut r = common::renderer(ctx);
     let mut p = presets::load("blinn-32").unwrap();
     p.texture.source = Some(TextureSource::Wood);
     let base = r.render_image(&p, 160, 120).unwrap();

@@ -2,7 +2,7 @@
 //! NaN/∞ before the clamp), broken textures, and exports that cannot be written.
 #![allow(clippy::unwrap_used, clippy::expect_used)] // Tests: a panic is the failure report.
 
-mod common;
+use crate::common;
 
 use std::path::{Path, PathBuf};
 
@@ -127,7 +127,7 @@ fn non_finite(r: &mut Renderer, p: &Params) -> Vec<(DebugOutput, usize)> {
 #[test]
 fn render_sweep_is_finite_before_the_clamp() {
     let ctx = common::gpu();
-    let mut r = common::renderer(&ctx);
+    let mut r = common::renderer(ctx);
     let mut count = 0;
     for base in [Params::default(), presets::load("gamma-on-quadratic").unwrap(), presets::load("spheres-rim").unwrap()]
     {
@@ -194,7 +194,7 @@ fn bad_textures_get_a_clear_message_and_the_renderer_keeps_working() {
     }
 
     let ctx = common::gpu();
-    let mut r = common::renderer(&ctx);
+    let mut r = common::renderer(ctx);
     for (path, expect) in [
         (&truncated, "not a readable PNG or JPEG"),
         (&corrupt, "not a readable PNG or JPEG"),
@@ -236,7 +236,7 @@ fn unusual_but_valid_textures_are_converted_on_load() {
         ),
     ];
     let ctx = common::gpu();
-    let mut r = common::renderer(&ctx);
+    let mut r = common::renderer(ctx);
     for (name, img) in cases {
         let path = dir.join(name);
         png(&path, img);

@@ -1,0 +1,20 @@
+//! Every integration test but the Xvfb smoke test and the soak test (which measures process
+//! memory), in one binary: one link step after a library change instead of eleven, and one
+//! GPU device (`common::gpu()`) for all of them instead of one per test.
+//!
+//! Run one group with its module path, e.g. `cargo test --test integration cli::`.
+
+#[path = "../common/mod.rs"]
+mod common;
+
+mod app;
+mod bench;
+mod cli;
+mod gpu_vs_reference;
+mod params;
+mod properties;
+mod robustness;
+mod shaders;
+mod specialisation;
+mod stability;
+mod tiling;
