@@ -8,7 +8,7 @@
 // while a specialised one compiles on a worker thread.
 
 // The interface with the Rust side (`src/gpu/uniforms.rs`): every name, value and field
-// offset below is checked against it by `tests/shaders.rs`.
+// offset below is checked against it by `tests/integration/shaders.rs`.
 const GENERAL: u32 = 99u;
 const SPECULAR_OFF: u32 = 0u;
 const SPECULAR_PHONG: u32 = 1u;

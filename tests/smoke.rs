@@ -11,10 +11,19 @@ use std::time::{Duration, Instant};
 /// CPU ticks (10 ms each) an idle window may use in 10 s.
 const IDLE_TICKS: u64 = 2;
 
+/// A child process ended when the test ends: SIGTERM first, so Xvfb removes its lock file
+/// and socket (after SIGKILL they stay behind in /tmp), then SIGKILL if it lingers.
 struct Killed(Child);
 
 impl Drop for Killed {
     fn drop(&mut self) {
+        let _ = Command::new("kill").arg(self.0.id().to_string()).status();
+        for _ in 0..40 {
+            if matches!(self.0.try_wait(), Ok(Some(_))) {
+                return;
+            }
+            std::thread::sleep(Duration::from_millis(50));
+        }
         let _ = self.0.kill();
         let _ = self.0.wait();
     }
@@ -39,7 +48,8 @@ fn wait_for(mut ok: impl FnMut() -> bool, secs: u64, what: &str) {
 /// What the app writes to `SHADELAB_STATUS_FILE` after each frame.
 #[derive(Debug, Clone, Copy, PartialEq)]
 struct AppStatus {
-    viewport: [u32; 4],
+    /// `None` while the window has no room for a viewport (a first frame before its size).
+    viewport: Option<[u32; 4]>,
     renders: u64,
     /// Frames painted so far.
     frames: u64,
@@ -54,8 +64,9 @@ fn status(path: &Path) -> Option<AppStatus> {
         let parts: Vec<&str> = line.split_whitespace().collect();
         match parts.as_slice() {
             ["viewport", x, y, w, h] => {
-                viewport = Some([x.parse().ok()?, y.parse().ok()?, w.parse().ok()?, h.parse().ok()?])
+                viewport = Some(Some([x.parse().ok()?, y.parse().ok()?, w.parse().ok()?, h.parse().ok()?]))
             }
+            ["viewport", "none"] => viewport = Some(None),
             ["renders", n] => renders = n.parse().ok(),
             ["frames", n] => frames = n.parse().ok(),
             ["compiling", c] => compiling = Some(*c == "1"),
@@ -90,7 +101,10 @@ fn wait_until_settled(path: &Path) -> AppStatus {
 fn real_window_starts_shows_the_default_scene_and_idles() {
     let dir = tempfile::tempdir().unwrap();
     let tmp = dir.path();
-    let display = format!(":{}", 50 + std::process::id() % 200);
+    // A display no other X server holds (a killed one may have left its lock behind).
+    let first = 50 + std::process::id() % 200;
+    let n = (first..first + 200).find(|n| !Path::new(&format!("/tmp/.X{n}-lock")).exists()).unwrap();
+    let display = format!(":{n}");
     let _xvfb = Killed(
         Command::new("Xvfb")
             .args([display.as_str(), "-screen", "0", "1400x900x24", "-nolisten", "tcp"])
@@ -102,8 +116,10 @@ fn real_window_starts_shows_the_default_scene_and_idles() {
     let socket = format!("/tmp/.X11-unix/X{}", &display[1..]);
     wait_for(|| Path::new(&socket).exists(), 10, "Xvfb");
     let status_file = tmp.join("status.txt");
+    let app_log = tmp.join("app.log");
+    let log_file = std::fs::File::create(&app_log).unwrap();
     let started = Instant::now();
-    let app = Killed(
+    let mut app = Killed(
         Command::new(env!("CARGO_BIN_EXE_shadelab"))
             .env("DISPLAY", &display)
             .env_remove("WAYLAND_DISPLAY")
@@ -112,11 +128,24 @@ fn real_window_starts_shows_the_default_scene_and_idles() {
             .env("XDG_CONFIG_HOME", tmp.join("config"))
             .env("SHADELAB_STATUS_FILE", &status_file)
             .stdout(Stdio::null())
-            .stderr(Stdio::null())
+            .stderr(log_file)
             .spawn()
             .expect("shadelab"),
     );
-    wait_for(|| status(&status_file).is_some(), 60, "the first frame");
+    let app_alive = |app: &mut Killed| {
+        if let Ok(Some(exit)) = app.0.try_wait() {
+            let log = std::fs::read_to_string(&app_log).unwrap_or_default();
+            panic!("shadelab exited ({exit}) before its first frame:\n{log}");
+        }
+    };
+    wait_for(
+        || {
+            app_alive(&mut app);
+            status(&status_file).is_some()
+        },
+        60,
+        "the first frame",
+    );
     let first_frame = started.elapsed();
     let xdotool = |args: &[&str]| {
         Command::new("xdotool")
@@ -130,12 +159,12 @@ fn real_window_starts_shows_the_default_scene_and_idles() {
         || {
             xdotool(&["mousemove", "700", "450"]);
             xdotool(&["mousemove", "705", "455"]);
-            status(&status_file).is_some_and(|s| s.renders >= 1)
+            status(&status_file).is_some_and(|s| s.renders >= 1 && s.viewport.is_some())
         },
         30,
         "the first viewport render",
     );
-    let rect = status(&status_file).unwrap().viewport;
+    let rect = status(&status_file).unwrap().viewport.unwrap();
     println!("startup to first frame: {:.0} ms; viewport {rect:?}", first_frame.as_secs_f64() * 1e3);
 
     let out = xdotool(&["search", "--name", "shadelab"]);

@@ -220,7 +220,7 @@ impl ViewportResources {
 
 /// Side of the tiles an export is rendered in. Untiled, a 3840×2160 export with MSAA 4 needs
 /// 300 MB of targets for one frame, and the allocator keeps much of it after each new size;
-/// in tiles every export reuses the same few targets (tiling is exact: tests/tiling.rs).
+/// in tiles every export reuses the same few targets (tiling is exact: tests/integration/tiling.rs).
 pub const EXPORT_TILE: u32 = 1024;
 
 impl ViewportResources {

@@ -4,6 +4,9 @@ use crate::error::RenderError;
 
 /// A device and queue with what we know about the adapter.
 pub struct GpuContext {
+    /// Kept so another user of the same device (egui-wgpu's `WgpuSetupExisting`) can be made.
+    pub instance: wgpu::Instance,
+    pub adapter: wgpu::Adapter,
     pub device: wgpu::Device,
     pub queue: wgpu::Queue,
     pub info: wgpu::AdapterInfo,
@@ -34,7 +37,7 @@ impl GpuContext {
             let info = adapter.get_info();
             let (device, queue) =
                 adapter.request_device(&device_descriptor(&adapter)).await.map_err(RenderError::Device)?;
-            Ok(Self { device, queue, info })
+            Ok(Self { instance, adapter, device, queue, info })
         })
     }
 

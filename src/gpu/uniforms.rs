@@ -1,6 +1,6 @@
 //! The Rust side of the shader interface: the uniform struct, the mode codes and the flag
 //! bits of `shaders/render.wgsl`, written once here. The WGSL side declares the same names;
-//! `tests/shaders.rs` parses the WGSL with naga and checks every name, value, field offset
+//! `tests/integration/shaders.rs` parses the WGSL with naga and checks every name, value, field offset
 //! and size against the tables below, so the two cannot drift apart.
 
 use bytemuck::{Pod, Zeroable};

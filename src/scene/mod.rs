@@ -269,7 +269,7 @@ pub struct SceneGeometry {
 }
 
 /// Sphere segments that keep the GPU within the accuracy bar at 640×480 (measured in
-/// `tests/gpu_vs_reference.rs`).
+/// `tests/integration/gpu_vs_reference.rs`).
 pub const DEFAULT_SPHERE_SEGMENTS: u32 = 128;
 
 impl Default for SceneGeometry {

@@ -4,13 +4,11 @@
 
 use crate::common;
 
-use std::sync::OnceLock;
-
 use egui::accesskit::Role;
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable;
-use egui_kittest::wgpu::{WgpuTestRenderer, create_render_state, default_wgpu_setup};
-use egui_wgpu::{RendererOptions, WgpuSetup, WgpuSetupExisting};
+use egui_kittest::wgpu::WgpuTestRenderer;
+use egui_wgpu::{WgpuSetup, WgpuSetupExisting};
 use shadelab::app::ShadelabApp;
 use shadelab::compare::code_stats;
 use shadelab::scene::{AttenuationMode, Encode, SpecularModel, TextureFormat};
@@ -25,18 +23,17 @@ fn harness(params: Params) -> Harness<'static, ShadelabApp> {
     h
 }
 
-/// Kittest's wgpu renderer on one device for every harness of the binary. Each harness needs
-/// its own egui renderer (kittest refuses a used `RenderState`) but not its own instance,
-/// adapter and device. This device is kittest's, not `common::gpu()`'s: egui-wgpu's
-/// `WgpuSetupExisting` needs the instance and adapter, which `GpuContext` does not keep.
+/// Kittest's wgpu renderer on the binary's one device (`common::gpu()`, opened as the window's
+/// is: the adapter's limits and timestamp queries). Each harness needs its own egui renderer
+/// (kittest refuses a used `RenderState`) but not its own device.
 fn kittest_renderer() -> WgpuTestRenderer {
-    static DEVICE: OnceLock<WgpuSetupExisting> = OnceLock::new();
-    let existing = DEVICE.get_or_init(|| {
-        // The setup `Harness::builder().wgpu()` uses, opened once.
-        let rs = create_render_state(default_wgpu_setup(), RendererOptions::PREDICTABLE);
-        WgpuSetupExisting { instance: rs.instance, adapter: rs.adapter, device: rs.device, queue: rs.queue }
-    });
-    WgpuTestRenderer::from_setup(WgpuSetup::Existing(existing.clone()))
+    let ctx = common::gpu();
+    WgpuTestRenderer::from_setup(WgpuSetup::Existing(WgpuSetupExisting {
+        instance: ctx.instance.clone(),
+        adapter: ctx.adapter.clone(),
+        device: ctx.device.clone(),
+        queue: ctx.queue.clone(),
+    }))
 }
 
 fn slider(h: &mut Harness<'static, ShadelabApp>, label: &str, value: f64) {
@@ -334,4 +331,33 @@ fn dropped_files_open_as_params_or_texture() {
     h.state_mut().open_dropped(&dir.join("notes.txt"));
     assert_eq!(h.state().params, before);
     assert!(h.state().status.as_ref().unwrap().text.contains("drop a params file (.ron)"));
+}
+
+/// The viewport records its render into egui's own encoder and never waits for the GPU: the
+/// frame that rendered has no time yet; later frames, which render nothing, bring it back.
+#[test]
+fn the_render_time_comes_back_frames_later_and_is_never_waited_for() {
+    let mut h = harness(Params::default());
+    settle(&mut h);
+    for _ in 0..3 {
+        h.step();
+        h.render().unwrap();
+    }
+    let renders = h.state().viewport_renders();
+    slider(&mut h, "Ambient", 0.3);
+    h.render().unwrap();
+    assert_eq!(h.state().viewport_renders(), renders + 1, "the slider re-rendered the viewport");
+    let before = h.state().last_render_ms();
+    let mut frames = 0;
+    while h.state().last_render_ms() == before && frames < 100 {
+        h.step();
+        h.render().unwrap();
+        frames += 1;
+        std::thread::sleep(std::time::Duration::from_millis(5));
+    }
+    let ms = h.state().last_render_ms();
+    println!("render time {ms:?} ms came back {frames} frames after the render (was {before:?})");
+    assert!(frames >= 1, "the time was known in the frame that rendered: the frame waited for the GPU");
+    assert!(ms.is_some_and(|ms| ms > 0.0 && ms < 10_000.0), "the time never came back: {ms:?}");
+    assert_eq!(h.state().viewport_renders(), renders + 1, "collecting the time rendered again");
 }

@@ -18,3 +18,4 @@ mod shaders;
 mod specialisation;
 mod stability;
 mod tiling;
+mod views;

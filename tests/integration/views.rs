@@ -2,7 +2,7 @@
 //! views recorded into one encoder and submitted once give exactly the pixels of two
 //! separate renders, and repeated frames create no bind groups.
 
-mod common;
+use crate::common;
 
 use shadelab::gpu::{RenderTarget, View, color_format};
 use shadelab::presets;
@@ -21,7 +21,7 @@ fn preset(name: &str) -> Params {
 #[test]
 fn two_views_in_one_encoder_equal_two_separate_renders() {
     let ctx = common::gpu();
-    let mut renderer = common::renderer(&ctx);
+    let mut renderer = common::renderer(ctx);
     // Different everything: model, exponent, object, texture (the floor has one), and B seen
     // through A's camera, as compared views share one.
     let a = preset("phong-8");
@@ -69,7 +69,7 @@ fn two_views_in_one_encoder_equal_two_separate_renders() {
 #[test]
 fn a_probe_outside_the_target_is_refused_by_name() {
     let ctx = common::gpu();
-    let mut renderer = common::renderer(&ctx);
+    let mut renderer = common::renderer(ctx);
     let p = Params::default();
     let t = target(&ctx, &p);
     let mut slot = renderer.view_slot();
