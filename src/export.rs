@@ -24,6 +24,10 @@ pub fn write_png(path: &Path, image: &RgbaImage, params: Option<&Params>) -> Res
         let mut encoder = png::Encoder::new(out, image.width(), image.height());
         encoder.set_color(png::ColorType::Rgba);
         encoder.set_depth(png::BitDepth::Eight);
+        // fdeflate's PNG-tuned mode: the default (miniz) took 60 % of a 3840×2160 export's
+        // whole time; this is ~3× faster overall for files ~1.6× larger (3.0 MB, not 1.9 MB,
+        // for the floor), still lossless. flate2 level 1 was no faster and larger still.
+        encoder.set_compression(png::Compression::Fast);
         if let Some(p) = params {
             encoder.add_itxt_chunk(PARAMS_KEYWORD.to_owned(), p.to_ron()).map_err(to_io)?;
         }

@@ -208,6 +208,10 @@ impl Renderer {
                 let readback = Readback::record(&self.device, &mut encoder, &t.color, tw, th, 4);
                 self.queue.submit([encoder.finish()]);
                 let tile = readback.read(&self.device)?;
+                if (tw, th) == (width, height) {
+                    // One tile is the whole image: no copy pixel by pixel.
+                    return Ok(tile);
+                }
                 image::imageops::replace(&mut out, &tile, i64::from(x), i64::from(y));
             }
         }
