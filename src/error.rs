@@ -7,6 +7,22 @@ pub fn compact(v: f64) -> String {
     if v == 0.0 || !v.is_finite() || (1e-4..1e7).contains(&v.abs()) { format!("{v}") } else { format!("{v:e}") }
 }
 
+/// An error and its sources on one line, "could not open the GPU device: <wgpu's reason>":
+/// what the window shows (the CLI's anyhow prints the same chain with `{:#}`).
+pub fn chain(e: &(dyn std::error::Error + 'static)) -> String {
+    let mut text = e.to_string();
+    let mut source = e.source();
+    while let Some(s) = source {
+        let more = s.to_string();
+        // A message that already quotes its source is not repeated.
+        if !text.ends_with(&more) {
+            text = format!("{text}: {more}");
+        }
+        source = s.source();
+    }
+    text
+}
+
 #[derive(Debug, thiserror::Error)]
 pub enum ParamsError {
     #[error("{field} = {value} is not a finite number", value = compact(*.value))]
@@ -101,6 +117,17 @@ pub enum RenderError {
     Compare(#[from] crate::compare::CompareError),
     #[error(transparent)]
     Params(#[from] ParamsError),
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn chain_names_every_source_once() {
+        let e = super::RenderError::Poll(wgpu::PollError::Timeout);
+        assert_eq!(super::chain(&e), format!("waiting for the GPU failed: {}", wgpu::PollError::Timeout));
+        let plain = super::RenderError::ReadbackLost;
+        assert_eq!(super::chain(&plain), plain.to_string());
+    }
 }
 
 #[derive(Debug, thiserror::Error)]

@@ -97,15 +97,12 @@ fn wait_until_settled(path: &Path) -> AppStatus {
     }
 }
 
-#[test]
-fn real_window_starts_shows_the_default_scene_and_idles() {
-    let dir = tempfile::tempdir().unwrap();
-    let tmp = dir.path();
-    // A display no other X server holds (a killed one may have left its lock behind).
+/// An Xvfb on a display no other X server holds (a killed one may have left its lock behind).
+fn start_xvfb() -> (Killed, String) {
     let first = 50 + std::process::id() % 200;
     let n = (first..first + 200).find(|n| !Path::new(&format!("/tmp/.X{n}-lock")).exists()).unwrap();
     let display = format!(":{n}");
-    let _xvfb = Killed(
+    let xvfb = Killed(
         Command::new("Xvfb")
             .args([display.as_str(), "-screen", "0", "1400x900x24", "-nolisten", "tcp"])
             .stdout(Stdio::null())
@@ -113,8 +110,16 @@ fn real_window_starts_shows_the_default_scene_and_idles() {
             .spawn()
             .expect("Xvfb (scripts/test installs it)"),
     );
-    let socket = format!("/tmp/.X11-unix/X{}", &display[1..]);
+    let socket = format!("/tmp/.X11-unix/X{n}");
     wait_for(|| Path::new(&socket).exists(), 10, "Xvfb");
+    (xvfb, display)
+}
+
+#[test]
+fn real_window_starts_shows_the_default_scene_and_idles() {
+    let dir = tempfile::tempdir().unwrap();
+    let tmp = dir.path();
+    let (_xvfb, display) = start_xvfb();
     let status_file = tmp.join("status.txt");
     let app_log = tmp.join("app.log");
     let log_file = std::fs::File::create(&app_log).unwrap();
@@ -190,12 +195,16 @@ fn real_window_starts_shows_the_default_scene_and_idles() {
 
     // Idle: no input, no animation, so no frames and (almost) no CPU.
     xdotool(&["mousemove", "1390", "890"]);
-    let settled = wait_until_settled(&status_file);
-    let pid = app.0.id();
+    check_idle(app.0.id(), &status_file);
+}
+
+/// Once settled, 10 s without input paint no frame and use (almost) no CPU.
+fn check_idle(pid: u32, status_file: &Path) {
+    let settled = wait_until_settled(status_file);
     let before = cpu_ticks(pid);
     std::thread::sleep(Duration::from_secs(10));
     let ticks = cpu_ticks(pid) - before;
-    let after = status(&status_file).unwrap();
+    let after = status(status_file).unwrap();
     let painted = after.frames - settled.frames;
     println!("idle over 10 s: {painted} frames painted, {ticks} CPU ticks");
     assert_eq!(painted, 0, "the idle window painted {painted} frames in 10 s");

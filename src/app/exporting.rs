@@ -67,7 +67,7 @@ impl ShadelabApp {
         };
         let path = self.export_path("");
         match image
-            .map_err(|e| e.to_string())
+            .map_err(|e| crate::error::chain(&e))
             .and_then(|img| export::write_png(&path, &img, Some(&self.params)).map_err(|e| e.to_string()))
         {
             Ok(()) => {

@@ -142,7 +142,10 @@ impl ShadelabApp {
                 Ok(res) => {
                     rs.renderer.write().callback_resources.insert(res);
                 }
-                Err(e) => status = Some(Status { text: format!("the 3D viewport is unavailable: {e}"), error: true }),
+                Err(e) => {
+                    let text = format!("the 3D viewport is unavailable: {}", crate::error::chain(&e));
+                    status = Some(Status { text, error: true });
+                }
             }
         }
         Self {

@@ -212,7 +212,7 @@ impl ViewportResources {
             }
             Some(Err(e)) => {
                 report.renders += 1;
-                report.error = Some(e.to_string());
+                report.error = Some(crate::error::chain(&e));
             }
         }
     }

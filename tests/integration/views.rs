@@ -32,7 +32,7 @@ fn two_views_in_one_encoder_equal_two_separate_renders() {
     let expected_b = renderer.render_image(&b_from_a, SIZE.0, SIZE.1).unwrap();
     assert_ne!(expected_a, expected_b, "the two views must differ for the test to mean anything");
 
-    let (ta, tb) = (target(&ctx, &a), target(&ctx, &b));
+    let (ta, tb) = (target(ctx, &a), target(ctx, &b));
     let (mut slot_a, mut slot_b) = (renderer.view_slot(), renderer.view_slot());
     let probes = [[0, 0], [SIZE.0 / 2, SIZE.1 / 2], [SIZE.0 - 1, SIZE.1 - 1]];
     let mut frame = |renderer: &mut shadelab::gpu::Renderer| {
@@ -71,7 +71,7 @@ fn a_probe_outside_the_target_is_refused_by_name() {
     let ctx = common::gpu();
     let mut renderer = common::renderer(ctx);
     let p = Params::default();
-    let t = target(&ctx, &p);
+    let t = target(ctx, &p);
     let mut slot = renderer.view_slot();
     let mut encoder = ctx.device.create_command_encoder(&Default::default());
     let probes = [[SIZE.0, 0]];
