@@ -31,6 +31,8 @@ pub const SLOW_FRAME_MS: f64 = 30.0;
 pub const PREVIEW_SPHERE_SEGMENTS: u32 = 48;
 /// Window size at start.
 pub const WINDOW_SIZE: [f32; 2] = [1280.0, 800.0];
+/// Frames the window asks for after a render to collect its GPU time (it takes 1-3).
+const TIMING_FRAMES: u32 = 10;
 
 /// A message in the status line.
 #[derive(Debug, Clone, PartialEq)]
@@ -58,6 +60,9 @@ pub struct ShadelabApp {
     pub scale: u32,
     /// The viewport's rectangle in physical pixels in the last frame: x, y, width, height.
     pub viewport_px: Option<[u32; 4]>,
+    /// Frames asked for since the last render to collect its time (at most `TIMING_FRAMES`).
+    timing_frames: u32,
+    timing_renders: u64,
     /// Path fields of the Presets and texture sections.
     pub file_field: String,
     pub save_field: String,
@@ -163,6 +168,8 @@ impl ShadelabApp {
             render_state,
             scale: 1,
             viewport_px: None,
+            timing_frames: 0,
+            timing_renders: 0,
             file_field: String::new(),
             save_field: String::new(),
             texture_field: String::new(),
@@ -346,10 +353,15 @@ impl eframe::App for ShadelabApp {
             // Come back for the full-resolution render once the drag has stopped, or to swap
             // in the specialised shader once its worker thread is done.
             ctx.request_repaint_after(std::time::Duration::from_millis(100));
-        } else if self.timing_pending() {
+        } else if self.timing_pending() && self.viewport_px.is_some() && self.timing_frames < TIMING_FRAMES {
             // The last render's time is read back without waiting: one or two more frames
-            // (which render nothing) collect it for the status line.
+            // (which render nothing) collect it for the status line. Only while the viewport
+            // is drawn (its callback collects it), and a few frames at most.
+            self.timing_frames += 1;
             ctx.request_repaint_after(std::time::Duration::from_millis(30));
+        }
+        if self.viewport_renders() != self.timing_renders {
+            (self.timing_renders, self.timing_frames) = (self.viewport_renders(), 0);
         }
     }
 

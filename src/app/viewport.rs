@@ -171,6 +171,8 @@ impl ViewportResources {
         let view = View { timestamps, ..View::new(params, target) };
         let result = self.renderer.encode_view(encoder, &view, &mut self.slot).map(|_| ());
         match &mut self.timer {
+            // A failed encode wrote no timestamps: nothing to resolve.
+            FrameTimer::Gpu(t) if result.is_err() => t.cancel(),
             FrameTimer::Gpu(t) => t.record(encoder),
             FrameTimer::WorkDone(t) => t.record(),
         }

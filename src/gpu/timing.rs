@@ -80,6 +80,11 @@ impl PassTimer {
         slot.stage = Stage::Recorded;
     }
 
+    /// The pass that [`Self::writes`] was for was not recorded.
+    pub fn cancel(&mut self) {
+        self.armed = false;
+    }
+
     /// Every recorded encoder has been submitted: start mapping their slots.
     pub fn submitted(&mut self) {
         for slot in self.slots.iter_mut().filter(|s| s.stage == Stage::Recorded) {

@@ -80,3 +80,55 @@ fn a_probe_outside_the_target_is_refused_by_name() {
     };
     assert_eq!(e.to_string(), format!("probe ({}, 0) is outside the {}×{} target", SIZE.0, SIZE.0, SIZE.1));
 }
+
+/// Both window clocks hand back a render's time only after its submit, without a blocking
+/// wait: GPU timestamps (lavapipe has them) and the work-done fallback.
+#[test]
+fn render_times_come_back_after_the_submit_without_waiting() {
+    use shadelab::gpu::{PassTimer, WorkDoneTimer};
+    let ctx = common::gpu();
+    let mut renderer = common::renderer(ctx);
+    let p = Params::default();
+    let t = target(ctx, &p);
+    let mut slot = renderer.view_slot();
+    let poll_until = |mut done: Box<dyn FnMut() -> bool + '_>| {
+        for _ in 0..2000 {
+            let _ = ctx.device.poll(wgpu::PollType::Poll);
+            if done() {
+                return true;
+            }
+            std::thread::sleep(std::time::Duration::from_millis(1));
+        }
+        false
+    };
+
+    let mut timer = PassTimer::new(&ctx.device, &ctx.queue).expect("lavapipe has TIMESTAMP_QUERY");
+    let mut encoder = ctx.device.create_command_encoder(&Default::default());
+    let timestamps = timer.writes();
+    renderer.encode_view(&mut encoder, &View { timestamps, ..View::new(&p, &t) }, &mut slot).unwrap();
+    timer.record(&mut encoder);
+    assert!(timer.collect().is_empty() && timer.pending(), "nothing can be back before the submit");
+    ctx.queue.submit([encoder.finish()]);
+    timer.submitted();
+    let mut times = Vec::new();
+    assert!(poll_until(Box::new(|| {
+        times.extend(timer.collect());
+        !times.is_empty()
+    })));
+    assert!(times[0] > 0.0 && times[0] < 10_000.0, "{times:?}");
+    assert!(!timer.pending());
+
+    let mut work_done = WorkDoneTimer::default();
+    let mut encoder = ctx.device.create_command_encoder(&Default::default());
+    renderer.encode_view(&mut encoder, &View::new(&p, &t), &mut slot).unwrap();
+    work_done.record();
+    assert_eq!(work_done.collect(), None);
+    ctx.queue.submit([encoder.finish()]);
+    work_done.submitted(&ctx.queue);
+    let mut ms = None;
+    assert!(poll_until(Box::new(|| {
+        ms = work_done.collect();
+        ms.is_some()
+    })));
+    assert!(ms.is_some_and(|ms| ms > 0.0) && !work_done.pending());
+}
