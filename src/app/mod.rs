@@ -60,6 +60,8 @@ pub struct ShadelabApp {
     pub scale: u32,
     /// The viewport's rectangle in physical pixels in the last frame: x, y, width, height.
     pub viewport_px: Option<[u32; 4]>,
+    /// Whether the last frame's plots ended inside their panel (no scrolling needed).
+    pub plots_fit: bool,
     /// Frames asked for since the last render to collect its time (at most `TIMING_FRAMES`).
     timing_frames: u32,
     timing_renders: u64,
@@ -168,6 +170,7 @@ impl ShadelabApp {
             render_state,
             scale: 1,
             viewport_px: None,
+            plots_fit: false,
             timing_frames: 0,
             timing_renders: 0,
             file_field: String::new(),
@@ -324,7 +327,9 @@ impl eframe::App for ShadelabApp {
         }
         if !self.presentation {
             egui::Panel::right("plots").resizable(true).default_size(300.0).show(ui, |ui| {
-                egui::ScrollArea::vertical().show(ui, |ui| plots::plots_ui(&self.params, ui));
+                let (height, bottom) = (ui.available_height(), ui.max_rect().bottom());
+                let end = egui::ScrollArea::vertical().show(ui, |ui| plots::plots_ui(&self.params, ui, height)).inner;
+                self.plots_fit = end <= bottom + 0.5;
             });
         }
         egui::CentralPanel::default().frame(egui::Frame::NONE).show(ui, |ui| self.viewport_ui(ui));

@@ -361,3 +361,24 @@ fn the_render_time_comes_back_frames_later_and_is_never_waited_for() {
     assert!(ms.is_some_and(|ms| ms > 0.0 && ms < 10_000.0), "the time never came back: {ms:?}");
     assert_eq!(h.state().viewport_renders(), renders + 1, "collecting the time rendered again");
 }
+
+/// At 1280×800 and UI scale 1 the four plots, axes included, fit the panel without scrolling,
+/// for one light and for four, on a linear and a log distance axis.
+#[test]
+fn the_plots_fit_the_default_window() {
+    for preset in ["default", "gamma-on-quadratic", "attenuation-klq"] {
+        let mut h = harness(presets::load(preset).unwrap());
+        h.run();
+        assert!(h.state().plots_fit, "{preset}: the plots need scrolling at 1280×800");
+        h.get_by_label("log d").click();
+        h.run();
+        assert!(h.state().plots_fit, "{preset}: the log-distance plots need scrolling at 1280×800");
+    }
+    // The check can fail: a window too short for four plots of their minimum height.
+    let mut h = Harness::builder()
+        .with_size(egui::vec2(1280.0, 420.0))
+        .renderer(kittest_renderer())
+        .build_eframe(|cc| ShadelabApp::with_params(cc, Params::default()));
+    h.run();
+    assert!(!h.state().plots_fit, "420 px cannot hold four plots: the check does not measure");
+}
