@@ -56,6 +56,15 @@ pub enum ParamsError {
     InFile { path: PathBuf, error: Box<ParamsError> },
     #[error("unknown preset '{name}'; available: {available}")]
     UnknownPreset { name: String, available: String },
+    #[error("patch '{path}': unknown field '{part}'; allowed: {allowed}")]
+    UnknownField { path: String, part: String, allowed: String },
+    #[error("patch '{path}': {reason}")]
+    Patch { path: String, reason: String },
+    #[error(
+        "'{name}' is a compare preset (several views): render it with `shadelab render --preset {name}`; \
+         compare presets open in the window with issue 9's compare views"
+    )]
+    ComparePreset { name: String },
 }
 
 impl ParamsError {
@@ -128,6 +137,27 @@ mod tests {
         let plain = super::RenderError::ReadbackLost;
         assert_eq!(super::chain(&plain), plain.to_string());
     }
+}
+
+/// A comparison of views (`figure`) that cannot be laid out or rendered.
+#[derive(Debug, thiserror::Error)]
+pub enum FigureError {
+    #[error("{layout} takes {allowed} views; got {count}")]
+    ViewCount { layout: &'static str, allowed: &'static str, count: usize },
+    #[error("divider = {value} is out of range: allowed strictly between 0 and 1", value = compact(*.value))]
+    Divider { value: f64 },
+    #[error("view {letter}: {error}")]
+    View { letter: char, error: ParamsError },
+    #[error("figure {width}×{height} is too small: each of its parts needs at least 1×1 pixels")]
+    TooSmall { width: u32, height: u32 },
+    #[error("not a valid comparison (RON): {0}")]
+    Parse(String),
+    #[error("{path}: {error}", path = .path.display())]
+    InFile { path: PathBuf, error: Box<FigureError> },
+    #[error(transparent)]
+    Params(#[from] ParamsError),
+    #[error(transparent)]
+    Render(#[from] RenderError),
 }
 
 #[derive(Debug, thiserror::Error)]

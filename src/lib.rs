@@ -9,6 +9,7 @@ pub mod bench;
 pub mod compare;
 pub mod error;
 pub mod export;
+pub mod figure;
 pub mod files;
 pub mod gpu;
 pub mod mesh;
@@ -19,5 +20,5 @@ pub mod shading;
 pub mod stability;
 pub mod texture;
 
-pub use error::{ExportError, ParamsError, RenderError, TextureError};
+pub use error::{ExportError, FigureError, ParamsError, RenderError, TextureError};
 pub use scene::Params;

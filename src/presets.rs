@@ -1,8 +1,11 @@
 //! The lecture's figures as complete params files, shipped in `assets/presets/` and built
 //! into the binary so `--preset NAME` works from any folder.
 
-use crate::error::ParamsError;
-use crate::scene::Params;
+use serde::Deserialize;
+
+use crate::error::{FigureError, ParamsError};
+use crate::figure::{Comparison, DifferenceSpace, Layout};
+use crate::scene::{Params, Patch};
 
 /// Preset names (stable: used from the command line) and their files, in lecture order.
 pub const PRESETS: &[(&str, &str)] = &[
@@ -24,26 +27,105 @@ pub const PRESETS: &[(&str, &str)] = &[
     ("spheres-rim", include_str!("../assets/presets/spheres-rim.ron")),
 ];
 
-/// Every preset name, in lecture order.
+/// The lecture's multi-image figures: views named as presets, each with an optional patch
+/// of named fields set on top (`scene::patch`).
+pub const COMPARE_PRESETS: &[(&str, &str)] = &[
+    ("compare-phong-blinn", include_str!("../assets/presets/compare-phong-blinn.ron")),
+    ("compare-phong-cutoff", include_str!("../assets/presets/compare-phong-cutoff.ron")),
+    ("compare-rim", include_str!("../assets/presets/compare-rim.ron")),
+    ("compare-cel", include_str!("../assets/presets/compare-cel.ron")),
+    ("compare-gamma-attenuation", include_str!("../assets/presets/compare-gamma-attenuation.ron")),
+    ("compare-srgb-texture", include_str!("../assets/presets/compare-srgb-texture.ron")),
+];
+
+/// The single-view preset names, in lecture order (what the window's preset menu lists).
 pub fn names() -> impl Iterator<Item = &'static str> {
     PRESETS.iter().map(|(name, _)| *name)
 }
 
-/// The text of a preset file.
-pub fn source(name: &str) -> Option<&'static str> {
-    PRESETS.iter().find(|(n, _)| *n == name).map(|(_, text)| *text)
+/// The compare preset names, in lecture order.
+pub fn compare_names() -> impl Iterator<Item = &'static str> {
+    COMPARE_PRESETS.iter().map(|(name, _)| *name)
 }
 
-/// Parses and validates a preset by name.
+/// Every preset name: the single ones, then the compare ones (`shadelab presets`).
+pub fn all_names() -> impl Iterator<Item = &'static str> {
+    names().chain(compare_names())
+}
+
+/// The text of a preset file, single or compare.
+pub fn source(name: &str) -> Option<&'static str> {
+    PRESETS.iter().chain(COMPARE_PRESETS).find(|(n, _)| *n == name).map(|(_, text)| *text)
+}
+
+fn unknown(name: &str) -> ParamsError {
+    ParamsError::UnknownPreset { name: name.to_owned(), available: all_names().collect::<Vec<_>>().join(", ") }
+}
+
+fn in_file(name: &str, e: ParamsError) -> ParamsError {
+    ParamsError::InFile { path: format!("assets/presets/{name}.ron").into(), error: Box::new(e) }
+}
+
+/// Parses and validates a single preset by name; a compare preset is an error saying how to
+/// render it.
 pub fn load(name: &str) -> Result<Params, ParamsError> {
-    let Some(text) = source(name) else {
-        return Err(ParamsError::UnknownPreset {
-            name: name.to_owned(),
-            available: names().collect::<Vec<_>>().join(", "),
-        });
+    if compare_names().any(|n| n == name) {
+        return Err(ParamsError::ComparePreset { name: name.to_owned() });
+    }
+    let Some(text) = PRESETS.iter().find(|(n, _)| *n == name).map(|(_, t)| *t) else { return Err(unknown(name)) };
+    Params::from_ron(text).map_err(|e| in_file(name, e))
+}
+
+/// A preset of either kind.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Preset {
+    Single(Params),
+    Compare(Comparison),
+}
+
+/// A compare preset's file: the views as presets with patches, and the figure's settings.
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct CompareFile {
+    layout: Layout,
+    views: Vec<ViewFile>,
+    #[serde(default)]
+    divider: Option<f64>,
+    #[serde(default)]
+    difference: DifferenceSpace,
+    #[serde(default)]
+    labels: bool,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct ViewFile {
+    preset: String,
+    #[serde(default)]
+    patch: Patch,
+}
+
+/// Loads a preset of either kind by name, validated (a compare preset's views and layout too).
+pub fn load_any(name: &str) -> Result<Preset, FigureError> {
+    if names().any(|n| n == name) {
+        return Ok(Preset::Single(load(name)?));
+    }
+    let text = COMPARE_PRESETS.iter().find(|(n, _)| *n == name).map(|(_, t)| *t).ok_or_else(|| unknown(name))?;
+    let file: CompareFile = ron::from_str(text).map_err(|e| in_file(name, ParamsError::Parse(e.to_string())))?;
+    let views = file
+        .views
+        .iter()
+        .map(|v| crate::scene::patch(&load(&v.preset)?, &v.patch).map_err(|e| in_file(name, e)))
+        .collect::<Result<Vec<_>, _>>()?;
+    let comparison = Comparison {
+        views,
+        layout: file.layout,
+        divider: file.divider.unwrap_or(0.5),
+        difference: file.difference,
+        labels: file.labels,
     };
-    Params::from_ron(text)
-        .map_err(|e| ParamsError::InFile { path: format!("assets/presets/{name}.ron").into(), error: Box::new(e) })
+    comparison.validate()?;
+    Ok(Preset::Compare(comparison))
 }
 
 /// The first comment line of a preset: which lecture figure it reproduces.
@@ -87,6 +169,46 @@ mod tests {
     #[test]
     fn unknown_preset_names_the_choices() {
         let e = load("nope").err().map(|e| e.to_string()).unwrap_or_default();
-        assert!(e.contains("unknown preset 'nope'") && e.contains("cel-3"), "{e}");
+        assert!(e.contains("unknown preset 'nope'") && e.contains("cel-3") && e.contains("compare-rim"), "{e}");
+        let e = load("compare-rim").err().map(|e| e.to_string()).unwrap_or_default();
+        assert!(e.contains("shadelab render --preset compare-rim"), "{e}");
+    }
+
+    #[test]
+    fn compare_presets_load_as_the_lecture_figures() {
+        let views = |name: &str| match load_any(name) {
+            Ok(Preset::Compare(c)) => (c.layout, c.views),
+            other => panic!("{name}: {other:?}"),
+        };
+        let load = |n: &str| load(n).unwrap();
+        assert_eq!(views("compare-phong-blinn"), (Layout::SideBySide, vec![load("phong-8"), load("blinn-32")]));
+        assert_eq!(
+            views("compare-gamma-attenuation"),
+            (
+                Layout::Grid,
+                ["gamma-off-linear", "gamma-off-quadratic", "gamma-on-linear", "gamma-on-quadratic"].map(load).to_vec()
+            )
+        );
+        assert_eq!(views("compare-cel"), (Layout::SideBySide, ["cel-3", "cel-5", "cel-20"].map(load).to_vec()));
+        assert_eq!(
+            views("compare-srgb-texture"),
+            (Layout::SideBySide, vec![load("srgb-texture-off"), load("srgb-texture-on")])
+        );
+        let rim_off = Params { rim: crate::scene::Rim { enabled: false, ..load("rim").rim }, ..load("rim") };
+        assert_eq!(views("compare-rim"), (Layout::SideBySide, vec![rim_off, load("rim")]));
+        let cutoff = load("phong-cutoff");
+        let blinn = Params {
+            specular: crate::scene::Specular {
+                model: crate::scene::SpecularModel::BlinnPhong,
+                ..cutoff.specular.clone()
+            },
+            ..cutoff.clone()
+        };
+        assert_eq!(blinn.specular.blinn_exponent, 1.0);
+        assert_eq!(views("compare-phong-cutoff"), (Layout::SideBySide, vec![cutoff, blinn]));
+        for name in all_names() {
+            assert!(!description(name).is_empty(), "{name}");
+            assert!(load_any(name).is_ok(), "{name}");
+        }
     }
 }

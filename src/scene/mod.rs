@@ -11,9 +11,11 @@ use serde::{Deserialize, Serialize};
 use crate::error::ParamsError;
 
 mod ints;
+mod patch;
 mod validate;
 mod warnings;
 
+pub use patch::{Patch, patch};
 pub use validate::{
     BANDS_RANGE, COLOR_RANGE, GAMMA_RANGE, POSITION_LIMIT, RIM_POWER_RANGE, SEGMENTS_RANGE, SHININESS_RANGE,
     STRENGTH_RANGE, SUBDIVISIONS_RANGE,

@@ -1,0 +1,199 @@
+//! Rendering a [`Comparison`]: every view with one encoder and one submit where it fits the
+//! texture limit (tiles through `render_image` where not), then composited on the CPU.
+
+use image::{Rgba, RgbaImage};
+
+use super::draw::{chip, colour_bar, heat_color, text_px};
+use super::{Comparison, DifferenceSpace, Layout, Part, Rect, labels};
+use crate::error::{FigureError, RenderError};
+use crate::gpu::{self, RenderTarget, Renderer, View};
+use crate::scene::{BACKGROUND_CODE, Encode, Output, Params, TargetFormat};
+use crate::shading::{gamma_decode, srgb_to_linear};
+
+/// The whole `width × height` figure of `comparison`. Without labels each part of a side by
+/// side or grid figure is exactly `Renderer::render_image` of its view at the part's size,
+/// and each side of a split is the same columns of its view's full-size render.
+pub fn render(
+    comparison: &Comparison,
+    width: u32,
+    height: u32,
+    renderer: &mut Renderer,
+) -> Result<RgbaImage, FigureError> {
+    comparison.validate()?;
+    gpu::check_size(width, height)?;
+    let parts = comparison.parts(width, height);
+    if parts.iter().any(|p| p.render_size.0 == 0 || p.render_size.1 == 0) {
+        return Err(FigureError::TooSmall { width, height });
+    }
+    // Compared views share one camera: view A's.
+    let camera = &comparison.views[0].camera;
+    let views: Vec<Params> = comparison.views.iter().map(|v| Params { camera: camera.clone(), ..v.clone() }).collect();
+    let jobs: Vec<(&Params, (u32, u32))> = parts.iter().map(|p| (&views[p.view], p.render_size)).collect();
+    let images = render_views(renderer, &jobs)?;
+    let mut out = match comparison.layout {
+        Layout::Difference => difference(comparison, &images[0], &images[1]),
+        _ => compose(&parts, &images, width, height),
+    };
+    if comparison.labels {
+        draw_labels(comparison, &parts, &mut out);
+    }
+    Ok(out)
+}
+
+/// Renders each (params, size), in one submit when every size fits one texture.
+fn render_views(renderer: &mut Renderer, jobs: &[(&Params, (u32, u32))]) -> Result<Vec<RgbaImage>, RenderError> {
+    let limit = renderer.max_tile;
+    if jobs.iter().any(|(_, (w, h))| *w > limit || *h > limit) {
+        return jobs.iter().map(|(p, (w, h))| renderer.render_image(p, *w, *h)).collect();
+    }
+    let device = renderer.device().clone();
+    let targets: Vec<RenderTarget> = jobs
+        .iter()
+        .map(|(p, (w, h))| {
+            RenderTarget::with_samples(&device, *w, *h, gpu::color_format(p.output.target), p.quality.msaa)
+        })
+        .collect();
+    let mut encoder = device.create_command_encoder(&Default::default());
+    let mut copies = Vec::with_capacity(jobs.len());
+    for ((params, _), target) in jobs.iter().zip(&targets) {
+        // Each view encoded before the submit needs its own slot (its own uniforms).
+        let mut slot = renderer.view_slot();
+        renderer.encode_view(&mut encoder, &View::new(params, target), &mut slot)?;
+        copies.push(Copy::record(&device, &mut encoder, target));
+    }
+    renderer.queue().submit([encoder.finish()]);
+    copies.into_iter().map(|c| c.read(&device)).collect()
+}
+
+/// A target's colour copied into a mappable buffer in the same encoder as its pass.
+struct Copy {
+    buffer: wgpu::Buffer,
+    width: u32,
+    height: u32,
+    row: u32,
+}
+
+impl Copy {
+    fn record(device: &wgpu::Device, encoder: &mut wgpu::CommandEncoder, target: &RenderTarget) -> Self {
+        let (width, height) = (target.width, target.height);
+        let row = (4 * width).div_ceil(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT) * wgpu::COPY_BYTES_PER_ROW_ALIGNMENT;
+        let buffer = device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("shadelab figure readback"),
+            size: u64::from(row) * u64::from(height),
+            usage: wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::COPY_DST,
+            mapped_at_creation: false,
+        });
+        encoder.copy_texture_to_buffer(
+            target.color.as_image_copy(),
+            wgpu::TexelCopyBufferInfo {
+                buffer: &buffer,
+                layout: wgpu::TexelCopyBufferLayout {
+                    offset: 0,
+                    bytes_per_row: Some(row),
+                    rows_per_image: Some(height),
+                },
+            },
+            wgpu::Extent3d { width, height, depth_or_array_layers: 1 },
+        );
+        Self { buffer, width, height, row }
+    }
+
+    fn read(self, device: &wgpu::Device) -> Result<RgbaImage, RenderError> {
+        let data = gpu::map_read(device, &self.buffer)?;
+        let tight = 4 * self.width as usize;
+        let mut bytes = Vec::with_capacity(tight * self.height as usize);
+        for chunk in data.chunks(self.row as usize).take(self.height as usize) {
+            bytes.extend_from_slice(&chunk[..tight]);
+        }
+        let got = bytes.len();
+        RgbaImage::from_raw(self.width, self.height, bytes)
+            .ok_or(RenderError::ReadbackSize { expected: tight * self.height as usize, got })
+    }
+}
+
+/// Each part's area filled from its view's render; a grid's empty fourth cell keeps the
+/// background code.
+fn compose(parts: &[Part], images: &[RgbaImage], width: u32, height: u32) -> RgbaImage {
+    let background = Rgba([BACKGROUND_CODE, BACKGROUND_CODE, BACKGROUND_CODE, 255]);
+    let mut out = RgbaImage::from_pixel(width, height, background);
+    for (part, image) in parts.iter().zip(images) {
+        let a = part.area;
+        for y in 0..a.height {
+            for x in 0..a.width {
+                out.put_pixel(a.x + x, a.y + y, *image.get_pixel(part.source.0 + x, part.source.1 + y));
+            }
+        }
+    }
+    out
+}
+
+/// The linear light a stored 8-bit code stands for under `output`: the target's decode
+/// (an sRGB target stores `linear_to_srgb` of the shader's result), then the inverse of the
+/// shader's output encode, both through `shading`'s functions.
+pub fn code_to_linear(code: u8, output: &Output) -> f64 {
+    let stored = f64::from(code) / 255.0;
+    let written = match output.target {
+        TargetFormat::Unorm => stored,
+        TargetFormat::Srgb => srgb_to_linear(stored),
+    };
+    match output.encode {
+        Encode::None => written,
+        Encode::Pow => gamma_decode(written, output.gamma),
+        Encode::Srgb => srgb_to_linear(written),
+    }
+}
+
+/// |A − B| per pixel (largest channel) as a heat map scaled to its maximum, with the bar.
+fn difference(comparison: &Comparison, a: &RgbaImage, b: &RgbaImage) -> RgbaImage {
+    let lut = |o: &Output| -> Vec<f64> {
+        (0..=255u8)
+            .map(|c| match comparison.difference {
+                DifferenceSpace::Linear => code_to_linear(c, o),
+                DifferenceSpace::Codes => f64::from(c),
+            })
+            .collect()
+    };
+    let (la, lb) = (lut(&comparison.views[0].output), lut(&comparison.views[1].output));
+    let d: Vec<f64> = a
+        .pixels()
+        .zip(b.pixels())
+        .map(|(p, q)| (0..3).map(|k| (la[p.0[k] as usize] - lb[q.0[k] as usize]).abs()).fold(0.0, f64::max))
+        .collect();
+    let max = d.iter().copied().fold(0.0, f64::max);
+    let mut out = RgbaImage::new(a.width(), a.height());
+    for (pixel, v) in out.pixels_mut().zip(&d) {
+        *pixel = heat_color(if max > 0.0 { v / max } else { 0.0 });
+    }
+    let (range, unit) = match comparison.difference {
+        DifferenceSpace::Linear => (format!("{max:.3}"), "linear"),
+        DifferenceSpace::Codes => (format!("{max:.0}"), "codes"),
+    };
+    colour_bar(&mut out, &range, unit);
+    out
+}
+
+/// The chips at each part's top-left, clipped to the part; one chip for a difference.
+fn draw_labels(comparison: &Comparison, parts: &[Part], out: &mut RgbaImage) {
+    let texts = labels(comparison);
+    if comparison.layout == Layout::Difference {
+        let space = match comparison.difference {
+            DifferenceSpace::Linear => "linear light",
+            DifferenceSpace::Codes => "8-bit codes",
+        };
+        let (w, h) = out.dimensions();
+        let whole = Rect { x: 0, y: 0, width: w, height: h };
+        let text = format!("|A − B|, {space}: {} vs {}", texts[0], texts[1]);
+        let px = text_px(h);
+        chip(out, whole, margin(px), margin(px), &text, px);
+        return;
+    }
+    for part in parts {
+        let a = part.area;
+        let px = text_px(a.height);
+        chip(out, a, a.x + margin(px), a.y + margin(px), &texts[part.view], px);
+    }
+}
+
+fn margin(px: f32) -> u32 {
+    (px * 0.4).round() as u32
+}
