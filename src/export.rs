@@ -78,9 +78,13 @@ pub fn read_png_params(path: &Path) -> Result<Params, ParamsError> {
     Ok(params)
 }
 
-/// The comparison embedded in a figure PNG written by [`write_figure_png`], `None` for a PNG
-/// of one view (read as [`read_png_params`] reads, through the capped reader).
+/// The comparison embedded in a figure PNG written by [`write_figure_png`] (read as
+/// [`read_png_params`] reads, through the capped reader); `None` for a PNG of one view or a
+/// file that is not a PNG.
 pub fn read_png_compare(path: &Path) -> Result<Option<Comparison>, FigureError> {
+    if !path.extension().is_some_and(|e| e.eq_ignore_ascii_case("png")) {
+        return Ok(None);
+    }
     let Some(text) = read_png_text(path, COMPARE_KEYWORD)? else { return Ok(None) };
     let in_file = |e: FigureError| FigureError::InFile { path: path.to_owned(), error: Box::new(e) };
     let mut comparison = Comparison::from_ron(&text).map_err(in_file)?;

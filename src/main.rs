@@ -4,6 +4,8 @@ use std::path::PathBuf;
 
 use anyhow::{Context, Result, bail};
 use clap::{Parser, Subcommand};
+use shadelab::figure::{self, Comparison, DifferenceSpace};
+use shadelab::presets::Preset;
 use shadelab::{Params, export, gpu, presets, reference};
 
 #[derive(Parser)]
@@ -50,6 +52,23 @@ enum Command {
         /// With --reference: rays per pixel side (1 = pixel centres; 4 = 4×4 supersampling).
         #[arg(long, requires = "reference", value_parser = clap::value_parser!(u32).range(1..=16))]
         samples: Option<u32>,
+        /// Compare view A (--preset or --params) with this view: a preset name or a params/PNG
+        /// file. Up to three times (views B, C, D); all are seen through view A's camera.
+        #[arg(long, value_name = "PRESET|FILE")]
+        compare: Vec<String>,
+        /// How the views share the figure; default side-by-side for 2 or 3 views, grid for 4,
+        /// or a compare preset's own.
+        #[arg(long, value_enum)]
+        layout: Option<LayoutArg>,
+        /// Split position as a fraction of the width, strictly between 0 and 1 (default 0.5).
+        #[arg(long)]
+        divider: Option<f64>,
+        /// Where --layout difference computes |A − B| (default linear).
+        #[arg(long, value_enum)]
+        difference: Option<DifferenceArg>,
+        /// Draw a label chip on each view naming what differs ("A: Phong 8").
+        #[arg(long)]
+        labels: bool,
     },
     /// Benchmark run time against error (a Pareto sweep of the quality knobs) and what
     /// specialising the shader buys. Exit status 1 if the default quality is off the Pareto
@@ -88,6 +107,33 @@ enum Command {
         #[arg(long, default_value_t = 1 << 20, value_parser = clap::value_parser!(u32).range(1..=4_194_240))]
         inputs: u32,
     },
+}
+
+#[derive(Clone, Copy, clap::ValueEnum)]
+enum LayoutArg {
+    Split,
+    SideBySide,
+    Grid,
+    Difference,
+}
+
+impl From<LayoutArg> for figure::Layout {
+    fn from(l: LayoutArg) -> Self {
+        match l {
+            LayoutArg::Split => Self::Split,
+            LayoutArg::SideBySide => Self::SideBySide,
+            LayoutArg::Grid => Self::Grid,
+            LayoutArg::Difference => Self::Difference,
+        }
+    }
+}
+
+#[derive(Clone, Copy, clap::ValueEnum)]
+enum DifferenceArg {
+    /// In linear light, each view's codes decoded by its own output settings.
+    Linear,
+    /// In the stored 8-bit codes.
+    Codes,
 }
 
 fn parse_size(s: &str) -> Result<(u32, u32), String> {
@@ -179,6 +225,7 @@ fn run() -> Result<()> {
     match cli.command {
         None => {
             let start = match (cli.preset, cli.params) {
+                // A compare preset is refused here, saying how to render it.
                 (Some(name), _) => Some((presets::load(&name)?, Some(name))),
                 (None, Some(path)) => Some((export::load_params_file(&path)?, None)),
                 (None, None) => None,
@@ -186,22 +233,76 @@ fn run() -> Result<()> {
             shadelab::app::run_window(start)
         }
         Some(Command::Presets { describe }) => {
-            for name in presets::names() {
+            for name in presets::all_names() {
                 if describe {
-                    println!("{name:20} {}", presets::description(name));
+                    println!("{name:26} {}", presets::description(name));
                 } else {
                     println!("{name}");
                 }
             }
             Ok(())
         }
-        Some(Command::Render { preset, params, size, out, reference, samples }) => {
-            render(preset, params, size, &out, reference.then(|| samples.unwrap_or(1)))
+        Some(Command::Render {
+            preset,
+            params,
+            size,
+            out,
+            reference,
+            samples,
+            compare,
+            layout,
+            divider,
+            difference,
+            labels,
+        }) => {
+            let figure = FigureArgs { compare, layout, divider, difference, labels };
+            render(preset, params, size, &out, reference.then(|| samples.unwrap_or(1)), figure)
         }
         Some(Command::Bench { quick, csv, plot, size, rounds, frames, no_specialisation }) => {
             bench(BenchArgs { quick, csv, plot, size, rounds, frames, no_specialisation })
         }
         Some(Command::Stability { inputs }) => stability(inputs),
+    }
+}
+
+/// The figure options of `shadelab render`.
+struct FigureArgs {
+    compare: Vec<String>,
+    layout: Option<LayoutArg>,
+    divider: Option<f64>,
+    difference: Option<DifferenceArg>,
+    labels: bool,
+}
+
+impl FigureArgs {
+    /// Any option that only a figure takes, by name.
+    fn figure_only(&self) -> Option<&'static str> {
+        [
+            (self.layout.is_some(), "--layout"),
+            (self.divider.is_some(), "--divider"),
+            (self.difference.is_some(), "--difference"),
+            (self.labels, "--labels"),
+        ]
+        .into_iter()
+        .find_map(|(given, name)| given.then_some(name))
+    }
+
+    /// `comparison` with the options given on the command line set over its own.
+    fn apply(&self, mut comparison: Comparison) -> Comparison {
+        if let Some(l) = self.layout {
+            comparison.layout = l.into();
+        }
+        if let Some(d) = self.divider {
+            comparison.divider = d;
+        }
+        if let Some(d) = self.difference {
+            comparison.difference = match d {
+                DifferenceArg::Linear => DifferenceSpace::Linear,
+                DifferenceArg::Codes => DifferenceSpace::Codes,
+            };
+        }
+        comparison.labels |= self.labels;
+        comparison
     }
 }
 
@@ -212,6 +313,7 @@ fn render(
     (w, h): (u32, u32),
     out: &std::path::Path,
     reference: Option<u32>,
+    figure: FigureArgs,
 ) -> Result<()> {
     // Every check before any work: a bad --out is reported before the render.
     if out.extension().is_none_or(|e| !e.eq_ignore_ascii_case("png")) {
@@ -219,18 +321,87 @@ fn render(
     }
     shadelab::files::check_output(out).map_err(|e| anyhow::anyhow!("--out: {e}"))?;
     gpu::check_size(w, h).map_err(|e| anyhow::anyhow!("--size: {e}"))?;
-    let p = match (preset, params) {
-        (Some(name), _) => presets::load(&name)?,
-        (None, Some(path)) => export::load_params_file(&path)?,
-        (None, None) => Params::default(),
+    let start = match (preset, params) {
+        (Some(name), _) => presets::load_any(&name)?,
+        (None, Some(path)) => match export::read_png_compare(&path)? {
+            // A figure PNG re-renders its whole figure unless views are named here.
+            Some(c) if figure.compare.is_empty() => Preset::Compare(c),
+            _ => Preset::Single(export::load_params_file(&path)?),
+        },
+        (None, None) => Preset::Single(Params::default()),
     };
+    let comparison = match start {
+        Preset::Single(p) if figure.compare.is_empty() => {
+            if let Some(option) = figure.figure_only() {
+                bail!("{option} needs --compare or a compare preset (`shadelab presets` lists them)");
+            }
+            return render_one(&p, w, h, out, reference);
+        }
+        Preset::Single(a) => compare_views(a, &figure)?,
+        Preset::Compare(_) if !figure.compare.is_empty() => {
+            bail!("--compare cannot add views to a compare preset or figure: name its first view with --preset instead")
+        }
+        Preset::Compare(c) => figure.apply(c),
+    };
+    if reference.is_some() {
+        bail!("--reference renders one view; it cannot render a comparison");
+    }
+    comparison.validate()?;
+    figure::check_size(&comparison, w, h)?;
+    let ctx = gpu::GpuContext::headless()?;
+    let mut renderer = gpu::Renderer::new(&ctx.device, &ctx.queue)?;
+    let image = figure::render(&comparison, w, h, &mut renderer)?;
+    export::write_figure_png(out, &image, &comparison)?;
+    for (letter, view) in figure::LETTERS.iter().zip(&comparison.views) {
+        for w in view.warnings() {
+            eprintln!("shadelab: warning: view {letter}: {w}");
+        }
+    }
+    println!("{}", out.display());
+    Ok(())
+}
+
+/// View A and the `--compare` views as a comparison: the layout is checked against the view
+/// count before any file is read.
+fn compare_views(a: Params, figure: &FigureArgs) -> Result<Comparison> {
+    let count = 1 + figure.compare.len();
+    let layout = match figure.layout {
+        Some(l) => l.into(),
+        None if count == 4 => figure::Layout::Grid,
+        None => figure::Layout::SideBySide,
+    };
+    figure::check_layout(layout, count, figure.divider.unwrap_or(0.5))?;
+    let mut views = vec![a];
+    for arg in &figure.compare {
+        views.push(load_view(arg)?);
+    }
+    Ok(figure.apply(Comparison::new(views, layout)))
+}
+
+/// A `--compare` view: a single preset's name, else a params or PNG file.
+fn load_view(arg: &str) -> Result<Params> {
+    if presets::source(arg).is_some() {
+        return presets::load(arg).with_context(|| format!("--compare {arg}"));
+    }
+    let path = std::path::Path::new(arg);
+    if path.exists() {
+        return export::load_params_file(path).with_context(|| format!("--compare {arg}"));
+    }
+    bail!(
+        "--compare '{arg}' is neither a preset nor a readable file; presets: {}",
+        presets::names().collect::<Vec<_>>().join(", ")
+    )
+}
+
+/// One view, as `render` did before figures.
+fn render_one(p: &Params, w: u32, h: u32, out: &std::path::Path, reference: Option<u32>) -> Result<()> {
     let image = match reference {
-        Some(1) => reference::render(&p, w, h, reference::Sampling::Centre)?.to_rgba(),
-        Some(n) => reference::render(&p, w, h, reference::Sampling::Supersampled(n))?.to_rgba(),
-        None => gpu::render_headless(&p, w, h)?,
+        Some(1) => reference::render(p, w, h, reference::Sampling::Centre)?.to_rgba(),
+        Some(n) => reference::render(p, w, h, reference::Sampling::Supersampled(n))?.to_rgba(),
+        None => gpu::render_headless(p, w, h)?,
     };
     // The error names the file already.
-    export::write_png(out, &image, Some(&p))?;
+    export::write_png(out, &image, Some(p))?;
     for w in p.warnings() {
         eprintln!("shadelab: warning: {w}");
     }

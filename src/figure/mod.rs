@@ -125,6 +125,15 @@ pub fn check_layout(layout: Layout, count: usize, divider: f64) -> Result<(), Fi
     Ok(())
 }
 
+/// Refuses a figure size that leaves a part empty (three views side by side in 2 pixels).
+pub fn check_size(comparison: &Comparison, width: u32, height: u32) -> Result<(), FigureError> {
+    crate::gpu::check_size(width, height)?;
+    if comparison.parts(width, height).iter().any(|p| p.render_size.0 == 0 || p.render_size.1 == 0) {
+        return Err(FigureError::TooSmall { width, height });
+    }
+    Ok(())
+}
+
 impl Comparison {
     /// A comparison of `views` with the default divider (0.5), linear differences, no labels.
     pub fn new(views: Vec<Params>, layout: Layout) -> Self {

@@ -20,11 +20,8 @@ pub fn render(
     renderer: &mut Renderer,
 ) -> Result<RgbaImage, FigureError> {
     comparison.validate()?;
-    gpu::check_size(width, height)?;
+    super::check_size(comparison, width, height)?;
     let parts = comparison.parts(width, height);
-    if parts.iter().any(|p| p.render_size.0 == 0 || p.render_size.1 == 0) {
-        return Err(FigureError::TooSmall { width, height });
-    }
     // Compared views share one camera: view A's.
     let camera = &comparison.views[0].camera;
     let views: Vec<Params> = comparison.views.iter().map(|v| Params { camera: camera.clone(), ..v.clone() }).collect();
@@ -181,7 +178,8 @@ fn draw_labels(comparison: &Comparison, parts: &[Part], out: &mut RgbaImage) {
             DifferenceSpace::Codes => "8-bit codes",
         };
         let (w, h) = out.dimensions();
-        let whole = Rect { x: 0, y: 0, width: w, height: h };
+        // Left of the colour bar's values, which stay readable.
+        let whole = Rect { x: 0, y: 0, width: super::legend_rect(w, h).x, height: h };
         let text = format!("|A − B|, {space}: {} vs {}", texts[0], texts[1]);
         let px = text_px(h);
         chip(out, whole, margin(px), margin(px), &text, px);

@@ -53,7 +53,8 @@ fn presets_lists_every_name() {
     assert!(out.status.success());
     let text = String::from_utf8_lossy(&out.stdout);
     let names: Vec<&str> = text.lines().collect();
-    assert_eq!(names, shadelab::presets::names().collect::<Vec<_>>());
+    // The single presets, then the compare presets (issue 9).
+    assert_eq!(names, shadelab::presets::all_names().collect::<Vec<_>>());
     for must in [
         "phong-cutoff",
         "phong-8",

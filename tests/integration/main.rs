@@ -10,6 +10,7 @@ mod common;
 mod app;
 mod bench;
 mod cli;
+mod figure;
 mod gpu_vs_reference;
 mod params;
 mod properties;
