@@ -233,6 +233,8 @@ fn cli_refuses_bad_figures_before_any_work() {
             &["--preset", "rim", "--compare", "cel-3", "--layout", "split", "--divider", "1"],
             "divider = 1 is out of range",
         ),
+        // The layout is checked before any view is read.
+        (&["--preset", "rim", "--compare", "cel-3", "--compare", "nope", "--layout", "split"], "split takes exactly 2"),
         (&["--preset", "rim", "--compare", "nope"], "--compare 'nope' is neither a preset nor a readable file"),
         (&["--preset", "rim", "--compare", "compare-cel"], "compare preset"),
         (&["--preset", "rim", "--layout", "split"], "--layout needs --compare or a compare preset"),
