@@ -326,9 +326,9 @@ fn render(
         (None, Some(path)) => match export::read_png_compare(&path)? {
             // A figure PNG re-renders its whole figure unless views are named here.
             Some(c) if figure.compare.is_empty() => Preset::Compare(c),
-            _ => Preset::Single(export::load_params_file(&path)?),
+            _ => Preset::Single(Box::new(export::load_params_file(&path)?)),
         },
-        (None, None) => Preset::Single(Params::default()),
+        (None, None) => Preset::Single(Box::default()),
     };
     let comparison = match start {
         Preset::Single(p) if figure.compare.is_empty() => {
@@ -337,7 +337,7 @@ fn render(
             }
             return render_one(&p, w, h, out, reference);
         }
-        Preset::Single(a) => compare_views(a, &figure)?,
+        Preset::Single(a) => compare_views(*a, &figure)?,
         Preset::Compare(_) if !figure.compare.is_empty() => {
             bail!("--compare cannot add views to a compare preset or figure: name its first view with --preset instead")
         }

@@ -79,7 +79,7 @@ pub fn load(name: &str) -> Result<Params, ParamsError> {
 /// A preset of either kind.
 #[derive(Debug, Clone, PartialEq)]
 pub enum Preset {
-    Single(Params),
+    Single(Box<Params>),
     Compare(Comparison),
 }
 
@@ -108,7 +108,7 @@ struct ViewFile {
 /// Loads a preset of either kind by name, validated (a compare preset's views and layout too).
 pub fn load_any(name: &str) -> Result<Preset, FigureError> {
     if names().any(|n| n == name) {
-        return Ok(Preset::Single(load(name)?));
+        return Ok(Preset::Single(Box::new(load(name)?)));
     }
     let text = COMPARE_PRESETS.iter().find(|(n, _)| *n == name).map(|(_, t)| *t).ok_or_else(|| unknown(name))?;
     let file: CompareFile = ron::from_str(text).map_err(|e| in_file(name, ParamsError::Parse(e.to_string())))?;

@@ -47,8 +47,8 @@ fn blend(image: &mut RgbaImage, clip: Rect, x: i64, y: i64, color: [u8; 3], alph
     }
     let Some(p) = image.get_pixel_mut_checked(x as u32, y as u32) else { return };
     let a = alpha.clamp(0.0, 1.0);
-    for k in 0..3 {
-        p.0[k] = (f32::from(p.0[k]) * (1.0 - a) + f32::from(color[k]) * a).round() as u8;
+    for (channel, c) in p.0.iter_mut().zip(color) {
+        *channel = (f32::from(*channel) * (1.0 - a) + f32::from(c) * a).round() as u8;
     }
 }
 
