@@ -169,18 +169,16 @@ fn difference(comparison: &Comparison, a: &RgbaImage, b: &RgbaImage) -> RgbaImag
     out
 }
 
-/// The chips at each part's top-left, clipped to the part; one chip for a difference.
+/// The chips at each part's top-left, clipped to the part; one chip for a difference,
+/// "|A: gamma off − B: gamma on|".
 fn draw_labels(comparison: &Comparison, parts: &[Part], out: &mut RgbaImage) {
     let texts = labels(comparison);
     if comparison.layout == Layout::Difference {
-        let space = match comparison.difference {
-            DifferenceSpace::Linear => "linear light",
-            DifferenceSpace::Codes => "8-bit codes",
-        };
+        // The space is written on the colour bar.
         let (w, h) = out.dimensions();
         // Left of the colour bar's values, which stay readable.
         let whole = Rect { x: 0, y: 0, width: super::legend_rect(w, h).x, height: h };
-        let text = format!("|A − B|, {space}: {} vs {}", texts[0], texts[1]);
+        let text = format!("|{} − {}|", texts[0], texts[1]);
         let px = text_px(h);
         chip(out, whole, margin(px), margin(px), &text, px);
         return;
