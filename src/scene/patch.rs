@@ -172,6 +172,14 @@ mod tests {
     }
 
     #[test]
+    fn ron_value_would_lose_enum_variant_names() {
+        // Why the patch works on text: through `ron::Value`, `Phong` and `BlinnPhong` are both `Unit`.
+        let phong: ron::Value = ron::from_str("Phong").unwrap();
+        let blinn: ron::Value = ron::from_str("BlinnPhong").unwrap();
+        assert_eq!(phong, blinn);
+    }
+
+    #[test]
     fn bad_values_are_refused_by_type_and_by_range() {
         let e = patch(&Params::default(), &patch_of(&[("rim.enabled", "3")])).unwrap_err().to_string();
         assert!(e.contains("rim.enabled"), "{e}");
