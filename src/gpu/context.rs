@@ -13,32 +13,47 @@ pub struct GpuContext {
 }
 
 impl GpuContext {
-    /// Opens a GPU with no window: Vulkan (lavapipe on machines without a GPU) or OpenGL.
-    /// `WGPU_BACKEND` and `WGPU_ADAPTER_NAME` choose another one, as in wgpu's examples.
+    /// Opens a GPU with no window: Vulkan (lavapipe on machines without a GPU), else OpenGL.
+    /// `WGPU_BACKEND` restricts the search, as in wgpu's examples.
     pub fn headless() -> Result<Self, RenderError> {
-        pollster::block_on(async {
+        let descriptor = |backends| {
             let mut desc = wgpu::InstanceDescriptor::new_without_display_handle();
-            desc.backends = wgpu::Backends::VULKAN | wgpu::Backends::GL;
+            desc.backends = backends;
             // Debian's validation layer misreports every shader; keep wgpu's own validation.
             desc.flags = wgpu::InstanceFlags::VALIDATION_INDIRECT_CALL;
-            let desc = desc.with_env();
-            let tried = backend_names(desc.backends);
-            let restricted = std::env::var_os("WGPU_BACKEND").is_some();
-            let instance = wgpu::Instance::new(desc);
-            let adapter = instance
-                .request_adapter(&wgpu::RequestAdapterOptions {
-                    power_preference: wgpu::PowerPreference::HighPerformance,
-                    force_fallback_adapter: false,
-                    compatible_surface: None,
-                    apply_limit_buckets: false,
-                })
-                .await
-                .map_err(|_| RenderError::NoAdapter { tried, restricted })?;
-            let info = adapter.get_info();
-            let (device, queue) =
-                adapter.request_device(&device_descriptor(&adapter)).await.map_err(RenderError::Device)?;
-            Ok(Self { instance, adapter, device, queue, info })
-        })
+            desc.with_env()
+        };
+        let allowed = descriptor(wgpu::Backends::VULKAN | wgpu::Backends::GL).backends;
+        let tried = backend_names(allowed);
+        let restricted = std::env::var_os("WGPU_BACKEND").is_some();
+        // One backend per instance, Vulkan first: an instance that also has GL initialises EGL
+        // even when Vulkan is used (~15-20 ms of every start), and every later enumeration of
+        // its adapters (egui-wgpu does one per renderer) makes an EGL context current, which
+        // races between threads in Mesa ("BadAccess").
+        let order = [wgpu::Backends::VULKAN, wgpu::Backends::GL, allowed - wgpu::Backends::VULKAN - wgpu::Backends::GL];
+        for backends in order.into_iter().map(|b| b & allowed).filter(|b| !b.is_empty()) {
+            let mut desc = descriptor(backends);
+            desc.backends = backends;
+            if let Some(ctx) = pollster::block_on(Self::open(wgpu::Instance::new(desc)))? {
+                return Ok(ctx);
+            }
+        }
+        Err(RenderError::NoAdapter { tried, restricted })
+    }
+
+    /// The instance's best adapter and its device; `None` when it has no adapter.
+    async fn open(instance: wgpu::Instance) -> Result<Option<Self>, RenderError> {
+        let options = wgpu::RequestAdapterOptions {
+            power_preference: wgpu::PowerPreference::HighPerformance,
+            force_fallback_adapter: false,
+            compatible_surface: None,
+            apply_limit_buckets: false,
+        };
+        let Ok(adapter) = instance.request_adapter(&options).await else { return Ok(None) };
+        let info = adapter.get_info();
+        let (device, queue) =
+            adapter.request_device(&device_descriptor(&adapter)).await.map_err(RenderError::Device)?;
+        Ok(Some(Self { instance, adapter, device, queue, info }))
     }
 
     /// "llvmpipe (LLVM 15.0.6, 256 bits), Vulkan, software rasteriser".
