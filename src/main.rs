@@ -225,8 +225,11 @@ fn run() -> Result<()> {
     match cli.command {
         None => {
             let start = match (cli.preset, cli.params) {
-                // A compare preset is refused here, saying how to render it.
-                (Some(name), _) => Some((presets::load(&name)?, Some(name))),
+                // A compare preset opens its views (the window sets them up from the name).
+                (Some(name), _) => match presets::load_any(&name)? {
+                    Preset::Single(p) => Some((*p, Some(name))),
+                    Preset::Compare(c) => Some((c.views[0].clone(), Some(name))),
+                },
                 (None, Some(path)) => Some((export::load_params_file(&path)?, None)),
                 (None, None) => None,
             };

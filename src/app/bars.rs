@@ -42,7 +42,7 @@ impl ShadelabApp {
             ui.separator();
             let current = self.preset.clone().unwrap_or_else(|| "(custom)".into());
             egui::ComboBox::from_label("Preset").selected_text(current).show_ui(ui, |ui| {
-                for name in presets::names() {
+                for name in presets::all_names() {
                     if ui
                         .selectable_label(self.preset.as_deref() == Some(name), name)
                         .on_hover_text(presets::description(name))
@@ -52,6 +52,11 @@ impl ShadelabApp {
                     }
                 }
             });
+            if self.view_count() > 1 {
+                ui.separator();
+                ui.label("View");
+                compare::selector_ui(self, ui);
+            }
             if ui.button("Reset to preset").on_hover_text("Back to the chosen preset's settings").clicked() {
                 let name = self.preset.clone().unwrap_or_else(|| "default".into());
                 self.apply_preset(&name);

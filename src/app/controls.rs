@@ -140,6 +140,7 @@ pub fn controls_ui(app: &mut ShadelabApp, ui: &mut Ui) {
     lights_ui(&mut app.params, ui);
     scene_ui(app, ui);
     presets_ui(app, ui);
+    super::compare::compare_ui(app, ui);
 }
 
 fn specular_ui(p: &mut Params, ui: &mut Ui) {

@@ -1,4 +1,4 @@
-//! Keyboard shortcuts: the lecture's toggles (B, Space, L) and the Keys window.
+//! Keyboard shortcuts: the lecture's toggles (B, Space, L), flip (F) and the Keys window.
 
 use super::*;
 
@@ -40,12 +40,13 @@ impl ShadelabApp {
         if ctx.memory(|m| m.focused().is_some()) {
             return;
         }
-        let (b, space, l, help, save, f11, esc) = ctx.input_mut(|i| {
+        let (b, space, l, f, help, save, f11, esc) = ctx.input_mut(|i| {
             let question = i.events.iter().any(|e| matches!(e, egui::Event::Text(t) if t == "?"));
             (
                 i.consume_key(Modifiers::NONE, Key::B),
                 i.consume_key(Modifiers::NONE, Key::Space),
                 i.consume_key(Modifiers::NONE, Key::L),
+                i.consume_key(Modifiers::NONE, Key::F),
                 i.consume_key(Modifiers::NONE, Key::F1) || i.key_pressed(Key::Questionmark) || question,
                 i.consume_key(Modifiers::COMMAND, Key::S),
                 i.consume_key(Modifiers::NONE, Key::F11),
@@ -65,6 +66,9 @@ impl ShadelabApp {
         if l {
             self.toggle_attenuation();
             self.info(format!("L: attenuation {}", controls::attenuation_name(self.params.attenuation.mode)));
+        }
+        if f {
+            self.flip();
         }
         if help {
             self.show_keys = !self.show_keys;
@@ -102,6 +106,7 @@ pub const KEYS: &[(&str, &str)] = &[
     ("B", "toggle Phong / Blinn-Phong (each keeps its exponent: 8 and 32)"),
     ("Space", "toggle gamma correction: output encode and the texture's sRGB decode together"),
     ("L", "toggle attenuation 1/d / 1/d² (from none or Kc-Kl-Kq: 1/d)"),
+    ("F", "compare views: flip A / B in place (switches to the flip layout first)"),
     ("F1 or ?", "show or hide this list"),
     ("Ctrl+S", "export the viewport as PNG at the export resolution"),
     ("F11", "presentation mode (Esc leaves it)"),

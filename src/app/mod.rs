@@ -2,9 +2,12 @@
 //! keys, presets, presentation mode and export. egui lives only under `app`.
 
 mod bars;
+pub mod compare;
+mod composite;
 pub mod controls;
 mod exporting;
 mod keys;
+mod overlay;
 mod pace;
 pub mod plots;
 pub mod settings;
@@ -23,7 +26,7 @@ use serde::{Deserialize, Serialize};
 use crate::scene::{AttenuationMode, Encode, SpecularModel, TextureFormat, TextureSource};
 use crate::{Params, export, gpu, presets};
 use settings::Saved;
-use viewport::{SharedReport, ViewportCallback, ViewportResources};
+use viewport::{SharedReport, ViewportResources};
 
 /// A frame slower than this while dragging makes the viewport render at reduced resolution.
 pub const SLOW_FRAME_MS: f64 = 30.0;
@@ -42,7 +45,10 @@ pub struct Status {
 }
 
 pub struct ShadelabApp {
+    /// The selected view's parameters (every control edits these).
     pub params: Params,
+    /// The other compare views and how they are shown.
+    pub compare: compare::Compare,
     /// The preset the settings started from ("Reset to preset").
     pub preset: Option<String>,
     pub ui_scale: f32,
@@ -156,6 +162,7 @@ impl ShadelabApp {
             }
         }
         Self {
+            compare: compare::Compare { views: vec![params.clone()], ..Default::default() },
             params,
             preset: Some("default".into()),
             ui_scale: 1.0,
@@ -224,10 +231,16 @@ impl ShadelabApp {
     }
 
     /// Switches to a preset; an unknown name keeps the current settings.
+    /// A single preset sets the selected view; a compare preset opens its comparison.
     pub fn apply_preset(&mut self, name: &str) {
-        match presets::load(name) {
-            Ok(p) => {
-                self.params = p;
+        match presets::load_any(name) {
+            Ok(presets::Preset::Compare(c)) => {
+                self.open_comparison(&c);
+                self.preset = Some(name.to_owned());
+                self.info(format!("preset {name}: {}", presets::description(name)));
+            }
+            Ok(presets::Preset::Single(p)) => {
+                self.params = *p;
                 self.preset = Some(name.to_owned());
                 self.info(format!("preset {name}: {}", presets::description(name)));
             }
@@ -405,7 +418,12 @@ pub fn run_window(start: Option<(Params, Option<String>)>) -> anyhow::Result<()>
         let mut app = ShadelabApp::new(cc);
         if let Some((params, preset)) = start {
             app.params = params;
+            app.single_view();
             app.preset = preset;
+            // A compare preset opens its views and layout.
+            if let Some(name) = app.preset.clone().filter(|n| presets::compare_names().any(|c| c == n)) {
+                app.apply_preset(&name);
+            }
         }
         app
     };

@@ -17,7 +17,10 @@ impl ShadelabApp {
             (rect.width() * ppp).round() as u32,
             (rect.height() * ppp).round() as u32,
         ];
-        self.camera_input(ui, &response);
+        let on_divider = self.divider_input(ui, rect, &response);
+        if !on_divider {
+            self.camera_input(ui, &response);
+        }
         if px[2] == 0 || px[3] == 0 {
             // Minimised or squeezed to nothing: nothing to render.
             self.viewport_px = None;
@@ -40,18 +43,8 @@ impl ShadelabApp {
             self.scale = 1;
             ui.ctx().request_repaint();
         }
-        let size = [px[2].div_ceil(self.scale), px[3].div_ceil(self.scale)];
-        let mut params = self.params.clone();
-        if self.scale >= 4 {
-            // At the lowest preview resolution the rasteriser's triangle setup dominates: a
-            // coarser sphere looks the same at ¼ resolution, and the full one returns on release.
-            params.scene.sphere_segments = params.scene.sphere_segments.min(PREVIEW_SPHERE_SEGMENTS);
-        }
         if self.render_state.is_some() {
-            ui.painter().add(egui_wgpu::Callback::new_paint_callback(
-                rect,
-                ViewportCallback { params, size, origin_px: [px[0] as f32, px[1] as f32], scale: self.scale },
-            ));
+            self.paint_views(ui, rect, px);
         } else {
             ui.painter().rect_filled(rect, 0.0, egui::Color32::from_gray(26));
             ui.painter().text(
@@ -71,8 +64,12 @@ impl ShadelabApp {
     pub(super) fn camera_input(&mut self, ui: &egui::Ui, response: &egui::Response) {
         let cam = &mut self.params.camera;
         if response.double_clicked() {
-            let preset = self.preset.as_deref().and_then(|n| presets::load(n).ok());
-            *cam = preset.map(|p| p.camera).unwrap_or_default();
+            let preset = self.preset.as_deref().and_then(|n| presets::load_any(n).ok());
+            *cam = match preset {
+                Some(presets::Preset::Single(p)) => p.camera,
+                Some(presets::Preset::Compare(c)) => c.views[0].camera.clone(),
+                None => Default::default(),
+            };
             return;
         }
         if response.dragged_by(egui::PointerButton::Primary) {
@@ -128,5 +125,70 @@ impl ShadelabApp {
         let pos = egui::pos2(rect.left() + 20.0, rect.bottom() - galley.size().y - 20.0);
         painter.rect_filled(egui::Rect::from_min_size(pos, galley.size()).expand(6.0), 4.0, shadow);
         painter.galley(pos, galley, egui::Color32::WHITE);
+    }
+}
+
+impl ShadelabApp {
+    /// One paint callback per part, each clipped to its part; the first carries every
+    /// view's render job for this frame (all recorded in one `prepare`).
+    fn paint_views(&mut self, ui: &egui::Ui, rect: egui::Rect, px: [u32; 4]) {
+        let ppp = ui.ctx().pixels_per_point();
+        let parts = self.view_parts(px[2], px[3]);
+        let scale = self.scale;
+        let difference = self.effective_layout() == Some(compare::WindowLayout::Difference);
+        // |A − B| needs both views rendered at the viewport's size.
+        let wanted: Vec<(usize, [u32; 2])> = if difference {
+            vec![(0, parts[0].render), (1, parts[0].render)]
+        } else {
+            parts.iter().map(|p| (p.view, p.render)).collect()
+        };
+        let mut jobs: Vec<viewport::Job> = wanted
+            .into_iter()
+            .map(|(v, render)| {
+                let mut params = self.view(v);
+                if scale >= 4 {
+                    // At the lowest preview resolution the rasteriser's triangle setup
+                    // dominates: a coarser sphere looks the same at ¼ resolution, and the
+                    // full one returns on release.
+                    params.scene.sphere_segments = params.scene.sphere_segments.min(PREVIEW_SPHERE_SEGMENTS);
+                }
+                viewport::Job { slot: v, params, size: [render[0].div_ceil(scale), render[1].div_ceil(scale)] }
+            })
+            .collect();
+        for (k, part) in parts.iter().enumerate() {
+            let [x, y, w, h] = part.area;
+            let clip = egui::Rect::from_min_size(
+                egui::pos2((px[0] + x) as f32 / ppp, (px[1] + y) as f32 / ppp),
+                egui::vec2(w as f32 / ppp, h as f32 / ppp),
+            );
+            // A split's views are both whole-viewport images, each shown on its side.
+            let origin = if part.split { [px[0], px[1]] } else { [px[0] + x, px[1] + y] };
+            let paint = if difference {
+                let k = usize::from(self.compare.difference == crate::figure::DifferenceSpace::Codes);
+                composite::Paint::Difference {
+                    outputs: [self.view(0).output, self.view(1).output],
+                    full_scale: self.compare.full_scale[k],
+                    space: self.compare.difference,
+                }
+            } else {
+                composite::Paint::View(part.view)
+            };
+            let callback = composite::ViewportCallback {
+                jobs: if k == 0 { std::mem::take(&mut jobs) } else { Vec::new() },
+                paint,
+                origin_px: [origin[0] as f32, origin[1] as f32],
+                scale,
+            };
+            let target_rect = if part.split { rect } else { clip };
+            ui.painter()
+                .with_clip_rect(clip.intersect(rect))
+                .add(egui_wgpu::Callback::new_paint_callback(target_rect, callback));
+            if difference {
+                break;
+            }
+        }
+        if self.view_count() > 1 {
+            self.overlay_ui(ui, rect, &parts, ppp);
+        }
     }
 }

@@ -7,7 +7,7 @@ use std::sync::{Arc, Mutex};
 
 use bytemuck::{Pod, Zeroable};
 
-use crate::gpu::{COMPOSITE_WGSL, FrameTimer, LECTURE_WGSL, RenderTarget, Renderer, View, ViewSlot, color_format};
+use crate::gpu::{FrameTimer, RenderTarget, Renderer, View, ViewSlot, color_format};
 use crate::scene::Params;
 
 /// What the viewport tells the app after each render.
@@ -38,26 +38,34 @@ pub type SharedReport = Arc<Mutex<ViewportReport>>;
 
 #[repr(C)]
 #[derive(Debug, Clone, Copy, Pod, Zeroable)]
-struct CompositeUniform {
-    origin: [f32; 2],
-    scale: f32,
-    surface_srgb: f32,
+pub(super) struct CompositeUniform {
+    pub(super) origin: [f32; 2],
+    pub(super) scale: f32,
+    pub(super) surface_srgb: f32,
+}
+
+/// The most views the window compares (A–D).
+pub const MAX_VIEWS: usize = 4;
+
+/// One view's GPU state: its target, slot, what it last drew, its composite uniform and bind
+/// group (made only when the target changes, never per frame).
+pub(super) struct ViewState {
+    slot: ViewSlot,
+    pub(super) target: Option<RenderTarget>,
+    last: Option<(Params, [u32; 2])>,
+    last_specialised: bool,
+    pub(super) uniform: wgpu::Buffer,
+    pub(super) bind_group: Option<wgpu::BindGroup>,
 }
 
 /// Long-lived GPU state of the viewport, kept in egui_wgpu's callback resources.
 pub struct ViewportResources {
     pub renderer: Renderer,
-    slot: ViewSlot,
     timer: FrameTimer,
-    target: Option<RenderTarget>,
-    last: Option<(Params, [u32; 2])>,
-    pipeline: wgpu::RenderPipeline,
-    layout: wgpu::BindGroupLayout,
-    uniform: wgpu::Buffer,
-    bind_group: Option<wgpu::BindGroup>,
-    surface_srgb: bool,
-    report: SharedReport,
-    last_specialised: bool,
+    pub(super) views: Vec<ViewState>,
+    pub(super) pipelines: super::composite::Pipelines,
+    pub(super) surface_srgb: bool,
+    pub(super) report: SharedReport,
 }
 
 impl ViewportResources {
@@ -70,154 +78,138 @@ impl ViewportResources {
         let mut renderer = Renderer::new(device, queue)?;
         // Never stall a frame on a shader compile: the general shader draws meanwhile.
         renderer.mode = crate::gpu::PipelineMode::Async;
-        let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
-            label: Some("composite.wgsl"),
-            source: wgpu::ShaderSource::Wgsl(format!("{LECTURE_WGSL}\n{COMPOSITE_WGSL}").into()),
-        });
-        let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-            label: Some("shadelab composite"),
-            entries: &[
-                crate::gpu::uniform_layout_entry(0, wgpu::ShaderStages::FRAGMENT),
-                crate::gpu::texture_layout_entry(1, false),
-            ],
-        });
-        let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
-            label: Some("shadelab composite"),
-            bind_group_layouts: &[Some(&layout)],
-            immediate_size: 0,
-        });
-        let pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-            label: Some("shadelab composite"),
-            layout: Some(&pipeline_layout),
-            vertex: wgpu::VertexState {
-                module: &module,
-                entry_point: Some("vs_composite"),
-                compilation_options: Default::default(),
-                buffers: &[],
-            },
-            primitive: Default::default(),
-            depth_stencil: None,
-            multisample: Default::default(),
-            fragment: Some(wgpu::FragmentState {
-                module: &module,
-                entry_point: Some("fs_composite"),
-                compilation_options: Default::default(),
-                targets: &[Some(wgpu::ColorTargetState {
-                    format: surface_format,
-                    blend: None,
-                    write_mask: wgpu::ColorWrites::ALL,
-                })],
-            }),
-            multiview_mask: None,
-            cache: None,
-        });
-        let uniform = device.create_buffer(&wgpu::BufferDescriptor {
-            label: Some("shadelab composite"),
-            size: std::mem::size_of::<CompositeUniform>() as u64,
-            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
-            mapped_at_creation: false,
-        });
+        let pipelines = super::composite::Pipelines::new(device, queue, surface_format);
+        let views = (0..MAX_VIEWS)
+            .map(|_| ViewState {
+                slot: renderer.view_slot(),
+                target: None,
+                last: None,
+                last_specialised: false,
+                uniform: super::composite::uniform_buffer(device, std::mem::size_of::<CompositeUniform>()),
+                bind_group: None,
+            })
+            .collect();
         let timer = FrameTimer::new(device, queue);
         report.lock().unwrap_or_else(std::sync::PoisonError::into_inner).clock = timer.describe();
-        Ok(Self {
-            slot: renderer.view_slot(),
-            renderer,
-            timer,
-            target: None,
-            last: None,
-            pipeline,
-            layout,
-            uniform,
-            bind_group: None,
-            surface_srgb: surface_format.is_srgb(),
-            report,
-            last_specialised: false,
-        })
+        Ok(Self { renderer, timer, views, pipelines, surface_srgb: surface_format.is_srgb(), report })
     }
 
-    /// Records `params` at `size` into egui's `encoder` unless that is what the target
-    /// already holds, and collects the time of earlier renders without waiting.
-    fn update(
+    /// Records every job whose view changed into egui's `encoder` (one encoder, no waits),
+    /// and collects the time of earlier renders without waiting. Only the first rendered
+    /// view of a frame is timed (the timer holds one pass per frame).
+    pub(super) fn update_all(
         &mut self,
         device: &wgpu::Device,
         queue: &wgpu::Queue,
         encoder: &mut wgpu::CommandEncoder,
-        params: &Params,
-        size: [u32; 2],
+        jobs: &[Job],
     ) {
         // Every encoder recorded in an earlier frame has been submitted by egui.
         let timed = self.timer.begin_frame(device, queue);
+        let mut results = Vec::new();
+        for job in jobs.iter().filter(|j| j.slot < MAX_VIEWS) {
+            if let Some(result) = self.update(device, encoder, job, results.is_empty()) {
+                results.push(result);
+            }
+        }
+        self.report_state(timed, results);
+    }
+
+    /// Records one view unless its target already holds it; `None` when nothing was drawn.
+    fn update(
+        &mut self,
+        device: &wgpu::Device,
+        encoder: &mut wgpu::CommandEncoder,
+        job: &Job,
+        timed: bool,
+    ) -> Option<Result<(), crate::RenderError>> {
+        let (params, size) = (&job.params, job.size);
         let format = color_format(params.output.target);
         let samples = params.quality.msaa;
-        let unchanged = self.last.as_ref().is_some_and(|(p, s)| p == params && *s == size);
+        let state = &self.views[job.slot];
+        let unchanged = state.last.as_ref().is_some_and(|(p, s)| p == params && *s == size);
         // Once its specialised shader is ready, the same image is drawn again with it.
-        let upgrade = !self.last_specialised && self.renderer.specialised_ready(params, format, samples);
-        if unchanged && self.target.is_some() && !upgrade {
-            self.report_state(timed, None);
-            return;
+        let upgrade = !state.last_specialised && self.renderer.specialised_ready(params, format, samples);
+        if unchanged && state.target.is_some() && !upgrade {
+            return None;
         }
-        if self
+        if state
             .target
             .as_ref()
             .is_none_or(|t| [t.width, t.height] != size || t.format != format || t.samples != samples)
         {
-            self.set_target(device, RenderTarget::with_samples(device, size[0], size[1], format, samples));
+            let target = RenderTarget::with_samples(device, size[0], size[1], format, samples);
+            self.set_target(device, job.slot, target);
         }
-        let Some(target) = &self.target else { return };
+        let state = &mut self.views[job.slot];
+        let target = state.target.as_ref()?;
         let timestamps = match &mut self.timer {
-            FrameTimer::Gpu(t) => t.writes(),
-            FrameTimer::WorkDone(_) => None,
+            FrameTimer::Gpu(t) if timed => t.writes(),
+            _ => None,
         };
+        let has_timestamps = timestamps.is_some();
         let view = View { timestamps, ..View::new(params, target) };
-        let result = self.renderer.encode_view(encoder, &view, &mut self.slot).map(|_| ());
+        let result = self.renderer.encode_view(encoder, &view, &mut state.slot).map(|_| ());
         match &mut self.timer {
             // A failed encode wrote no timestamps: nothing to resolve.
-            FrameTimer::Gpu(t) if result.is_err() => t.cancel(),
-            FrameTimer::Gpu(t) => t.record(encoder),
-            FrameTimer::WorkDone(t) => t.record(),
+            FrameTimer::Gpu(t) if has_timestamps && result.is_err() => t.cancel(),
+            FrameTimer::Gpu(t) if has_timestamps => t.record(encoder),
+            FrameTimer::WorkDone(t) if timed => t.record(),
+            _ => {}
         }
-        self.last_specialised = self.renderer.last_specialised;
+        state.last_specialised = self.renderer.last_specialised;
         if result.is_ok() {
-            self.last = Some((params.clone(), size));
+            state.last = Some((params.clone(), size));
         }
-        self.report_state(timed, Some(result));
+        Some(result)
     }
 
-    /// The composite's bind group follows the target: made only when the target changes.
-    fn set_target(&mut self, device: &wgpu::Device, target: RenderTarget) {
-        self.bind_group = Some(device.create_bind_group(&wgpu::BindGroupDescriptor {
+    /// The composite's bind groups follow the targets: made only when a target changes.
+    fn set_target(&mut self, device: &wgpu::Device, slot: usize, target: RenderTarget) {
+        let state = &mut self.views[slot];
+        state.bind_group = Some(device.create_bind_group(&wgpu::BindGroupDescriptor {
             label: Some("shadelab composite"),
-            layout: &self.layout,
+            layout: &self.pipelines.layout,
             entries: &[
-                wgpu::BindGroupEntry { binding: 0, resource: self.uniform.as_entire_binding() },
+                wgpu::BindGroupEntry { binding: 0, resource: state.uniform.as_entire_binding() },
                 wgpu::BindGroupEntry { binding: 1, resource: wgpu::BindingResource::TextureView(&target.codes_view) },
             ],
         }));
-        self.target = Some(target);
+        state.target = Some(target);
+        if slot < 2 {
+            self.pipelines.difference_group = None;
+        }
     }
 
-    /// Tells the app what happened: a render (and its result), a time that came back, a
+    /// Tells the app what happened: renders (and their results), a time that came back, a
     /// shader still compiling.
-    fn report_state(&self, timed: Option<f64>, rendered: Option<Result<(), crate::RenderError>>) {
+    fn report_state(&self, timed: Option<f64>, rendered: Vec<Result<(), crate::RenderError>>) {
         let mut report = self.report.lock().unwrap_or_else(std::sync::PoisonError::into_inner);
         report.compiling = self.renderer.compiling();
         report.timing_pending = self.timer.pending();
         if let Some(ms) = timed {
             report.last_render_ms = Some(ms);
         }
-        match rendered {
-            None => {}
-            Some(Ok(())) => {
-                report.renders += 1;
-                report.specialised = self.last_specialised;
-                report.error = None;
-            }
-            Some(Err(e)) => {
-                report.renders += 1;
-                report.error = Some(crate::error::chain(&e));
+        for result in rendered {
+            report.renders += 1;
+            match result {
+                Ok(()) => {
+                    report.specialised = self.views.iter().filter(|v| v.last.is_some()).all(|v| v.last_specialised);
+                    report.error = None;
+                }
+                Err(e) => report.error = Some(crate::error::chain(&e)),
             }
         }
     }
+}
+
+/// One view to bring up to date in a frame: these params (with the shared camera) at this
+/// size, into view slot `slot`.
+#[derive(Clone, PartialEq)]
+pub struct Job {
+    pub slot: usize,
+    pub params: Params,
+    pub size: [u32; 2],
 }
 
 /// Side of the tiles an export is rendered in. Untiled, a 3840×2160 export with MSAA 4 needs
@@ -238,54 +230,5 @@ impl ViewportResources {
         let image = self.renderer.render_image(params, width, height);
         self.renderer.max_tile = max_tile;
         image
-    }
-}
-
-/// One frame's request: these params at this size, composited at `origin_px`.
-pub struct ViewportCallback {
-    pub params: Params,
-    /// Size of the rendered image in pixels (physical size ÷ `scale`, rounded up).
-    pub size: [u32; 2],
-    /// Top-left of the viewport in physical pixels.
-    pub origin_px: [f32; 2],
-    /// Physical pixels per rendered pixel: 1, or more while dragging on a slow GPU.
-    pub scale: u32,
-}
-
-impl egui_wgpu::CallbackTrait for ViewportCallback {
-    fn prepare(
-        &self,
-        device: &wgpu::Device,
-        queue: &wgpu::Queue,
-        _screen: &egui_wgpu::ScreenDescriptor,
-        encoder: &mut wgpu::CommandEncoder,
-        resources: &mut egui_wgpu::CallbackResources,
-    ) -> Vec<wgpu::CommandBuffer> {
-        if let Some(res) = resources.get_mut::<ViewportResources>() {
-            let start = std::time::Instant::now();
-            res.update(device, queue, encoder, &self.params, self.size);
-            let ms = start.elapsed().as_secs_f64() * 1e3;
-            res.report.lock().unwrap_or_else(std::sync::PoisonError::into_inner).prepare.push(ms);
-            let uniform = CompositeUniform {
-                origin: self.origin_px,
-                scale: self.scale as f32,
-                surface_srgb: if res.surface_srgb { 1.0 } else { 0.0 },
-            };
-            queue.write_buffer(&res.uniform, 0, bytemuck::bytes_of(&uniform));
-        }
-        Vec::new()
-    }
-
-    fn paint(
-        &self,
-        _info: egui::PaintCallbackInfo,
-        pass: &mut wgpu::RenderPass<'static>,
-        resources: &egui_wgpu::CallbackResources,
-    ) {
-        let Some(res) = resources.get::<ViewportResources>() else { return };
-        let Some(bind_group) = &res.bind_group else { return };
-        pass.set_pipeline(&res.pipeline);
-        pass.set_bind_group(0, bind_group, &[]);
-        pass.draw(0..3, 0..1);
     }
 }

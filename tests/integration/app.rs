@@ -14,7 +14,7 @@ use shadelab::compare::code_stats;
 use shadelab::scene::{AttenuationMode, Encode, SpecularModel, TextureFormat};
 use shadelab::{Params, presets};
 
-fn harness(params: Params) -> Harness<'static, ShadelabApp> {
+pub(crate) fn harness(params: Params) -> Harness<'static, ShadelabApp> {
     let mut h = Harness::builder()
         .with_size(egui::vec2(1280.0, 800.0))
         .renderer(kittest_renderer())
@@ -26,7 +26,7 @@ fn harness(params: Params) -> Harness<'static, ShadelabApp> {
 /// Kittest's wgpu renderer on the binary's one device (`common::gpu()`, opened as the window's
 /// is: the adapter's limits and timestamp queries). Each harness needs its own egui renderer
 /// (kittest refuses a used `RenderState`) but not its own device.
-fn kittest_renderer() -> WgpuTestRenderer {
+pub(crate) fn kittest_renderer() -> WgpuTestRenderer {
     let ctx = common::gpu();
     WgpuTestRenderer::from_setup(WgpuSetup::Existing(WgpuSetupExisting {
         instance: ctx.instance.clone(),
@@ -36,7 +36,7 @@ fn kittest_renderer() -> WgpuTestRenderer {
     }))
 }
 
-fn slider(h: &mut Harness<'static, ShadelabApp>, label: &str, value: f64) {
+pub(crate) fn slider(h: &mut Harness<'static, ShadelabApp>, label: &str, value: f64) {
     h.get_by_role_and_label(Role::Slider, label).set_value_accesskit(value);
     h.run();
 }
@@ -200,7 +200,7 @@ fn nothing_is_rendered_while_nothing_changes() {
 }
 
 /// Renders until no specialised shader is compiling any more.
-fn settle(h: &mut Harness<'static, ShadelabApp>) {
+pub(crate) fn settle(h: &mut Harness<'static, ShadelabApp>) {
     for _ in 0..200 {
         // A new frame (as the app's repaint request gives it), painted.
         h.step();

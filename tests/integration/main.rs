@@ -10,6 +10,7 @@ mod common;
 mod app;
 mod bench;
 mod cli;
+mod compare_app;
 mod figure;
 mod gpu_vs_reference;
 mod params;

@@ -1,0 +1,189 @@
+//! The window's compare views (issue 9, section 1) through egui_kittest on the software GPU:
+//! each part shows exactly the pixels `shadelab render` writes for its view at its size.
+#![allow(clippy::unwrap_used, clippy::expect_used)] // Tests: a panic is the failure report.
+
+use crate::app::{harness, settle, slider};
+use crate::common;
+
+use egui_kittest::Harness;
+use egui_kittest::kittest::Queryable;
+use shadelab::app::ShadelabApp;
+use shadelab::app::compare::WindowLayout;
+use shadelab::compare::code_stats;
+use shadelab::figure::DifferenceSpace;
+use shadelab::{Params, presets};
+
+type H = Harness<'static, ShadelabApp>;
+
+fn open(name: &str) -> H {
+    let mut h = harness(Params::default());
+    h.state_mut().apply_preset(name);
+    h.run();
+    h
+}
+
+/// Each part of the viewport against `render_image` of its view at its render size (a
+/// split's side: the same columns of the full-size render). Returns the worst difference.
+fn check_parts(h: &mut H, what: &str) -> u8 {
+    // Without the chips and the divider line drawn over them.
+    h.state_mut().compare.labels = false;
+    h.run();
+    let window = h.render().expect("render");
+    let [vx, vy, vw, vh] = h.state().viewport_px.expect("viewport");
+    let parts = h.state().view_parts(vw, vh);
+    let mut renderer = common::renderer(common::gpu());
+    let mut worst = 0;
+    for part in parts {
+        let [x, y, w, hh] = part.area;
+        let shown = image::imageops::crop_imm(&window, vx + x, vy + y, w, hh).to_image();
+        let full = renderer.render_image(&h.state().view(part.view), part.render[0], part.render[1]).unwrap();
+        let (sx, sy) = if part.split { (x, y) } else { (0, 0) };
+        let rendered = image::imageops::crop_imm(&full, sx, sy, w, hh).to_image();
+        let stats = code_stats(&shown, &rendered, None).expect("comparable images");
+        if stats.max_diff > 1 {
+            let name = format!("compare-{what}-part{}", part.view);
+            shadelab::compare::write_failure_images(&common::output_dir(), &name, &shown, &rendered);
+        }
+        println!("{what}: view {} at {:?} of {:?}: {stats}", part.view, part.area, part.render);
+        worst = worst.max(stats.max_diff);
+    }
+    h.state_mut().compare.labels = true;
+    h.run();
+    worst
+}
+
+#[test]
+fn compare_phong_blinn_opens_with_each_part_equal_to_its_render() {
+    let mut h = open("compare-phong-blinn");
+    let app = h.state();
+    let a = presets::load("phong-8").unwrap();
+    let b = Params { camera: a.camera.clone(), ..presets::load("blinn-32").unwrap() };
+    assert_eq!(app.all_views(), vec![a, b], "the preset's views, through view A's camera");
+    assert_eq!(app.effective_layout(), Some(WindowLayout::SideBySide));
+    assert_eq!(app.chip_texts(), ["A: Phong 8", "B: Blinn-Phong 32"]);
+    let [_, _, w, _] = app.viewport_px.unwrap();
+    assert_eq!(app.view_parts(w, 10).len(), 2);
+    assert!(check_parts(&mut h, "side-by-side") <= 1);
+    h.state_mut().compare.layout = WindowLayout::Split;
+    h.state_mut().compare.divider = 0.37;
+    h.run();
+    assert!(check_parts(&mut h, "split") <= 1);
+}
+
+#[test]
+fn the_two_by_two_grid_shows_each_view_at_its_size() {
+    let mut h = open("compare-gamma-attenuation");
+    assert_eq!(h.state().view_count(), 4);
+    assert_eq!(h.state().effective_layout(), Some(WindowLayout::Grid));
+    assert!(check_parts(&mut h, "grid") <= 1);
+}
+
+#[test]
+fn f_flips_a_and_b_in_place() {
+    let mut h = open("compare-phong-blinn");
+    h.key_press(egui::Key::F);
+    h.run();
+    assert_eq!(h.state().effective_layout(), Some(WindowLayout::Flip));
+    assert!(!h.state().compare.flipped);
+    assert_eq!(h.state().view_parts(100, 80)[0].view, 0);
+    assert!(check_parts(&mut h, "flip-a") <= 1);
+    let [x, y, w, hh] = h.state().viewport_px.unwrap();
+    let crop = |img: &image::RgbaImage| image::imageops::crop_imm(img, x, y, w, hh).to_image();
+    let shown_a = crop(&h.render().unwrap());
+    h.key_press(egui::Key::F);
+    h.run();
+    assert!(h.state().compare.flipped);
+    assert_eq!(h.state().view_parts(100, 80)[0].view, 1);
+    assert!(check_parts(&mut h, "flip-b") <= 1);
+    let shown_b = crop(&h.render().unwrap());
+    assert_eq!(h.state().viewport_px, Some([x, y, w, hh]), "flipping moved the viewport");
+    assert!(code_stats(&shown_a, &shown_b, None).unwrap().max_diff > 10, "F changed nothing on screen");
+    // F stays free of the other keys (F1 and F11 are their own keys).
+    assert!(shadelab::app::KEYS.iter().filter(|(k, _)| *k == "F").count() == 1);
+}
+
+#[test]
+fn the_difference_is_the_heat_map_of_the_two_renders() {
+    let mut h = open("compare-gamma-attenuation");
+    h.state_mut().single_view();
+    h.state_mut().view_from_preset(1, "gamma-on-linear");
+    h.state_mut().compare.layout = WindowLayout::Difference;
+    for (space, full) in [(DifferenceSpace::Linear, 0.5f32), (DifferenceSpace::Codes, 96.0)] {
+        h.state_mut().compare.difference = space;
+        h.state_mut().compare.full_scale = [full, full];
+        h.run();
+        let window = h.render().unwrap();
+        let [x, y, w, hh] = h.state().viewport_px.unwrap();
+        let mut renderer = common::renderer(common::gpu());
+        let (a, b) = (h.state().view(0), h.state().view(1));
+        let (ia, ib) = (renderer.render_image(&a, w, hh).unwrap(), renderer.render_image(&b, w, hh).unwrap());
+        let value = |c: u8, p: &Params| match space {
+            DifferenceSpace::Linear => shadelab::figure::code_to_linear(c, &p.output),
+            DifferenceSpace::Codes => f64::from(c),
+        };
+        // The colour bar and the chip cover the right edge and the top-left corner.
+        let (mut worst, mut hot) = (0u8, 0usize);
+        for py in (60..hh - 60).step_by(7) {
+            for px in (200..w - 120).step_by(7) {
+                let (pa, pb) = (ia.get_pixel(px, py).0, ib.get_pixel(px, py).0);
+                let d = (0..3).map(|k| (value(pa[k], &a) - value(pb[k], &b)).abs()).fold(0.0, f64::max);
+                let t = (d / f64::from(full)).clamp(0.0, 1.0);
+                let want = shadelab::figure::heat_color((t * 255.0).round() / 255.0).0;
+                let got = window.get_pixel(x + px, y + py).0;
+                worst = worst.max((0..3).map(|k| got[k].abs_diff(want[k])).max().unwrap());
+                hot += usize::from(t > 0.05);
+            }
+        }
+        println!("difference {space:?} full scale {full}: worst {worst} codes, {hot} samples above 5%");
+        assert!(hot > 100, "{space:?}: the views hardly differ: the test would not see a wrong map");
+        // f32 in the shader against f64 here, one table step: measured on llvmpipe 0 codes
+        // (linear) and 2 (codes, where t lands next to a table step's half).
+        assert!(worst <= 2, "{space:?}: the heat map differs by {worst} codes");
+    }
+}
+
+#[test]
+fn the_selected_view_is_the_one_edited_and_copy_and_swap_work() {
+    let mut h = open("compare-phong-blinn");
+    let (a, b) = (h.state().view(0), h.state().view(1));
+    h.get_all_by_label("B").next().expect("a B selector").click_accesskit();
+    h.run();
+    assert_eq!(h.state().compare.selected, 1);
+    assert_eq!(h.state().params, b, "selecting B did not bring B's settings into the controls");
+    slider(&mut h, "Ambient", 0.3);
+    assert_eq!(h.state().view(1).ambient, 0.3);
+    assert_eq!(h.state().view(0), a, "editing B changed A");
+    h.get_by_label("swap A and B").click_accesskit();
+    h.run();
+    assert_eq!(h.state().view(0).ambient, 0.3);
+    assert_eq!(h.state().view(1), a);
+    assert_eq!(h.state().params, a, "B stays selected and now holds A's settings");
+    h.get_by_label("copy A to B").click_accesskit();
+    h.run();
+    assert_eq!(h.state().view(1), h.state().view(0));
+    assert_eq!(h.state().view(1).ambient, 0.3);
+    // The camera is shared: orbiting with B selected moves A too.
+    h.state_mut().params.camera.yaw = 33.0;
+    assert_eq!(h.state().view(0).camera.yaw, 33.0);
+    h.get_by_label("single view").click_accesskit();
+    h.run();
+    assert_eq!(h.state().view_count(), 1);
+    assert_eq!(h.state().effective_layout(), None);
+}
+
+#[test]
+fn two_views_render_nothing_while_nothing_changes() {
+    let mut h = open("compare-phong-blinn");
+    settle(&mut h);
+    let settled = h.state().viewport_renders();
+    // Two views, each drawn once and once more with its specialised shader at most.
+    assert!((2..=4).contains(&settled), "{settled} renders to settle");
+    for _ in 0..3 {
+        h.step();
+        h.render().unwrap();
+    }
+    assert_eq!(h.state().viewport_renders(), settled, "idle frames re-rendered a view");
+    slider(&mut h, "Ambient", 0.3);
+    h.render().unwrap();
+    assert_eq!(h.state().viewport_renders(), settled + 1, "editing A re-rendered B too (or nothing)");
+}
