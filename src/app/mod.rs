@@ -198,6 +198,11 @@ impl ShadelabApp {
         self.report.lock().map(|r| r.renders).unwrap_or(0)
     }
 
+    /// The size each view slot was asked for in the last frame, as (slot, [w, h]).
+    pub fn viewport_sizes(&self) -> Vec<(usize, [u32; 2])> {
+        self.report.lock().map(|r| r.sizes.clone()).unwrap_or_default()
+    }
+
     /// The last viewport render's time in milliseconds.
     pub fn last_render_ms(&self) -> Option<f64> {
         self.report.lock().ok().and_then(|r| r.last_render_ms)

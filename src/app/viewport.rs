@@ -32,6 +32,9 @@ pub struct ViewportReport {
     pub compiling: bool,
     /// The last render used the specialised shader.
     pub specialised: bool,
+    /// The size each view was asked for in the last frame that drew the viewport, by slot
+    /// (compared views drop resolution together while dragging).
+    pub sizes: Vec<(usize, [u32; 2])>,
 }
 
 pub type SharedReport = Arc<Mutex<ViewportReport>>;
@@ -113,6 +116,8 @@ impl ViewportResources {
             }
         }
         self.report_state(timed, results);
+        let sizes = jobs.iter().map(|j| (j.slot, j.size)).collect();
+        self.report.lock().unwrap_or_else(std::sync::PoisonError::into_inner).sizes = sizes;
     }
 
     /// Records one view unless its target already holds it; `None` when nothing was drawn.

@@ -24,13 +24,15 @@ fn open(name: &str) -> H {
 
 /// Each part of the viewport against `render_image` of its view at its render size (a
 /// split's side: the same columns of the full-size render). Returns the worst difference.
-fn check_parts(h: &mut H, what: &str) -> u8 {
+fn check_parts(h: &mut H, what: &str, order: &[usize]) -> u8 {
     // Without the chips and the divider line drawn over them.
     h.state_mut().compare.labels = false;
     h.run();
     let window = h.render().expect("render");
     let [vx, vy, vw, vh] = h.state().viewport_px.expect("viewport");
     let parts = h.state().view_parts(vw, vh);
+    // Which view each part shows, left to right and top to bottom, as the layout says.
+    assert_eq!(parts.iter().map(|p| p.view).collect::<Vec<_>>(), order, "{what}: views in the wrong parts");
     let mut renderer = common::renderer(common::gpu());
     let mut worst = 0;
     for part in parts {
@@ -63,11 +65,11 @@ fn compare_phong_blinn_opens_with_each_part_equal_to_its_render() {
     assert_eq!(app.chip_texts(), ["A: Phong 8", "B: Blinn-Phong 32"]);
     let [_, _, w, _] = app.viewport_px.unwrap();
     assert_eq!(app.view_parts(w, 10).len(), 2);
-    assert!(check_parts(&mut h, "side-by-side") <= 1);
+    assert!(check_parts(&mut h, "side-by-side", &[0, 1]) <= 1);
     h.state_mut().compare.layout = WindowLayout::Split;
     h.state_mut().compare.divider = 0.37;
     h.run();
-    assert!(check_parts(&mut h, "split") <= 1);
+    assert!(check_parts(&mut h, "split", &[0, 1]) <= 1);
 }
 
 #[test]
@@ -75,7 +77,7 @@ fn the_two_by_two_grid_shows_each_view_at_its_size() {
     let mut h = open("compare-gamma-attenuation");
     assert_eq!(h.state().view_count(), 4);
     assert_eq!(h.state().effective_layout(), Some(WindowLayout::Grid));
-    assert!(check_parts(&mut h, "grid") <= 1);
+    assert!(check_parts(&mut h, "grid", &[0, 1, 2, 3]) <= 1);
 }
 
 #[test]
@@ -86,7 +88,7 @@ fn f_flips_a_and_b_in_place() {
     assert_eq!(h.state().effective_layout(), Some(WindowLayout::Flip));
     assert!(!h.state().compare.flipped);
     assert_eq!(h.state().view_parts(100, 80)[0].view, 0);
-    assert!(check_parts(&mut h, "flip-a") <= 1);
+    assert!(check_parts(&mut h, "flip-a", &[0]) <= 1);
     let [x, y, w, hh] = h.state().viewport_px.unwrap();
     let crop = |img: &image::RgbaImage| image::imageops::crop_imm(img, x, y, w, hh).to_image();
     let shown_a = crop(&h.render().unwrap());
@@ -94,7 +96,7 @@ fn f_flips_a_and_b_in_place() {
     h.run();
     assert!(h.state().compare.flipped);
     assert_eq!(h.state().view_parts(100, 80)[0].view, 1);
-    assert!(check_parts(&mut h, "flip-b") <= 1);
+    assert!(check_parts(&mut h, "flip-b", &[1]) <= 1);
     let shown_b = crop(&h.render().unwrap());
     assert_eq!(h.state().viewport_px, Some([x, y, w, hh]), "flipping moved the viewport");
     assert!(code_stats(&shown_a, &shown_b, None).unwrap().max_diff > 10, "F changed nothing on screen");
@@ -186,4 +188,36 @@ fn two_views_render_nothing_while_nothing_changes() {
     slider(&mut h, "Ambient", 0.3);
     h.render().unwrap();
     assert_eq!(h.state().viewport_renders(), settled + 1, "editing A re-rendered B too (or nothing)");
+}
+
+/// While dragging, every view is asked for at the same reduced resolution, and all return to
+/// full size on release. The drag starts at ¼ resolution (as after slow frames on llvmpipe)
+/// so the check does not depend on how fast this machine renders.
+#[test]
+fn every_view_drops_resolution_together_while_dragging() {
+    let mut h = open("compare-gamma-attenuation");
+    h.render().unwrap();
+    let [x, y, w, hh] = h.state().viewport_px.unwrap();
+    let full: Vec<(usize, [u32; 2])> = h.state().view_parts(w, hh).iter().map(|p| (p.view, p.render)).collect();
+    assert_eq!(h.state().viewport_sizes(), full);
+    let c = egui::pos2((x + w / 2) as f32, (y + hh / 2) as f32);
+    h.hover_at(c);
+    h.drag_at(c);
+    h.run();
+    h.state_mut().scale = 4;
+    for step in 1..4 {
+        h.hover_at(c + egui::vec2(10.0 * step as f32, 0.0));
+        h.step();
+        h.render().unwrap();
+        let scale = h.state().scale;
+        let want: Vec<_> = full.iter().map(|(v, [fw, fh])| (*v, [fw.div_ceil(scale), fh.div_ceil(scale)])).collect();
+        println!("drag step {step}: scale {scale}, sizes {:?}", h.state().viewport_sizes());
+        assert!(scale > 1, "the drag is over");
+        assert_eq!(h.state().viewport_sizes(), want, "the views are not at one resolution");
+    }
+    h.drop_at(c + egui::vec2(40.0, 0.0));
+    h.run();
+    h.render().unwrap();
+    assert_eq!(h.state().scale, 1);
+    assert_eq!(h.state().viewport_sizes(), full, "a view stayed at the preview resolution");
 }
