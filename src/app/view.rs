@@ -120,7 +120,7 @@ impl ShadelabApp {
             painter.galley(egui::pos2(rect.left() + 20.0, y), galley, egui::Color32::WHITE);
             y += 42.0;
         }
-        let hint = "B Phong/Blinn · Space gamma · L 1/d or 1/d² · F1 keys · Ctrl+S export · F11 exit";
+        let hint = "B Phong/Blinn · Space gamma · L 1/d or 1/d² · F flip · F1 keys · Ctrl+S export · F11 exit";
         let galley = painter.layout_no_wrap(hint.into(), egui::FontId::proportional(22.0), egui::Color32::WHITE);
         let pos = egui::pos2(rect.left() + 20.0, rect.bottom() - galley.size().y - 20.0);
         painter.rect_filled(egui::Rect::from_min_size(pos, galley.size()).expand(6.0), 4.0, shadow);

@@ -221,3 +221,33 @@ fn every_view_drops_resolution_together_while_dragging() {
     assert_eq!(h.state().scale, 1);
     assert_eq!(h.state().viewport_sizes(), full, "a view stayed at the preview resolution");
 }
+
+/// Dragging at the split's divider moves it and leaves the camera; dragging elsewhere orbits.
+#[test]
+fn the_split_divider_follows_the_pointer() {
+    let mut h = open("compare-phong-blinn");
+    h.state_mut().compare.layout = WindowLayout::Split;
+    h.run();
+    let [x, y, w, hh] = h.state().viewport_px.unwrap();
+    let drag = |h: &mut H, from: egui::Pos2, by: f32| {
+        h.hover_at(from);
+        h.drag_at(from);
+        h.run();
+        h.hover_at(from + egui::vec2(by, 0.0));
+        h.run();
+        h.drop_at(from + egui::vec2(by, 0.0));
+        h.run();
+    };
+    let camera = h.state().params.camera.clone();
+    let on_divider = egui::pos2(x as f32 + w as f32 * 0.5 + 2.0, (y + hh / 2) as f32);
+    drag(&mut h, on_divider, -0.25 * w as f32);
+    let divider = h.state().compare.divider;
+    println!("divider after dragging it a quarter of the width left: {divider}");
+    assert!((divider - 0.25).abs() < 0.02, "{divider}");
+    assert_eq!(h.state().params.camera, camera, "dragging the divider orbited the camera");
+    let [_, _, vw, vh] = h.state().viewport_px.unwrap();
+    assert_eq!(h.state().view_parts(vw, vh)[1].area[0], (divider * f64::from(vw)).round() as u32);
+    drag(&mut h, egui::pos2(x as f32 + w as f32 * 0.7, (y + hh / 2) as f32), 40.0);
+    assert_eq!(h.state().compare.divider, divider, "an orbit moved the divider");
+    assert_ne!(h.state().params.camera, camera, "a drag away from the divider did not orbit");
+}
