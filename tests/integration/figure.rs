@@ -253,8 +253,9 @@ fn cli_refuses_bad_figures_before_any_work() {
     }
     let run = shadelab(&["render", "--preset", "rim", "--compare", "nope", "--out", o]);
     assert!(String::from_utf8_lossy(&run.stderr).contains("presets: default, phong-cutoff"));
-    // The window refuses a compare preset (issue 9's compare views will open it) before it opens.
-    let run = shadelab(&["--preset", "compare-rim"]);
+    // The window opens compare presets (tests/integration/compare_app.rs); an unknown name is
+    // refused before it opens, listing the compare presets too.
+    let run = shadelab(&["--preset", "compare-nope"]);
     assert_eq!(run.status.code(), Some(1));
-    assert!(String::from_utf8_lossy(&run.stderr).contains("`shadelab render --preset compare-rim`"));
+    assert!(String::from_utf8_lossy(&run.stderr).contains("compare-phong-blinn"));
 }
