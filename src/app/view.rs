@@ -136,6 +136,11 @@ impl ShadelabApp {
         let parts = self.view_parts(px[2], px[3]);
         let scale = self.scale;
         let difference = self.effective_layout() == Some(compare::WindowLayout::Difference);
+        if self.effective_layout() == Some(compare::WindowLayout::Grid) && parts.len() == 3 {
+            // The grid's empty fourth cell: the background code, as in the CLI's figure.
+            let gray = egui::Color32::from_gray(crate::scene::BACKGROUND_CODE);
+            ui.painter().rect_filled(rect, 0.0, gray);
+        }
         // |A − B| needs both views rendered at the viewport's size.
         let wanted: Vec<(usize, [u32; 2])> = if difference {
             vec![(0, parts[0].render), (1, parts[0].render)]

@@ -78,6 +78,16 @@ fn the_two_by_two_grid_shows_each_view_at_its_size() {
     assert_eq!(h.state().view_count(), 4);
     assert_eq!(h.state().effective_layout(), Some(WindowLayout::Grid));
     assert!(check_parts(&mut h, "grid", &[0, 1, 2, 3]) <= 1);
+    // Three views in the grid: the fourth cell is the background, as in the CLI's figure.
+    let mut h = open("compare-cel");
+    h.state_mut().compare.layout = WindowLayout::Grid;
+    h.run();
+    assert!(check_parts(&mut h, "grid-3", &[0, 1, 2]) <= 1);
+    let window = h.render().unwrap();
+    let [x, y, w, hh] = h.state().viewport_px.unwrap();
+    let empty = image::imageops::crop_imm(&window, x + w / 2 + 1, y + hh / 2 + 1, w / 2 - 2, hh / 2 - 2).to_image();
+    let code = shadelab::scene::BACKGROUND_CODE;
+    assert!(empty.pixels().all(|p| p.0[..3] == [code; 3]), "the empty cell is not the background");
 }
 
 #[test]
