@@ -98,8 +98,8 @@ impl ViewportResources {
     }
 
     /// Records every job whose view changed into egui's `encoder` (one encoder, no waits),
-    /// and collects the time of earlier renders without waiting. Only the first rendered
-    /// view of a frame is timed (the timer holds one pass per frame).
+    /// and collects the time of earlier renders without waiting. The timer's pair spans the
+    /// frame's views: the first pass writes the beginning, the last the end.
     pub(super) fn update_all(
         &mut self,
         device: &wgpu::Device,
@@ -109,64 +109,70 @@ impl ViewportResources {
     ) {
         // Every encoder recorded in an earlier frame has been submitted by egui.
         let timed = self.timer.begin_frame(device, queue);
-        let mut results = Vec::new();
-        for job in jobs.iter().filter(|j| j.slot < MAX_VIEWS) {
-            if let Some(result) = self.update(device, encoder, job, results.is_empty()) {
-                results.push(result);
+        let todo: Vec<&Job> = jobs.iter().filter(|j| j.slot < MAX_VIEWS && self.needs_render(j)).collect();
+        for job in &todo {
+            self.ensure_target(device, job);
+        }
+        let mut results = Vec::with_capacity(todo.len());
+        let writes = match &mut self.timer {
+            FrameTimer::Gpu(t) if !todo.is_empty() => t.writes(),
+            _ => None,
+        };
+        let timestamps = |k: usize| {
+            // A pass in the middle writes neither (wgpu refuses a pair of `None`s).
+            let (first, last) = (k == 0, k + 1 == todo.len());
+            writes.as_ref().filter(|_| first || last).map(|w| wgpu::RenderPassTimestampWrites {
+                query_set: w.query_set,
+                beginning_of_pass_write_index: w.beginning_of_pass_write_index.filter(|_| first),
+                end_of_pass_write_index: w.end_of_pass_write_index.filter(|_| last),
+            })
+        };
+        for (k, job) in todo.iter().enumerate() {
+            let state = &mut self.views[job.slot];
+            let Some(target) = state.target.as_ref() else { continue };
+            let view = View { timestamps: timestamps(k), ..View::new(&job.params, target) };
+            let result = self.renderer.encode_view(encoder, &view, &mut state.slot).map(|_| ());
+            state.last_specialised = self.renderer.last_specialised;
+            if result.is_ok() {
+                state.last = Some((job.params.clone(), job.size));
             }
+            results.push(result);
+        }
+        let all_ok = results.len() == todo.len() && results.iter().all(Result::is_ok);
+        match &mut self.timer {
+            // A failed encode may have left a timestamp unwritten: nothing to resolve.
+            FrameTimer::Gpu(t) if !all_ok => t.cancel(),
+            FrameTimer::Gpu(t) => t.record(encoder),
+            FrameTimer::WorkDone(t) if !todo.is_empty() => t.record(),
+            FrameTimer::WorkDone(_) => {}
         }
         self.report_state(timed, results);
         let sizes = jobs.iter().map(|j| (j.slot, j.size)).collect();
         self.report.lock().unwrap_or_else(std::sync::PoisonError::into_inner).sizes = sizes;
     }
 
-    /// Records one view unless its target already holds it; `None` when nothing was drawn.
-    fn update(
-        &mut self,
-        device: &wgpu::Device,
-        encoder: &mut wgpu::CommandEncoder,
-        job: &Job,
-        timed: bool,
-    ) -> Option<Result<(), crate::RenderError>> {
+    /// Whether a job's target does not hold it yet (or its specialised shader just arrived:
+    /// the same image is drawn again with it).
+    fn needs_render(&mut self, job: &Job) -> bool {
         let (params, size) = (&job.params, job.size);
-        let format = color_format(params.output.target);
-        let samples = params.quality.msaa;
         let state = &self.views[job.slot];
         let unchanged = state.last.as_ref().is_some_and(|(p, s)| p == params && *s == size);
-        // Once its specialised shader is ready, the same image is drawn again with it.
-        let upgrade = !state.last_specialised && self.renderer.specialised_ready(params, format, samples);
-        if unchanged && state.target.is_some() && !upgrade {
-            return None;
-        }
-        if state
+        let format = color_format(params.output.target);
+        let upgrade = !state.last_specialised && self.renderer.specialised_ready(params, format, params.quality.msaa);
+        !unchanged || state.target.is_none() || upgrade
+    }
+
+    /// A target of the job's size, format and samples (a new one only when they change).
+    fn ensure_target(&mut self, device: &wgpu::Device, job: &Job) {
+        let (format, samples, size) = (color_format(job.params.output.target), job.params.quality.msaa, job.size);
+        let fits = self.views[job.slot]
             .target
             .as_ref()
-            .is_none_or(|t| [t.width, t.height] != size || t.format != format || t.samples != samples)
-        {
+            .is_some_and(|t| [t.width, t.height] == size && t.format == format && t.samples == samples);
+        if !fits {
             let target = RenderTarget::with_samples(device, size[0], size[1], format, samples);
             self.set_target(device, job.slot, target);
         }
-        let state = &mut self.views[job.slot];
-        let target = state.target.as_ref()?;
-        let timestamps = match &mut self.timer {
-            FrameTimer::Gpu(t) if timed => t.writes(),
-            _ => None,
-        };
-        let has_timestamps = timestamps.is_some();
-        let view = View { timestamps, ..View::new(params, target) };
-        let result = self.renderer.encode_view(encoder, &view, &mut state.slot).map(|_| ());
-        match &mut self.timer {
-            // A failed encode wrote no timestamps: nothing to resolve.
-            FrameTimer::Gpu(t) if has_timestamps && result.is_err() => t.cancel(),
-            FrameTimer::Gpu(t) if has_timestamps => t.record(encoder),
-            FrameTimer::WorkDone(t) if timed => t.record(),
-            _ => {}
-        }
-        state.last_specialised = self.renderer.last_specialised;
-        if result.is_ok() {
-            state.last = Some((params.clone(), size));
-        }
-        Some(result)
     }
 
     /// The composite's bind groups follow the targets: made only when a target changes.

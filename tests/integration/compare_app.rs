@@ -261,3 +261,28 @@ fn the_split_divider_follows_the_pointer() {
     assert_eq!(h.state().compare.divider, divider, "an orbit moved the divider");
     assert_ne!(h.state().params.camera, camera, "a drag away from the divider did not orbit");
 }
+
+/// Turning the shared camera re-renders all four views in one frame (one encoder), and their
+/// GPU time (first pass's beginning to last pass's end) still comes back without a wait.
+#[test]
+fn the_camera_renders_every_view_once_and_their_time_comes_back() {
+    let mut h = open("compare-gamma-attenuation");
+    settle(&mut h);
+    let renders = h.state().viewport_renders();
+    let before = h.state().last_render_ms();
+    h.state_mut().params.camera.yaw = 20.0;
+    h.step();
+    h.render().unwrap();
+    assert_eq!(h.state().viewport_renders(), renders + 4, "the camera is not shared by the four views");
+    let mut frames = 0;
+    while h.state().last_render_ms() == before && frames < 100 {
+        h.step();
+        h.render().unwrap();
+        frames += 1;
+        std::thread::sleep(std::time::Duration::from_millis(5));
+    }
+    let ms = h.state().last_render_ms();
+    println!("four views: render time {ms:?} ms came back {frames} frames later (was {before:?})");
+    assert!(ms.is_some_and(|ms| ms > 0.0 && ms < 10_000.0) && ms != before, "the time never came back: {ms:?}");
+    assert_eq!(h.state().viewport_renders(), renders + 4, "collecting the time rendered again");
+}
