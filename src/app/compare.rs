@@ -263,6 +263,42 @@ impl ShadelabApp {
     }
 }
 
+/// The control sections and the fields each one edits, for marking what differs.
+/// Whether two views differ in what a section edits.
+type Differs = fn(&Params, &Params) -> bool;
+
+const SECTIONS: [(&str, Differs); 8] = [
+    ("Specular", |a, b| a.specular != b.specular || a.ambient != b.ambient || a.diffuse != b.diffuse),
+    ("Rim", |a, b| a.rim != b.rim),
+    ("Cel", |a, b| a.cel != b.cel),
+    ("Gamma", |a, b| a.output != b.output),
+    ("Texture", |a, b| a.texture != b.texture),
+    ("Attenuation", |a, b| a.attenuation != b.attenuation),
+    ("Lights", |a, b| a.lights != b.lights),
+    ("Scene", |a, b| a.scene != b.scene || a.quality != b.quality || a.base_color != b.base_color),
+];
+
+impl ShadelabApp {
+    /// "Specular differs in B" when a section's values differ between the selected view and
+    /// another one (`None` with one view or where all agree).
+    pub fn section_difference(&self, section: &str) -> Option<String> {
+        let (_, differs) = SECTIONS.iter().find(|(name, _)| *name == section)?;
+        let letters: Vec<String> = (0..self.view_count())
+            .filter(|&i| i != self.compare.selected && differs(&self.params, &self.compare.views[i]))
+            .map(|i| LETTERS[i].to_string())
+            .collect();
+        (!letters.is_empty()).then(|| format!("{section} differs in {}", letters.join(", ")))
+    }
+}
+
+/// Marks a section whose values differ from another view's (nothing with one view).
+pub(super) fn mark_ui(app: &ShadelabApp, ui: &mut egui::Ui, section: &str) {
+    if let Some(text) = app.section_difference(section) {
+        ui.colored_label(CHIP_COLORS[app.compare.selected], text)
+            .on_hover_text("The controls below edit the selected view; another view has other values here");
+    }
+}
+
 /// The view selector A/B/C/D (the top bar while comparing, and the Compare section).
 pub(super) fn selector_ui(app: &mut ShadelabApp, ui: &mut egui::Ui) {
     let texts = app.chip_texts();

@@ -131,13 +131,23 @@ fn color_edit(ui: &mut Ui, label: &str, c: &mut [f64; 3], tip: &str) {
 
 /// All panels, in the lecture's order.
 pub fn controls_ui(app: &mut ShadelabApp, ui: &mut Ui) {
+    // While comparing, a section whose values differ from another view's is marked.
+    let mark = super::compare::mark_ui;
+    mark(app, ui, "Specular");
     specular_ui(&mut app.params, ui);
+    mark(app, ui, "Rim");
     rim_ui(&mut app.params, ui);
+    mark(app, ui, "Cel");
     cel_ui(&mut app.params, ui);
+    mark(app, ui, "Gamma");
     gamma_ui(&mut app.params, ui);
+    mark(app, ui, "Texture");
     texture_ui(app, ui);
+    mark(app, ui, "Attenuation");
     attenuation_ui(&mut app.params, ui);
+    mark(app, ui, "Lights");
     lights_ui(&mut app.params, ui);
+    mark(app, ui, "Scene");
     scene_ui(app, ui);
     presets_ui(app, ui);
     super::compare::compare_ui(app, ui);

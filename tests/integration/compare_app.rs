@@ -308,3 +308,26 @@ fn the_camera_renders_every_view_once_and_their_time_comes_back() {
     let after = h.state().viewport_renders();
     assert!((renders + 4..=renders + 8).contains(&after), "collecting the time rendered again: {after} vs {renders}");
 }
+
+/// While comparing, the sections whose values differ from another view are marked, and only
+/// those; with one view nothing is.
+#[test]
+fn sections_that_differ_between_the_views_are_marked() {
+    let mut h = open("compare-phong-blinn");
+    let marked = |h: &H| {
+        ["Specular", "Rim", "Cel", "Gamma", "Texture", "Attenuation", "Lights", "Scene"]
+            .into_iter()
+            .filter(|s| h.query_by_label(&format!("{s} differs in B")).is_some())
+            .collect::<Vec<_>>()
+    };
+    assert_eq!(marked(&h), ["Specular"]);
+    slider(&mut h, "Rim power", 3.5);
+    assert_eq!(marked(&h), ["Specular", "Rim"]);
+    assert_eq!(h.state().section_difference("Rim").as_deref(), Some("Rim differs in B"));
+    h.get_by_label("copy A to B").click_accesskit();
+    h.run();
+    assert!(marked(&h).is_empty(), "{:?}", marked(&h));
+    h.state_mut().single_view();
+    h.run();
+    assert_eq!(h.state().section_difference("Specular"), None);
+}
