@@ -98,8 +98,9 @@ impl ShadelabApp {
         let prepare = self.report.lock().map(|r| r.prepare.clone()).unwrap_or_default();
         let pp = |q| prepare.percentile(q).unwrap_or(0.0);
         let rest = format!(
-            "renders {}\nframes {}\nrender_ms {ms:.2}\nscale {}\ncompiling {compiling}\nframe_ms_p50 {:.2}\nframe_ms_p95 {:.2}\n\
+            "views {}\nrenders {}\nframes {}\nrender_ms {ms:.2}\nscale {}\ncompiling {compiling}\nframe_ms_p50 {:.2}\nframe_ms_p95 {:.2}\n\
              prepare_ms_p50 {:.2}\nprepare_ms_p95 {:.2}\n",
+            self.view_count(),
             self.viewport_renders(),
             self.frames,
             self.scale,
