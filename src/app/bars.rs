@@ -42,7 +42,7 @@ impl ShadelabApp {
             ui.separator();
             let current = self.preset.clone().unwrap_or_else(|| "(custom)".into());
             egui::ComboBox::from_label("Preset").selected_text(current).show_ui(ui, |ui| {
-                for name in presets::names() {
+                for name in presets::all_names() {
                     if ui
                         .selectable_label(self.preset.as_deref() == Some(name), name)
                         .on_hover_text(presets::description(name))
@@ -52,6 +52,11 @@ impl ShadelabApp {
                     }
                 }
             });
+            if self.view_count() > 1 {
+                ui.separator();
+                ui.label("View");
+                compare::selector_ui(self, ui);
+            }
             if ui.button("Reset to preset").on_hover_text("Back to the chosen preset's settings").clicked() {
                 let name = self.preset.clone().unwrap_or_else(|| "default".into());
                 self.apply_preset(&name);
@@ -93,8 +98,9 @@ impl ShadelabApp {
         let prepare = self.report.lock().map(|r| r.prepare.clone()).unwrap_or_default();
         let pp = |q| prepare.percentile(q).unwrap_or(0.0);
         let rest = format!(
-            "renders {}\nframes {}\nrender_ms {ms:.2}\nscale {}\ncompiling {compiling}\nframe_ms_p50 {:.2}\nframe_ms_p95 {:.2}\n\
+            "views {}\nrenders {}\nframes {}\nrender_ms {ms:.2}\nscale {}\ncompiling {compiling}\nframe_ms_p50 {:.2}\nframe_ms_p95 {:.2}\n\
              prepare_ms_p50 {:.2}\nprepare_ms_p95 {:.2}\n",
+            self.view_count(),
             self.viewport_renders(),
             self.frames,
             self.scale,
