@@ -1,7 +1,8 @@
 //! Copies of GPU textures and buffers back to the CPU: blocking for the CLI, export and
 //! tests, or started after a submit and collected frames later (the window never waits).
 
-use std::sync::{Arc, Mutex, PoisonError};
+use std::sync::{Arc, Condvar, Mutex, PoisonError};
+use std::time::Duration;
 
 use image::RgbaImage;
 
@@ -13,13 +14,18 @@ type MapResult = Result<(), wgpu::BufferAsyncError>;
 /// its bytes are taken once wgpu's callback has run (during some later `poll`).
 pub(crate) struct MapRead {
     buffer: wgpu::Buffer,
-    done: Arc<Mutex<Option<MapResult>>>,
+    /// The map callback's result, and a signal for a thread waiting on it.
+    done: Arc<(Mutex<Option<MapResult>>, Condvar)>,
     mapping: bool,
 }
 
+/// How long [`MapRead::wait`] waits for a map callback after the GPU is done: on a device
+/// shared between threads the callback can run in another thread's `poll`, just after ours.
+const CALLBACK_GRACE: Duration = Duration::from_secs(30);
+
 impl MapRead {
     pub(crate) fn new(buffer: wgpu::Buffer) -> Self {
-        Self { buffer, done: Arc::new(Mutex::new(None)), mapping: false }
+        Self { buffer, done: Arc::new((Mutex::new(None), Condvar::new())), mapping: false }
     }
 
     /// Starts mapping; the submit that writes the buffer must have happened.
@@ -30,13 +36,14 @@ impl MapRead {
         self.mapping = true;
         let done = Arc::clone(&self.done);
         self.buffer.map_async(wgpu::MapMode::Read, .., move |r| {
-            *done.lock().unwrap_or_else(PoisonError::into_inner) = Some(r);
+            *done.0.lock().unwrap_or_else(PoisonError::into_inner) = Some(r);
+            done.1.notify_all();
         });
     }
 
     /// The bytes once the mapping is done, `None` before; never waits.
     pub(crate) fn try_take(&mut self) -> Option<Result<Vec<u8>, RenderError>> {
-        let result = self.done.lock().unwrap_or_else(PoisonError::into_inner).take()?;
+        let result = self.done.0.lock().unwrap_or_else(PoisonError::into_inner).take()?;
         self.mapping = false;
         Some(result.map_err(RenderError::from).and_then(|()| {
             let bytes = self.buffer.get_mapped_range(..)?.to_vec();
@@ -52,7 +59,13 @@ impl MapRead {
             return r;
         }
         device.poll(wgpu::PollType::wait_indefinitely())?;
-        // A finished wait has run every map callback; none means wgpu dropped it.
+        // The GPU is done; the callback runs in our poll or, on a shared device, in another
+        // thread's: wait for it (a callback that never comes means wgpu dropped it).
+        let (lock, signal) = &*self.done;
+        let guard = lock.lock().unwrap_or_else(PoisonError::into_inner);
+        let (guard, _) =
+            signal.wait_timeout_while(guard, CALLBACK_GRACE, |r| r.is_none()).unwrap_or_else(PoisonError::into_inner);
+        drop(guard);
         self.try_take().unwrap_or(Err(RenderError::ReadbackLost))
     }
 }

@@ -1,5 +1,6 @@
 //! Every `shaders/*.wgsl` parses and validates with naga (no GPU needed). Files other than
-//! `lecture.wgsl` are validated as the renderer composes them: after `lecture.wgsl`.
+//! `lecture.wgsl` are validated as the renderer composes them: after `lecture.wgsl` (and
+//! `difference.wgsl` after `composite.wgsl` too, as the window's difference view composes it).
 #![allow(clippy::unwrap_used, clippy::expect_used)] // Tests: a panic is the failure report.
 
 use std::path::Path;
@@ -24,7 +25,14 @@ fn every_shader_parses_and_validates() {
         if path.extension().is_some_and(|e| e == "wgsl") {
             let name = path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
             let text = std::fs::read_to_string(&path).expect("read");
-            let source = if name == "lecture.wgsl" { text } else { format!("{lecture}\n{text}") };
+            let source = match name.as_str() {
+                "lecture.wgsl" => text,
+                "difference.wgsl" => {
+                    let composite = std::fs::read_to_string(dir.join("composite.wgsl")).expect("composite.wgsl");
+                    format!("{lecture}\n{composite}\n{text}")
+                }
+                _ => format!("{lecture}\n{text}"),
+            };
             validate(&name, &source);
             count += 1;
         }
