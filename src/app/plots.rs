@@ -167,6 +167,11 @@ pub fn plots_ui(p: &Params, ui: &mut Ui, height: f32) -> f32 {
     attenuation_plot(p, ui, &mut next).bottom()
 }
 
+/// Line width of a curve: thick for the one the scene uses.
+fn emphasis(on: bool) -> f32 {
+    if on { 3.0 } else { 1.5 }
+}
+
 type Height<'a> = dyn FnMut(&mut Ui) -> f32 + 'a;
 
 fn lobe_plot(p: &Params, ui: &mut Ui, height: &mut Height<'_>) {
@@ -218,7 +223,6 @@ fn rim_cel_plot(p: &Params, ui: &mut Ui, height: &mut Height<'_>) {
             ("rim at n·v = 0.5".into(), Key("•", colour::MARK)),
         ],
     );
-    let width = |on: bool| if on { 3.0 } else { 1.5 };
     let h = height(ui);
     plot(
         ui,
@@ -226,8 +230,12 @@ fn rim_cel_plot(p: &Params, ui: &mut Ui, height: &mut Height<'_>) {
         ("n·v", "factor"),
         |x, y| format!("n·v = {x:.3}: {y:.3}"),
         |pu| {
-            pu.line(Line::new(rim_name, PlotPoints::from(rim_curve(p))).color(colour::RIM).width(width(p.rim.enabled)));
-            pu.line(Line::new(cel_name, PlotPoints::from(cel_curve(p))).color(colour::CEL).width(width(p.cel.enabled)));
+            pu.line(
+                Line::new(rim_name, PlotPoints::from(rim_curve(p))).color(colour::RIM).width(emphasis(p.rim.enabled)),
+            );
+            pu.line(
+                Line::new(cel_name, PlotPoints::from(cel_curve(p))).color(colour::CEL).width(emphasis(p.cel.enabled)),
+            );
             let r = shading::safe_pow(0.5, p.rim.power);
             pu.points(Points::new("rim at n·v = 0.5", vec![[0.5, r]]).radius(4.0).color(colour::MARK));
         },
@@ -249,7 +257,6 @@ fn transfer_plot(p: &Params, ui: &mut Ui, height: &mut Height<'_>) {
             (format!("0.5 -> {e:.3}"), Key("•", colour::MARK)),
         ],
     );
-    let width = |on: bool| if on { 3.0 } else { 1.5 };
     let h = height(ui);
     plot(
         ui,
@@ -262,12 +269,12 @@ fn transfer_plot(p: &Params, ui: &mut Ui, height: &mut Height<'_>) {
             pu.line(
                 Line::new(pow, PlotPoints::from(curve(|x| shading::gamma_encode(x, g))))
                     .color(colour::PHONG)
-                    .width(width(p.output.encode == Encode::Pow)),
+                    .width(emphasis(p.output.encode == Encode::Pow)),
             );
             pu.line(
                 Line::new("exact sRGB", PlotPoints::from(curve(shading::linear_to_srgb)))
                     .color(colour::SRGB)
-                    .width(width(p.output.encode == Encode::Srgb)),
+                    .width(emphasis(p.output.encode == Encode::Srgb)),
             );
             pu.points(Points::new(format!("0.5 -> {e:.3}"), vec![[0.5, e]]).radius(4.0).color(colour::MARK));
         },

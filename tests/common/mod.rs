@@ -11,18 +11,8 @@ use shadelab::gpu::{GpuContext, Renderer};
 /// with wgpu's own explanation.
 pub fn gpu() -> &'static GpuContext {
     static GPU: OnceLock<Result<GpuContext, String>> = OnceLock::new();
-    let open = || {
-        GpuContext::headless().map_err(|e| {
-            // The whole chain: "could not open the GPU device: <wgpu's reason>".
-            let mut text = e.to_string();
-            let mut source = std::error::Error::source(&e);
-            while let Some(s) = source {
-                text += &format!(": {s}");
-                source = s.source();
-            }
-            text
-        })
-    };
+    // The whole chain: "could not open the GPU device: <wgpu's reason>".
+    let open = || GpuContext::headless().map_err(|e| shadelab::error::chain(&e));
     match GPU.get_or_init(open) {
         Ok(ctx) => ctx,
         Err(e) => panic!("{e}"),

@@ -199,6 +199,19 @@ fn nothing_is_rendered_while_nothing_changes() {
     assert_eq!(h.state().viewport_renders(), settled + 1);
 }
 
+/// Paints frames (at most 100) until the status line's render time differs from `before`:
+/// the new time and how many frames it took to come back.
+pub(crate) fn render_time_after(h: &mut Harness<'static, ShadelabApp>, before: Option<f64>) -> (Option<f64>, u32) {
+    let mut frames = 0;
+    while h.state().last_render_ms() == before && frames < 100 {
+        h.step();
+        h.render().unwrap();
+        frames += 1;
+        std::thread::sleep(std::time::Duration::from_millis(5));
+    }
+    (h.state().last_render_ms(), frames)
+}
+
 /// Renders until no specialised shader is compiling any more.
 pub(crate) fn settle(h: &mut Harness<'static, ShadelabApp>) {
     for _ in 0..200 {
@@ -348,14 +361,7 @@ fn the_render_time_comes_back_frames_later_and_is_never_waited_for() {
     h.render().unwrap();
     assert_eq!(h.state().viewport_renders(), renders + 1, "the slider re-rendered the viewport");
     let before = h.state().last_render_ms();
-    let mut frames = 0;
-    while h.state().last_render_ms() == before && frames < 100 {
-        h.step();
-        h.render().unwrap();
-        frames += 1;
-        std::thread::sleep(std::time::Duration::from_millis(5));
-    }
-    let ms = h.state().last_render_ms();
+    let (ms, frames) = render_time_after(&mut h, before);
     println!("render time {ms:?} ms came back {frames} frames after the render (was {before:?})");
     assert!(frames >= 1, "the time was known in the frame that rendered: the frame waited for the GPU");
     assert!(ms.is_some_and(|ms| ms > 0.0 && ms < 10_000.0), "the time never came back: {ms:?}");

@@ -2,7 +2,7 @@
 //! each part shows exactly the pixels `shadelab render` writes for its view at its size.
 #![allow(clippy::unwrap_used, clippy::expect_used)] // Tests: a panic is the failure report.
 
-use crate::app::{harness, settle, slider};
+use crate::app::{harness, render_time_after, settle, slider};
 use crate::common;
 
 use egui_kittest::Harness;
@@ -292,14 +292,7 @@ fn the_camera_renders_every_view_once_and_their_time_comes_back() {
     h.step();
     h.render().unwrap();
     assert_eq!(h.state().viewport_renders(), renders + 4, "the camera is not shared by the four views");
-    let mut frames = 0;
-    while h.state().last_render_ms() == before && frames < 100 {
-        h.step();
-        h.render().unwrap();
-        frames += 1;
-        std::thread::sleep(std::time::Duration::from_millis(5));
-    }
-    let ms = h.state().last_render_ms();
+    let (ms, frames) = render_time_after(&mut h, before);
     println!("four views: render time {ms:?} ms came back {frames} frames later (was {before:?})");
     assert!(ms.is_some_and(|ms| ms > 0.0 && ms < 10_000.0) && ms != before, "the time never came back: {ms:?}");
     // Under load a view's specialised shader sometimes arrives only after this change (it
