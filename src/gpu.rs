@@ -15,6 +15,7 @@ use crate::mesh::Vertex;
 use crate::scene::{Lighting, Params, Quality, TextureFormat};
 
 mod context;
+mod probe;
 mod readback;
 mod renderer;
 mod specialise;
@@ -23,6 +24,7 @@ mod timing;
 mod uniforms;
 mod view;
 pub use context::{GpuContext, backend_names, describe_adapter, device_descriptor};
+pub use probe::{GpuProbe, ProbeLight};
 pub use readback::{ProbeReadback, map_read};
 pub use renderer::Renderer;
 pub use specialise::{DebugOutput, Features, PipelineMode};
