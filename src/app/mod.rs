@@ -10,6 +10,7 @@ mod keys;
 mod overlay;
 mod pace;
 pub mod plots;
+pub mod probing;
 pub mod settings;
 mod view;
 pub mod viewport;
@@ -68,6 +69,8 @@ pub struct ShadelabApp {
     pub viewport_px: Option<[u32; 4]>,
     /// Whether the last frame's plots ended inside their panel (no scrolling needed).
     pub plots_fit: bool,
+    /// The pixel inspector's probes and the GPU's answers.
+    pub probing: probing::Probing,
     /// Frames asked for since the last render to collect its time (at most `TIMING_FRAMES`).
     timing_frames: u32,
     timing_renders: u64,
@@ -178,6 +181,7 @@ impl ShadelabApp {
             scale: 1,
             viewport_px: None,
             plots_fit: false,
+            probing: probing::Probing::default(),
             timing_frames: 0,
             timing_renders: 0,
             file_field: String::new(),

@@ -20,6 +20,7 @@ impl ShadelabApp {
         let on_divider = self.divider_input(ui, rect, &response);
         if !on_divider {
             self.camera_input(ui, &response);
+            self.probe_input(ui, &response, rect);
         }
         if px[2] == 0 || px[3] == 0 {
             // Minimised or squeezed to nothing: nothing to render.
@@ -195,5 +196,6 @@ impl ShadelabApp {
         if self.view_count() > 1 {
             self.overlay_ui(ui, rect, &parts, ppp);
         }
+        self.probe_markers_ui(ui, rect, &parts, ppp);
     }
 }
