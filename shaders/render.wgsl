@@ -38,6 +38,10 @@ override FAST_POW: bool = false;          // specular pow by the Spherical Gauss
 // guard (sum of n.l, sum of the specular cosine, n.v, sum of attenuation), where a NaN that
 // max(x, 0) or safe_pow would turn into 0 is still seen.
 override DEBUG_OUTPUT: u32 = 0u;
+// The pixel inspector's variant (`fs_probe`, `gpu::GpuProbe`): the same specialisation plus
+// PROBE, which keeps the terms apart; TARGET_SRGB says the target encodes (for `code`).
+override PROBE: bool = false;
+override TARGET_SRGB: bool = false;
 
 override USE_PHONG: bool = SPECULAR_MODEL == SPECULAR_PHONG || SPECULAR_MODEL == GENERAL;
 override USE_BLINN: bool = SPECULAR_MODEL == SPECULAR_BLINN_PHONG || SPECULAR_MODEL == GENERAL;
@@ -91,6 +95,30 @@ struct Globals {
     lights: array<Light, MAX_LIGHTS>,
 }
 
+// One probe's fixed slots in the storage buffer (`src/gpu/probe_layout.rs` is the Rust side,
+// checked against these by `tests/integration/shaders.rs`). Slot HEADER: hit, front facing,
+// n.v, lights written; slots with a term's colour carry 1 in w where the scene has the term.
+const PROBE_HEADER: u32 = 0u;
+const PROBE_POSITION: u32 = 1u;
+const PROBE_NORMAL_INTERPOLATED: u32 = 2u;
+const PROBE_NORMAL: u32 = 3u;
+const PROBE_VIEW: u32 = 4u;
+const PROBE_UV: u32 = 5u;           // uv, textured (z), cel (w)
+const PROBE_TEXEL_RAW: u32 = 6u;
+const PROBE_TEXEL_DECODED: u32 = 7u;
+const PROBE_AMBIENT: u32 = 8u;
+const PROBE_DIFFUSE: u32 = 9u;
+const PROBE_SPECULAR: u32 = 10u;
+const PROBE_RIM: u32 = 11u;
+const PROBE_CEL: u32 = 12u;         // colour, band (w)
+const PROBE_LINEAR: u32 = 13u;
+const PROBE_ENCODED: u32 = 14u;
+const PROBE_CODE: u32 = 15u;
+const PROBE_LIGHTS: u32 = 16u;      // then PROBE_LIGHT_SLOTS per light:
+const PROBE_LIGHT_SLOTS: u32 = 4u;  // l + distance; n.l, specular cosine, k, has specular;
+                                    // diffuse; specular
+const PROBE_SLOTS: u32 = 48u;
+
 @group(0) @binding(0) var<uniform> globals: Globals;
 @group(0) @binding(1) var material_texture: texture_2d<f32>;
 @group(0) @binding(2) var material_sampler: sampler;
@@ -106,7 +134,8 @@ struct VertexIn {
 }
 
 struct VertexOut {
-    @builtin(position) clip: vec4f,
+    // Invariant: the probe draw (depth compare Equal) must reproduce the main draw's depths.
+    @builtin(position) @invariant clip: vec4f,
     @location(0) world: vec3f,
     @location(1) normal: vec3f,
     @location(2) uv: vec2f,
@@ -114,15 +143,39 @@ struct VertexOut {
     @location(3) surface_light: vec3f,
     @location(4) specular_light: vec3f,
     @location(5) added_light: vec3f,
+    // Per-vertex lighting under PROBE only: the ambient part of surface_light, and the rim part
+    // of added_light (fs_main never reads them).
+    @location(6) ambient_light: vec3f,
+    @location(7) rim_light: vec3f,
+}
+
+// One light's part of a point's lighting, without the material colour (PROBE only).
+struct LightTerms {
+    l: vec3f,
+    distance: f32,
+    n_dot_l: f32,
+    specular_cosine: f32,
+    attenuation: f32,
+    diffuse: vec3f,
+    specular: vec3f,
 }
 
 // The lighting of one point, split so that the material colour can be applied per fragment:
-// colour = surface · base + specular · (tinted ? base : 1) + added.
-struct Lighting {
+// colour = surface · base + specular · (tinted ? base : 1) + added. The image, the probe and
+// the debug outputs share this one accumulation; what only PROBE reads is written under it,
+// so a specialised fs_main folds it away.
+struct Terms {
     surface: vec3f,
     specular: vec3f,
     added: vec3f,
     raw: vec4f, // DEBUG_OUTPUT 2 only
+    // PROBE only: the ambient and diffuse parts of surface, the rim part of added, the cel
+    // band, each light.
+    ambient: vec3f,
+    diffuse: vec3f,
+    rim: vec3f,
+    cel_band: f32,
+    lights: array<LightTerms, MAX_LIGHTS>,
 }
 
 // The lecture's specular terms, or their cosines through the fast-math pow.
@@ -140,10 +193,14 @@ fn blinn_phong_term(n: vec3f, l: vec3f, v: vec3f, shininess: f32) -> f32 {
     return blinn_phong_specular(n, l, v, shininess);
 }
 
-fn light_point(world: vec3f, normal: vec3f) -> Lighting {
+fn specular_cosine(n: vec3f, l: vec3f, v: vec3f, model: u32) -> f32 {
+    return select(dot(n, safe_normalize(l + v)), dot(v, reflect(-l, n)), model == SPECULAR_PHONG);
+}
+
+fn light_point(world: vec3f, normal: vec3f) -> Terms {
     let n = safe_normalize(normal);
     let v = safe_normalize(globals.eye - world);
-    var out = Lighting(vec3f(0.0), vec3f(0.0), vec3f(0.0), vec4f(0.0));
+    var out: Terms;
     if DEBUG_OUTPUT == 2u {
         out.raw.z = dot(n, v);
     }
@@ -152,6 +209,10 @@ fn light_point(world: vec3f, normal: vec3f) -> Lighting {
         if flag(FLAG_CEL) {
             out.added = cel_shading(n, v, globals.cel_color, globals.cel_bands);
             lit = false;
+            if PROBE {
+                // The band cel_shading quantises n.v to.
+                out.cel_band = ceil(clamp(dot(n, v), 0.0, 1.0) * globals.cel_bands);
+            }
         }
     }
     if lit {
@@ -169,15 +230,18 @@ fn light_point(world: vec3f, normal: vec3f) -> Lighting {
                 let kq = globals.attenuation_k;
                 k = attenuation(mode, length(to_light), kq.x, kq.y, kq.z);
             }
-            var surface = 0.0;
+            var ambient = 0.0;
             if USE_AMBIENT {
                 if flag(FLAG_AMBIENT) {
-                    surface += globals.ambient * light.ambient;
+                    ambient = globals.ambient * light.ambient;
                 }
             }
+            var surface = ambient;
+            var diffuse = 0.0;
             if USE_DIFFUSE {
                 if flag(FLAG_DIFFUSE) {
-                    surface += light.diffuse * lambert_diffuse(n, l);
+                    diffuse = light.diffuse * lambert_diffuse(n, l);
+                    surface += diffuse;
                 }
             }
             var spec = 0.0;
@@ -193,16 +257,28 @@ fn light_point(world: vec3f, normal: vec3f) -> Lighting {
             }
             if DEBUG_OUTPUT == 2u {
                 out.raw.x += dot(n, l);
-                out.raw.y += select(dot(n, safe_normalize(l + v)), dot(v, reflect(-l, n)), model == SPECULAR_PHONG);
+                out.raw.y += specular_cosine(n, l, v, model);
                 out.raw.w += k;
             }
+            let specular = k * light.color * (globals.specular_strength * light.specular * spec);
             out.surface += k * light.color * surface;
-            out.specular += k * light.color * (globals.specular_strength * light.specular * spec);
+            out.specular += specular;
+            if PROBE {
+                out.ambient += k * light.color * ambient;
+                out.diffuse += k * light.color * diffuse;
+                let cosine = specular_cosine(n, l, v, model);
+                let d = length(to_light);
+                out.lights[i] = LightTerms(l, d, dot(n, l), cosine, k, k * light.color * diffuse, specular);
+            }
         }
     }
     if USE_RIM {
         if flag(FLAG_RIM) {
-            out.added += globals.rim_strength * rim_lighting(n, v, globals.rim_color, globals.rim_power);
+            let rim = globals.rim_strength * rim_lighting(n, v, globals.rim_color, globals.rim_power);
+            out.added += rim;
+            if PROBE {
+                out.rim = rim;
+            }
         }
     }
     return out;
@@ -218,26 +294,43 @@ fn vs_main(in: VertexIn) -> VertexOut {
     out.surface_light = vec3f(0.0);
     out.specular_light = vec3f(0.0);
     out.added_light = vec3f(0.0);
+    out.ambient_light = vec3f(0.0);
+    out.rim_light = vec3f(0.0);
     if PER_VERTEX {
         let lighting = light_point(in.position, in.normal);
         out.surface_light = lighting.surface;
         out.specular_light = lighting.specular;
         out.added_light = lighting.added;
+        if PROBE {
+            out.ambient_light = lighting.ambient;
+            out.rim_light = lighting.rim;
+        }
     }
     return out;
+}
+
+fn textured() -> bool {
+    return USE_TEXTURE && flag(FLAG_TEXTURE);
+}
+
+// The filtered texel: a hardware sRGB decode (texture format) has already happened per
+// texel; the shader decode applies after filtering, as the lecture's pow(texture(...), 2.2).
+fn sample_texel(uv: vec2f) -> vec3f {
+    return textureSample(material_texture, material_sampler, uv).rgb;
+}
+
+fn decode_texel(c: vec3f) -> vec3f {
+    let decode = select(TEXTURE_DECODE, globals.texture_decode, TEXTURE_DECODE == GENERAL);
+    if decode == DECODE_POW {
+        return safe_pow3(c, globals.texture_gamma);
+    }
+    return c;
 }
 
 fn material_base(uv: vec2f) -> vec3f {
     if USE_TEXTURE {
         if flag(FLAG_TEXTURE) {
-            // A hardware sRGB decode (texture format) has already happened per texel; the
-            // shader decode applies after filtering, as the lecture's pow(texture(...), 2.2).
-            let c = textureSample(material_texture, material_sampler, uv).rgb;
-            let decode = select(TEXTURE_DECODE, globals.texture_decode, TEXTURE_DECODE == GENERAL);
-            if decode == DECODE_POW {
-                return safe_pow3(c, globals.texture_gamma);
-            }
-            return c;
+            return decode_texel(sample_texel(uv));
         }
     }
     return globals.base_color;
@@ -254,23 +347,40 @@ fn encode_output(c: vec3f) -> vec3f {
     return c;
 }
 
+// A fragment's terms, lit per fragment or interpolated from the vertices.
+fn fragment_terms(in: VertexOut) -> Terms {
+    if PER_VERTEX {
+        var t: Terms;
+        t.surface = in.surface_light;
+        t.specular = in.specular_light;
+        t.added = in.added_light;
+        if PROBE {
+            t.ambient = in.ambient_light;
+            t.diffuse = in.surface_light - in.ambient_light;
+            t.rim = in.rim_light;
+        }
+        return t;
+    }
+    return light_point(in.world, in.normal);
+}
+
+fn tinted_specular(specular: vec3f, base: vec3f) -> vec3f {
+    if SPECULAR_TINTED {
+        if flag(FLAG_TINTED) {
+            return specular * base;
+        }
+    }
+    return specular;
+}
+
 @fragment
 fn fs_main(in: VertexOut) -> @location(0) vec4f {
     if DEBUG_OUTPUT == 2u {
         return light_point(in.world, in.normal).raw;
     }
-    var lighting = Lighting(in.surface_light, in.specular_light, in.added_light, vec4f(0.0));
-    if !PER_VERTEX {
-        lighting = light_point(in.world, in.normal);
-    }
+    let lighting = fragment_terms(in);
     let base = material_base(in.uv);
-    var specular = lighting.specular;
-    if SPECULAR_TINTED {
-        if flag(FLAG_TINTED) {
-            specular *= base;
-        }
-    }
-    let color = lighting.surface * base + specular + lighting.added;
+    let color = lighting.surface * base + tinted_specular(lighting.specular, base) + lighting.added;
     if DEBUG_OUTPUT == 1u {
         return vec4f(color, 1.0);
     }
@@ -281,4 +391,65 @@ fn fs_main(in: VertexOut) -> @location(0) vec4f {
 @fragment
 fn fs_flat(in: VertexOut) -> @location(0) vec4f {
     return vec4f(globals.base_color, 1.0);
+}
+
+@group(1) @binding(0) var<storage, read_write> probe_out: array<vec4f, PROBE_SLOTS>;
+
+fn probe_term(slot: u32, value: vec3f, present: bool) {
+    probe_out[slot] = vec4f(value, select(0.0, 1.0, present));
+}
+
+// The 8-bit code the target stores for a shader output x: round(clamp(x, 0, 1) · 255), after
+// the hardware's sRGB encode on an sRGB target.
+fn probe_code(x: vec3f) -> vec3f {
+    var c = clamp(x, vec3f(0.0), vec3f(1.0));
+    if TARGET_SRGB {
+        c = vec3f(linear_to_srgb(c.x), linear_to_srgb(c.y), linear_to_srgb(c.z));
+    }
+    return floor(c * 255.0 + 0.5);
+}
+
+// The probe variant of fs_main (PROBE = true, same specialisation): drawn over the main
+// pass's depth (compare Equal) in a 1×1 scissor; writes the fragment's inputs and every term.
+// Early depth test: a fragment hidden behind the visible one must not write the slots.
+@fragment @early_depth_test(force)
+fn fs_probe(in: VertexOut, @builtin(front_facing) front: bool) -> @location(0) vec4f {
+    let t = fragment_terms(in);
+    let texel = sample_texel(in.uv);
+    let base = material_base(in.uv);
+    let tinted = tinted_specular(vec3f(1.0), base);
+    let color = t.surface * base + tinted_specular(t.specular, base) + t.added;
+    let n = safe_normalize(in.normal);
+    let v = safe_normalize(globals.eye - in.world);
+    let model = select(SPECULAR_MODEL, globals.specular_model, SPECULAR_MODEL == GENERAL);
+    let cel = USE_CEL && flag(FLAG_CEL);
+    let lit = !cel;
+    let lights = select(0u, globals.light_count, lit && !PER_VERTEX && NUM_LIGHTS > 0u);
+    probe_out[PROBE_HEADER] = vec4f(1.0, select(0.0, 1.0, front), dot(n, v), f32(lights));
+    probe_out[PROBE_POSITION] = vec4f(in.world, 0.0);
+    probe_out[PROBE_NORMAL_INTERPOLATED] = vec4f(in.normal, 0.0);
+    probe_out[PROBE_NORMAL] = vec4f(n, 0.0);
+    probe_out[PROBE_VIEW] = vec4f(v, 0.0);
+    probe_out[PROBE_UV] = vec4f(in.uv, select(0.0, 1.0, textured()), select(0.0, 1.0, cel));
+    probe_out[PROBE_TEXEL_RAW] = vec4f(texel, 0.0);
+    probe_out[PROBE_TEXEL_DECODED] = vec4f(decode_texel(texel), 0.0);
+    probe_term(PROBE_AMBIENT, t.ambient * base, lit && USE_AMBIENT && flag(FLAG_AMBIENT));
+    probe_term(PROBE_DIFFUSE, t.diffuse * base, lit && USE_DIFFUSE && flag(FLAG_DIFFUSE));
+    probe_term(PROBE_SPECULAR, tinted_specular(t.specular, base), lit && model != SPECULAR_OFF);
+    probe_term(PROBE_RIM, t.rim, USE_RIM && flag(FLAG_RIM));
+    probe_out[PROBE_CEL] = vec4f(t.added - t.rim, t.cel_band);
+    probe_out[PROBE_LINEAR] = vec4f(color, 0.0);
+    let encoded = encode_output(color);
+    probe_out[PROBE_ENCODED] = vec4f(encoded, 0.0);
+    probe_out[PROBE_CODE] = vec4f(probe_code(encoded), 0.0);
+    for (var i = 0u; i < lights; i++) {
+        let lt = t.lights[i];
+        let s = PROBE_LIGHTS + i * PROBE_LIGHT_SLOTS;
+        probe_out[s] = vec4f(lt.l, lt.distance);
+        let has_specular = select(0.0, 1.0, model != SPECULAR_OFF);
+        probe_out[s + 1u] = vec4f(lt.n_dot_l, lt.specular_cosine, lt.attenuation, has_specular);
+        probe_out[s + 2u] = vec4f(lt.diffuse * base, 0.0);
+        probe_out[s + 3u] = vec4f(lt.specular * tinted, 0.0);
+    }
+    return vec4f(color, 1.0);
 }

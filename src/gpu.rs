@@ -16,6 +16,8 @@ use crate::scene::{Lighting, Params, Quality, TextureFormat};
 
 mod context;
 mod probe;
+mod probe_draw;
+pub mod probe_layout;
 mod readback;
 mod renderer;
 mod specialise;
@@ -25,6 +27,7 @@ mod uniforms;
 mod view;
 pub use context::{GpuContext, backend_names, describe_adapter, device_descriptor};
 pub use probe::{GpuProbe, ProbeLight};
+pub use probe_draw::InspectReadback;
 pub use readback::{ProbeReadback, map_read};
 pub use renderer::Renderer;
 pub use specialise::{DebugOutput, Features, PipelineMode};
@@ -56,6 +59,8 @@ struct PipelineKey {
     samples: u32,
     flat: bool,
     debug: DebugOutput,
+    /// The probe variant (`fs_probe`, PROBE = true) of the same specialisation.
+    probe: bool,
 }
 
 impl PipelineKey {
@@ -67,20 +72,37 @@ impl PipelineKey {
         };
         let mut constants = self.features.constants(&quality);
         constants.push(("DEBUG_OUTPUT", f64::from(self.debug as u32)));
+        if self.probe {
+            constants.push(("PROBE", 1.0));
+            constants.push(("TARGET_SRGB", if self.format.is_srgb() { 1.0 } else { 0.0 }));
+        }
         constants
     }
+}
+
+/// The main pipeline layout (group 0) and the probe's (groups 0 and 1).
+#[derive(Clone)]
+struct Layouts {
+    main: wgpu::PipelineLayout,
+    probe: wgpu::PipelineLayout,
 }
 
 fn create_pipeline(
     device: &wgpu::Device,
     module: &wgpu::ShaderModule,
-    layout: &wgpu::PipelineLayout,
+    layouts: &Layouts,
     key: &PipelineKey,
 ) -> wgpu::RenderPipeline {
     let constants = key.constants();
+    let layout = if key.probe { &layouts.probe } else { &layouts.main };
+    let entry_point = match (key.probe, key.flat) {
+        (true, _) => "fs_probe",
+        (false, true) => "fs_flat",
+        (false, false) => "fs_main",
+    };
     let options = wgpu::PipelineCompilationOptions { constants: &constants, ..Default::default() };
     device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-        label: Some("shadelab scene"),
+        label: Some(if key.probe { "shadelab probe" } else { "shadelab scene" }),
         layout: Some(layout),
         vertex: wgpu::VertexState {
             module,
@@ -100,20 +122,26 @@ fn create_pipeline(
         },
         depth_stencil: Some(wgpu::DepthStencilState {
             format: DEPTH_FORMAT,
-            depth_write_enabled: Some(true),
-            depth_compare: Some(wgpu::CompareFunction::Less),
+            // The probe draw runs over the main draw's depths: only the visible fragment passes.
+            depth_write_enabled: Some(!key.probe),
+            depth_compare: Some(if key.probe { wgpu::CompareFunction::Equal } else { wgpu::CompareFunction::Less }),
             stencil: Default::default(),
             bias: Default::default(),
         }),
-        multisample: wgpu::MultisampleState { count: key.samples, ..Default::default() },
+        // The probe keeps sample 0 only: one fragment, the one that owns sample 0, writes.
+        multisample: wgpu::MultisampleState {
+            count: key.samples,
+            mask: if key.probe { 1 } else { !0 },
+            ..Default::default()
+        },
         fragment: Some(wgpu::FragmentState {
             module,
-            entry_point: Some(if key.flat { "fs_flat" } else { "fs_main" }),
+            entry_point: Some(entry_point),
             compilation_options: options,
             targets: &[Some(wgpu::ColorTargetState {
                 format: key.format,
                 blend: None,
-                write_mask: wgpu::ColorWrites::ALL,
+                write_mask: if key.probe { wgpu::ColorWrites::empty() } else { wgpu::ColorWrites::ALL },
             })],
         }),
         multiview_mask: None,

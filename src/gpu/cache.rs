@@ -18,8 +18,9 @@ use crate::texture;
 const MESH_LIMIT: (usize, u64) = (8, 48 << 20);
 /// Textures kept: entries and bytes (all mip levels).
 const TEXTURE_LIMIT: (usize, u64) = (4, 96 << 20);
-/// Pipelines kept; their size is not known, so the bound is a count.
-const PIPELINE_LIMIT: usize = 16;
+/// Pipelines kept; their size is not known, so the bound is a count (each scene pipeline may
+/// have its probe twin).
+const PIPELINE_LIMIT: usize = 24;
 
 /// The id of the 1×1 white texture bound where a scene has none.
 pub(super) const WHITE_TEXTURE: u64 = 0;
@@ -148,6 +149,7 @@ impl Renderer {
         features: Features,
         format: wgpu::TextureFormat,
         samples: u32,
+        probe: bool,
     ) -> PipelineKey {
         let q = &params.quality;
         PipelineKey {
@@ -157,7 +159,9 @@ impl Renderer {
             format,
             samples,
             flat: false,
-            debug: self.debug_output,
+            // The probe reads the image's terms, whatever a float render writes.
+            debug: if probe { super::DebugOutput::Image } else { self.debug_output },
+            probe,
         }
     }
 
@@ -166,7 +170,7 @@ impl Renderer {
         if let Some(p) = self.caches.pipelines.get(&key) {
             return p.clone();
         }
-        let p = create_pipeline(&self.device, &self.module, &self.pipeline_layout, &key);
+        let p = create_pipeline(&self.device, &self.module, &self.layouts, &key);
         self.caches.pipelines.insert(key, p.clone(), 0);
         p
     }
@@ -179,11 +183,11 @@ impl Renderer {
         }
         if self.compiler.jobs.is_none() {
             let (tx, rx) = mpsc::channel();
-            let (device, module, layout) = (self.device.clone(), self.module.clone(), self.pipeline_layout.clone());
+            let (device, module, layouts) = (self.device.clone(), self.module.clone(), self.layouts.clone());
             let done = self.compiler.done_tx.clone();
             let spawned = std::thread::Builder::new()
                 .name("shadelab shader compiler".into())
-                .spawn(move || compile_worker(|key| create_pipeline(&device, &module, &layout, key), rx, done));
+                .spawn(move || compile_worker(|key| create_pipeline(&device, &module, &layouts, key), rx, done));
             self.compiler.jobs = spawned.ok().map(|_| tx);
         }
         let sent = self.compiler.jobs.as_ref().is_some_and(|jobs| jobs.send(key).is_ok());
@@ -193,27 +197,30 @@ impl Renderer {
         }
     }
 
-    /// The pipeline for `params` under the current mode, and whether it is specialised.
+    /// The pipeline for `params` under the current mode (or its probe twin), and whether it
+    /// is specialised.
     pub(super) fn pipeline(
         &mut self,
         params: &Params,
         format: wgpu::TextureFormat,
         samples: u32,
+        probe: bool,
     ) -> (wgpu::RenderPipeline, bool) {
         self.collect_compiled();
-        let specialised = self.pipeline_key(params, Features::of(params), format, samples);
+        let specialised = self.pipeline_key(params, Features::of(params), format, samples, probe);
+        let general = self.pipeline_key(params, Features::general(), format, samples, probe);
         match self.mode {
             PipelineMode::Specialised => (self.get_or_compile(specialised), true),
-            PipelineMode::General => {
-                (self.get_or_compile(self.pipeline_key(params, Features::general(), format, samples)), false)
-            }
+            PipelineMode::General => (self.get_or_compile(general), false),
+            // The probe of a flat draw probes the specialised shading under the same geometry.
+            PipelineMode::Flat if probe => (self.get_or_compile(specialised), true),
             PipelineMode::Flat => (self.get_or_compile(PipelineKey { flat: true, ..specialised }), true),
             PipelineMode::Async => {
                 if let Some(p) = self.caches.pipelines.get(&specialised) {
                     return (p.clone(), true);
                 }
                 self.request(specialised);
-                (self.get_or_compile(self.pipeline_key(params, Features::general(), format, samples)), false)
+                (self.get_or_compile(general), false)
             }
         }
     }
@@ -227,7 +234,7 @@ impl Renderer {
     /// Whether the specialised pipeline for `params` is ready (compiled and collected).
     pub fn specialised_ready(&mut self, params: &Params, format: wgpu::TextureFormat, samples: u32) -> bool {
         self.collect_compiled();
-        let key = self.pipeline_key(params, Features::of(params), format, samples);
+        let key = self.pipeline_key(params, Features::of(params), format, samples, false);
         self.caches.pipelines.contains(&key)
     }
 

@@ -63,12 +63,16 @@ impl GpuContext {
 }
 
 /// What shadelab asks of every device, headless or the window's (eframe's `wgpu_options`):
-/// the adapter's own limits (a 16384² export, not wgpu's 8192 default) and GPU timestamps
-/// where the adapter has them (the benchmark and the window's render time).
+/// the adapter's own limits (a 16384² export, not wgpu's 8192 default), GPU timestamps
+/// where the adapter has them (the benchmark and the window's render time) and early depth
+/// tests (the pixel inspector's probe shader).
 pub fn device_descriptor(adapter: &wgpu::Adapter) -> wgpu::DeviceDescriptor<'static> {
     wgpu::DeviceDescriptor {
         label: Some("shadelab"),
-        required_features: adapter.features() & wgpu::Features::TIMESTAMP_QUERY,
+        // Early depth tests: the probe shader (storage writes) must run for the visible
+        // fragment only.
+        required_features: adapter.features()
+            & (wgpu::Features::TIMESTAMP_QUERY | wgpu::Features::SHADER_EARLY_DEPTH_TEST),
         required_limits: adapter.limits(),
         ..Default::default()
     }

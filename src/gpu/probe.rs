@@ -61,6 +61,10 @@ pub struct GpuProbe {
     /// After the output encode (0..1 before the store).
     pub encoded: [f32; 3],
     /// The three codes the shader's value becomes in the target (for an sRGB target, after
-    /// the hardware's encode): at MSAA 1 equal to the displayed pixel, byte for byte.
+    /// the hardware's encode): at MSAA 1 equal to the displayed pixel, byte for byte. A unorm
+    /// target's code is computed by the probe shader, round(clamp(x, 0, 1) · 255), from the
+    /// probed sample's fragment; an sRGB target's is the stored byte copied back (lavapipe's
+    /// hardware encode differs from the exact formula by one code at some values), so at
+    /// MSAA > 1 it is the resolved pixel's.
     pub code: [u8; 3],
 }

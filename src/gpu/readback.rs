@@ -79,7 +79,7 @@ fn padded_row(bytes: u32) -> u32 {
     bytes.div_ceil(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT) * wgpu::COPY_BYTES_PER_ROW_ALIGNMENT
 }
 
-fn copy_region(
+pub(super) fn copy_region(
     encoder: &mut wgpu::CommandEncoder,
     texture: &wgpu::Texture,
     origin: [u32; 2],

@@ -5,13 +5,14 @@
 use image::RgbaImage;
 
 use super::cache::{Caches, Compiler, WHITE_TEXTURE};
+use super::probe_draw::{InspectReadback, ProbeBuffers, probe_layout, stride};
 use super::readback::{ProbeReadback, Readback};
 use super::targets::clear_color;
 use super::uniforms::globals;
 use super::view::{BindKey, Encoded, View, ViewSlot};
 use super::{
-    DebugOutput, FLOAT_FORMAT, Features, PipelineMode, RenderTarget, Tile, check_size, clip_from_world, color_format,
-    render_shader_source, texture_layout_entry, uniform_layout_entry, upload_texture,
+    DebugOutput, FLOAT_FORMAT, Features, GpuProbe, Layouts, PipelineMode, RenderTarget, Tile, check_size,
+    clip_from_world, color_format, render_shader_source, texture_layout_entry, uniform_layout_entry, upload_texture,
 };
 use crate::error::RenderError;
 use crate::scene::{Filtering, Params, TextureFormat};
@@ -22,7 +23,9 @@ pub struct Renderer {
     pub(super) queue: wgpu::Queue,
     pub(super) module: wgpu::ShaderModule,
     bind_group_layout: wgpu::BindGroupLayout,
-    pub(super) pipeline_layout: wgpu::PipelineLayout,
+    /// Group 1 of the probe pipelines: the probe storage.
+    probe_group_layout: wgpu::BindGroupLayout,
+    pub(super) layouts: Layouts,
     /// One sampler per `Filtering`, in its order.
     samplers: [wgpu::Sampler; 3],
     white: wgpu::TextureView,
@@ -50,7 +53,7 @@ impl Renderer {
     pub fn with_shader_source(device: &wgpu::Device, queue: &wgpu::Queue, source: &str) -> Result<Self, RenderError> {
         // Validate with naga first: wgpu would only report a bad module at first use.
         let parsed = naga::front::wgsl::parse_str(source).map_err(|e| RenderError::Shader(e.emit_to_string(source)))?;
-        naga::valid::Validator::new(naga::valid::ValidationFlags::all(), naga::valid::Capabilities::empty())
+        naga::valid::Validator::new(naga::valid::ValidationFlags::all(), naga::valid::Capabilities::EARLY_DEPTH_TEST)
             .validate(&parsed)
             .map_err(|e| RenderError::Shader(e.emit_to_string(source)))?;
         let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
@@ -74,11 +77,18 @@ impl Renderer {
                 },
             ],
         });
-        let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
-            label: Some("shadelab"),
-            bind_group_layouts: &[Some(&bind_group_layout)],
-            immediate_size: 0,
-        });
+        let probe_group_layout = probe_layout(device);
+        let pipeline_layout = |label, groups: &[Option<&wgpu::BindGroupLayout>]| {
+            device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+                label: Some(label),
+                bind_group_layouts: groups,
+                immediate_size: 0,
+            })
+        };
+        let layouts = Layouts {
+            main: pipeline_layout("shadelab", &[Some(&bind_group_layout)]),
+            probe: pipeline_layout("shadelab probe", &[Some(&bind_group_layout), Some(&probe_group_layout)]),
+        };
         let white =
             upload_texture(device, queue, &[RgbaImage::from_pixel(1, 1, image::Rgba([255; 4]))], TextureFormat::Unorm);
         Ok(Self {
@@ -86,7 +96,8 @@ impl Renderer {
             queue: queue.clone(),
             module,
             bind_group_layout,
-            pipeline_layout,
+            probe_group_layout,
+            layouts,
             samplers: samplers(device),
             white,
             caches: Caches::new(),
@@ -118,8 +129,9 @@ impl Renderer {
         self.bind_groups_made
     }
 
-    /// Records `view` into `encoder`: its render pass, then the copies of its probes. Several
-    /// views, each with its own `slot`, may go into one encoder and one submit.
+    /// Records `view` into `encoder`: its render pass (the scene, then the probe draws of
+    /// its inspected pixels over the same depth buffer), then the copies of its probes.
+    /// Several views, each with its own `slot`, may go into one encoder and one submit.
     pub fn encode_view(
         &mut self,
         encoder: &mut wgpu::CommandEncoder,
@@ -129,7 +141,8 @@ impl Renderer {
         let (params, target) = (view.params, view.target);
         params.validate()?;
         view.camera.validate()?;
-        if let Some(&[x, y]) = view.probes.iter().find(|p| p[0] >= target.width || p[1] >= target.height) {
+        let outside = |p: &&[u32; 2]| p[0] >= target.width || p[1] >= target.height;
+        if let Some(&[x, y]) = view.probes.iter().chain(view.inspect).find(outside) {
             return Err(RenderError::Probe { x, y, width: target.width, height: target.height });
         }
         let features = Features::of(params);
@@ -143,39 +156,72 @@ impl Renderer {
         let (bind_group, made) =
             slot.bind_group(&self.device, &self.bind_group_layout, key, &texture_view, &self.samplers[sampler]);
         self.bind_groups_made += u64::from(made);
-        let (pipeline, specialised) = self.pipeline(params, target.format, target.samples);
+        let (pipeline, specialised) = self.pipeline(params, target.format, target.samples, false);
         self.last_specialised = specialised;
-        let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
-            label: Some("shadelab scene"),
-            color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                view: target.msaa_view.as_ref().unwrap_or(&target.color_view),
-                depth_slice: None,
-                resolve_target: target.msaa_view.as_ref().map(|_| &target.color_view),
-                ops: wgpu::Operations {
-                    load: wgpu::LoadOp::Clear(clear_color(target.format)),
-                    store: if target.msaa_view.is_some() { wgpu::StoreOp::Discard } else { wgpu::StoreOp::Store },
-                },
-            })],
-            depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
-                view: &target.depth_view,
-                depth_ops: Some(wgpu::Operations { load: wgpu::LoadOp::Clear(1.0), store: wgpu::StoreOp::Discard }),
-                stencil_ops: None,
-            }),
-            timestamp_writes: view.timestamps.clone(),
-            occlusion_query_set: None,
-            multiview_mask: None,
-        });
+        let probe = if view.inspect.is_empty() {
+            None
+        } else {
+            let (pipeline, _) = self.pipeline(params, target.format, target.samples, true);
+            let buffers =
+                ProbeBuffers::ensure(&mut slot.probe, &self.device, &self.probe_group_layout, view.inspect.len());
+            // A pixel no fragment reaches reads back as hit = false.
+            encoder.clear_buffer(&buffers.buffer, 0, None);
+            Some((pipeline, buffers.bind_group.clone(), buffers.buffer.clone()))
+        };
+        let mut pass = begin_pass(encoder, target, view.timestamps.clone());
         pass.set_pipeline(&pipeline);
         pass.set_bind_group(0, &bind_group, &[]);
         pass.set_vertex_buffer(0, mesh.vertices.slice(..));
         pass.set_index_buffer(mesh.indices.slice(..), wgpu::IndexFormat::Uint32);
         pass.draw_indexed(0..mesh.count, 0, 0..1);
+        if let Some((pipeline, group, _)) = &probe {
+            pass.set_pipeline(pipeline);
+            let stride = stride(&self.device);
+            for (i, p) in view.inspect.iter().enumerate() {
+                // Offsets are below the buffer's size, which fits in u32 for any probe count
+                // a view can ask for (5 probes: 3840 bytes).
+                pass.set_bind_group(1, group, &[(stride * i as u64) as u32]);
+                pass.set_scissor_rect(p[0], p[1], 1, 1);
+                pass.draw_indexed(0..mesh.count, 0, 0..1);
+            }
+        }
         drop(pass);
         let probes = (!view.probes.is_empty()).then(|| {
             let bytes = target.format.block_copy_size(None).unwrap_or(4);
             ProbeReadback::record(&self.device, encoder, &target.color, view.probes, bytes)
         });
-        Ok(Encoded { specialised, probes })
+        // lavapipe's sRGB encode is not the exact round(linear_to_srgb(x) · 255) the shader
+        // computes (one code off at 0.5431 → 194, not 195): an sRGB target's code is its byte.
+        let srgb = target.format.is_srgb().then_some(&target.color);
+        let inspected = probe.map(|(_, _, storage)| {
+            let at = (view.tile, target.samples);
+            InspectReadback::record(&self.device, encoder, &storage, view.inspect, at, srgb)
+        });
+        Ok(Encoded { specialised, probes, inspected })
+    }
+
+    /// Renders `params` at `width × height` (one tile: at most [`Renderer::max_tile`] a side)
+    /// and returns what the GPU computed at each pixel, in order; a pixel outside the image is
+    /// [`RenderError::Probe`].
+    pub fn probe_pixels(
+        &mut self,
+        params: &Params,
+        width: u32,
+        height: u32,
+        pixels: &[[u32; 2]],
+    ) -> Result<Vec<GpuProbe>, RenderError> {
+        check_size(width, height)?;
+        params.validate()?;
+        if width > self.max_tile || height > self.max_tile {
+            let reason = format!("probes are not tiled: at most {} pixels a side", self.max_tile);
+            return Err(RenderError::Size { width, height, reason });
+        }
+        let format = color_format(params.output.target);
+        let target = RenderTarget::with_samples(&self.device, width, height, format, params.quality.msaa);
+        let mut encoder = self.device.create_command_encoder(&Default::default());
+        let encoded = self.encode_own(&mut encoder, &View { inspect: pixels, ..View::new(params, &target) })?;
+        self.queue.submit([encoder.finish()]);
+        encoded.inspected.map_or(Ok(Vec::new()), |r| r.wait(&self.device))
     }
 
     /// Renders `params` into `target` (the whole target is the whole image) and submits.
@@ -253,6 +299,35 @@ impl Renderer {
         self.own_slot = Some(slot);
         encoded
     }
+}
+
+/// The scene's render pass into `target`: cleared colour and depth; the depth is discarded
+/// at its end (the probe draws use it inside the pass).
+fn begin_pass<'e>(
+    encoder: &'e mut wgpu::CommandEncoder,
+    target: &RenderTarget,
+    timestamps: Option<wgpu::RenderPassTimestampWrites<'_>>,
+) -> wgpu::RenderPass<'e> {
+    encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+        label: Some("shadelab scene"),
+        color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+            view: target.msaa_view.as_ref().unwrap_or(&target.color_view),
+            depth_slice: None,
+            resolve_target: target.msaa_view.as_ref().map(|_| &target.color_view),
+            ops: wgpu::Operations {
+                load: wgpu::LoadOp::Clear(clear_color(target.format)),
+                store: if target.msaa_view.is_some() { wgpu::StoreOp::Discard } else { wgpu::StoreOp::Store },
+            },
+        })],
+        depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
+            view: &target.depth_view,
+            depth_ops: Some(wgpu::Operations { load: wgpu::LoadOp::Clear(1.0), store: wgpu::StoreOp::Discard }),
+            stencil_ops: None,
+        }),
+        timestamp_writes: timestamps,
+        occlusion_query_set: None,
+        multiview_mask: None,
+    })
 }
 
 fn samplers(device: &wgpu::Device) -> [wgpu::Sampler; 3] {

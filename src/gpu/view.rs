@@ -16,6 +16,9 @@ pub struct View<'a> {
     pub tile: Tile,
     /// Pixels of the target to copy back after the pass (the pixel inspector).
     pub probes: &'a [[u32; 2]],
+    /// Pixels of the target whose fragment the probe variant of the shader records (the
+    /// inspector's GPU column): drawn in the same pass, read back as [`super::GpuProbe`]s.
+    pub inspect: &'a [[u32; 2]],
     /// Timestamps around the pass (the window's and the benchmark's timers).
     pub timestamps: Option<wgpu::RenderPassTimestampWrites<'a>>,
 }
@@ -29,6 +32,7 @@ impl<'a> View<'a> {
             target,
             tile: Tile::whole(target.width, target.height),
             probes: &[],
+            inspect: &[],
             timestamps: None,
         }
     }
@@ -40,6 +44,8 @@ pub struct Encoded {
     pub specialised: bool,
     /// The probes' copies, to be started after the submit.
     pub probes: Option<super::ProbeReadback>,
+    /// The inspected pixels' probes, to be started after the submit.
+    pub inspected: Option<super::InspectReadback>,
 }
 
 /// Which texture and sampler a bind group holds.
@@ -55,6 +61,8 @@ pub(super) struct BindKey {
 pub struct ViewSlot {
     pub(super) uniforms: wgpu::Buffer,
     pub(super) bind_group: Option<(BindKey, wgpu::BindGroup)>,
+    /// The probe storage, made on the first inspected frame.
+    pub(super) probe: Option<super::probe_draw::ProbeBuffers>,
 }
 
 impl ViewSlot {
@@ -65,7 +73,7 @@ impl ViewSlot {
             usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
             mapped_at_creation: false,
         });
-        Self { uniforms, bind_group: None }
+        Self { uniforms, bind_group: None, probe: None }
     }
 
     /// The bind group for `key`, made only when the texture or sampler changed (and whether

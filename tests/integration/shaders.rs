@@ -88,7 +88,8 @@ fn check_interface(source: &str) -> Result<(), String> {
         }
     }
     let constants = wgsl_constants(&module);
-    for (name, value) in SHADER_CONSTANTS {
+    let probe = shadelab::gpu::probe_layout::PROBE_LAYOUT;
+    for (name, value) in SHADER_CONSTANTS.iter().chain(probe) {
         match constants.get(*name) {
             Some(v) if v == value => {}
             other => return Err(format!("{name}: Rust {value}, WGSL {other:?}")),
@@ -97,10 +98,26 @@ fn check_interface(source: &str) -> Result<(), String> {
     // Every interface-looking WGSL constant is known to Rust.
     for name in constants.keys() {
         let interface =
-            ["FLAG_", "SPECULAR_", "ATTENUATION_", "ENCODE_", "DECODE_"].iter().any(|p| name.starts_with(p));
-        if interface && !SHADER_CONSTANTS.iter().any(|(n, _)| n == name) {
-            return Err(format!("{name} is in the WGSL but not in gpu::SHADER_CONSTANTS"));
+            ["FLAG_", "SPECULAR_", "ATTENUATION_", "ENCODE_", "DECODE_", "PROBE_"].iter().any(|p| name.starts_with(p));
+        if interface && !SHADER_CONSTANTS.iter().chain(probe).any(|(n, _)| n == name) {
+            return Err(format!("{name} is in the WGSL but not in gpu::SHADER_CONSTANTS or gpu::probe_layout"));
         }
+    }
+    check_probe_storage(&module)
+}
+
+/// The probe storage is `array<vec4f, PROBE_SLOTS>`, and the per-light slots fit in it.
+fn check_probe_storage(module: &naga::Module) -> Result<(), String> {
+    use shadelab::gpu::probe_layout::{LIGHT_SLOTS, LIGHTS, PROBE_BYTES, SLOTS};
+    let (_, var) =
+        module.global_variables.iter().find(|(_, v)| v.name.as_deref() == Some("probe_out")).ok_or("no probe_out")?;
+    let size = module.types[var.ty].inner.size(module.to_ctx()) as u64;
+    if size != PROBE_BYTES {
+        return Err(format!("probe_out: WGSL size {size}, Rust {PROBE_BYTES}"));
+    }
+    let lights = shadelab::scene::MAX_LIGHTS as u32;
+    if LIGHTS + lights * LIGHT_SLOTS > SLOTS {
+        return Err(format!("{lights} lights of {LIGHT_SLOTS} slots from slot {LIGHTS} overflow {SLOTS} slots"));
     }
     Ok(())
 }
@@ -115,6 +132,9 @@ fn the_shader_interface_matches_the_rust_side() {
         ("const FLAG_CEL: u32 = 16u;", "const FLAG_CEL: u32 = 64u;"),
         ("const ENCODE_SRGB: u32 = 2u;", "const ENCODE_SRGB: u32 = 2u;\nconst ENCODE_PQ: u32 = 3u;"),
         ("    _pad2: f32,\n}", "    _pad2: f32,\n    extra: f32,\n}"),
+        ("const PROBE_RIM: u32 = 11u;", "const PROBE_RIM: u32 = 12u;"),
+        ("const PROBE_CODE: u32 = 15u;", "const PROBE_CODE: u32 = 15u;\nconst PROBE_FLAGS: u32 = 47u;"),
+        ("const PROBE_SLOTS: u32 = 48u;", "const PROBE_SLOTS: u32 = 47u;"),
     ] {
         let planted = source.replacen(from, to, 1);
         assert_ne!(planted, source, "planted text {from:?} not found");

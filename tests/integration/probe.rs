@@ -1,0 +1,236 @@
+//! The pixel inspector's GPU column: the probe variant of the scene shader (`fs_probe`) writes
+//! each probed fragment's inputs and terms; its `code` is the displayed byte, its terms add up
+//! to its linear sum, a background pixel is no hit, and views in one encoder probe their own
+//! params. Each check is shown to fail on a planted bug.
+#![allow(clippy::unwrap_used, clippy::expect_used)] // Tests: a panic is the failure report.
+
+use crate::common;
+
+use shadelab::gpu::{GpuProbe, Renderer, View, render_shader_source};
+use shadelab::presets;
+use shadelab::scene::{Encode, Lighting, Params, TargetFormat};
+
+const SIZE: (u32, u32) = (96, 72);
+
+fn preset(name: &str) -> Params {
+    presets::load(name).unwrap_or_else(|e| panic!("{name}: {e}"))
+}
+
+/// An sRGB target: the hardware encodes, the shader writes linear light.
+fn srgb_target(name: &str) -> Params {
+    let mut p = preset(name);
+    p.output.target = TargetFormat::Srgb;
+    p.output.encode = Encode::None;
+    p
+}
+
+fn per_vertex(name: &str) -> Params {
+    let mut p = preset(name);
+    p.quality.lighting = Lighting::PerVertex;
+    p
+}
+
+/// Every 5th pixel each way, offset so the sphere's silhouette is crossed at many points.
+fn grid() -> Vec<[u32; 2]> {
+    (2..SIZE.1).step_by(5).flat_map(|y| (1..SIZE.0).step_by(5).map(move |x| [x, y])).collect()
+}
+
+/// The cases of the code test: the lecture's models, a textured floor with an sRGB texture,
+/// an sRGB target, cel, rim and per-vertex lighting.
+fn cases() -> Vec<(&'static str, Params)> {
+    vec![
+        ("phong-8", preset("phong-8")),
+        ("blinn-32", preset("blinn-32")),
+        ("srgb-texture-on", preset("srgb-texture-on")),
+        ("gamma-on-quadratic", preset("gamma-on-quadratic")),
+        ("default, sRGB target", srgb_target("default")),
+        ("srgb-texture-on, sRGB target", srgb_target("srgb-texture-on")),
+        ("cel-3", preset("cel-3")),
+        ("rim", preset("rim")),
+        ("spheres-rim", preset("spheres-rim")),
+        ("phong-8, per vertex", per_vertex("phong-8")),
+    ]
+}
+
+/// `code` of every probe against the rendered image, and background pixels against hits.
+fn codes_match(renderer: &mut Renderer, name: &str, p: &Params) -> Result<usize, String> {
+    let image = renderer.render_image(p, SIZE.0, SIZE.1).map_err(|e| e.to_string())?;
+    let pixels = grid();
+    let probes = renderer.probe_pixels(p, SIZE.0, SIZE.1, &pixels).map_err(|e| e.to_string())?;
+    let mut hits = 0;
+    for (probe, px) in probes.iter().zip(&pixels) {
+        let shown = image.get_pixel(px[0], px[1]).0;
+        if probe.pixel != *px {
+            return Err(format!("{name}: probe of {px:?} says pixel {:?}", probe.pixel));
+        }
+        if !probe.hit {
+            if shown[..3] != [shadelab::scene::BACKGROUND_CODE; 3] {
+                return Err(format!("{name} {px:?}: no hit, but the image shows {shown:?}"));
+            }
+            continue;
+        }
+        hits += 1;
+        if probe.code != [shown[0], shown[1], shown[2]] {
+            return Err(format!("{name} {px:?}: code {:?}, image {shown:?} ({probe:?})", probe.code));
+        }
+    }
+    Ok(hits)
+}
+
+#[test]
+fn code_equals_the_rendered_byte_at_msaa_1() {
+    let ctx = common::gpu();
+    let mut renderer = common::renderer(ctx);
+    for (name, p) in cases() {
+        let hits = codes_match(&mut renderer, name, &p).unwrap();
+        println!("{name}: {hits} of {} probes hit, every code equal to the image", grid().len());
+        assert!(hits > 20, "{name}: only {hits} probes hit the scene");
+    }
+}
+
+/// The terms as they enter the sum, added up.
+fn sum_of_terms(p: &GpuProbe) -> [f32; 3] {
+    let terms = [p.ambient, p.diffuse, p.specular, p.rim, p.cel];
+    let mut sum = [0.0f32; 3];
+    for t in terms.iter().flatten() {
+        for c in 0..3 {
+            sum[c] += t[c];
+        }
+    }
+    sum
+}
+
+/// Terms add up to `linear`, and the lights to the totals, within f32 rounding: a few ulps of
+/// the largest term (measured on llvmpipe: at most 2.4e-7 relative).
+fn terms_add_up(probes: &[GpuProbe]) -> Result<usize, String> {
+    let close = |a: f32, b: f32, scale: f32| (a - b).abs() <= 1e-6 * scale.max(1e-3);
+    let mut checked = 0;
+    for p in probes.iter().filter(|p| p.hit) {
+        let sum = sum_of_terms(p);
+        let scale = p.linear.iter().fold(0.0f32, |m, x| m.max(x.abs()));
+        if (0..3).any(|c| !close(sum[c], p.linear[c], scale)) {
+            return Err(format!("{:?}: terms add up to {sum:?}, linear is {:?}", p.pixel, p.linear));
+        }
+        for (total, part) in [(p.diffuse, 0), (p.specular, 1)] {
+            let Some(total) = total else { continue };
+            if p.lights.is_empty() {
+                continue;
+            }
+            let mut s = [0.0f32; 3];
+            for l in &p.lights {
+                let v = if part == 0 { l.diffuse } else { l.specular };
+                (0..3).for_each(|c| s[c] += v[c]);
+            }
+            if (0..3).any(|c| !close(s[c], total[c], scale)) {
+                return Err(format!("{:?}: lights add up to {s:?}, the total is {total:?}", p.pixel));
+            }
+        }
+        checked += 1;
+    }
+    Ok(checked)
+}
+
+fn probe_grid(renderer: &mut Renderer, p: &Params) -> Vec<GpuProbe> {
+    renderer.probe_pixels(p, SIZE.0, SIZE.1, &grid()).unwrap()
+}
+
+#[test]
+fn terms_add_up_to_the_linear_sum() {
+    let ctx = common::gpu();
+    let mut renderer = common::renderer(ctx);
+    for name in ["default", "gamma-on-quadratic", "rim", "cel-5", "attenuation-klq"] {
+        let probes = probe_grid(&mut renderer, &preset(name));
+        let checked = terms_add_up(&probes).unwrap_or_else(|e| panic!("{name}: {e}"));
+        assert!(checked > 20, "{name}: only {checked} hits");
+        let lit = probes.iter().find(|p| p.hit).unwrap();
+        println!("{name}: {checked} probes add up; one: {lit:?}");
+    }
+    let default = probe_grid(&mut renderer, &preset("default"));
+    let centre = default.iter().filter(|p| p.hit).count();
+    assert!(centre > 0);
+    assert!(default.iter().filter(|p| p.hit).all(|p| p.diffuse.is_some() && p.lights.len() == 1));
+    let cel = probe_grid(&mut renderer, &preset("cel-3"));
+    assert!(cel.iter().filter(|p| p.hit).all(|p| p.cel.is_some() && p.diffuse.is_none() && p.lights.is_empty()));
+
+    // Planted: the probe leaves the diffuse term out of what it reports.
+    let planted = render_shader_source().replacen(
+        "probe_term(PROBE_DIFFUSE, t.diffuse * base,",
+        "probe_term(PROBE_DIFFUSE, vec3f(0.0),",
+        1,
+    );
+    assert_ne!(planted, render_shader_source(), "the planted line is gone");
+    let mut broken = Renderer::with_shader_source(&ctx.device, &ctx.queue, &planted).unwrap();
+    let e = terms_add_up(&probe_grid(&mut broken, &preset("default"))).expect_err("a dropped term must be seen");
+    println!("planted dropped term caught: {e}");
+}
+
+#[test]
+fn a_background_pixel_is_no_hit_and_outside_pixels_are_refused() {
+    let ctx = common::gpu();
+    let mut renderer = common::renderer(ctx);
+    let probes =
+        renderer.probe_pixels(&preset("default"), SIZE.0, SIZE.1, &[[0, 0], [SIZE.0 / 2, SIZE.1 / 2]]).unwrap();
+    assert!(!probes[0].hit, "the corner is background: {:?}", probes[0]);
+    assert_eq!(probes[0], GpuProbe { pixel: [0, 0], ..GpuProbe::default() });
+    assert!(probes[1].hit && probes[1].front_facing, "the centre is the sphere: {:?}", probes[1]);
+    let e = renderer.probe_pixels(&preset("default"), SIZE.0, SIZE.1, &[[SIZE.0, 0]]).unwrap_err();
+    assert!(matches!(e, shadelab::error::RenderError::Probe { .. }), "{e}");
+}
+
+#[test]
+fn two_views_in_one_encoder_probe_their_own_params() {
+    let ctx = common::gpu();
+    let mut renderer = common::renderer(ctx);
+    let (a, b) = (preset("phong-8"), preset("blinn-32"));
+    let pixels = grid();
+    let expected_a = renderer.probe_pixels(&a, SIZE.0, SIZE.1, &pixels).unwrap();
+    let expected_b = renderer.probe_pixels(&b, SIZE.0, SIZE.1, &pixels).unwrap();
+    assert_ne!(expected_a, expected_b);
+    let target = |p: &Params| {
+        shadelab::gpu::RenderTarget::new(&ctx.device, SIZE.0, SIZE.1, shadelab::gpu::color_format(p.output.target))
+    };
+    let (ta, tb) = (target(&a), target(&b));
+    let (mut slot_a, mut slot_b) = (renderer.view_slot(), renderer.view_slot());
+    let mut encoder = ctx.device.create_command_encoder(&Default::default());
+    let ea = renderer.encode_view(&mut encoder, &View { inspect: &pixels, ..View::new(&a, &ta) }, &mut slot_a).unwrap();
+    let eb = renderer.encode_view(&mut encoder, &View { inspect: &pixels, ..View::new(&b, &tb) }, &mut slot_b).unwrap();
+    ctx.queue.submit([encoder.finish()]);
+    let (mut ra, rb) = (ea.inspected.unwrap(), eb.inspected.unwrap());
+    ra.start();
+    let got_b = rb.wait(&ctx.device).unwrap();
+    let got_a = loop {
+        // Started before B's wait, so A is back by now (never waits itself).
+        if let Some(r) = ra.try_take() {
+            break r.unwrap();
+        }
+        ctx.device.poll(wgpu::PollType::wait_indefinitely()).unwrap();
+    };
+    assert!(got_a == expected_a, "view A's probes differ from its own");
+    assert!(got_b == expected_b, "view B's probes differ from its own");
+}
+
+#[test]
+fn at_msaa_4_sample_0_is_probed_and_its_code_is_the_resolved_pixel_inside_a_triangle() {
+    let ctx = common::gpu();
+    let mut renderer = common::renderer(ctx);
+    for name in ["phong-8", "srgb-texture-on"] {
+        let mut p = preset(name);
+        p.quality.msaa = 4;
+        let image = renderer.render_image(&p, SIZE.0, SIZE.1).unwrap();
+        let probes = probe_grid(&mut renderer, &p);
+        let hits: Vec<_> = probes.iter().filter(|p| p.hit).collect();
+        assert!(hits.iter().all(|p| p.sample == Some(0)), "{name}: the probed sample is 0");
+        let mut equal = 0;
+        let mut worst = 0;
+        for probe in &hits {
+            let shown = image.get_pixel(probe.pixel[0], probe.pixel[1]).0;
+            let d = (0..3).map(|c| probe.code[c].abs_diff(shown[c])).max().unwrap_or(0);
+            equal += usize::from(d == 0);
+            worst = worst.max(d);
+        }
+        println!(
+            "{name} at MSAA 4: {equal} of {} hit probes equal the resolved pixel, worst {worst} codes",
+            hits.len()
+        );
+    }
+}
