@@ -70,6 +70,10 @@ fn codes_match(renderer: &mut Renderer, name: &str, p: &Params) -> Result<usize,
             continue;
         }
         hits += 1;
+        // Every case sees its surface from the front: a back face is a hidden fragment.
+        if !probe.front_facing {
+            return Err(format!("{name} {px:?}: a back-facing fragment was probed ({probe:?})"));
+        }
         if probe.code != [shown[0], shown[1], shown[2]] {
             return Err(format!("{name} {px:?}: code {:?}, image {shown:?} ({probe:?})", probe.code));
         }
@@ -100,10 +104,19 @@ fn sum_of_terms(p: &GpuProbe) -> [f32; 3] {
     sum
 }
 
-/// Terms add up to `linear`, and the lights to the totals, within f32 rounding: a few ulps of
-/// the largest term (measured on llvmpipe: at most 2.4e-7 relative).
-fn terms_add_up(probes: &[GpuProbe]) -> Result<usize, String> {
-    let close = |a: f32, b: f32, scale: f32| (a - b).abs() <= 1e-6 * scale.max(1e-3);
+/// Relative to the largest channel of `linear`: f32 rounding of a sum of a few terms
+/// (measured on llvmpipe: at most 1.4e-7, on `gamma-on-quadratic`'s four lights).
+const SUM_TOLERANCE: f32 = 4e-7;
+
+/// Terms add up to `linear`, and the lights to the totals, within f32 rounding (returns the
+/// probes checked and the largest relative difference seen).
+fn terms_add_up(probes: &[GpuProbe]) -> Result<(usize, f32), String> {
+    let worst = std::cell::Cell::new(0.0f32);
+    let close = |a: f32, b: f32, scale: f32| {
+        let d = (a - b).abs() / scale.max(1e-3);
+        worst.set(worst.get().max(d));
+        d <= SUM_TOLERANCE
+    };
     let mut checked = 0;
     for p in probes.iter().filter(|p| p.hit) {
         let sum = sum_of_terms(p);
@@ -127,7 +140,7 @@ fn terms_add_up(probes: &[GpuProbe]) -> Result<usize, String> {
         }
         checked += 1;
     }
-    Ok(checked)
+    Ok((checked, worst.get()))
 }
 
 fn probe_grid(renderer: &mut Renderer, p: &Params) -> Vec<GpuProbe> {
@@ -140,10 +153,9 @@ fn terms_add_up_to_the_linear_sum() {
     let mut renderer = common::renderer(ctx);
     for name in ["default", "gamma-on-quadratic", "rim", "cel-5", "attenuation-klq"] {
         let probes = probe_grid(&mut renderer, &preset(name));
-        let checked = terms_add_up(&probes).unwrap_or_else(|e| panic!("{name}: {e}"));
+        let (checked, worst) = terms_add_up(&probes).unwrap_or_else(|e| panic!("{name}: {e}"));
         assert!(checked > 20, "{name}: only {checked} hits");
-        let lit = probes.iter().find(|p| p.hit).unwrap();
-        println!("{name}: {checked} probes add up; one: {lit:?}");
+        println!("{name}: {checked} probes add up, worst relative difference {worst:e}");
     }
     let default = probe_grid(&mut renderer, &preset("default"));
     let centre = default.iter().filter(|p| p.hit).count();
@@ -232,5 +244,27 @@ fn at_msaa_4_sample_0_is_probed_and_its_code_is_the_resolved_pixel_inside_a_tria
             "{name} at MSAA 4: {equal} of {} hit probes equal the resolved pixel, worst {worst} codes",
             hits.len()
         );
+        // Measured on llvmpipe: all of them (the grid meets no pixel split between surfaces).
+        assert!(equal * 100 >= hits.len() * 95, "{name}: only {equal} of {} equal the resolved pixel", hits.len());
+    }
+}
+
+/// Planted bugs in the probe shader that the code test catches (measured on llvmpipe). Without
+/// the early depth test the probe's storage writes also run for the sphere's hidden back faces
+/// (60 of 117 hits back-facing on `cel-3`); truncating instead of rounding is one code off.
+/// Removing `@invariant` is not caught here: llvmpipe compiles the two draws' vertex shaders
+/// alike, so their depths agree without it (it is what other drivers need).
+#[test]
+fn planted_probe_bugs_are_caught() {
+    let ctx = common::gpu();
+    for (from, to, case) in [
+        ("@fragment @early_depth_test(force)", "@fragment", "cel-3"),
+        ("return floor(c * 255.0 + 0.5);", "return floor(c * 255.0);", "phong-8"),
+    ] {
+        let planted = render_shader_source().replacen(from, to, 1);
+        assert_ne!(planted, render_shader_source(), "planted text {from:?} not found");
+        let mut broken = Renderer::with_shader_source(&ctx.device, &ctx.queue, &planted).unwrap();
+        let e = codes_match(&mut broken, case, &preset(case)).expect_err(from);
+        println!("planted {from:?} → {to:?} caught: {}", e.chars().take(160).collect::<String>());
     }
 }
