@@ -120,6 +120,8 @@ pub enum RenderError {
     EmptySweep,
     #[error("probe ({x}, {y}) is outside the {width}×{height} target")]
     Probe { x: u32, y: u32, width: u32, height: u32 },
+    #[error("the pixel inspector's GPU column needs early depth tests, which this GPU does not offer")]
+    ProbeUnsupported,
     #[error(transparent)]
     Texture(#[from] TextureError),
     #[error(transparent)]

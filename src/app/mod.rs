@@ -376,6 +376,7 @@ impl eframe::App for ShadelabApp {
         self.export_window_ui(&ctx);
         self.write_status_file();
         self.autosave();
+        let pending = self.take_probes();
         if self.scale > 1 || self.compiling() {
             // Come back for the full-resolution render once the drag has stopped, or to swap
             // in the specialised shader once its worker thread is done.
@@ -386,6 +387,9 @@ impl eframe::App for ShadelabApp {
             // is drawn (its callback collects it), and a few frames at most.
             self.timing_frames += 1;
             ctx.request_repaint_after(std::time::Duration::from_millis(30));
+        } else if pending && self.viewport_px.is_some() {
+            // The inspector's probes come back a frame or two after their render.
+            ctx.request_repaint_after(std::time::Duration::from_millis(16));
         }
         if self.viewport_renders() != self.timing_renders {
             (self.timing_renders, self.timing_frames) = (self.viewport_renders(), 0);

@@ -88,6 +88,21 @@ fn pixel_at(parts: &[ViewPart], rect: egui::Rect, ppp: f32, pos: egui::Pos2) -> 
 }
 
 impl ShadelabApp {
+    /// The GPU's latest probes into `probing.results`; whether more are on their way.
+    pub(super) fn take_probes(&mut self) -> bool {
+        let Ok(report) = self.report.lock() else { return false };
+        self.probing.results = report.probes.to_vec();
+        report.probes_pending
+    }
+
+    /// Forgets every probe and the GPU's answers.
+    pub fn clear_probes(&mut self) {
+        self.probing.clear();
+        if let Ok(mut report) = self.report.lock() {
+            report.probes = Default::default();
+        }
+    }
+
     /// Probes from the pointer: click, Shift+hover, Ctrl+click. A drag is not a click, so
     /// orbiting never moves a probe.
     pub(super) fn probe_input(&mut self, ui: &egui::Ui, response: &egui::Response, rect: egui::Rect) {

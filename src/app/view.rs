@@ -148,6 +148,7 @@ impl ShadelabApp {
         } else {
             parts.iter().map(|p| (p.view, p.render)).collect()
         };
+        let probe_pixels = self.probing.pixels();
         let mut jobs: Vec<viewport::Job> = wanted
             .into_iter()
             .map(|(v, render)| {
@@ -158,7 +159,14 @@ impl ShadelabApp {
                     // full one returns on release.
                     params.scene.sphere_segments = params.scene.sphere_segments.min(PREVIEW_SPHERE_SEGMENTS);
                 }
-                viewport::Job { slot: v, params, size: [render[0].div_ceil(scale), render[1].div_ceil(scale)] }
+                let size = [render[0].div_ceil(scale), render[1].div_ceil(scale)];
+                // While dragging the probes follow into the reduced target.
+                let inspect = probe_pixels
+                    .iter()
+                    .map(|p| [p[0] / scale, p[1] / scale])
+                    .filter(|p| p[0] < size[0] && p[1] < size[1])
+                    .collect();
+                viewport::Job { slot: v, params, size, inspect }
             })
             .collect();
         for (k, part) in parts.iter().enumerate() {

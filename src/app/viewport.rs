@@ -7,7 +7,7 @@ use std::sync::{Arc, Mutex};
 
 use bytemuck::{Pod, Zeroable};
 
-use crate::gpu::{FrameTimer, RenderTarget, Renderer, View, ViewSlot, color_format};
+use crate::gpu::{FrameTimer, InspectReadback, RenderTarget, Renderer, View, ViewSlot, color_format};
 use crate::scene::Params;
 
 /// What the viewport tells the app after each render.
@@ -35,6 +35,10 @@ pub struct ViewportReport {
     /// The size each view was asked for in the last frame that drew the viewport, by slot
     /// (compared views drop resolution together while dragging).
     pub sizes: Vec<(usize, [u32; 2])>,
+    /// The pixel inspector's latest GPU probes, by view slot (kept until newer ones arrive).
+    pub probes: [Option<super::probing::ProbeResult>; MAX_VIEWS],
+    /// Probes are on their way back (the app paints once more to collect them).
+    pub probes_pending: bool,
 }
 
 pub type SharedReport = Arc<Mutex<ViewportReport>>;
@@ -55,10 +59,19 @@ pub const MAX_VIEWS: usize = 4;
 pub(super) struct ViewState {
     slot: ViewSlot,
     pub(super) target: Option<RenderTarget>,
-    last: Option<(Params, [u32; 2])>,
+    last: Option<(Params, [u32; 2], Vec<[u32; 2]>)>,
     last_specialised: bool,
+    /// The last render's inspector probes on their way back: started after its submit.
+    inspecting: Option<Inspecting>,
     pub(super) uniform: wgpu::Buffer,
     pub(super) bind_group: Option<wgpu::BindGroup>,
+}
+
+/// One render's probes: the readback, whether it was started, the target's size.
+struct Inspecting {
+    readback: InspectReadback,
+    started: bool,
+    size: [u32; 2],
 }
 
 /// Long-lived GPU state of the viewport, kept in egui_wgpu's callback resources.
@@ -88,6 +101,7 @@ impl ViewportResources {
                 target: None,
                 last: None,
                 last_specialised: false,
+                inspecting: None,
                 uniform: super::composite::uniform_buffer(device, std::mem::size_of::<CompositeUniform>()),
                 bind_group: None,
             })
@@ -107,8 +121,16 @@ impl ViewportResources {
         encoder: &mut wgpu::CommandEncoder,
         jobs: &[Job],
     ) {
-        // Every encoder recorded in an earlier frame has been submitted by egui.
+        // Every encoder recorded in an earlier frame has been submitted by egui: its probes'
+        // copies can start, and the poll in `begin_frame` may already finish them.
+        for state in &mut self.views {
+            if let Some(i) = state.inspecting.as_mut().filter(|i| !i.started) {
+                i.readback.start();
+                i.started = true;
+            }
+        }
         let timed = self.timer.begin_frame(device, queue);
+        self.collect_probes();
         let todo: Vec<&Job> = jobs.iter().filter(|j| j.slot < MAX_VIEWS && self.needs_render(j)).collect();
         for job in &todo {
             self.ensure_target(device, job);
@@ -130,11 +152,15 @@ impl ViewportResources {
         for (k, job) in todo.iter().enumerate() {
             let state = &mut self.views[job.slot];
             let Some(target) = state.target.as_ref() else { continue };
-            let view = View { timestamps: timestamps(k), ..View::new(&job.params, target) };
-            let result = self.renderer.encode_view(encoder, &view, &mut state.slot).map(|_| ());
+            let view = View { timestamps: timestamps(k), inspect: &job.inspect, ..View::new(&job.params, target) };
+            let result = self.renderer.encode_view(encoder, &view, &mut state.slot).map(|encoded| {
+                if let Some(readback) = encoded.inspected {
+                    state.inspecting = Some(Inspecting { readback, started: false, size: job.size });
+                }
+            });
             state.last_specialised = self.renderer.last_specialised;
             if result.is_ok() {
-                state.last = Some((job.params.clone(), job.size));
+                state.last = Some((job.params.clone(), job.size, job.inspect.clone()));
             }
             results.push(result);
         }
@@ -156,7 +182,7 @@ impl ViewportResources {
     fn needs_render(&mut self, job: &Job) -> bool {
         let (params, size) = (&job.params, job.size);
         let state = &self.views[job.slot];
-        let unchanged = state.last.as_ref().is_some_and(|(p, s)| p == params && *s == size);
+        let unchanged = state.last.as_ref().is_some_and(|(p, s, i)| p == params && *s == size && *i == job.inspect);
         let format = color_format(params.output.target);
         let upgrade = !state.last_specialised && self.renderer.specialised_ready(params, format, params.quality.msaa);
         !unchanged || state.target.is_none() || upgrade
@@ -192,6 +218,21 @@ impl ViewportResources {
         }
     }
 
+    /// Takes the probes that are back (never waits) into the report.
+    fn collect_probes(&mut self) {
+        let mut report = self.report.lock().unwrap_or_else(std::sync::PoisonError::into_inner);
+        for (slot, state) in self.views.iter_mut().enumerate() {
+            let Some(i) = state.inspecting.as_mut().filter(|i| i.started) else { continue };
+            let Some(result) = i.readback.try_take() else { continue };
+            match result {
+                Ok(probes) => report.probes[slot] = Some(super::probing::ProbeResult { size: i.size, probes }),
+                Err(e) => report.error = Some(crate::error::chain(&e)),
+            }
+            state.inspecting = None;
+        }
+        report.probes_pending = self.views.iter().any(|s| s.inspecting.is_some());
+    }
+
     /// Tells the app what happened: renders (and their results), a time that came back, a
     /// shader still compiling.
     fn report_state(&self, timed: Option<f64>, rendered: Vec<Result<(), crate::RenderError>>) {
@@ -221,6 +262,8 @@ pub struct Job {
     pub slot: usize,
     pub params: Params,
     pub size: [u32; 2],
+    /// Pixels of the target the inspector probes (drawn in the same pass).
+    pub inspect: Vec<[u32; 2]>,
 }
 
 /// Side of the tiles an export is rendered in. Untiled, a 3840×2160 export with MSAA 4 needs

@@ -42,7 +42,12 @@ pub struct Renderer {
     /// The slot of the one-shot renders, each submitted before the next is recorded.
     own_slot: Option<ViewSlot>,
     bind_groups_made: u64,
+    /// The device has early depth tests, which the probe shader needs.
+    probe_supported: bool,
 }
+
+/// The probe shader's attribute, removed where the device lacks the feature.
+const EARLY_DEPTH_TEST: &str = "@early_depth_test(force)";
 
 impl Renderer {
     pub fn new(device: &wgpu::Device, queue: &wgpu::Queue) -> Result<Self, RenderError> {
@@ -51,9 +56,25 @@ impl Renderer {
 
     /// A renderer compiled from other shader text (the tests plant bugs this way).
     pub fn with_shader_source(device: &wgpu::Device, queue: &wgpu::Queue, source: &str) -> Result<Self, RenderError> {
+        // The probe shader needs early depth tests (Vulkan and GLES 3.1 have them, Metal and
+        // DX12 not): without them the module is compiled without that attribute, so the
+        // scene still renders, and the inspector's GPU column says it is unavailable.
+        let probe_supported = device.features().contains(wgpu::Features::SHADER_EARLY_DEPTH_TEST);
+        let stripped;
+        let source = if probe_supported {
+            source
+        } else {
+            stripped = source.replace(EARLY_DEPTH_TEST, "");
+            &stripped
+        };
+        let capabilities = if probe_supported {
+            naga::valid::Capabilities::EARLY_DEPTH_TEST
+        } else {
+            naga::valid::Capabilities::empty()
+        };
         // Validate with naga first: wgpu would only report a bad module at first use.
         let parsed = naga::front::wgsl::parse_str(source).map_err(|e| RenderError::Shader(e.emit_to_string(source)))?;
-        naga::valid::Validator::new(naga::valid::ValidationFlags::all(), naga::valid::Capabilities::EARLY_DEPTH_TEST)
+        naga::valid::Validator::new(naga::valid::ValidationFlags::all(), capabilities)
             .validate(&parsed)
             .map_err(|e| RenderError::Shader(e.emit_to_string(source)))?;
         let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
@@ -94,6 +115,7 @@ impl Renderer {
         Ok(Self {
             device: device.clone(),
             queue: queue.clone(),
+            probe_supported,
             module,
             bind_group_layout,
             probe_group_layout,
@@ -160,6 +182,8 @@ impl Renderer {
         self.last_specialised = specialised;
         let probe = if view.inspect.is_empty() {
             None
+        } else if !self.probe_supported {
+            return Err(RenderError::ProbeUnsupported);
         } else {
             let (pipeline, _) = self.pipeline(params, target.format, target.samples, true);
             let buffers =
@@ -357,5 +381,26 @@ fn filtering_index(f: Filtering) -> usize {
         Filtering::NoMips => 0,
         Filtering::Trilinear => 1,
         Filtering::Anisotropic => 2,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::EARLY_DEPTH_TEST;
+
+    /// On a device without early depth tests the module is compiled with the probe's
+    /// attribute removed: that text must be in the shader once, and the rest must validate
+    /// without the capability.
+    #[test]
+    fn the_module_validates_without_early_depth_tests() {
+        let source = crate::gpu::render_shader_source();
+        assert_eq!(source.matches(EARLY_DEPTH_TEST).count(), 1);
+        let stripped = source.replace(EARLY_DEPTH_TEST, "");
+        let Ok(module) = naga::front::wgsl::parse_str(&stripped) else { panic!("stripped source does not parse") };
+        let mut validator =
+            naga::valid::Validator::new(naga::valid::ValidationFlags::all(), naga::valid::Capabilities::empty());
+        assert!(validator.validate(&module).is_ok());
+        let Ok(full) = naga::front::wgsl::parse_str(&source) else { panic!("source does not parse") };
+        assert!(validator.validate(&full).is_err(), "the full source needs the capability");
     }
 }
