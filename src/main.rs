@@ -8,6 +8,10 @@ use shadelab::figure::{self, Comparison, DifferenceSpace};
 use shadelab::presets::Preset;
 use shadelab::{Params, export, gpu, presets, reference};
 
+mod cli {
+    pub mod inspect;
+}
+
 #[derive(Parser)]
 #[command(name = "shadelab", version, about = "Interactive shading playground for the Advanced Lighting lecture")]
 #[command(long_about = "Interactive shading playground for the Advanced Lighting lecture: Phong vs \
@@ -70,6 +74,9 @@ enum Command {
         #[arg(long)]
         labels: bool,
     },
+    /// Explain one pixel: its inputs and terms as the GPU computed them, the f64 formula at
+    /// the GPU's inputs and the f64 reference along the exact ray, with flags.
+    Inspect(cli::inspect::InspectArgs),
     /// Benchmark run time against error (a Pareto sweep of the quality knobs) and what
     /// specialising the shader buys. Exit status 1 if the default quality is off the Pareto
     /// front or misses the accuracy bar; 2 if the timings stay too noisy to judge (a noise
@@ -265,6 +272,7 @@ fn run() -> Result<()> {
             bench(BenchArgs { quick, csv, plot, size, rounds, frames, no_specialisation })
         }
         Some(Command::Stability { inputs }) => stability(inputs),
+        Some(Command::Inspect(args)) => Ok(cli::inspect::run(args)?),
     }
 }
 

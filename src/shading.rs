@@ -52,9 +52,14 @@ pub fn lambert_diffuse(n: DVec3, l: DVec3) -> f64 {
     n.dot(l).max(0.0)
 }
 
+/// Phong's `⟨r, v⟩` with `r = reflect(−l, n)`, before the clamp (the inspector shows it).
+pub fn phong_r_dot_v(n: DVec3, l: DVec3, v: DVec3) -> f64 {
+    v.dot(reflect(-l, n))
+}
+
 /// Phong's cosine `max(⟨v, reflect(−l, n)⟩, 0)`: 0 where the angle passes 90°.
 pub fn phong_cosine(n: DVec3, l: DVec3, v: DVec3) -> f64 {
-    v.dot(reflect(-l, n)).max(0.0)
+    phong_r_dot_v(n, l, v).max(0.0)
 }
 
 /// Phong: `pow(max(⟨v, reflect(−l, n)⟩, 0), shininess)`, cut off where the angle passes 90°.
@@ -65,7 +70,12 @@ pub fn phong_specular(n: DVec3, l: DVec3, v: DVec3, shininess: f64) -> f64 {
 /// Blinn-Phong's cosine `max(⟨n, h⟩, 0)` with `h = (l + v)/|l + v|`.
 /// At `l = −v` the halfway vector is undefined; `h = 0` there gives 0, the right limit.
 pub fn blinn_phong_cosine(n: DVec3, l: DVec3, v: DVec3) -> f64 {
-    n.dot(safe_normalize(l + v)).max(0.0)
+    blinn_phong_n_dot_h(n, l, v).max(0.0)
+}
+
+/// Blinn-Phong's `⟨n, h⟩` before the clamp (the inspector shows it).
+pub fn blinn_phong_n_dot_h(n: DVec3, l: DVec3, v: DVec3) -> f64 {
+    n.dot(safe_normalize(l + v))
 }
 
 /// Blinn-Phong: `pow(max(⟨n, h⟩, 0), shininess)`.
@@ -84,8 +94,12 @@ pub fn rim_lighting(n: DVec3, v: DVec3, rim_color: DVec3, rim_power: f64) -> DVe
 /// `⟨n,v⟩` is also capped at 1, so an ulp overshoot cannot make a band `num + 1`;
 /// `⟨n,v⟩ ≤ 0` (back faces, the terminator) gives 0.
 pub fn cel_shading(n: DVec3, v: DVec3, cel_color: DVec3, bands: f64) -> DVec3 {
-    let res = n.dot(v).clamp(0.0, 1.0);
-    cel_color * ((res * bands).ceil() / bands)
+    cel_color * (cel_band(n, v, bands) / bands)
+}
+
+/// The cel term's band index `ceil(num · clamp(⟨n,v⟩, 0, 1))`, 0..=num.
+pub fn cel_band(n: DVec3, v: DVec3, bands: f64) -> f64 {
+    (n.dot(v).clamp(0.0, 1.0) * bands).ceil()
 }
 
 /// The light's falloff at distance `d`: none, `1/d`, `1/d²`, or `1/(Kc + Kl·d + Kq·d²)`.
@@ -154,40 +168,131 @@ pub struct Surface {
     pub base: DVec3,
 }
 
+/// One light's part of [`Terms`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LightTerms {
+    /// Unit vector to the light, and the distance to it.
+    pub l: DVec3,
+    pub distance: f64,
+    /// `⟨n, l⟩` before any clamp.
+    pub n_dot_l: f64,
+    /// The specular model's cosine before any clamp: `⟨r, v⟩` (Phong) or `⟨n, h⟩`
+    /// (Blinn-Phong); `None` with specular off.
+    pub specular_cosine: Option<f64>,
+    pub attenuation: f64,
+    /// This light's terms as they enter the sum: after light colour, intensity and
+    /// attenuation (ambient and diffuse also after the material colour), linear light.
+    pub ambient: DVec3,
+    pub diffuse: DVec3,
+    pub specular: DVec3,
+}
+
+/// [`shade`] term by term (the pixel inspector's rows). A term the scene does not have is
+/// `None`, with the same rules as the shader's specialisation (`gpu::specialise`).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Terms {
+    /// The normalised normal and view vectors, and `⟨n, v⟩` before any clamp.
+    pub n: DVec3,
+    pub v: DVec3,
+    pub n_dot_v: f64,
+    /// Totals over the lights, as they enter the sum (see [`LightTerms`]).
+    pub ambient: Option<DVec3>,
+    pub diffuse: Option<DVec3>,
+    pub specular: Option<DVec3>,
+    pub rim: Option<DVec3>,
+    /// The cel colour and its band index, where cel replaces the lighting.
+    pub cel: Option<DVec3>,
+    pub cel_band: Option<f64>,
+    /// One per light; empty where cel replaces the lighting.
+    pub lights: Vec<LightTerms>,
+    /// The sum, before the output encode: exactly [`shade`]'s value.
+    pub linear: DVec3,
+}
+
 /// The fragment shader's composition (`fs_main` in `shaders/render.wgsl`): lights, then cel,
 /// then rim, in linear light, before the output encode.
 pub fn shade(params: &Params, s: &Surface) -> DVec3 {
+    shade_terms(params, s).linear
+}
+
+/// [`shade`] with every term kept. `linear` is summed exactly as before the breakdown existed
+/// (the GPU-vs-reference bars were measured on it); the totals are summed separately, so
+/// they add up to `linear` within rounding (~1e-15), not bit for bit.
+pub fn shade_terms(params: &Params, s: &Surface) -> Terms {
     let n = safe_normalize(s.normal);
     let v = safe_normalize(params.eye() - s.position);
-    let mut color = if params.cel.enabled {
-        cel_shading(n, v, DVec3::from(params.cel.color), f64::from(params.cel.bands))
-    } else {
-        let spec = &params.specular;
-        let att = &params.attenuation;
-        let mut lit = DVec3::ZERO;
-        for light in &params.lights {
-            let to_light = DVec3::from(light.position) - s.position;
-            let d = to_light.length();
-            let l = safe_normalize(to_light);
-            let c = DVec3::from(light.color);
-            let k = attenuation(att.mode, d, att.kc, att.kl, att.kq);
-            let ambient = params.ambient * light.ambient;
-            let diffuse = if params.diffuse { light.diffuse * lambert_diffuse(n, l) } else { 0.0 };
-            let s_term = match spec.model {
-                SpecularModel::Off => 0.0,
-                SpecularModel::Phong => phong_specular(n, l, v, spec.phong_exponent),
-                SpecularModel::BlinnPhong => blinn_phong_specular(n, l, v, spec.blinn_exponent),
-            };
-            let specular = spec.strength * light.specular * s_term;
-            let tint = if spec.tinted { s.base } else { DVec3::ONE };
-            lit += k * c * ((ambient + diffuse) * s.base + specular * tint);
-        }
-        lit
+    let mut t = Terms {
+        n,
+        v,
+        n_dot_v: n.dot(v),
+        ambient: None,
+        diffuse: None,
+        specular: None,
+        rim: None,
+        cel: None,
+        cel_band: None,
+        lights: Vec::new(),
+        linear: DVec3::ZERO,
     };
-    if params.rim.enabled {
-        color += params.rim.strength * rim_lighting(n, v, DVec3::from(params.rim.color), params.rim.power);
+    if params.cel.enabled {
+        let bands = f64::from(params.cel.bands);
+        let cel = cel_shading(n, v, DVec3::from(params.cel.color), bands);
+        (t.cel, t.cel_band, t.linear) = (Some(cel), Some(cel_band(n, v, bands)), cel);
+    } else {
+        light_terms(params, s, &mut t);
     }
-    color
+    if params.rim.enabled {
+        let rim = params.rim.strength * rim_lighting(n, v, DVec3::from(params.rim.color), params.rim.power);
+        t.rim = Some(rim);
+        t.linear += rim;
+    }
+    t
+}
+
+/// The lights' part of [`shade_terms`]: per light and the totals.
+fn light_terms(params: &Params, s: &Surface, t: &mut Terms) {
+    let (n, v) = (t.n, t.v);
+    let spec = &params.specular;
+    let att = &params.attenuation;
+    let has_ambient = params.ambient > 0.0 && params.lights.iter().any(|l| l.ambient > 0.0);
+    let has_specular = spec.model != SpecularModel::Off;
+    let (mut ambient_sum, mut diffuse_sum, mut specular_sum) = (DVec3::ZERO, DVec3::ZERO, DVec3::ZERO);
+    for light in &params.lights {
+        let to_light = DVec3::from(light.position) - s.position;
+        let d = to_light.length();
+        let l = safe_normalize(to_light);
+        let c = DVec3::from(light.color);
+        let k = attenuation(att.mode, d, att.kc, att.kl, att.kq);
+        let ambient = params.ambient * light.ambient;
+        let diffuse = if params.diffuse { light.diffuse * lambert_diffuse(n, l) } else { 0.0 };
+        let (s_term, cosine) = match spec.model {
+            SpecularModel::Off => (0.0, None),
+            SpecularModel::Phong => (phong_specular(n, l, v, spec.phong_exponent), Some(phong_r_dot_v(n, l, v))),
+            SpecularModel::BlinnPhong => {
+                (blinn_phong_specular(n, l, v, spec.blinn_exponent), Some(blinn_phong_n_dot_h(n, l, v)))
+            }
+        };
+        let specular = spec.strength * light.specular * s_term;
+        let tint = if spec.tinted { s.base } else { DVec3::ONE };
+        t.linear += k * c * ((ambient + diffuse) * s.base + specular * tint);
+        let one = LightTerms {
+            l,
+            distance: d,
+            n_dot_l: n.dot(l),
+            specular_cosine: cosine,
+            attenuation: k,
+            ambient: k * c * ambient * s.base,
+            diffuse: k * c * diffuse * s.base,
+            specular: k * c * specular * tint,
+        };
+        ambient_sum += one.ambient;
+        diffuse_sum += one.diffuse;
+        specular_sum += one.specular;
+        t.lights.push(one);
+    }
+    t.ambient = has_ambient.then_some(ambient_sum);
+    t.diffuse = params.diffuse.then_some(diffuse_sum);
+    t.specular = has_specular.then_some(specular_sum);
 }
 
 /// Decodes a texel value as the shader does after filtering (`Decode::Pow`), per channel.

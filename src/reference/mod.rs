@@ -10,6 +10,7 @@
 //! the scene's constants and the image loader are shared with the GPU path.
 
 pub mod camera;
+pub mod exact;
 pub mod shapes;
 pub mod texture;
 
@@ -190,6 +191,14 @@ impl<'a> Caster<'a> {
         if rho > 0.0 { rho.log2() } else { 0.0 }
     }
 
+    /// The filtered texel at a hit before the shader's decode (after the format's), or
+    /// `None` untextured; `scale` is the sample's footprint in pixels.
+    fn texel(&self, hit: &Hit, px: f64, py: f64, scale: f64) -> Option<DVec3> {
+        let tex = self.texture.as_ref()?;
+        let lod = self.lod(tex, px, py, hit.uv, scale);
+        Some(tex.trilinear(hit.uv, lod))
+    }
+
     /// The stored value (0..1, in the target's encoding before quantisation) and the region
     /// of one sample; `scale` is the sample's footprint in pixels.
     fn sample(&self, px: f64, py: f64, scale: f64) -> (DVec3, u32) {
@@ -202,11 +211,8 @@ impl<'a> Caster<'a> {
             };
             return (DVec3::splat(bg), 0);
         };
-        let base = match &self.texture {
-            Some(tex) => {
-                let lod = self.lod(tex, px, py, hit.uv, scale);
-                decode_texture(tex.trilinear(hit.uv, lod), p.texture.decode, p.texture.gamma)
-            }
+        let base = match self.texel(&hit, px, py, scale) {
+            Some(raw) => decode_texture(raw, p.texture.decode, p.texture.gamma),
             None => DVec3::from(p.base_color),
         };
         let surface = Surface { position: hit.position, normal: hit.normal, base };

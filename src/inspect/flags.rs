@@ -1,0 +1,83 @@
+//! What a column's numbers do not say by themselves: a clipped value, a back face, a NaN, a
+//! specular lobe no `N·L` gate removes, a step edge the pixel sits on within float error.
+
+use super::{Column, Inputs, Tolerance};
+use crate::scene::{Params, SpecularModel};
+
+/// The flag of a specular term that shows from a light behind the surface: the lecture's
+/// shaders do not gate specular by `N·L > 0` (Blinn-Phong's `N·H` stays positive there).
+pub const UNGATED: &str = "ungated: N·L < 0";
+/// A cel band edge counts as "within float error" when `n·v · bands` is this close to an
+/// integer, relative to its size (at least 1): f32's `n·v` is good to a few 1e-7 (see
+/// [`Tolerance::MEASURED`]), so a pixel this close may fall in either band on any GPU.
+pub const STEP_EDGE_RELATIVE: f64 = 1e-5;
+
+/// The flags of one column; `front_facing` is the rasteriser's (GPU column only).
+pub(super) fn of(params: &Params, inputs: &Inputs, column: &Column, front_facing: Option<bool>) -> Vec<String> {
+    let mut flags = Vec::new();
+    if let Some(e) = column.encoded
+        && e.iter().any(|c| *c > 1.0)
+    {
+        flags.push("clipped above 1: the target stores 1 (code 255)".to_owned());
+    }
+    if front_facing == Some(false) || inputs.n_dot_v < 0.0 {
+        flags.push(format!("back-facing: n·v = {:.6}", inputs.n_dot_v));
+    }
+    if has_nan(inputs, column) {
+        flags.push("NaN".to_owned());
+    }
+    let ungated: Vec<String> = inputs
+        .lights
+        .iter()
+        .zip(&column.lights)
+        .enumerate()
+        .filter(|(_, (i, c))| i.n_dot_l < 0.0 && c.specular.iter().any(|s| *s > 0.0))
+        .map(|(k, _)| (k + 1).to_string())
+        .collect();
+    if !ungated.is_empty() {
+        flags.push(format!("{UNGATED}: the specular of light {} shows from behind the surface", ungated.join(", ")));
+    }
+    if params.cel.enabled {
+        let bands = f64::from(params.cel.bands);
+        let x = inputs.n_dot_v * bands;
+        let edge = x.round();
+        // Steps are at 0, 1, …, bands − 1 (past `bands` the clamp holds the top band).
+        if (0.0..bands).contains(&edge) && (x - edge).abs() <= STEP_EDGE_RELATIVE * x.abs().max(1.0) {
+            flags.push(format!("step edge within float error: cel band edge (n·v · bands = {x:.7})"));
+        }
+    }
+    if params.specular.model == SpecularModel::Phong {
+        for (k, light) in inputs.lights.iter().enumerate() {
+            if let Some(r_dot_v) = light.r_dot_v
+                && r_dot_v.abs() <= Tolerance::MEASURED.at_gpu_inputs.cosine
+            {
+                flags.push(format!(
+                    "step edge within float error: Phong cut-off (light {}: r·v = {r_dot_v:.2e})",
+                    k + 1
+                ));
+            }
+        }
+    }
+    flags
+}
+
+fn has_nan(inputs: &Inputs, c: &Column) -> bool {
+    let mut values: Vec<f64> = [inputs.position, inputs.normal, inputs.view].concat();
+    values.extend([inputs.n_dot_v, inputs.uv[0], inputs.uv[1]]);
+    values.extend(inputs.texel_raw.into_iter().chain(inputs.texel_decoded).flatten());
+    for l in &inputs.lights {
+        values.extend(l.l);
+        values.extend([l.distance, l.n_dot_l]);
+        values.extend(l.n_dot_h.into_iter().chain(l.r_dot_v));
+    }
+    for t in [c.ambient, c.diffuse, c.specular, c.rim, c.cel, c.linear, c.encoded].into_iter().flatten() {
+        values.extend(t);
+    }
+    values.extend(c.cel_band);
+    for l in &c.lights {
+        values.extend(l.diffuse);
+        values.extend(l.specular);
+        values.push(l.attenuation);
+    }
+    values.iter().any(|v| v.is_nan())
+}

@@ -1,0 +1,174 @@
+//! The bounds the GPU column is held to against the f64 formula at the GPU's own inputs:
+//! f32 arithmetic error only, since both start from the same interpolated numbers.
+//! The difference to `f64_exact` (interpolation and tessellation) is reported, not bounded,
+//! but in codes, where `tests/integration/gpu_vs_reference.rs` bounds it.
+
+use serde::Serialize;
+
+use super::{Column, Inputs, Inspection};
+
+/// Largest differences, per kind of value (the same fields measure and bound).
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize)]
+pub struct Bounds {
+    /// Unit vectors n, v and l, per component.
+    pub direction: f64,
+    /// Light distance, relative.
+    pub distance: f64,
+    /// n·v, n·l and the specular cosine (n·h or r·v), before clamps.
+    pub cosine: f64,
+    /// Attenuation factor, relative.
+    pub attenuation: f64,
+    /// Every term and per-light term, linear light, per channel.
+    pub term: f64,
+    pub linear: f64,
+    /// After the output encode, per channel.
+    pub encoded: f64,
+    /// Stored 8-bit code, per channel.
+    pub code: f64,
+}
+
+/// The tolerance of the GPU-vs-f64 columns, as the JSON's `tolerance` object.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Tolerance {
+    /// The device whose measurements set the bounds.
+    pub device: &'static str,
+    /// GPU against `f64_at_gpu_inputs`, outside step edges within float error (cel band
+    /// edges, Phong's cut-off: there either side is right).
+    #[serde(flatten)]
+    pub at_gpu_inputs: Bounds,
+    /// GPU `code` against `f64_exact`'s, more than 2 pixels from a silhouette, and at
+    /// internal edges on either side (the GPU-vs-reference bar).
+    pub code_vs_exact: u8,
+}
+
+impl Tolerance {
+    /// Measured on lavapipe (llvmpipe, LLVM 15.0.6, 256 bits) by
+    /// `tests/integration/inspect.rs` (`gpu_stays_within_the_tolerance_of_the_f64_formula`),
+    /// which prints the largest difference per field over every preset.
+    pub const MEASURED: Tolerance = Tolerance {
+        device: "lavapipe (llvmpipe, LLVM 15.0.6, 256 bits)",
+        at_gpu_inputs: Bounds {
+            direction: 1e-6,
+            distance: 1e-6,
+            cosine: 1e-6,
+            attenuation: 1e-6,
+            term: 1e-5,
+            linear: 1e-5,
+            encoded: 1e-5,
+            code: 1.0,
+        },
+        code_vs_exact: 1,
+    };
+}
+
+impl Bounds {
+    /// The larger of each field.
+    pub fn max(self, o: Bounds) -> Bounds {
+        Bounds {
+            direction: self.direction.max(o.direction),
+            distance: self.distance.max(o.distance),
+            cosine: self.cosine.max(o.cosine),
+            attenuation: self.attenuation.max(o.attenuation),
+            term: self.term.max(o.term),
+            linear: self.linear.max(o.linear),
+            encoded: self.encoded.max(o.encoded),
+            code: self.code.max(o.code),
+        }
+    }
+
+    /// The fields of `self` over `limit`, named with both numbers.
+    pub fn over(&self, limit: &Bounds) -> Vec<String> {
+        let pairs = [
+            ("direction", self.direction, limit.direction),
+            ("distance", self.distance, limit.distance),
+            ("cosine", self.cosine, limit.cosine),
+            ("attenuation", self.attenuation, limit.attenuation),
+            ("term", self.term, limit.term),
+            ("linear", self.linear, limit.linear),
+            ("encoded", self.encoded, limit.encoded),
+            ("code", self.code, limit.code),
+        ];
+        // A NaN difference counts as over.
+        pairs
+            .into_iter()
+            .filter(|(_, a, b)| a.is_nan() || a > b)
+            .map(|(n, a, b)| format!("{n} {a:.3e} > {b:.3e}"))
+            .collect()
+    }
+}
+
+fn abs3(a: [f64; 3], b: [f64; 3]) -> f64 {
+    (0..3).map(|i| (a[i] - b[i]).abs()).fold(0.0, f64::max)
+}
+
+fn opt3(a: Option<[f64; 3]>, b: Option<[f64; 3]>) -> f64 {
+    match (a, b) {
+        (Some(a), Some(b)) => abs3(a, b),
+        (None, None) => 0.0,
+        // A term one column has and the other lacks is a bug, never a rounding.
+        _ => f64::INFINITY,
+    }
+}
+
+fn relative(a: f64, b: f64) -> f64 {
+    (a - b).abs() / b.abs().max(f64::MIN_POSITIVE)
+}
+
+/// Whether a column sits on a step edge within float error (then its terms may lie on
+/// either side).
+pub fn on_step_edge(c: &Column) -> bool {
+    c.flags.iter().any(|f| f.starts_with("step edge"))
+}
+
+/// The GPU column's differences to `f64_at_gpu_inputs` (`None` on the background). On a
+/// step edge only the inputs are compared.
+pub fn differences(i: &Inspection) -> Option<Bounds> {
+    let (gi, f) = (i.inputs.as_ref()?, i.f64_at_gpu_inputs.as_ref()?);
+    let fi = f.inputs.as_ref()?;
+    let mut d = input_differences(gi, fi);
+    if on_step_edge(&i.gpu) || on_step_edge(f) {
+        return Some(d);
+    }
+    let g = &i.gpu;
+    d.term = [(g.ambient, f.ambient), (g.diffuse, f.diffuse), (g.specular, f.specular), (g.rim, f.rim), (g.cel, f.cel)]
+        .into_iter()
+        .map(|(a, b)| opt3(a, b))
+        .fold(0.0, f64::max);
+    if g.cel_band != f.cel_band {
+        d.term = f64::INFINITY;
+    }
+    // The GPU has no per-light rows under per-vertex lighting: nothing to compare then.
+    for (a, b) in g.lights.iter().zip(&f.lights) {
+        d.term = d.term.max(abs3(a.diffuse, b.diffuse)).max(abs3(a.specular, b.specular));
+        d.attenuation = d.attenuation.max(relative(a.attenuation, b.attenuation));
+    }
+    d.linear = opt3(g.linear, f.linear);
+    d.encoded = opt3(g.encoded, f.encoded);
+    d.code = (0..3).map(|k| f64::from(g.code[k].abs_diff(f.code[k]))).fold(0.0, f64::max);
+    Some(d)
+}
+
+fn input_differences(g: &Inputs, f: &Inputs) -> Bounds {
+    let mut d = Bounds {
+        direction: abs3(g.normal, f.normal).max(abs3(g.view, f.view)),
+        cosine: (g.n_dot_v - f.n_dot_v).abs(),
+        ..Bounds::default()
+    };
+    for (a, b) in g.lights.iter().zip(&f.lights) {
+        d.direction = d.direction.max(abs3(a.l, b.l));
+        d.distance = d.distance.max(relative(a.distance, b.distance));
+        d.cosine = d.cosine.max((a.n_dot_l - b.n_dot_l).abs());
+        for (x, y) in [(a.n_dot_h, b.n_dot_h), (a.r_dot_v, b.r_dot_v)] {
+            if let (Some(x), Some(y)) = (x, y) {
+                d.cosine = d.cosine.max((x - y).abs());
+            }
+        }
+    }
+    d
+}
+
+/// The GPU's code against the exact ray's, in codes (`None` where either is missing).
+pub fn code_vs_exact(i: &Inspection) -> Option<u8> {
+    let e = i.f64_exact.as_ref()?;
+    (0..3).map(|k| i.gpu.code[k].abs_diff(e.code[k])).max()
+}

@@ -1,0 +1,95 @@
+//! The exact ray through one pixel's centre, cast as [`super::render`] casts it (the same
+//! [`Caster`], hit and texture filter): the pixel inspector's `f64_exact` column.
+
+use glam::DVec3;
+
+use super::{Caster, Hit};
+use crate::error::RenderError;
+use crate::scene::{Object, Params};
+use crate::shading::{Surface, decode_texture};
+
+/// Which exact shape a ray hit.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Shape {
+    Sphere,
+    Floor,
+}
+
+/// What the exact ray through a pixel centre meets.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ExactHit {
+    pub shape: Shape,
+    pub position: DVec3,
+    /// The exact unit normal of the shape.
+    pub normal: DVec3,
+    pub uv: [f64; 2],
+    /// The filtered texel before the shader's decode (after the texture format's) and the
+    /// material colour after it; `None` untextured.
+    pub texel_raw: Option<DVec3>,
+    pub texel_decoded: Option<DVec3>,
+    /// The material colour `shade` uses: the decoded texel or the base colour.
+    pub base: DVec3,
+}
+
+impl ExactHit {
+    /// The point as [`crate::shading::shade`] takes it.
+    pub fn surface(&self) -> Surface {
+        Surface { position: self.position, normal: self.normal, base: self.base }
+    }
+}
+
+/// Casts exact rays through pixel centres of one `width × height` image of `params`; the
+/// texture is loaded once, so a window may cast one per frame cheaply.
+pub struct ExactRays<'a> {
+    caster: Caster<'a>,
+    width: u32,
+    height: u32,
+}
+
+impl<'a> ExactRays<'a> {
+    pub fn new(params: &'a Params, width: u32, height: u32) -> Result<Self, RenderError> {
+        crate::gpu::check_size(width, height)?;
+        params.validate()?;
+        Ok(Self { caster: Caster::new(params, width, height)?, width, height })
+    }
+
+    /// The ray through the centre (x + 0.5, y + 0.5) of pixel (x, y), 0-based from the
+    /// top-left: `None` where it meets nothing (the background).
+    pub fn pixel(&self, x: u32, y: u32) -> Result<Option<ExactHit>, RenderError> {
+        if x >= self.width || y >= self.height {
+            return Err(RenderError::Probe { x, y, width: self.width, height: self.height });
+        }
+        let (px, py) = (f64::from(x) + 0.5, f64::from(y) + 0.5);
+        // Bounded and at a one-pixel footprint, as `render`'s centre sample.
+        let Some(hit) = self.caster.cast(px, py, true) else { return Ok(None) };
+        let p = self.caster.params;
+        let texel_raw = self.caster.texel(&hit, px, py, 1.0);
+        let texel_decoded = texel_raw.map(|raw| decode_texture(raw, p.texture.decode, p.texture.gamma));
+        let Hit { position, normal, uv, .. } = hit;
+        let shape = match p.scene.object {
+            Object::Sphere | Object::Spheres => Shape::Sphere,
+            Object::Floor => Shape::Floor,
+        };
+        let base = texel_decoded.unwrap_or(DVec3::from(p.base_color));
+        Ok(Some(ExactHit { shape, position, normal, uv, texel_raw, texel_decoded, base }))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_centre_ray_of_the_default_scene_meets_the_sphere_facing_the_eye() {
+        let p = Params::default();
+        let rays = ExactRays::new(&p, 641, 481).expect("rays");
+        let hit = rays.pixel(320, 240).expect("inside").expect("hit");
+        assert_eq!(hit.shape, Shape::Sphere);
+        assert!((hit.position - DVec3::Z).length() < 1e-12);
+        assert!((hit.normal - DVec3::Z).length() < 1e-12);
+        assert_eq!(hit.texel_raw, None);
+        assert_eq!(hit.base, DVec3::from(p.base_color));
+        assert_eq!(rays.pixel(0, 0).expect("inside"), None);
+        assert!(matches!(rays.pixel(641, 0), Err(RenderError::Probe { width: 641, .. })));
+    }
+}
