@@ -141,7 +141,8 @@ fn step_edges_within_float_error() {
     let mut probe = synthetic(&p, 64, 48, 32, 24);
     probe.n_dot_v = (2.0 / 3.0 + 1e-7) as f32;
     assert!(has(&gpu_flags(&p, &probe), "step edge within float error: cel"));
-    probe.n_dot_v = 0.7;
+    // 1e-4 past the edge (n·v · 3 = 2.0003) is a clear side, not float error.
+    probe.n_dot_v = (2.0 / 3.0 + 1e-4) as f32;
     assert!(!has(&gpu_flags(&p, &probe), "step edge"));
     // n·v = 1 is the top band's end, not an edge.
     probe.n_dot_v = 1.0;
@@ -152,7 +153,7 @@ fn step_edges_within_float_error() {
     assert!(probe.hit && probe.lights[0].specular_cosine.is_some());
     probe.lights[0].specular_cosine = Some(1e-8);
     assert!(has(&gpu_flags(&p, &probe), "step edge within float error: Phong"));
-    probe.lights[0].specular_cosine = Some(0.01);
+    probe.lights[0].specular_cosine = Some(1e-4);
     assert!(!has(&gpu_flags(&p, &probe), "step edge"));
 }
 
