@@ -36,7 +36,7 @@ pub enum InspectError {
     Outside { x: u32, y: u32, width: u32, height: u32 },
     #[error("--size: {0}")]
     Size(RenderError),
-    #[error("the GPU probe (`Renderer::probe_pixels`) is not in this build yet")]
+    #[error("the GPU probe returned no value for the pixel")]
     NoProbe,
     #[error(transparent)]
     Params(#[from] ParamsError),
@@ -77,10 +77,7 @@ pub fn run(args: InspectArgs) -> Result<(), InspectError> {
 
 /// The GPU column: the one call to the probe shader (`Renderer::probe_pixels`).
 fn gpu_probe(params: &Params, w: u32, h: u32, pixel: [u32; 2]) -> Result<GpuProbe, InspectError> {
-    // Wired when the `probe` branch lands:
-    //   let ctx = shadelab::gpu::GpuContext::headless()?;
-    //   let mut renderer = shadelab::gpu::Renderer::new(&ctx.device, &ctx.queue)?;
-    //   renderer.probe_pixels(params, w, h, &[pixel])?.into_iter().next().ok_or(InspectError::NoProbe)
-    let _ = (params, w, h, pixel);
-    Err(InspectError::NoProbe)
+    let ctx = shadelab::gpu::GpuContext::headless()?;
+    let mut renderer = shadelab::gpu::Renderer::new(&ctx.device, &ctx.queue)?;
+    renderer.probe_pixels(params, w, h, &[pixel])?.into_iter().next().ok_or(InspectError::NoProbe)
 }

@@ -42,19 +42,24 @@ pub struct Tolerance {
 }
 
 impl Tolerance {
-    /// Measured on lavapipe (llvmpipe, LLVM 15.0.6, 256 bits) by
-    /// `tests/integration/inspect.rs` (`gpu_stays_within_the_tolerance_of_the_f64_formula`),
-    /// which prints the largest difference per field over every preset.
+    /// Bounded by lavapipe (llvmpipe, LLVM 15.0.6, 256 bits): the largest differences over
+    /// every preset and two sRGB-target cases at 160×120, every 2nd pixel each way (36 000
+    /// hits; `tests/integration/inspect.rs` prints them on a 4th-pixel grid) were direction
+    /// 1.4e-7, distance 1.3e-7 rel, cosine 2.2e-7, attenuation 2.9e-7 rel, term 2.6e-6,
+    /// linear 2.7e-6, encoded 2.5e-6 (a few f32 ulps; `pow` with exponent 32–64 amplifies
+    /// the cosine's), code 1 (a value a hair from a half code; on an sRGB target lavapipe's
+    /// hardware encode is itself a code off the exact curve at some values). Each bound is
+    /// about twice the measurement; 1 code is the least a rounding can be held to.
     pub const MEASURED: Tolerance = Tolerance {
         device: "lavapipe (llvmpipe, LLVM 15.0.6, 256 bits)",
         at_gpu_inputs: Bounds {
-            direction: 1e-6,
-            distance: 1e-6,
-            cosine: 1e-6,
-            attenuation: 1e-6,
-            term: 1e-5,
-            linear: 1e-5,
-            encoded: 1e-5,
+            direction: 2.5e-7,
+            distance: 2.5e-7,
+            cosine: 4e-7,
+            attenuation: 5e-7,
+            term: 5e-6,
+            linear: 5e-6,
+            encoded: 5e-6,
             code: 1.0,
         },
         code_vs_exact: 1,

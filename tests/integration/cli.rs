@@ -445,3 +445,36 @@ fn usage_errors_exit_1_so_that_2_only_means_too_noisy() {
     assert_eq!(r.status.code(), Some(0));
     assert!(String::from_utf8_lossy(&r.stdout).contains("render"));
 }
+
+/// `inspect --json` is one object for the pixel `render` writes with the same arguments; a
+/// pixel outside the image and a malformed `--pixel` are one clear line each.
+#[test]
+fn inspect_explains_the_rendered_pixel_and_refuses_outside_ones() {
+    let dir = tmpdir();
+    let png = dir.path().join("render.png");
+    let out = shadelab(&["render", "--preset", "blinn-32", "--size", "160x120", "--out", text(&png)]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let image = image::open(&png).expect("png").to_rgba8();
+    for (x, y, surface) in [(80, 90, "floor"), (3, 2, "background")] {
+        let pixel = format!("{x},{y}");
+        let out = shadelab(&["inspect", "--preset", "blinn-32", "--size", "160x120", "--pixel", &pixel, "--json"]);
+        assert!(out.status.success(), "{}", stderr(&out));
+        let json: serde_json::Value = serde_json::from_slice(&out.stdout).expect("one JSON object");
+        assert_eq!(json["pixel"], serde_json::json!([x, y]));
+        assert_eq!(json["size"], serde_json::json!([160, 120]));
+        assert_eq!(json["surface"], surface);
+        let code: Vec<u64> = json["gpu"]["code"].as_array().expect("code").iter().filter_map(|c| c.as_u64()).collect();
+        let shown = image.get_pixel(x, y).0;
+        assert_eq!(code, shown[..3].iter().map(|c| u64::from(*c)).collect::<Vec<_>>(), "({x}, {y})");
+    }
+    let out = shadelab(&["inspect", "--pixel", "80,60", "--size", "160x120"]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let table = String::from_utf8_lossy(&out.stdout);
+    assert!(table.contains("GPU f32") && table.contains("f64 exact") && table.contains("linear"), "{table}");
+    let out = shadelab(&["inspect", "--pixel", "160,5", "--size", "160x120"]);
+    assert!(!out.status.success());
+    assert!(stderr(&out).contains("outside the 160×120 image"), "{}", stderr(&out));
+    let out = shadelab(&["inspect", "--pixel", "5;5"]);
+    assert_eq!(out.status.code(), Some(1));
+    assert!(stderr(&out).contains("use X,Y"), "{}", stderr(&out));
+}
