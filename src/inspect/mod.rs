@@ -122,20 +122,14 @@ pub struct Inspection {
 }
 
 /// The inspection of pixel `gpu.pixel` of a `width × height` image of `params`, from the
-/// GPU's probe of it. The exact ray is cast here (one ray; cheap enough per frame).
+/// GPU's probe of it. The exact ray is cast here (one ray, but the texture is loaded).
 pub fn inspect(params: &Params, width: u32, height: u32, gpu: &GpuProbe) -> Result<Inspection, RenderError> {
-    inspect_with(&ExactRays::new(params, width, height)?, params, width, height, gpu)
+    inspect_with(&ExactRays::new(params, width, height)?, gpu)
 }
 
-/// [`inspect`] with the exact rays already set up (the texture loaded once), for a window
-/// that inspects several probes per frame.
-pub fn inspect_with(
-    rays: &ExactRays,
-    params: &Params,
-    width: u32,
-    height: u32,
-    gpu: &GpuProbe,
-) -> Result<Inspection, RenderError> {
+/// [`inspect`] with the exact rays (params, size, loaded texture) already set up.
+pub fn inspect_with(rays: &ExactRays, gpu: &GpuProbe) -> Result<Inspection, RenderError> {
+    let (params, (width, height)) = (rays.params(), rays.size());
     let [x, y] = gpu.pixel;
     let exact = rays.pixel(x, y)?;
     let surface = if gpu.hit {
@@ -161,6 +155,37 @@ pub fn inspect_with(
         tolerance: Tolerance::MEASURED,
         notes: notes(params, gpu),
     })
+}
+
+/// The window's data path: per view, exact rays kept between frames (the texture loaded
+/// once), and the inspections of that view's probes (from `InspectReadback::try_take`).
+#[derive(Debug, Default)]
+pub struct Inspector {
+    views: Vec<ExactRays>,
+}
+
+impl Inspector {
+    /// One `Vec<Inspection>` per view, in the probes' order; `views[v]` is view v's params
+    /// and its probes, all at one image size. Cheap: one exact ray per probe, and a texture
+    /// load only when a view's texture params change.
+    pub fn inspect(
+        &mut self,
+        views: &[(&Params, &[GpuProbe])],
+        width: u32,
+        height: u32,
+    ) -> Result<Vec<Vec<Inspection>>, RenderError> {
+        self.views.truncate(views.len());
+        let mut out = Vec::with_capacity(views.len());
+        for (v, (params, probes)) in views.iter().enumerate() {
+            match self.views.get_mut(v) {
+                Some(rays) => rays.update(params, width, height)?,
+                None => self.views.push(ExactRays::new(params, width, height)?),
+            }
+            let rays = &self.views[v];
+            out.push(probes.iter().map(|g| inspect_with(rays, g)).collect::<Result<Vec<_>, _>>()?);
+        }
+        Ok(out)
+    }
 }
 
 /// Why the columns may differ by more than the tolerance, by the user's choice.

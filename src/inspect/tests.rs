@@ -167,7 +167,7 @@ fn the_exact_column_is_the_reference_pixel() {
         for y in 0..h {
             for x in 0..w {
                 let probe = GpuProbe { pixel: [x, y], ..GpuProbe::default() };
-                let i = inspect_with(&rays, &p, w, h, &probe).expect("inspect");
+                let i = inspect_with(&rays, &probe).expect("inspect");
                 let expect: [u8; 3] = image.get_pixel(x, y).0[..3].try_into().expect("rgb");
                 let got = i.f64_exact.as_ref().map_or([BACKGROUND_CODE; 3], |c| c.code);
                 assert_eq!(got, expect, "{name} pixel ({x}, {y})");
@@ -263,4 +263,22 @@ fn json_has_the_documented_fields_and_null_for_missing_terms() {
     for row in ["position", "light 1 N·H", "ambient", "linear", "encoded", "code", "GPU f32", "f64 exact"] {
         assert!(table.contains(row), "{row} missing:\n{table}");
     }
+}
+
+#[test]
+fn the_window_inspector_gives_each_view_its_own_inspections() {
+    let a = Params::default();
+    let b = crate::presets::load("rim").expect("preset");
+    let probes_a = [synthetic(&a, 64, 48, 32, 24), synthetic(&a, 64, 48, 1, 1)];
+    let probes_b = [synthetic(&b, 64, 48, 20, 24)];
+    let mut inspector = Inspector::default();
+    for _ in 0..2 {
+        let got = inspector.inspect(&[(&a, &probes_a), (&b, &probes_b)], 64, 48).expect("inspect");
+        assert_eq!(got.len(), 2);
+        assert_eq!(got[0], probes_a.iter().map(|g| inspect(&a, 64, 48, g).expect("a")).collect::<Vec<_>>());
+        assert_eq!(got[1], vec![inspect(&b, 64, 48, &probes_b[0]).expect("b")]);
+        assert!(got[1][0].gpu.rim.is_some() && got[0][0].gpu.rim.is_none());
+    }
+    // One view left: the second's rays are dropped.
+    assert_eq!(inspector.inspect(&[(&b, &probes_b)], 64, 48).expect("inspect").len(), 1);
 }

@@ -1,8 +1,11 @@
 //! The exact ray through one pixel's centre, cast as [`super::render`] casts it (the same
 //! [`Caster`], hit and texture filter): the pixel inspector's `f64_exact` column.
 
+use std::sync::Arc;
+
 use glam::DVec3;
 
+use super::texture::MipTexture;
 use super::{Caster, Hit};
 use crate::error::RenderError;
 use crate::scene::{Object, Params};
@@ -38,19 +41,51 @@ impl ExactHit {
     }
 }
 
-/// Casts exact rays through pixel centres of one `width × height` image of `params`; the
-/// texture is loaded once, so a window may cast one per frame cheaply.
-pub struct ExactRays<'a> {
-    caster: Caster<'a>,
+/// Casts exact rays through pixel centres of one `width × height` image of `params`. It owns
+/// a copy of the params and keeps the loaded texture, so a window may keep one per view and
+/// cast a few rays per frame: [`ExactRays::update`] reloads the texture only when the
+/// texture's params change.
+#[derive(Debug, Clone)]
+pub struct ExactRays {
+    params: Params,
     width: u32,
     height: u32,
+    rays: super::Rays,
+    texture: Option<Arc<MipTexture>>,
 }
 
-impl<'a> ExactRays<'a> {
-    pub fn new(params: &'a Params, width: u32, height: u32) -> Result<Self, RenderError> {
+impl ExactRays {
+    pub fn new(params: &Params, width: u32, height: u32) -> Result<Self, RenderError> {
         crate::gpu::check_size(width, height)?;
         params.validate()?;
-        Ok(Self { caster: Caster::new(params, width, height)?, width, height })
+        let caster = Caster::new(params, width, height)?;
+        let (rays, texture) = (caster.rays, caster.texture);
+        Ok(Self { params: params.clone(), width, height, rays, texture })
+    }
+
+    /// Follows new params or a new size, keeping the texture where its params are unchanged.
+    pub fn update(&mut self, params: &Params, width: u32, height: u32) -> Result<(), RenderError> {
+        if *params == self.params && (width, height) == (self.width, self.height) {
+            return Ok(());
+        }
+        if params.texture != self.params.texture {
+            *self = Self::new(params, width, height)?;
+            return Ok(());
+        }
+        crate::gpu::check_size(width, height)?;
+        params.validate()?;
+        self.rays = super::Rays::new(&params.camera, width, height);
+        (self.params, self.width, self.height) = (params.clone(), width, height);
+        Ok(())
+    }
+
+    /// The params the rays are cast for.
+    pub fn params(&self) -> &Params {
+        &self.params
+    }
+
+    pub fn size(&self) -> (u32, u32) {
+        (self.width, self.height)
     }
 
     /// The ray through the centre (x + 0.5, y + 0.5) of pixel (x, y), 0-based from the
@@ -59,11 +94,12 @@ impl<'a> ExactRays<'a> {
         if x >= self.width || y >= self.height {
             return Err(RenderError::Probe { x, y, width: self.width, height: self.height });
         }
+        let p = &self.params;
+        let caster = Caster { params: p, rays: self.rays.clone(), texture: self.texture.clone() };
         let (px, py) = (f64::from(x) + 0.5, f64::from(y) + 0.5);
         // Bounded and at a one-pixel footprint, as `render`'s centre sample.
-        let Some(hit) = self.caster.cast(px, py, true) else { return Ok(None) };
-        let p = self.caster.params;
-        let texel_raw = self.caster.texel(&hit, px, py, 1.0);
+        let Some(hit) = caster.cast(px, py, true) else { return Ok(None) };
+        let texel_raw = caster.texel(&hit, px, py, 1.0);
         let texel_decoded = texel_raw.map(|raw| decode_texture(raw, p.texture.decode, p.texture.gamma));
         let Hit { position, normal, uv, .. } = hit;
         let shape = match p.scene.object {
@@ -91,5 +127,27 @@ mod tests {
         assert_eq!(hit.base, DVec3::from(p.base_color));
         assert_eq!(rays.pixel(0, 0).expect("inside"), None);
         assert!(matches!(rays.pixel(641, 0), Err(RenderError::Probe { width: 641, .. })));
+        // New params and size follow; the same ray then meets the sphere elsewhere.
+        let mut moved = rays.clone();
+        let mut q = p.clone();
+        q.camera.yaw = 90.0;
+        moved.update(&q, 641, 481).expect("update");
+        let hit = moved.pixel(320, 240).expect("inside").expect("hit");
+        assert!((hit.position - DVec3::X).length() < 1e-12);
+        moved.update(&q, 10, 10).expect("update");
+        assert!(moved.pixel(320, 240).is_err());
+    }
+
+    #[test]
+    fn update_keeps_the_texture_unless_its_params_change() {
+        let mut p = crate::presets::load("srgb-texture-on").expect("preset");
+        let mut rays = ExactRays::new(&p, 64, 48).expect("rays");
+        let texture = rays.texture.clone().expect("textured");
+        p.camera.pitch += 5.0;
+        rays.update(&p, 64, 48).expect("update");
+        assert!(Arc::ptr_eq(&texture, rays.texture.as_ref().expect("textured")));
+        p.texture.source = Some(crate::scene::TextureSource::Solid([1, 2, 3]));
+        rays.update(&p, 64, 48).expect("update");
+        assert!(!Arc::ptr_eq(&texture, rays.texture.as_ref().expect("textured")));
     }
 }

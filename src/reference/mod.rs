@@ -113,7 +113,8 @@ struct Hit {
 struct Caster<'a> {
     params: &'a Params,
     rays: Rays,
-    texture: Option<MipTexture>,
+    /// Shared, so the inspector's exact rays keep it between frames (`exact::ExactRays`).
+    texture: Option<std::sync::Arc<MipTexture>>,
 }
 
 impl<'a> Caster<'a> {
@@ -124,7 +125,11 @@ impl<'a> Caster<'a> {
                 // Loading is shared with the GPU path (it is not what is checked); the mips
                 // and the filter are the reference's own.
                 let base = crate::texture::load(source)?;
-                Some(MipTexture::new(&base, t.format, texture::mips_average_light(t.format, t.decode)))
+                Some(std::sync::Arc::new(MipTexture::new(
+                    &base,
+                    t.format,
+                    texture::mips_average_light(t.format, t.decode),
+                )))
             }
             None => None,
         };

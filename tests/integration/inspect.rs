@@ -36,7 +36,7 @@ fn cases() -> Vec<(String, Params)> {
 fn inspections(renderer: &mut Renderer, p: &Params, pixels: &[[u32; 2]]) -> Vec<Inspection> {
     let probes = renderer.probe_pixels(p, W, H, pixels).expect("probe");
     let rays = reference::exact::ExactRays::new(p, W, H).expect("rays");
-    probes.iter().map(|g| inspect::inspect_with(&rays, p, W, H, g).expect("inspect")).collect()
+    probes.iter().map(|g| inspect::inspect_with(&rays, g).expect("inspect")).collect()
 }
 
 /// The largest GPU-vs-f64-at-GPU-inputs differences of one case, with the pixel of the
