@@ -1,4 +1,5 @@
-//! Keyboard shortcuts: the lecture's toggles (B, Space, L), flip (F) and the Keys window.
+//! Keyboard shortcuts: the lecture's toggles (B, Space, L), flip (F), the big plot (P) and
+//! the Keys window.
 
 use super::*;
 
@@ -34,19 +35,29 @@ impl ShadelabApp {
         };
     }
 
+    /// P: the big plot beside the viewport in presentation mode: none → lobes → rim/cel →
+    /// transfer → attenuation → none.
+    pub fn cycle_big_plot(&mut self) {
+        self.big_plot = plots::PlotKind::cycle(self.big_plot);
+        let what = self.big_plot.map_or("none", plots::PlotKind::name);
+        let hint = if self.presentation { "" } else { " (shown in presentation mode, F11)" };
+        self.info(format!("P: big plot {what}{hint}"));
+    }
+
     pub(super) fn handle_keys(&mut self, ctx: &egui::Context) {
         // Shortcuts only when no widget has keyboard focus: Space must not also press a
         // focused button or type into a field.
         if ctx.memory(|m| m.focused().is_some()) {
             return;
         }
-        let (b, space, l, f, help, save, f11, esc) = ctx.input_mut(|i| {
+        let (b, space, l, f, p, help, save, f11, esc) = ctx.input_mut(|i| {
             let question = i.events.iter().any(|e| matches!(e, egui::Event::Text(t) if t == "?"));
             (
                 i.consume_key(Modifiers::NONE, Key::B),
                 i.consume_key(Modifiers::NONE, Key::Space),
                 i.consume_key(Modifiers::NONE, Key::L),
                 i.consume_key(Modifiers::NONE, Key::F),
+                i.consume_key(Modifiers::NONE, Key::P),
                 i.consume_key(Modifiers::NONE, Key::F1) || i.key_pressed(Key::Questionmark) || question,
                 i.consume_key(Modifiers::COMMAND, Key::S),
                 i.consume_key(Modifiers::NONE, Key::F11),
@@ -69,6 +80,9 @@ impl ShadelabApp {
         }
         if f {
             self.flip();
+        }
+        if p {
+            self.cycle_big_plot();
         }
         if help {
             self.show_keys = !self.show_keys;
@@ -107,6 +121,7 @@ pub const KEYS: &[(&str, &str)] = &[
     ("Space", "toggle gamma correction: output encode and the texture's sRGB decode together"),
     ("L", "toggle attenuation 1/d / 1/d² (from none or Kc-Kl-Kq: 1/d)"),
     ("F", "compare views: flip A / B in place (switches to the flip layout first)"),
+    ("P", "presentation mode: cycle the big plot beside the viewport (none, lobes, rim/cel, transfer, attenuation)"),
     ("F1 or ?", "show or hide this list"),
     ("Ctrl+S", "export the viewport as PNG at the export resolution"),
     ("F11", "presentation mode (Esc leaves it)"),

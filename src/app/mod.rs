@@ -56,6 +56,10 @@ pub struct ShadelabApp {
     /// The encode Space restores when it turns gamma correction back on.
     gamma_on_encode: Encode,
     pub presentation: bool,
+    /// The plot shown large beside the viewport in presentation mode (P cycles it).
+    pub big_plot: Option<plots::PlotKind>,
+    /// The probes the plots mark (the pixel inspector fills them).
+    pub plot_probes: Vec<plots::PlotProbe>,
     pub show_keys: bool,
     pub show_export: bool,
     pub status: Option<Status>,
@@ -169,6 +173,8 @@ impl ShadelabApp {
             export: ExportSettings::default(),
             gamma_on_encode: Encode::Pow,
             presentation: false,
+            big_plot: None,
+            plot_probes: Vec::new(),
             show_keys: false,
             show_export: false,
             status,
@@ -343,11 +349,19 @@ impl eframe::App for ShadelabApp {
                 egui::ScrollArea::vertical().show(ui, |ui| controls::controls_ui(self, ui));
             });
         }
+        let (views, labels) = (self.all_views(), self.chip_texts());
+        let shown = plots::Plots { views: &views, labels: &labels, probes: &self.plot_probes };
         if !self.presentation {
             egui::Panel::right("plots").resizable(true).default_size(300.0).show(ui, |ui| {
                 let (height, bottom) = (ui.available_height(), ui.max_rect().bottom());
-                let end = egui::ScrollArea::vertical().show(ui, |ui| plots::plots_ui(&self.params, ui, height)).inner;
+                let end = egui::ScrollArea::vertical().show(ui, |ui| plots::plots_ui(&shown, ui, height)).inner;
                 self.plots_fit = end <= bottom + 0.5;
+            });
+        } else if let Some(kind) = self.big_plot {
+            // A third of the window beside the viewport (which shrinks: one re-render).
+            let width = (ctx.content_rect().width() / 3.0).round();
+            egui::Panel::right("big plot").exact_size(width).resizable(false).show(ui, |ui| {
+                plots::big_plot_ui(&shown, kind, ui, 1.4);
             });
         }
         egui::CentralPanel::default().frame(egui::Frame::NONE).show(ui, |ui| self.viewport_ui(ui));

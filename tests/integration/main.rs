@@ -14,6 +14,7 @@ mod compare_app;
 mod figure;
 mod gpu_vs_reference;
 mod params;
+mod plots_app;
 mod properties;
 mod robustness;
 mod shaders;

@@ -1,0 +1,143 @@
+//! The plots in the window (issue 9, sections 1, 2 and 5): every view's curves, probes as
+//! numbered points on the curves, the big plot of presentation mode.
+#![allow(clippy::unwrap_used, clippy::expect_used)] // Tests: a panic is the failure report.
+
+use crate::app::{harness, settle};
+
+use egui_kittest::Harness;
+use egui_kittest::kittest::Queryable;
+use shadelab::app::ShadelabApp;
+use shadelab::app::compare::CHIP_COLORS;
+use shadelab::app::plots::{self, PlotKind, PlotProbe};
+use shadelab::scene::{AttenuationMode, SpecularModel};
+use shadelab::{Params, presets};
+
+type H = Harness<'static, ShadelabApp>;
+
+fn open(name: &str) -> H {
+    let mut h = harness(Params::default());
+    h.state_mut().apply_preset(name);
+    h.run();
+    h
+}
+
+/// With two and with four views the plots (keys of every view included) still fit 1280×800.
+#[test]
+fn the_plots_of_several_views_fit_the_default_window() {
+    for preset in ["compare-phong-blinn", "compare-gamma-attenuation", "compare-cel"] {
+        let mut h = open(preset);
+        assert!(h.state().view_count() >= 2);
+        assert!(h.state().plots_fit, "{preset}: the plots need scrolling at 1280×800");
+        h.get_by_label("log d").click();
+        h.run();
+        assert!(h.state().plots_fit, "{preset}: the log-distance plots need scrolling at 1280×800");
+    }
+}
+
+/// The plots' pixels (the panel right of x0, above the status line) of the current frame.
+fn panel(h: &mut H, x0: u32) -> image::RgbaImage {
+    h.run();
+    let img = h.render().unwrap();
+    image::imageops::crop_imm(&img, x0, 0, img.width() - x0, 770).to_image()
+}
+
+/// Where each probe of the test must be drawn: (plot, x, y), plot coordinates.
+fn expected(p: &Params, probe: &PlotProbe) -> Vec<(PlotKind, f64, f64)> {
+    let mut v = Vec::new();
+    for &deg in &probe.angle_deg {
+        v.push((PlotKind::Lobes, deg, plots::lobe_value(p, p.specular.model, deg).unwrap()));
+    }
+    v.push((PlotKind::RimCel, probe.n_dot_v, plots::rim_value(p, probe.n_dot_v)));
+    let lum = plots::luminance(probe.linear);
+    v.push((PlotKind::Transfer, lum, plots::encode(p, lum)));
+    for &d in &probe.distances {
+        v.push((PlotKind::Attenuation, d, plots::attenuation_value(p, p.attenuation.mode, d)));
+    }
+    v
+}
+
+/// A probe appears as a point in its view's colour at its place on each plot's curve, and
+/// nowhere else; a probe of a view that does not exist draws nothing.
+#[test]
+fn a_probe_is_a_point_on_each_plot() {
+    let mut h = open("compare-phong-blinn");
+    h.state_mut().compare.views[1].attenuation.mode = AttenuationMode::Linear;
+    settle(&mut h);
+    let x0 = 900;
+    let before = panel(&mut h, x0);
+    let probe = PlotProbe {
+        number: 1,
+        view: 1,
+        angle_deg: vec![plots::lobe_angle_deg(SpecularModel::BlinnPhong, 0.97)],
+        n_dot_v: 0.3,
+        distances: vec![2.5, 6.0],
+        linear: [0.1, 0.3, 0.05],
+    };
+    let b = h.state().view(1);
+    assert_eq!(b.specular.model, SpecularModel::BlinnPhong);
+    h.state_mut().plot_probes = vec![PlotProbe { view: 7, ..probe.clone() }];
+    assert_eq!(panel(&mut h, x0), before, "a probe of a missing view drew something");
+    h.state_mut().plot_probes = vec![probe.clone()];
+    let after = panel(&mut h, x0);
+    let points: Vec<egui::Pos2> = expected(&b, &probe)
+        .into_iter()
+        .map(|(kind, x, y)| plots::plot_to_screen(&h.ctx, kind, false, x, y).expect("the plot was drawn"))
+        .collect();
+    assert_eq!(points.len(), 5);
+    let color = CHIP_COLORS[1];
+    let mut far = 0;
+    let mut near = vec![0; points.len()];
+    for (x, y, px) in after.enumerate_pixels() {
+        if *px == before[(x, y)] {
+            continue;
+        }
+        let at = egui::pos2((x + x0) as f32 + 0.5, y as f32 + 0.5);
+        // The dot (radius 6.5 with its rim) and its number, up and right of it.
+        let close = |c: &egui::Pos2| {
+            let d = at - *c;
+            d.length() <= 8.0 || (d.x >= 0.0 && d.x <= 26.0 && d.y >= -20.0 && d.y <= 2.0)
+        };
+        match points.iter().position(close) {
+            Some(i) => near[i] += 1,
+            None => far += 1,
+        }
+    }
+    assert_eq!(far, 0, "the probe changed pixels away from its points");
+    for (i, c) in points.iter().enumerate() {
+        assert!(near[i] >= 40, "point {i} at {c:?}: only {} pixels changed", near[i]);
+        let centre = after[(c.x as u32 - x0, c.y as u32)];
+        let close = centre.0.iter().zip(color.to_array()).all(|(a, b)| a.abs_diff(b) <= 8);
+        assert!(close, "point {i} at {c:?} is {centre:?}, not view B's colour {color:?}");
+    }
+}
+
+/// P cycles the big plot; in presentation mode it takes a third of the window beside the
+/// viewport, which shrinks once (one re-render) and comes back when the plot goes.
+#[test]
+fn presentation_shows_the_big_plot_beside_the_viewport() {
+    assert_eq!(shadelab::app::KEYS.iter().filter(|(k, _)| *k == "P").count(), 1);
+    let mut h = harness(presets::load("blinn-32").unwrap());
+    h.key_press(egui::Key::F11);
+    settle(&mut h);
+    assert!(h.state().presentation);
+    let full = h.state().viewport_px.unwrap();
+    let renders = h.state().viewport_renders();
+    h.key_press(egui::Key::P);
+    settle(&mut h);
+    assert_eq!(h.state().big_plot, Some(PlotKind::Lobes));
+    h.get_by_label("Curves: specular lobes");
+    let beside = h.state().viewport_px.unwrap();
+    assert!(beside[2] * 3 <= full[2] * 2 + 2, "the viewport did not make room: {full:?} → {beside:?}");
+    assert_eq!(h.state().viewport_renders(), renders + 1, "showing the plot re-rendered more than once");
+    for kind in [PlotKind::RimCel, PlotKind::Transfer, PlotKind::Attenuation] {
+        h.key_press(egui::Key::P);
+        h.run();
+        assert_eq!(h.state().big_plot, Some(kind));
+        h.get_by_label(&format!("Curves: {}", kind.name()));
+    }
+    assert_eq!(h.state().viewport_renders(), renders + 1, "switching plots re-rendered the viewport");
+    h.key_press(egui::Key::P);
+    settle(&mut h);
+    assert_eq!(h.state().big_plot, None);
+    assert_eq!(h.state().viewport_px.unwrap(), full);
+}
