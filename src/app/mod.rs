@@ -361,7 +361,7 @@ impl eframe::App for ShadelabApp {
             // A third of the window beside the viewport (which shrinks: one re-render).
             let width = (ctx.content_rect().width() / 3.0).round();
             egui::Panel::right("big plot").exact_size(width).resizable(false).show(ui, |ui| {
-                plots::big_plot_ui(&shown, kind, ui, 1.4);
+                plots::big_plot_ui(&shown, kind, ui, 1.6);
             });
         }
         egui::CentralPanel::default().frame(egui::Frame::NONE).show(ui, |ui| self.viewport_ui(ui));

@@ -37,9 +37,12 @@ pub(super) fn attenuation_plot(plots: &Plots<'_>, ui: &mut Ui, height: &mut Heig
     let h = height(ui);
     let readout = move |x: f64, y: f64| format!("d = {:.2}: {y:.3}", if log { 10f64.powf(x) } else { x });
     let plot_ui = |pu: &mut PlotUi<'_>| {
+        if plots.compare() && !any_attenuates(plots) {
+            reference_laws(pu, &plots.views[0], log);
+        }
         if plots.compare() {
             for (i, p, color) in plots.each() {
-                view_curves(pu, p, crate::figure::LETTERS[i], color, log);
+                view_curves(pu, p, (crate::figure::LETTERS[i], color, plots.width(i, 3.0)), log);
             }
         } else {
             single_view_curves(pu, &plots.views[0], log);
@@ -64,11 +67,32 @@ pub(super) fn attenuation_plot(plots: &Plots<'_>, ui: &mut Ui, height: &mut Heig
     plot(ui, (id, h, log), (x_label, "attenuation"), readout, plot_ui)
 }
 
+fn any_attenuates(plots: &Plots<'_>) -> bool {
+    plots.views.iter().any(|p| p.attenuation.mode != AttenuationMode::None)
+}
+
+/// The laws thin in grey, so a comparison where no view attenuates still shows them (and
+/// the plot its axes).
+fn reference_laws(pu: &mut PlotUi<'_>, p: &Params, log: bool) {
+    for ((mode, _, line_style), sample) in MODES.iter().zip(SAMPLES) {
+        let pts =
+            if log { super::attenuation_curve_log(p, *mode, false) } else { super::attenuation_curve(p, *mode, false) };
+        let name = format!("{sample} {} (no view attenuates)", name(*mode));
+        pu.line(Line::new(name, PlotPoints::from(pts)).color(colour::NEUTRAL).width(1.0).style(line_style()));
+    }
+}
+
+/// The key's samples of the laws' line styles.
+const SAMPLES: [&str; 3] = ["—", "- -", "···"];
+
 fn keys(plots: &Plots<'_>) -> Vec<(String, Key)> {
     let mut keys: Vec<(String, Key)> = Vec::new();
-    if plots.compare() {
-        let sample = ["—", "- -", "···"];
-        keys.extend(MODES.iter().zip(sample).map(|((m, _, _), s)| (name(*m).to_owned(), Key(s, colour::NEUTRAL))));
+    if plots.compare() && !any_attenuates(plots) {
+        keys.extend(MODES.iter().zip(SAMPLES).map(|((m, _, _), s)| (name(*m).to_owned(), Key(s, colour::NEUTRAL))));
+        keys.push(("grey: no view attenuates".into(), Key("", colour::NEUTRAL)));
+        keys.push(("lights' distances".into(), Key("|", colour::NEUTRAL)));
+    } else if plots.compare() {
+        keys.extend(MODES.iter().zip(SAMPLES).map(|((m, _, _), s)| (name(*m).to_owned(), Key(s, colour::NEUTRAL))));
         keys.push(("thick: on the monitor, thin: linear".into(), Key("", colour::NEUTRAL)));
         keys.push(("lights' distances".into(), Key("|", colour::NEUTRAL)));
     } else {
@@ -85,15 +109,15 @@ fn light_distances(p: &Params) -> Vec<f64> {
 }
 
 /// One view's law (none: no curve) in its colour and the law's style: thin in linear light,
-/// thick as its monitor shows it after the view's encode (the figure's difference).
-fn view_curves(pu: &mut PlotUi<'_>, p: &Params, letter: char, color: egui::Color32, log: bool) {
+/// `thick` as its monitor shows it after the view's encode (the figure's difference).
+fn view_curves(pu: &mut PlotUi<'_>, p: &Params, (letter, color, thick): (char, egui::Color32, f32), log: bool) {
     let Some((mode, _, line_style)) = MODES.iter().find(|(m, _, _)| *m == p.attenuation.mode) else { return };
     let computed =
         if log { super::attenuation_curve_log(p, *mode, false) } else { super::attenuation_curve(p, *mode, false) };
     let law = name(*mode);
     let line = |n: String, pts: Vec<[f64; 2]>| Line::new(n, PlotPoints::from(pts)).color(color).style(line_style());
     pu.line(line(format!("{letter}: {law}, linear light"), computed).width(1.2));
-    pu.line(line(format!("{letter}: {law}, as seen"), super::attenuation_seen_curve(p, log)).width(3.0));
+    pu.line(line(format!("{letter}: {law}, as seen"), super::attenuation_seen_curve(p, log)).width(thick));
 }
 
 /// Every law, computed and as an uncorrected monitor shows it; the scene's thick.

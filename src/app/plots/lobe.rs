@@ -42,7 +42,9 @@ pub(super) fn lobe_plot(plots: &Plots<'_>, ui: &mut Ui, height: &mut Height<'_>)
                 if plots.compare() {
                     let letter = crate::figure::LETTERS[i];
                     let line = |name: String, pts: Vec<[f64; 2]>| {
-                        Line::new(format!("{letter}: {name}"), PlotPoints::from(pts)).color(color).width(2.5)
+                        Line::new(format!("{letter}: {name}"), PlotPoints::from(pts))
+                            .color(color)
+                            .width(plots.width(i, 2.5))
                     };
                     match s.model {
                         SpecularModel::Phong => pu.line(line(phong_name, phong).style(style::SOLID)),

@@ -95,6 +95,12 @@ impl Plots<'_> {
         self.views.iter().enumerate().map(|(i, p)| (i, p, view_colour(i)))
     }
 
+    /// Width of view `i`'s curve of width `base`: wider the earlier the view (drawn first),
+    /// so that a curve equal to a later view's still shows as a border around it.
+    fn width(&self, i: usize, base: f32) -> f32 {
+        base + 1.2 * self.views.len().saturating_sub(i + 1) as f32
+    }
+
     fn label(&self, i: usize) -> String {
         self.labels.get(i).cloned().unwrap_or_else(|| LETTERS.get(i).map_or(String::new(), |l| l.to_string()))
     }
@@ -268,7 +274,10 @@ pub fn big_plot_ui(plots: &Plots<'_>, kind: PlotKind, ui: &mut Ui, zoom: f32) {
     for font in ui.style_mut().text_styles.values_mut() {
         font.size *= zoom;
     }
-    ui.heading(format!("Curves: {}", kind.name()));
+    ui.horizontal_wrapped(|ui| {
+        ui.heading(format!("Curves: {}", kind.name()));
+        ui.label(egui::RichText::new("P: next plot").small().weak());
+    });
     if plots.compare() {
         views_key(plots, ui);
     }

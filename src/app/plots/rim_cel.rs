@@ -47,11 +47,11 @@ pub(super) fn rim_cel_plot(plots: &Plots<'_>, ui: &mut Ui, height: &mut Height<'
                     let letter = crate::figure::LETTERS[i];
                     if p.rim.enabled || !p.cel.enabled {
                         let rim = Line::new(format!("{letter}: {rim_name}"), PlotPoints::from(rim)).color(color);
-                        pu.line(rim.width(if p.rim.enabled { 2.5 } else { 1.0 }));
+                        pu.line(rim.width(plots.width(i, if p.rim.enabled { 2.5 } else { 1.0 })));
                     }
                     if p.cel.enabled {
                         let cel = Line::new(format!("{letter}: {cel_name}"), PlotPoints::from(cel)).color(color);
-                        pu.line(cel.width(2.5).style(style::dashed()));
+                        pu.line(cel.width(plots.width(i, 2.5)).style(style::dashed()));
                     }
                 } else {
                     pu.line(Line::new(rim_name, PlotPoints::from(rim)).color(colour::WARM).width(rw));

@@ -42,12 +42,16 @@ pub(super) fn transfer_plot(plots: &Plots<'_>, ui: &mut Ui, height: &mut Height<
             if plots.compare() {
                 for (i, p, color) in plots.each() {
                     let name = format!("{}: {}", crate::figure::LETTERS[i], encode_name(p));
-                    pu.line(Line::new(name, PlotPoints::from(curve(|x| super::encode(p, x)))).color(color).width(2.5));
+                    pu.line(
+                        Line::new(name, PlotPoints::from(curve(|x| super::encode(p, x))))
+                            .color(color)
+                            .width(plots.width(i, 2.5)),
+                    );
                     let seen = Line::new(
                         format!("{}: seen", crate::figure::LETTERS[i]),
                         PlotPoints::from(curve(|x| super::seen(p, x))),
                     );
-                    pu.line(seen.color(color).width(1.5).style(style::dashed()));
+                    pu.line(seen.color(color).width(plots.width(i, 1.5)).style(style::dashed()));
                 }
             } else {
                 single_view_curves(pu, &plots.views[0]);
