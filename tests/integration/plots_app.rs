@@ -76,7 +76,8 @@ fn a_probe_is_a_point_on_each_plot() {
     let b = h.state().view(1);
     assert_eq!(b.specular.model, SpecularModel::BlinnPhong);
     h.state_mut().plot_probes = vec![PlotProbe { view: 7, ..probe.clone() }];
-    assert_eq!(panel(&mut h, x0), before, "a probe of a missing view drew something");
+    let changed = |img: &image::RgbaImage| img.pixels().zip(before.pixels()).filter(|(a, b)| a != b).count();
+    assert_eq!(changed(&panel(&mut h, x0)), 0, "a probe of a missing view drew something");
     h.state_mut().plot_probes = vec![probe.clone()];
     let after = panel(&mut h, x0);
     let points: Vec<egui::Pos2> = expected(&b, &probe)

@@ -247,7 +247,8 @@ fn one_plot(kind: PlotKind, plots: &Plots<'_>, ui: &mut Ui, height: &mut Height<
 }
 
 /// The four plots, sized to share `height` (the panel's) so that all of them, with their
-/// axes, fit at 1280×800 without scrolling. Returns where the last plot ends.
+/// axes, fit at 1280×800 without scrolling. Returns where the last plot ends, its axis
+/// labels included (egui_plot's rectangle ends above them).
 pub fn plots_ui(plots: &Plots<'_>, ui: &mut Ui, height: f32) -> f32 {
     let top = ui.cursor().top();
     ui.heading("Curves");
@@ -262,11 +263,10 @@ pub fn plots_ui(plots: &Plots<'_>, ui: &mut Ui, height: f32) -> f32 {
         section += 1.0;
         (start + per * section - ui.cursor().top() - 2.0 * ui.spacing().item_spacing.y).max(70.0)
     };
-    let mut bottom = start;
     for kind in PlotKind::ALL {
-        bottom = one_plot(kind, plots, ui, &mut next).bottom();
+        one_plot(kind, plots, ui, &mut next);
     }
-    bottom
+    ui.min_rect().bottom()
 }
 
 /// One plot filling `ui` (presentation mode's big plot), its text `zoom` times larger.
