@@ -16,6 +16,7 @@ mod gpu_vs_reference;
 mod inspect;
 mod inspector_app;
 mod params;
+mod plots_app;
 mod probe;
 mod properties;
 mod robustness;
