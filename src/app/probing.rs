@@ -92,7 +92,39 @@ impl ShadelabApp {
     pub(super) fn take_probes(&mut self) -> bool {
         let Ok(report) = self.report.lock() else { return false };
         self.probing.results = report.probes.to_vec();
-        report.probes_pending
+        let pending = report.probes_pending;
+        drop(report);
+        self.plot_probes = self.plot_points();
+        pending
+    }
+
+    /// Each view's probes as points on the plots (where the pixel lies on each curve).
+    fn plot_points(&self) -> Vec<plots::PlotProbe> {
+        let mut points = Vec::new();
+        if self.probing.pixels().is_empty() {
+            return points;
+        }
+        for (view, result) in self.probing.results.iter().enumerate().take(self.view_count()) {
+            let Some(result) = result else { continue };
+            let model = self.view(view).specular.model;
+            for (k, probe) in result.probes.iter().enumerate().filter(|(_, p)| p.hit) {
+                let angle_deg = probe
+                    .lights
+                    .iter()
+                    .filter_map(|l| l.specular_cosine)
+                    .map(|c| plots::lobe_angle_deg(model, f64::from(c)))
+                    .collect();
+                points.push(plots::PlotProbe {
+                    label: self.probing.label(k),
+                    view,
+                    angle_deg,
+                    n_dot_v: f64::from(probe.n_dot_v),
+                    distances: probe.lights.iter().map(|l| f64::from(l.distance)).collect(),
+                    linear: probe.linear.map(f64::from),
+                });
+            }
+        }
+        points
     }
 
     /// Forgets every probe and the GPU's answers.

@@ -59,6 +59,12 @@ fn a_click_probes_the_pixel_the_viewport_shows() {
     let probe = h.state().probing.results[0].as_ref().unwrap().probes[0].clone();
     assert!(probe.hit && probe.front_facing, "{probe:?}");
     assert_eq!(probe.pixel, pixel);
+    // The probe is a point on the plots: its n·v and each light's distance.
+    let points = &h.state().plot_probes;
+    assert_eq!(points.len(), 1, "{points:?}");
+    assert_eq!((points[0].label.as_str(), points[0].view), ("·", 0));
+    assert_eq!(points[0].n_dot_v, f64::from(probe.n_dot_v));
+    assert_eq!(points[0].distances.len(), Params::default().lights.len());
     // The probe's code is the byte the window shows at that pixel (the marker is drawn
     // over it as a ring, leaving the pixel itself visible; kittest's cursor would not).
     h.event(Event::PointerGone);

@@ -66,7 +66,7 @@ fn a_probe_is_a_point_on_each_plot() {
     let x0 = 900;
     let before = panel(&mut h, x0);
     let probe = PlotProbe {
-        number: 1,
+        label: "1".into(),
         view: 1,
         angle_deg: vec![plots::lobe_angle_deg(SpecularModel::BlinnPhong, 0.97)],
         n_dot_v: 0.3,
