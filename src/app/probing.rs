@@ -184,6 +184,15 @@ impl ShadelabApp {
                 painter.circle_stroke(centre, 6.0, egui::Stroke::new(3.0, egui::Color32::BLACK));
                 painter.circle_stroke(centre, 6.0, egui::Stroke::new(1.5, egui::Color32::WHITE));
                 let label = self.probing.label(k);
+                if self.probing.current.is_some() && k == 0 {
+                    // The current probe: cross-hair ticks outside the ring instead of a number.
+                    for d in [egui::vec2(1.0, 0.0), egui::vec2(-1.0, 0.0), egui::vec2(0.0, 1.0), egui::vec2(0.0, -1.0)] {
+                        let (a, b) = (centre + d * 8.0, centre + d * 14.0);
+                        painter.line_segment([a, b], egui::Stroke::new(3.0, egui::Color32::BLACK));
+                        painter.line_segment([a, b], egui::Stroke::new(1.5, egui::Color32::WHITE));
+                    }
+                    continue;
+                }
                 let pos = centre + egui::vec2(8.0, -8.0);
                 let galley = painter.layout_no_wrap(label, font.clone(), egui::Color32::WHITE);
                 let r = egui::Rect::from_min_size(pos, galley.size()).expand(2.0);
