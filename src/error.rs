@@ -146,6 +146,8 @@ pub enum FigureError {
     ViewCount { layout: &'static str, allowed: &'static str, count: usize },
     #[error("divider = {value} is out of range: allowed strictly between 0 and 1", value = compact(*.value))]
     Divider { value: f64 },
+    #[error("full_scale = {value} is out of range: allowed above 0", value = compact(*.value))]
+    FullScale { value: f64 },
     #[error("view {letter}: {error}")]
     View { letter: char, error: ParamsError },
     #[error("figure {width}×{height} is too small: each of its parts needs at least 1×1 pixels")]

@@ -25,6 +25,8 @@ mod uniforms;
 mod view;
 pub use context::{GpuContext, backend_names, describe_adapter, device_descriptor};
 pub use probe::{GpuProbe, ProbeLight};
+/// For the window's late readbacks (its ꟻLIP map): mapped after the submit, taken with a try.
+pub(crate) use readback::MapRead;
 pub use readback::{ProbeReadback, map_read};
 pub use renderer::Renderer;
 pub use specialise::{DebugOutput, Features, PipelineMode};

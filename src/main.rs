@@ -134,6 +134,8 @@ enum DifferenceArg {
     Linear,
     /// In the stored 8-bit codes.
     Codes,
+    /// NVIDIA's perceptual FLIP of the codes as displayed (0..1, magma colours, mean written).
+    Flip,
 }
 
 fn parse_size(s: &str) -> Result<(u32, u32), String> {
@@ -224,6 +226,11 @@ fn run() -> Result<()> {
     };
     match cli.command {
         None => {
+            // A figure PNG opens its whole comparison.
+            let figure = match &cli.params {
+                Some(path) if cli.preset.is_none() => export::read_png_compare(path)?,
+                _ => None,
+            };
             let start = match (cli.preset, cli.params) {
                 // A compare preset opens its views (the window sets them up from the name).
                 (Some(name), _) => match presets::load_any(&name)? {
@@ -233,7 +240,7 @@ fn run() -> Result<()> {
                 (None, Some(path)) => Some((export::load_params_file(&path)?, None)),
                 (None, None) => None,
             };
-            shadelab::app::run_window(start)
+            shadelab::app::run_window(start, figure)
         }
         Some(Command::Presets { describe }) => {
             for name in presets::all_names() {
@@ -302,6 +309,7 @@ impl FigureArgs {
             comparison.difference = match d {
                 DifferenceArg::Linear => DifferenceSpace::Linear,
                 DifferenceArg::Codes => DifferenceSpace::Codes,
+                DifferenceArg::Flip => DifferenceSpace::Flip,
             };
         }
         comparison.labels |= self.labels;

@@ -123,6 +123,7 @@ pub fn load_any(name: &str) -> Result<Preset, FigureError> {
         divider: file.divider.unwrap_or(0.5),
         difference: file.difference,
         labels: file.labels,
+        full_scale: None,
     };
     comparison.validate()?;
     Ok(Preset::Compare(comparison))

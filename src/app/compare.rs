@@ -75,6 +75,10 @@ pub struct Compare {
     pub labels: bool,
     /// Open the Compare section in the next frame (a comparison was just opened).
     pub(super) reveal: bool,
+    /// What the difference layout shows for ꟻLIP, and the views its map is for.
+    pub flip_status: super::flip::FlipStatus,
+    pub(super) flip_key: Option<super::flip::FlipKey>,
+    pub(super) flip_generation: u64,
 }
 
 impl Default for Compare {
@@ -90,6 +94,9 @@ impl Default for Compare {
             from_preset: "blinn-32".into(),
             labels: true,
             reveal: false,
+            flip_status: Default::default(),
+            flip_key: None,
+            flip_generation: 0,
         }
     }
 }
@@ -207,6 +214,59 @@ impl ShadelabApp {
         self.compare.difference = c.difference;
         self.compare.flipped = false;
         self.compare.reveal = true;
+    }
+
+    /// The comparison the viewport shows, for a figure export: every view, the layout (flip
+    /// as side by side: a still image of a flip is both views), divider, difference space,
+    /// labels and the heat map's full scale. `None` with one view.
+    pub fn window_comparison(&self) -> Option<Comparison> {
+        let layout = match self.effective_layout()? {
+            WindowLayout::Flip => Layout::SideBySide,
+            l => l.figure()?,
+        };
+        let full_scale = match self.compare.difference {
+            DifferenceSpace::Linear => Some(f64::from(self.compare.full_scale[0])),
+            DifferenceSpace::Codes => Some(f64::from(self.compare.full_scale[1])),
+            DifferenceSpace::Flip => None,
+        };
+        Some(Comparison {
+            views: self.all_views(),
+            layout,
+            divider: self.compare.divider.clamp(0.02, 0.98),
+            difference: self.compare.difference,
+            labels: self.compare.labels,
+            full_scale: full_scale.filter(|_| layout == Layout::Difference),
+        })
+    }
+
+    /// Restores a comparison from a figure PNG: everything [`Self::open_comparison`] opens,
+    /// and the labels and the heat map's full scale it was exported with.
+    pub fn restore_comparison(&mut self, c: &Comparison) {
+        self.open_comparison(c);
+        self.compare.labels = c.labels;
+        if let Some(s) = c.full_scale {
+            let k = usize::from(c.difference == DifferenceSpace::Codes);
+            self.compare.full_scale[k] = s as f32;
+        }
+    }
+
+    /// Loads a figure PNG's `shadelab-compare` chunk; `false` (nothing done) for a file
+    /// without one, `true` when it was restored or refused with a message.
+    pub fn load_figure_file(&mut self, path: &Path) -> bool {
+        match export::read_png_compare(path) {
+            Ok(None) => false,
+            Ok(Some(c)) => {
+                self.restore_comparison(&c);
+                self.preset = None;
+                let n = c.views.len();
+                self.info(format!("loaded {} ({n} views, {})", path.display(), c.layout.name()));
+                true
+            }
+            Err(e) => {
+                self.error(format!("not loaded, settings kept: {e}"));
+                true
+            }
+        }
     }
 
     /// The layout in use: what was picked, or the nearest that fits the view count.
@@ -378,10 +438,14 @@ fn difference_ui(app: &mut ShadelabApp, ui: &mut egui::Ui) {
     ui.horizontal(|ui| {
         ui.radio_value(&mut app.compare.difference, DifferenceSpace::Linear, "linear light");
         ui.radio_value(&mut app.compare.difference, DifferenceSpace::Codes, "8-bit codes");
+        ui.radio_value(&mut app.compare.difference, DifferenceSpace::Flip, "FLIP")
+            .on_hover_text("NVIDIA's perceptual FLIP of the views as displayed, computed once the views stop changing");
     });
     let (k, range) = match app.compare.difference {
         DifferenceSpace::Linear => (0, 0.001..=1.0),
         DifferenceSpace::Codes => (1, 1.0..=255.0),
+        // FLIP's scale is 0..1 by definition.
+        DifferenceSpace::Flip => return,
     };
     ui.add(egui::Slider::new(&mut app.compare.full_scale[k], range).logarithmic(true).text("full scale"))
         .on_hover_text("|A − B| at the top of the colour bar");

@@ -30,6 +30,8 @@ pub(super) struct Pipelines {
     heat: wgpu::TextureView,
     /// Made when view A's or B's target changes (reset by `set_target`), not per frame.
     pub(super) difference_group: Option<wgpu::BindGroup>,
+    /// The ꟻLIP map of views A and B, made after they settle.
+    pub(super) flip: super::flip::FlipState,
 }
 
 pub(super) fn uniform_buffer(device: &wgpu::Device, size: usize) -> wgpu::Buffer {
@@ -124,6 +126,7 @@ impl Pipelines {
             composite_uniform: uniform_buffer(device, std::mem::size_of::<CompositeUniform>()),
             heat: heat_table(device, queue),
             difference_group: None,
+            flip: super::flip::FlipState::new(device),
         }
     }
 }
@@ -144,6 +147,8 @@ pub enum Paint {
     View(usize),
     /// |A − B| of slots 0 and 1: their outputs, the heat map's full scale, the space.
     Difference { outputs: [Output; 2], full_scale: f32, space: DifferenceSpace },
+    /// The ꟻLIP map of slots 0 and 1 (`flip.rs`), shown once it is made.
+    Flip,
 }
 
 /// One part of the viewport in one frame. The frame's first callback carries the jobs (every
@@ -155,6 +160,8 @@ pub struct ViewportCallback {
     pub origin_px: [f32; 2],
     /// Physical pixels per rendered pixel: 1, or more while dragging on a slow GPU.
     pub scale: u32,
+    /// The ꟻLIP map's generation to make once the views are recorded (views settled).
+    pub flip: Option<u64>,
 }
 
 impl ViewportCallback {
@@ -211,6 +218,7 @@ impl egui_wgpu::CallbackTrait for ViewportCallback {
             res.update_all(device, queue, encoder, &self.jobs);
             let ms = start.elapsed().as_secs_f64() * 1e3;
             res.report.lock().unwrap_or_else(std::sync::PoisonError::into_inner).prepare.push(ms);
+            res.flip_step(device, queue, encoder, self.flip);
         }
         match self.paint {
             Paint::View(slot) => {
@@ -220,6 +228,10 @@ impl egui_wgpu::CallbackTrait for ViewportCallback {
                 }
             }
             Paint::Difference { .. } => self.prepare_difference(device, queue, res),
+            Paint::Flip => {
+                let u = self.uniform(res);
+                queue.write_buffer(res.pipelines.flip.uniform(), 0, bytemuck::bytes_of(&u));
+            }
         }
         Vec::new()
     }
@@ -234,6 +246,7 @@ impl egui_wgpu::CallbackTrait for ViewportCallback {
         let (pipeline, group) = match self.paint {
             Paint::View(slot) => (&res.pipelines.composite, res.views.get(slot).and_then(|v| v.bind_group.as_ref())),
             Paint::Difference { .. } => (&res.pipelines.difference, res.pipelines.difference_group.as_ref()),
+            Paint::Flip => (&res.pipelines.composite, res.pipelines.flip.bind_group()),
         };
         let Some(group) = group else { return };
         pass.set_pipeline(pipeline);

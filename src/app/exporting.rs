@@ -11,10 +11,22 @@ pub enum ExportSize {
     Custom,
 }
 
+/// What an export of several views writes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+pub enum ExportViews {
+    /// One figure: the comparison as shown (through `figure::render`).
+    #[default]
+    AsShown,
+    /// One PNG per view, named with its letter and label.
+    EachView,
+}
+
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(default)]
 pub struct ExportSettings {
     pub size: ExportSize,
+    /// With several views: the comparison as shown, or each view on its own.
+    pub views: ExportViews,
     pub custom: [u32; 2],
     /// Folder the PNGs go to.
     pub folder: String,
@@ -24,7 +36,13 @@ pub struct ExportSettings {
 
 impl Default for ExportSettings {
     fn default() -> Self {
-        Self { size: ExportSize::FullHd, custom: [2560, 1440], folder: ".".into(), name: "shadelab".into() }
+        Self {
+            size: ExportSize::FullHd,
+            views: ExportViews::AsShown,
+            custom: [2560, 1440],
+            folder: ".".into(),
+            name: "shadelab".into(),
+        }
     }
 }
 
@@ -45,40 +63,89 @@ impl ShadelabApp {
         export::unused_path(&Path::new(folder).join(format!("{name}{suffix}.png")))
     }
 
-    /// Renders the viewport offscreen at the export size and writes it with its params.
+    /// Renders the viewport offscreen at the export size and writes it with its params; with
+    /// several views the comparison as shown (one figure) or each view (one PNG each), as the
+    /// export settings say. Returns the first file written.
     pub fn export_viewport(&mut self) -> Option<PathBuf> {
+        self.export_views().into_iter().next()
+    }
+
+    /// [`Self::export_viewport`], returning every file written (one per view for "each view").
+    pub fn export_views(&mut self) -> Vec<PathBuf> {
         let [w, h] = self.export_size();
-        let Some(rs) = &self.render_state else {
-            self.error("export failed: no GPU renderer");
-            return None;
-        };
         let folder = Path::new(if self.export.folder.trim().is_empty() { "." } else { self.export.folder.trim() });
         if !folder.is_dir() {
             self.error(format!("export failed: folder {} does not exist", folder.display()));
-            return None;
+            return Vec::new();
         }
-        let image = {
-            let mut guard = rs.renderer.write();
-            guard.callback_resources.get_mut::<ViewportResources>().map(|res| res.render_export(&self.params, w, h))
+        let comparison = self.window_comparison();
+        let result = match (&comparison, self.export.views) {
+            (Some(c), ExportViews::AsShown) => self.export_figure(c, w, h).map(|p| vec![p]),
+            (Some(_), ExportViews::EachView) => self.export_each_view(w, h),
+            (None, _) => {
+                let params = self.params.clone();
+                self.export_one(&params, "", w, h).map(|p| vec![p])
+            }
         };
-        let Some(image) = image else {
-            self.error("export failed: the viewport's renderer did not start (see the status line)");
-            return None;
-        };
-        let path = self.export_path("");
-        match image
-            .map_err(|e| crate::error::chain(&e))
-            .and_then(|img| export::write_png(&path, &img, Some(&self.params)).map_err(|e| e.to_string()))
-        {
-            Ok(()) => {
-                self.info(format!("exported {w}×{h} to {}", path.display()));
-                Some(path)
+        match result {
+            Ok(paths) => {
+                let names: Vec<String> = paths.iter().map(|p| p.display().to_string()).collect();
+                self.info(format!("exported {w}×{h} to {}", names.join(", ")));
+                paths
             }
             Err(e) => {
                 self.error(format!("export failed: {e}"));
-                None
+                Vec::new()
             }
         }
+    }
+
+    /// Runs `f` with the viewport's renderer, its tiles at most [`viewport::EXPORT_TILE`]
+    /// (large exports reuse a few targets, as a single view's export does).
+    fn with_export_renderer<T>(
+        &self,
+        f: impl FnOnce(&mut crate::gpu::Renderer) -> Result<T, String>,
+    ) -> Result<T, String> {
+        let rs = self.render_state.as_ref().ok_or("no GPU renderer")?;
+        let mut guard = rs.renderer.write();
+        let res = guard
+            .callback_resources
+            .get_mut::<ViewportResources>()
+            .ok_or("the viewport's renderer did not start (see the status line)")?;
+        let max_tile = res.renderer.max_tile;
+        res.renderer.max_tile = max_tile.min(viewport::EXPORT_TILE);
+        let result = f(&mut res.renderer);
+        res.renderer.max_tile = max_tile;
+        result
+    }
+
+    /// One view at `w × h` to `NAME{suffix}.png` with its params.
+    fn export_one(&self, params: &Params, suffix: &str, w: u32, h: u32) -> Result<PathBuf, String> {
+        let image = self.with_export_renderer(|r| r.render_image(params, w, h).map_err(|e| crate::error::chain(&e)))?;
+        let path = self.export_path(suffix);
+        export::write_png(&path, &image, Some(params)).map_err(|e| e.to_string())?;
+        Ok(path)
+    }
+
+    /// The comparison as shown, through the CLI's `figure::render` (one render path): view A
+    /// in `shadelab-params`, the whole comparison in `shadelab-compare`.
+    fn export_figure(&self, c: &crate::figure::Comparison, w: u32, h: u32) -> Result<PathBuf, String> {
+        let image = self.with_export_renderer(|r| crate::figure::render(c, w, h, r).map_err(|e| e.to_string()))?;
+        let path = self.export_path(&format!("-{}", c.layout.name()));
+        export::write_figure_png(&path, &image, c).map_err(|e| e.to_string())?;
+        Ok(path)
+    }
+
+    /// Each view on its own at the full export size: `NAME-A-phong-8.png`, … with its params.
+    fn export_each_view(&self, w: u32, h: u32) -> Result<Vec<PathBuf>, String> {
+        let texts = self.chip_texts();
+        (0..self.view_count())
+            .map(|i| {
+                let label = texts.get(i).map_or("", |t| t.split_once(": ").map_or(t.as_str(), |(_, l)| l));
+                let suffix = format!("-{}{}", crate::figure::LETTERS[i], slug(label));
+                self.export_one(&self.view(i), &suffix, w, h)
+            })
+            .collect()
     }
 
     /// Asks egui for a screenshot of the whole window as shown; it is written when it arrives.
@@ -131,16 +198,25 @@ impl ShadelabApp {
                 ui.text_edit_singleline(&mut self.export.name).labelled_by(label.id);
                 ui.label(".png");
             });
+            if self.view_count() > 1 {
+                ui.horizontal(|ui| {
+                    let v = &mut self.export.views;
+                    ui.radio_value(v, ExportViews::AsShown, "the comparison as shown");
+                    ui.radio_value(v, ExportViews::EachView, "each view on its own");
+                });
+                if self.effective_layout() == Some(super::compare::WindowLayout::Flip) {
+                    ui.label("Flip is exported side by side (A | B): a still image shows both views");
+                }
+            }
             ui.label(format!("Next file: {}", self.export_path("").display()));
             ui.horizontal(|ui| {
                 let [w, h] = self.export_size();
-                if ui
-                    .button(format!("Export viewport ({w}×{h})"))
-                    .on_hover_text(
-                        "Render the scene offscreen at this resolution; the settings are embedded in the PNG",
-                    )
-                    .clicked()
-                {
+                let (text, tip) = match (self.view_count() > 1, self.export.views) {
+                    (false, _) => ("Export viewport", "Render the scene offscreen at this resolution; the settings are embedded in the PNG"),
+                    (true, ExportViews::AsShown) => ("Export comparison", "The views as shown (layout, labels, divider) in one PNG; every view's settings and the layout are embedded, and opening it restores the comparison"),
+                    (true, ExportViews::EachView) => ("Export each view", "One PNG per view at this resolution, named with its letter and label, each with its own settings"),
+                };
+                if ui.button(format!("{text} ({w}×{h})")).on_hover_text(tip).clicked() {
                     self.export_viewport();
                 }
                 if ui.button("Export window").on_hover_text("Screenshot of the whole window as shown").clicked() {
@@ -149,5 +225,30 @@ impl ShadelabApp {
             });
         });
         self.show_export = open && self.show_export;
+    }
+}
+
+/// A short file-name part from a chip's label: "Phong 8" → "-phong-8", "gamma off · 1/d" →
+/// "-gamma-off-1-d"; nothing for an empty label.
+fn slug(label: &str) -> String {
+    let mut out = String::new();
+    for c in label.chars().flat_map(char::to_lowercase) {
+        if c.is_ascii_alphanumeric() {
+            out.push(c);
+        } else if !out.ends_with('-') {
+            out.push('-');
+        }
+    }
+    let s: String = out.trim_matches('-').chars().take(32).collect();
+    if s.is_empty() { s } else { format!("-{}", s.trim_end_matches('-')) }
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn slugs_are_short_file_names() {
+        assert_eq!(super::slug("Phong 8"), "-phong-8");
+        assert_eq!(super::slug("gamma off · 1/d²"), "-gamma-off-1-d");
+        assert_eq!(super::slug(""), "");
     }
 }

@@ -6,6 +6,7 @@ pub mod compare;
 mod composite;
 pub mod controls;
 mod exporting;
+pub mod flip;
 mod keys;
 mod overlay;
 mod pace;
@@ -14,7 +15,7 @@ pub mod settings;
 mod view;
 pub mod viewport;
 
-pub use exporting::{ExportSettings, ExportSize};
+pub use exporting::{ExportSettings, ExportSize, ExportViews};
 pub use keys::KEYS;
 
 use std::path::{Path, PathBuf};
@@ -255,6 +256,9 @@ impl ShadelabApp {
 
     /// Loads params from a `.ron` file or an exported PNG; on error keeps the current ones.
     pub fn load_params_file(&mut self, path: &Path) {
+        if self.load_figure_file(path) {
+            return;
+        }
         match export::load_params_file(path) {
             Ok(p) => {
                 self.params = p;
@@ -304,6 +308,8 @@ impl ShadelabApp {
         match ext.as_str() {
             "ron" => self.load_params_file(path),
             "png" if export::read_png_params(path).is_ok() => self.load_params_file(path),
+            // A figure whose compare chunk is there but bad: refused with its message.
+            "png" if self.load_figure_file(path) => {}
             "png" | "jpg" | "jpeg" => self.load_texture_file(path),
             _ => self.error(format!(
                 "{}: drop a params file (.ron), a PNG exported by shadelab, or a PNG/JPEG texture",
@@ -407,8 +413,12 @@ fn wgpu_options() -> egui_wgpu::WgpuConfiguration {
 }
 
 /// Opens the window with the given params (and the preset they came from), or with the last
-/// session's settings (the default scene the first time).
-pub fn run_window(start: Option<(Params, Option<String>)>) -> anyhow::Result<()> {
+/// session's settings (the default scene the first time); a figure PNG's comparison opens all
+/// its views.
+pub fn run_window(
+    start: Option<(Params, Option<String>)>,
+    figure: Option<crate::figure::Comparison>,
+) -> anyhow::Result<()> {
     let options = eframe::NativeOptions {
         viewport: egui::ViewportBuilder::default()
             .with_inner_size(WINDOW_SIZE)
@@ -429,6 +439,9 @@ pub fn run_window(start: Option<(Params, Option<String>)>) -> anyhow::Result<()>
             if let Some(name) = app.preset.clone().filter(|n| presets::compare_names().any(|c| c == n)) {
                 app.apply_preset(&name);
             }
+        }
+        if let Some(c) = &figure {
+            app.restore_comparison(c);
         }
         app
     };

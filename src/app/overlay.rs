@@ -2,6 +2,7 @@
 //! (the selected one highlighted), the split's divider and the difference's colour bar.
 
 use super::compare::{CHIP_COLORS, ViewPart, WindowLayout};
+use super::flip::FlipStatus;
 use super::*;
 use crate::figure::DifferenceSpace;
 
@@ -83,33 +84,53 @@ impl ShadelabApp {
     }
 
     /// The heat map's colour bar, 0 at the bottom and the full scale at the top, in the
-    /// colours of `figure::heat_color` (the shader's table is filled from the same function).
+    /// colours of `figure::heat_color` (the shader's table is filled from the same function);
+    /// for ꟻLIP its magma bar 0..1 and the mean, or "computing FLIP…" over the linear map.
     fn colour_bar_ui(&self, ui: &egui::Ui, rect: egui::Rect) {
         let painter = ui.painter_at(rect);
         let bar = egui::Rect::from_min_size(
             egui::pos2(rect.right() - 40.0, rect.top() + 40.0),
             egui::vec2(18.0, (rect.height() - 80.0).max(10.0)),
         );
+        let flip = match self.compare.flip_status {
+            FlipStatus::Shown { mean } => Some(mean),
+            _ => None,
+        };
+        let color: fn(f64) -> image::Rgba<u8> =
+            if flip.is_some() { crate::figure::magma_color } else { crate::figure::heat_color };
         let steps = 64;
         for s in 0..steps {
             let t = 1.0 - f64::from(s) / f64::from(steps - 1);
-            let c = crate::figure::heat_color(t).0;
+            let c = color(t).0;
             let y0 = bar.top() + bar.height() * s as f32 / steps as f32;
             let r = egui::Rect::from_x_y_ranges(bar.x_range(), y0..=y0 + bar.height() / steps as f32 + 0.5);
             painter.rect_filled(r, 0.0, egui::Color32::from_rgb(c[0], c[1], c[2]));
         }
         painter.rect_stroke(bar, 0.0, egui::Stroke::new(1.0, egui::Color32::WHITE), egui::StrokeKind::Outside);
-        let (k, unit) = match self.compare.difference {
-            DifferenceSpace::Linear => (0, "linear"),
-            DifferenceSpace::Codes => (1, "codes"),
+        let top = match (flip, self.compare.difference) {
+            (Some(_), _) => "1 FLIP".to_owned(),
+            (None, DifferenceSpace::Codes) => format!("{:.0} codes", self.compare.full_scale[1]),
+            (None, _) => format!("{:.3} linear", self.compare.full_scale[0]),
         };
-        let full = self.compare.full_scale[k];
-        let top = if k == 0 { format!("{full:.3} {unit}") } else { format!("{full:.0} {unit}") };
         let font = egui::FontId::proportional(14.0);
-        for (text, pos, align) in [
+        let mut texts = vec![
             (top, bar.left_top() + egui::vec2(-6.0, 0.0), egui::Align2::RIGHT_TOP),
             ("0".to_owned(), bar.left_bottom() + egui::vec2(-6.0, 0.0), egui::Align2::RIGHT_BOTTOM),
-        ] {
+        ];
+        let bottom_left = rect.left_bottom() + egui::vec2(12.0, -12.0);
+        match self.compare.flip_status {
+            FlipStatus::Shown { mean } => {
+                texts.push((format!("mean FLIP {mean:.3}"), bottom_left, egui::Align2::LEFT_BOTTOM));
+            }
+            FlipStatus::Pending => {
+                texts.push(("computing FLIP…".to_owned(), rect.center(), egui::Align2::CENTER_CENTER))
+            }
+            FlipStatus::Failed => {
+                texts.push(("FLIP failed: linear map shown".to_owned(), rect.center(), egui::Align2::CENTER_CENTER));
+            }
+            FlipStatus::Off => {}
+        }
+        for (text, pos, align) in texts {
             let galley = painter.layout_no_wrap(text, font.clone(), egui::Color32::WHITE);
             let r = align.anchor_size(pos, galley.size());
             painter.rect_filled(r.expand(3.0), 3.0, egui::Color32::from_black_alpha(180));

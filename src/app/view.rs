@@ -136,6 +136,7 @@ impl ShadelabApp {
         let parts = self.view_parts(px[2], px[3]);
         let scale = self.scale;
         let difference = self.effective_layout() == Some(compare::WindowLayout::Difference);
+        let flip = self.flip_frame(ui, parts[0].render);
         if self.effective_layout() == Some(compare::WindowLayout::Grid) && parts.len() == 3 {
             // The grid's empty fourth cell: the background code, as in the CLI's figure.
             let gray = egui::Color32::from_gray(crate::scene::BACKGROUND_CODE);
@@ -168,21 +169,13 @@ impl ShadelabApp {
             );
             // A split's views are both whole-viewport images, each shown on its side.
             let origin = if part.split { [px[0], px[1]] } else { [px[0] + x, px[1] + y] };
-            let paint = if difference {
-                let k = usize::from(self.compare.difference == crate::figure::DifferenceSpace::Codes);
-                composite::Paint::Difference {
-                    outputs: [self.view(0).output, self.view(1).output],
-                    full_scale: self.compare.full_scale[k],
-                    space: self.compare.difference,
-                }
-            } else {
-                composite::Paint::View(part.view)
-            };
+            let paint = if difference { self.difference_paint() } else { composite::Paint::View(part.view) };
             let callback = composite::ViewportCallback {
                 jobs: if k == 0 { std::mem::take(&mut jobs) } else { Vec::new() },
                 paint,
                 origin_px: [origin[0] as f32, origin[1] as f32],
                 scale,
+                flip: if k == 0 { flip } else { None },
             };
             let target_rect = if part.split { rect } else { clip };
             ui.painter()

@@ -32,7 +32,7 @@ pub(super) fn text_px(part_height: u32) -> f32 {
 }
 
 /// The rectangle a chip with `text` at `px` would cover, its top-left at (`x`, `y`).
-fn chip_size(text: &str, px: f32) -> (u32, u32) {
+pub(super) fn chip_size(text: &str, px: f32) -> (u32, u32) {
     let Some(font) = font() else { return (0, 0) };
     let scaled = font.as_scaled(PxScale::from(px));
     let width: f32 = text.chars().map(|c| scaled.h_advance(scaled.glyph_id(c))).sum();
@@ -108,14 +108,14 @@ pub fn legend_rect(width: u32, height: u32) -> Rect {
     Rect { x, y: 0, width: width - x, height }
 }
 
-/// Draws the colour bar (0 at the bottom, `range` at the top) and its two values.
-pub(super) fn colour_bar(image: &mut RgbaImage, range: &str, unit: &str) {
+/// Draws the colour bar (0 at the bottom, `range` at the top) in `colors`, and its two values.
+pub(super) fn colour_bar(image: &mut RgbaImage, range: &str, unit: &str, colors: fn(f64) -> Rgba<u8>) {
     let (w, h) = image.dimensions();
     let bar = bar_rect(w, h);
     let legend = legend_rect(w, h);
     for dy in 0..bar.height {
         let t = 1.0 - f64::from(dy) / f64::from(bar.height.saturating_sub(1).max(1));
-        let c = heat_color(t);
+        let c = colors(t);
         for dx in 0..bar.width {
             image.put_pixel(bar.x + dx, bar.y + dy, c);
         }

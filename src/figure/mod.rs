@@ -12,10 +12,12 @@ use crate::error::{FigureError, ParamsError};
 use crate::scene::Params;
 
 mod draw;
+mod flip;
 mod labels;
 mod render;
 
 pub use draw::{heat_color, legend_rect};
+pub use flip::{FlipMap, flip_map, magma_color};
 pub use labels::{facets, labels};
 pub use render::{code_to_linear, render};
 
@@ -64,6 +66,19 @@ pub enum DifferenceSpace {
     Linear,
     /// In the stored 8-bit codes.
     Codes,
+    /// NVIDIA's perceptual ꟻLIP of the codes as displayed, 0..1, in its magma colours.
+    Flip,
+}
+
+impl DifferenceSpace {
+    /// The name on the command line and in the window.
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Linear => "linear",
+            Self::Codes => "codes",
+            Self::Flip => "FLIP",
+        }
+    }
 }
 
 fn half() -> f64 {
@@ -85,6 +100,10 @@ pub struct Comparison {
     /// Draw the label chips.
     #[serde(default)]
     pub labels: bool,
+    /// The linear or codes heat map's value at the top of its colour bar (the window's full
+    /// scale); `None`: the largest difference. ꟻLIP's scale is always 0..1.
+    #[serde(default)]
+    pub full_scale: Option<f64>,
 }
 
 /// A rectangle of the figure, in pixels.
@@ -137,11 +156,14 @@ pub fn check_size(comparison: &Comparison, width: u32, height: u32) -> Result<()
 impl Comparison {
     /// A comparison of `views` with the default divider (0.5), linear differences, no labels.
     pub fn new(views: Vec<Params>, layout: Layout) -> Self {
-        Self { views, layout, divider: 0.5, difference: DifferenceSpace::Linear, labels: false }
+        Self { views, layout, divider: 0.5, difference: DifferenceSpace::Linear, labels: false, full_scale: None }
     }
 
     pub fn validate(&self) -> Result<(), FigureError> {
         check_layout(self.layout, self.views.len(), self.divider)?;
+        if let Some(value) = self.full_scale.filter(|s| !(s.is_finite() && *s > 0.0)) {
+            return Err(FigureError::FullScale { value });
+        }
         for (letter, view) in LETTERS.iter().zip(&self.views) {
             view.validate().map_err(|error| FigureError::View { letter: *letter, error })?;
         }

@@ -140,13 +140,17 @@ pub fn code_to_linear(code: u8, output: &Output) -> f64 {
     }
 }
 
-/// |A − B| per pixel (largest channel) as a heat map scaled to its maximum, with the bar.
+/// |A − B| per pixel (largest channel) as a heat map scaled to its maximum (or the given
+/// full scale), with the bar; ꟻLIP as its magma map, the bar 0..1 and the mean written.
 fn difference(comparison: &Comparison, a: &RgbaImage, b: &RgbaImage) -> RgbaImage {
+    if comparison.difference == DifferenceSpace::Flip {
+        return flip(a, b);
+    }
     let lut = |o: &Output| -> Vec<f64> {
         (0..=255u8)
             .map(|c| match comparison.difference {
-                DifferenceSpace::Linear => code_to_linear(c, o),
                 DifferenceSpace::Codes => f64::from(c),
+                _ => code_to_linear(c, o),
             })
             .collect()
     };
@@ -156,16 +160,31 @@ fn difference(comparison: &Comparison, a: &RgbaImage, b: &RgbaImage) -> RgbaImag
         .zip(b.pixels())
         .map(|(p, q)| (0..3).map(|k| (la[p.0[k] as usize] - lb[q.0[k] as usize]).abs()).fold(0.0, f64::max))
         .collect();
-    let max = d.iter().copied().fold(0.0, f64::max);
+    let max = comparison.full_scale.unwrap_or_else(|| d.iter().copied().fold(0.0, f64::max));
     let mut out = RgbaImage::new(a.width(), a.height());
     for (pixel, v) in out.pixels_mut().zip(&d) {
         *pixel = heat_color(if max > 0.0 { v / max } else { 0.0 });
     }
-    let (range, unit) = match comparison.difference {
-        DifferenceSpace::Linear => (format!("{max:.3}"), "linear"),
-        DifferenceSpace::Codes => (format!("{max:.0}"), "codes"),
+    let range = match comparison.difference {
+        DifferenceSpace::Codes => format!("{max:.0}"),
+        _ => format!("{max:.3}"),
     };
-    colour_bar(&mut out, &range, unit);
+    colour_bar(&mut out, &range, comparison.difference.name(), heat_color);
+    out
+}
+
+/// ꟻLIP of B against A in magma colours, its bar, and its mean at the bottom left.
+fn flip(a: &RgbaImage, b: &RgbaImage) -> RgbaImage {
+    // Both views are rendered at the figure's size, so the sizes agree.
+    let Some(map) = super::flip_map(a, b) else { return RgbaImage::new(a.width(), a.height()) };
+    let mut out = map.to_image();
+    colour_bar(&mut out, "1", "FLIP", super::magma_color);
+    let (w, h) = out.dimensions();
+    let px = text_px(h).min(24.0);
+    let text = format!("mean FLIP {:.3}", map.mean);
+    let whole = Rect { x: 0, y: 0, width: super::legend_rect(w, h).x, height: h };
+    let y = h.saturating_sub(super::draw::chip_size(&text, px).1 + margin(px));
+    chip(&mut out, whole, margin(px), y, &text, px);
     out
 }
 

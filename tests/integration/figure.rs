@@ -259,3 +259,75 @@ fn cli_refuses_bad_figures_before_any_work() {
     assert_eq!(run.status.code(), Some(1));
     assert!(String::from_utf8_lossy(&run.stderr).contains("compare-phong-blinn"));
 }
+
+/// ꟻLIP (`--difference flip`): a view against itself is 0 everywhere (the magma colour of
+/// 0 outside the bar and the mean's chip); gamma off against on is not where they differ.
+#[test]
+fn flip_of_a_view_with_itself_is_zero_and_of_gamma_off_and_on_is_not() {
+    let ctx = common::gpu();
+    let mut renderer = common::renderer(ctx);
+    let zero = figure::magma_color(0.0).0;
+    let (w, h) = (160, 120);
+    // The mean's chip sits at the bottom left: the bottom fifth is left out.
+    let map = |image: &RgbaImage| -> Vec<[u8; 4]> {
+        let legend = figure::legend_rect(w, h);
+        image
+            .enumerate_pixels()
+            .filter(|(x, y, _)| !legend.contains(*x, *y) && *y < h * 4 / 5)
+            .map(|(_, _, p)| p.0)
+            .collect()
+    };
+    for name in ["gamma-off-linear", "rim"] {
+        let p = presets::load(name).unwrap();
+        let same =
+            Comparison { difference: DifferenceSpace::Flip, ..Comparison::new(vec![p.clone(), p], Layout::Difference) };
+        let image = figure::render(&same, w, h, &mut renderer).unwrap();
+        assert!(map(&image).iter().all(|p| *p == zero), "{name}: FLIP of A against A is not all zero");
+    }
+    let (off, on) = (presets::load("gamma-off-linear").unwrap(), presets::load("gamma-on-linear").unwrap());
+    let differ = Comparison {
+        difference: DifferenceSpace::Flip,
+        ..Comparison::new(vec![off.clone(), on.clone()], Layout::Difference)
+    };
+    let image = figure::render(&differ, w, h, &mut renderer).unwrap();
+    let (a, b) = (renderer.render_image(&off, w, h).unwrap(), renderer.render_image(&on, w, h).unwrap());
+    let flip = figure::flip_map(&a, &b).unwrap();
+    println!("FLIP gamma off vs on at {w}×{h}: mean {:.4}", flip.mean);
+    // Where the codes differ by more than 8, ꟻLIP sees it (gamma brightens the whole sphere).
+    let legend = figure::legend_rect(w, h);
+    let (mut differing, mut seen) = (0, 0);
+    for (x, y, p) in a.enumerate_pixels() {
+        let q = b.get_pixel(x, y);
+        if legend.contains(x, y) || y >= h * 4 / 5 || (0..3).all(|k| p[k].abs_diff(q[k]) <= 8) {
+            continue;
+        }
+        differing += 1;
+        seen += usize::from(flip.values[(y * w + x) as usize] > 0.05 && image.get_pixel(x, y).0 != zero);
+    }
+    assert!(differing > 1000, "the views hardly differ ({differing} pixels): the test would see nothing");
+    assert!(seen * 10 >= differing * 9, "FLIP sees only {seen} of {differing} differing pixels");
+    assert!(flip.mean > 0.05, "mean FLIP {}", flip.mean);
+}
+
+#[test]
+fn cli_difference_flip_writes_the_flip_map() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("flip.png");
+    let args = ["render", "--preset", "gamma-off-linear", "--compare", "gamma-on-linear", "--layout", "difference"];
+    let run = shadelab(&[&args[..], &["--difference", "flip", "--size", "96x64", "--out", text(&out)]].concat());
+    assert!(run.status.success(), "{}", String::from_utf8_lossy(&run.stderr));
+    let embedded = shadelab::export::read_png_compare(&out).unwrap().unwrap();
+    assert_eq!(embedded.difference, DifferenceSpace::Flip);
+    let image = image::open(&out).unwrap().to_rgba8();
+    let mut renderer = common::renderer(common::gpu());
+    assert!(
+        image == figure::render(&embedded, 96, 64, &mut renderer).unwrap(),
+        "the CLI's map is not figure::render's"
+    );
+    let magma = |p: &[u8; 4]| (0..=255).any(|i| figure::magma_color(f64::from(i) / 255.0).0 == *p);
+    let legend = figure::legend_rect(96, 64);
+    let outside: Vec<[u8; 4]> =
+        image.enumerate_pixels().filter(|(x, y, _)| !legend.contains(*x, *y) && *y < 40).map(|(_, _, p)| p.0).collect();
+    assert!(outside.iter().all(magma), "a pixel of the map is not a magma colour");
+    assert!(outside.iter().any(|p| *p != figure::magma_color(0.0).0), "the map is all zero");
+}
