@@ -79,6 +79,8 @@ pub struct Compare {
     pub flip_status: super::flip::FlipStatus,
     pub(super) flip_key: Option<super::flip::FlipKey>,
     pub(super) flip_generation: u64,
+    /// Figure exports still finishing on a worker thread (`exporting.rs`).
+    pub(super) exports: Arc<std::sync::atomic::AtomicUsize>,
 }
 
 impl Default for Compare {
@@ -97,6 +99,7 @@ impl Default for Compare {
             flip_status: Default::default(),
             flip_key: None,
             flip_generation: 0,
+            exports: Arc::default(),
         }
     }
 }

@@ -1,6 +1,9 @@
 //! Export: the viewport rendered offscreen at slide resolutions, and window screenshots.
 
+use std::sync::atomic::Ordering;
+
 use super::*;
+use crate::figure::{self, Comparison, DifferenceSpace, Layout};
 
 /// Export resolutions offered for slides.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -80,6 +83,20 @@ impl ShadelabApp {
         }
         let comparison = self.window_comparison();
         let result = match (&comparison, self.export.views) {
+            (Some(c), ExportViews::AsShown)
+                if c.layout == Layout::Difference && c.difference == DifferenceSpace::Flip =>
+            {
+                return match self.export_flip_figure(c, w, h) {
+                    Ok(path) => {
+                        self.info(format!("exporting {w}×{h} to {}: computing FLIP…", path.display()));
+                        vec![path]
+                    }
+                    Err(e) => {
+                        self.error(format!("export failed: {e}"));
+                        Vec::new()
+                    }
+                };
+            }
             (Some(c), ExportViews::AsShown) => self.export_figure(c, w, h).map(|p| vec![p]),
             (Some(_), ExportViews::EachView) => self.export_each_view(w, h),
             (None, _) => {
@@ -129,23 +146,58 @@ impl ShadelabApp {
 
     /// The comparison as shown, through the CLI's `figure::render` (one render path): view A
     /// in `shadelab-params`, the whole comparison in `shadelab-compare`.
-    fn export_figure(&self, c: &crate::figure::Comparison, w: u32, h: u32) -> Result<PathBuf, String> {
-        let image = self.with_export_renderer(|r| crate::figure::render(c, w, h, r).map_err(|e| e.to_string()))?;
+    fn export_figure(&self, c: &Comparison, w: u32, h: u32) -> Result<PathBuf, String> {
+        let image = self.with_export_renderer(|r| figure::render(c, w, h, r).map_err(|e| e.to_string()))?;
         let path = self.export_path(&format!("-{}", c.layout.name()));
         export::write_figure_png(&path, &image, c).map_err(|e| e.to_string())?;
         Ok(path)
     }
 
+    /// A ꟻLIP figure: its views rendered now (as every export), ꟻLIP (seconds at slide sizes
+    /// on this CPU), labels and the PNG on a worker thread, so the frame does not wait; the
+    /// status line says when it is written. The path is where it will be.
+    fn export_flip_figure(&self, c: &Comparison, w: u32, h: u32) -> Result<PathBuf, String> {
+        let images = self.with_export_renderer(|r| figure::render_parts(c, w, h, r).map_err(|e| e.to_string()))?;
+        let path = self.export_path(&format!("-{}", c.layout.name()));
+        let (c, target, done, jobs) =
+            (c.clone(), path.clone(), self.screenshot_result.clone(), self.compare.exports.clone());
+        jobs.fetch_add(1, Ordering::SeqCst);
+        std::thread::spawn(move || {
+            let image = figure::finish(&c, w, h, &images);
+            let status = match export::write_figure_png(&target, &image, &c) {
+                Ok(()) => Status { text: format!("exported {w}×{h} to {}", target.display()), error: false },
+                Err(e) => Status { text: format!("export failed: {e}"), error: true },
+            };
+            *done.lock().unwrap_or_else(std::sync::PoisonError::into_inner) = Some(status);
+            jobs.fetch_sub(1, Ordering::SeqCst);
+        });
+        Ok(path)
+    }
+
+    /// Exports finishing on worker threads (a ꟻLIP figure's map and PNG).
+    pub fn exports_in_flight(&self) -> usize {
+        self.compare.exports.load(Ordering::SeqCst)
+    }
+
+    /// The file the next export writes (the first of them for "each view").
+    fn next_export_path(&self) -> PathBuf {
+        match (self.window_comparison(), self.export.views) {
+            (Some(c), ExportViews::AsShown) => self.export_path(&format!("-{}", c.layout.name())),
+            (Some(_), ExportViews::EachView) => self.export_path(&self.view_suffix(0)),
+            (None, _) => self.export_path(""),
+        }
+    }
+
+    /// "-A-phong-8": view `i`'s letter and its chip's label.
+    fn view_suffix(&self, i: usize) -> String {
+        let texts = self.chip_texts();
+        let label = texts.get(i).map_or("", |t| t.split_once(": ").map_or(t.as_str(), |(_, l)| l));
+        format!("-{}{}", crate::figure::LETTERS[i], slug(label))
+    }
+
     /// Each view on its own at the full export size: `NAME-A-phong-8.png`, … with its params.
     fn export_each_view(&self, w: u32, h: u32) -> Result<Vec<PathBuf>, String> {
-        let texts = self.chip_texts();
-        (0..self.view_count())
-            .map(|i| {
-                let label = texts.get(i).map_or("", |t| t.split_once(": ").map_or(t.as_str(), |(_, l)| l));
-                let suffix = format!("-{}{}", crate::figure::LETTERS[i], slug(label));
-                self.export_one(&self.view(i), &suffix, w, h)
-            })
-            .collect()
+        (0..self.view_count()).map(|i| self.export_one(&self.view(i), &self.view_suffix(i), w, h)).collect()
     }
 
     /// Asks egui for a screenshot of the whole window as shown; it is written when it arrives.
@@ -172,6 +224,10 @@ impl ShadelabApp {
     }
 
     pub(super) fn export_window_ui(&mut self, ctx: &egui::Context) {
+        if self.exports_in_flight() > 0 {
+            // Come back for the worker's status (the dialog may be closed: Ctrl+S).
+            ctx.request_repaint_after(std::time::Duration::from_millis(100));
+        }
         let mut open = self.show_export;
         egui::Window::new("Export").open(&mut open).collapsible(false).show(ctx, |ui| {
             ui.horizontal(|ui| {
@@ -208,7 +264,7 @@ impl ShadelabApp {
                     ui.label("Flip is exported side by side (A | B): a still image shows both views");
                 }
             }
-            ui.label(format!("Next file: {}", self.export_path("").display()));
+            ui.label(format!("Next file: {}", self.next_export_path().display()));
             ui.horizontal(|ui| {
                 let [w, h] = self.export_size();
                 let (text, tip) = match (self.view_count() > 1, self.export.views) {

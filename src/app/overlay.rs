@@ -45,7 +45,10 @@ impl ShadelabApp {
             |a: [u32; 4]| egui::pos2(rect.left() + a[0] as f32 / ppp + 12.0, rect.top() + a[1] as f32 / ppp + 10.0);
         match layout {
             Some(WindowLayout::Difference) => {
-                let text = format!("|{} − {}|", texts[0], texts[1]);
+                let text = match self.compare.flip_status {
+                    FlipStatus::Shown { .. } => format!("FLIP of {} against {}", texts[1], texts[0]),
+                    _ => format!("|{} − {}|", texts[0], texts[1]),
+                };
                 chip(at([0, 0, 0, 0]), &text, self.compare.selected, rect);
             }
             _ => {

@@ -19,7 +19,7 @@ mod render;
 pub use draw::{heat_color, legend_rect};
 pub use flip::{FlipMap, flip_map, magma_color};
 pub use labels::{facets, labels};
-pub use render::{code_to_linear, render};
+pub use render::{code_to_linear, finish, render, render_parts};
 
 /// The letters of the views, in order.
 pub const LETTERS: [char; 4] = ['A', 'B', 'C', 'D'];

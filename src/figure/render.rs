@@ -19,6 +19,18 @@ pub fn render(
     height: u32,
     renderer: &mut Renderer,
 ) -> Result<RgbaImage, FigureError> {
+    let images = render_parts(comparison, width, height, renderer)?;
+    Ok(finish(comparison, width, height, &images))
+}
+
+/// The GPU half of [`render`]: each part's view rendered at its render size, in the order of
+/// [`Comparison::parts`] (checked first).
+pub fn render_parts(
+    comparison: &Comparison,
+    width: u32,
+    height: u32,
+    renderer: &mut Renderer,
+) -> Result<Vec<RgbaImage>, FigureError> {
     comparison.validate()?;
     super::check_size(comparison, width, height)?;
     let parts = comparison.parts(width, height);
@@ -26,15 +38,25 @@ pub fn render(
     let camera = &comparison.views[0].camera;
     let views: Vec<Params> = comparison.views.iter().map(|v| Params { camera: camera.clone(), ..v.clone() }).collect();
     let jobs: Vec<(&Params, (u32, u32))> = parts.iter().map(|p| (&views[p.view], p.render_size)).collect();
-    let images = render_views(renderer, &jobs)?;
+    Ok(render_views(renderer, &jobs)?)
+}
+
+/// The CPU half of [`render`]: the parts from [`render_parts`] composed (or their difference,
+/// ꟻLIP included), the labels drawn. No GPU: the window runs it on a worker thread.
+pub fn finish(comparison: &Comparison, width: u32, height: u32, images: &[RgbaImage]) -> RgbaImage {
+    let parts = comparison.parts(width, height);
     let mut out = match comparison.layout {
-        Layout::Difference => difference(comparison, &images[0], &images[1]),
-        _ => compose(&parts, &images, width, height),
+        Layout::Difference => match images {
+            [a, b] => difference(comparison, a, b),
+            // Not what render_parts returns for a difference: nothing to compare.
+            _ => RgbaImage::new(width, height),
+        },
+        _ => compose(&parts, images, width, height),
     };
     if comparison.labels {
         draw_labels(comparison, &parts, &mut out);
     }
-    Ok(out)
+    out
 }
 
 /// Renders each (params, size), in one submit when every size fits one texture.
@@ -197,7 +219,10 @@ fn draw_labels(comparison: &Comparison, parts: &[Part], out: &mut RgbaImage) {
         let (w, h) = out.dimensions();
         // Left of the colour bar's values, which stay readable.
         let whole = Rect { x: 0, y: 0, width: super::legend_rect(w, h).x, height: h };
-        let text = format!("|{} − {}|", texts[0], texts[1]);
+        let text = match comparison.difference {
+            DifferenceSpace::Flip => format!("FLIP of {} against {}", texts[1], texts[0]),
+            _ => format!("|{} − {}|", texts[0], texts[1]),
+        };
         let px = text_px(h);
         chip(out, whole, margin(px), margin(px), &text, px);
         return;

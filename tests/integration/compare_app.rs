@@ -421,6 +421,18 @@ fn each_view_exports_on_its_own_with_its_letter_and_label() {
     let path = h.state_mut().export_viewport().unwrap();
     let c = shadelab::export::read_png_compare(&path).unwrap().unwrap();
     assert_eq!((c.difference, c.full_scale), (DifferenceSpace::Codes, Some(40.0)), "not the difference as shown");
+    // ꟻLIP: the views rendered in the frame, the map and the PNG written on a worker thread.
+    h.state_mut().compare.difference = DifferenceSpace::Flip;
+    h.run();
+    let path = h.state_mut().export_viewport().unwrap();
+    assert!(step_until(&mut h, |a| a.exports_in_flight() == 0), "the FLIP export never finished");
+    h.run();
+    let status = h.state().status.clone().unwrap();
+    assert_eq!(status.text, format!("exported 200×150 to {}", path.display()), "the worker's status did not come");
+    let c = shadelab::export::read_png_compare(&path).unwrap().unwrap();
+    assert_eq!((c.difference, c.full_scale), (DifferenceSpace::Flip, None));
+    let png = image::open(&path).unwrap().to_rgba8();
+    assert!(png == shadelab::figure::render(&c, 200, 150, &mut renderer).unwrap(), "not figure::render's FLIP map");
     // Flip is exported side by side.
     h.state_mut().compare.layout = WindowLayout::Flip;
     h.run();
