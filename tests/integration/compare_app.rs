@@ -481,7 +481,10 @@ fn the_flip_map_shows_once_the_views_settle_and_never_during_a_drag() {
     let wrong: Vec<_> = shown.enumerate_pixels().filter(|(x, y, p)| inside(*x, *y) && p.0 != zero).collect();
     assert!(wrong.is_empty(), "{} pixels not magma(0), first {:?}", wrong.len(), wrong.first());
     h.state_mut().view_from_preset(1, "gamma-on-linear");
-    h.run();
+    h.step();
+    h.render().unwrap();
+    // The map of the old views is not shown for the new ones.
+    assert_eq!(h.state().compare.flip_status, shadelab::app::flip::FlipStatus::Pending, "a stale map is shown");
     assert!(step_until(&mut h, |a| flip_shown(a).is_some_and(|m| m > 0.0)), "{:?}", h.state().compare.flip_status);
     let mean = flip_shown(h.state()).unwrap();
     let mut renderer = common::renderer(common::gpu());
