@@ -28,6 +28,8 @@ mod view;
 pub use context::{GpuContext, backend_names, describe_adapter, device_descriptor};
 pub use probe::{GpuProbe, ProbeLight};
 pub use probe_draw::InspectReadback;
+/// For the window's late readbacks (its ꟻLIP map): mapped after the submit, taken with a try.
+pub(crate) use readback::MapRead;
 pub use readback::{ProbeReadback, map_read};
 pub use renderer::Renderer;
 pub use specialise::{DebugOutput, Features, PipelineMode};
