@@ -12,6 +12,7 @@ pub mod export;
 pub mod figure;
 pub mod files;
 pub mod gpu;
+pub mod lecture;
 pub mod mesh;
 pub mod presets;
 pub mod reference;

@@ -8,6 +8,8 @@ use shadelab::figure::{self, Comparison, DifferenceSpace};
 use shadelab::presets::Preset;
 use shadelab::{Params, export, gpu, presets, reference};
 
+mod cli;
+
 #[derive(Parser)]
 #[command(name = "shadelab", version, about = "Interactive shading playground for the Advanced Lighting lecture")]
 #[command(long_about = "Interactive shading playground for the Advanced Lighting lecture: Phong vs \
@@ -69,7 +71,11 @@ enum Command {
         /// Draw a label chip on each view naming what differs ("A: Phong 8").
         #[arg(long)]
         labels: bool,
+        #[command(flatten)]
+        lecture: cli::lecture::RenderLectureArgs,
     },
+    /// Open the window at a step of a lecture (guided steps), or list its steps.
+    Lecture(cli::lecture::LectureArgs),
     /// Benchmark run time against error (a Pareto sweep of the quality knobs) and what
     /// specialising the shader buys. Exit status 1 if the default quality is off the Pareto
     /// front or misses the accuracy bar; 2 if the timings stay too noisy to judge (a noise
@@ -257,7 +263,11 @@ fn run() -> Result<()> {
             divider,
             difference,
             labels,
+            lecture,
         }) => {
+            if let Some(name) = &lecture.lecture {
+                return cli::lecture::render(&lecture, name, size, &out, labels);
+            }
             let figure = FigureArgs { compare, layout, divider, difference, labels };
             render(preset, params, size, &out, reference.then(|| samples.unwrap_or(1)), figure)
         }
@@ -265,6 +275,7 @@ fn run() -> Result<()> {
             bench(BenchArgs { quick, csv, plot, size, rounds, frames, no_specialisation })
         }
         Some(Command::Stability { inputs }) => stability(inputs),
+        Some(Command::Lecture(args)) => cli::lecture::run(args),
     }
 }
 

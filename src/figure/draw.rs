@@ -21,7 +21,8 @@ pub fn heat_color(t: f64) -> Rgba<u8> {
     Rgba([c(0), c(1), c(2), 255])
 }
 
-fn font() -> Option<FontRef<'static>> {
+/// egui's own font: no system font lookup.
+pub(crate) fn font() -> Option<FontRef<'static>> {
     FontRef::try_from_slice(epaint_default_fonts::UBUNTU_LIGHT).ok()
 }
 
@@ -67,9 +68,18 @@ pub(super) fn chip(image: &mut RgbaImage, clip: Rect, x: u32, y: u32, text: &str
             blend(image, clip, i64::from(x + dx), i64::from(y + dy), [16, 16, 20], coverage);
         }
     }
-    let scaled = font.as_scaled(PxScale::from(px));
     let pad = px * 0.4;
-    let mut caret = point(x as f32 + pad, y as f32 + pad * 0.5 + scaled.ascent());
+    let ascent = font.as_scaled(PxScale::from(px)).ascent();
+    draw_text(image, clip, (x as f32 + pad, y as f32 + pad * 0.5 + ascent), text, px, [245, 245, 245]);
+    Rect { x, y, width: w, height: h }
+}
+
+/// Draws one line of `text` at `px` with its baseline starting at `origin`, clipped to `clip`
+/// (the chips and the lecture's handout captions).
+pub(crate) fn draw_text(image: &mut RgbaImage, clip: Rect, origin: (f32, f32), text: &str, px: f32, color: [u8; 3]) {
+    let Some(font) = font() else { return };
+    let scaled = font.as_scaled(PxScale::from(px));
+    let mut caret = point(origin.0, origin.1);
     let mut previous = None;
     for c in text.chars() {
         let id = scaled.glyph_id(c);
@@ -83,10 +93,9 @@ pub(super) fn chip(image: &mut RgbaImage, clip: Rect, x: u32, y: u32, text: &str
         let b = outline.px_bounds();
         outline.draw(|gx, gy, cov| {
             let (px_x, px_y) = (b.min.x as i64 + i64::from(gx), b.min.y as i64 + i64::from(gy));
-            blend(image, clip, px_x, px_y, [245, 245, 245], cov);
+            blend(image, clip, px_x, px_y, color, cov);
         });
     }
-    Rect { x, y, width: w, height: h }
 }
 
 /// The bar's strip at the right edge of a `width × height` difference figure.

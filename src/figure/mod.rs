@@ -15,6 +15,7 @@ mod draw;
 mod labels;
 mod render;
 
+pub(crate) use draw::{draw_text, font};
 pub use draw::{heat_color, legend_rect};
 pub use labels::{facets, labels};
 pub use render::{code_to_linear, render};
