@@ -13,6 +13,7 @@ mod cli;
 mod compare_app;
 mod figure;
 mod gpu_vs_reference;
+mod lecture;
 mod params;
 mod properties;
 mod robustness;
