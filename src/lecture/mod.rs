@@ -99,14 +99,15 @@ pub struct Lecture {
     pub steps: Vec<Step>,
 }
 
+// Renamed: serde's messages name the struct ("unexpected field in `step`").
 #[derive(Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(deny_unknown_fields, rename = "lecture")]
 struct LectureFile {
     steps: Vec<StepFile>,
 }
 
 #[derive(Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(deny_unknown_fields, rename = "step")]
 struct StepFile {
     title: String,
     #[serde(default)]

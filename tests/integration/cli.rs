@@ -507,11 +507,12 @@ fn render_lecture_step_equals_its_preset_and_a_patch_changes_it() {
     };
     // Step 1 is phong-cutoff as it is; step 2 patches out ambient and diffuse.
     let preset = render(&["--preset", "phong-cutoff"], "preset.png");
-    assert_eq!(render(&["--lecture", "advanced-lighting", "--step", "1"], "step1.png"), preset);
-    assert_ne!(render(&["--lecture", "advanced-lighting", "--step", "2"], "step2.png"), preset);
+    // (`assert!`, not `assert_eq!`: a failure would print every pixel.)
+    assert!(render(&["--lecture", "advanced-lighting", "--step", "1"], "step1.png") == preset, "step 1");
+    assert!(render(&["--lecture", "advanced-lighting", "--step", "2"], "step2.png") != preset, "step 2");
     // A compare step renders the figure: step 3 is compare-phong-cutoff.
     let figure = render(&["--preset", "compare-phong-cutoff"], "figure.png");
-    assert_eq!(render(&["--lecture", "advanced-lighting", "--step", "3"], "step3.png"), figure);
+    assert!(render(&["--lecture", "advanced-lighting", "--step", "3"], "step3.png") == figure, "step 3");
     let e =
         failed(&shadelab(&["render", "--lecture", "advanced-lighting", "--step", "0", "--out", text(&out("0.png"))]));
     assert!(e.contains("step 0 is out of range") && e.contains("steps 1 to"), "{e}");
@@ -531,7 +532,7 @@ fn caption_adds_the_step_text_under_the_unchanged_image() {
     assert_eq!(captioned.width(), 400);
     assert!(captioned.height() > 300 + 100, "{}", captioned.height());
     let top = image::imageops::crop_imm(&captioned, 0, 0, 400, 300).to_image();
-    assert_eq!(top, plain);
+    assert!(top == plain, "the image above the caption differs from the uncaptioned render");
     // The caption holds text: ink on the white paper. Step 5's caption at 400 wide has 5 357
     // pixels with red below 230 (drawn on the CPU, so the same on any GPU); the bar is half.
     let ink = (300..captioned.height()).flat_map(|y| (0..400).map(move |x| (x, y)));
