@@ -5,6 +5,7 @@ use ab_glyph::{Font, PxScale, ScaleFont};
 use image::{Rgba, RgbaImage};
 
 use super::Step;
+use super::text::Kind;
 use crate::figure::{Rect, draw_text, font};
 
 const PAPER: Rgba<u8> = Rgba([255, 255, 255, 255]);
@@ -73,30 +74,47 @@ pub fn caption(image: &RgbaImage, step: &Step) -> RgbaImage {
     let margin = body.round().max(2.0);
     let max = (w as f32 - 2.0 * margin).max(1.0);
     let line_height = |px: f32| font().map_or(px, |f| f.as_scaled(PxScale::from(px)).height() * 1.15);
-    // (text, size, ink, space before)
-    let mut lines: Vec<(String, f32, [u8; 3], f32)> = Vec::new();
+    let paragraphs = super::text::plain(&step.text);
+    // Table cells sit in columns as wide as the widest cell (never wrapped: the clip cuts a
+    // table wider than the image).
+    let column = paragraphs
+        .iter()
+        .filter(|(_, k)| *k == Kind::Row)
+        .flat_map(|(t, _)| t.split('\t').map(|c| width_of(c, body)).collect::<Vec<_>>())
+        .fold(0.0, f32::max)
+        + 2.0 * body;
+    // (text, size, ink, space before, kind)
+    let mut lines: Vec<(String, f32, [u8; 3], f32, Kind)> = Vec::new();
     for l in wrap(&step.title, title_px, max) {
-        lines.push((l, title_px, INK, 0.0));
+        lines.push((l, title_px, INK, 0.0, Kind::Prose));
     }
-    let mut in_code = false;
-    for para in super::text::plain(&step.text) {
-        let (text, code) = para;
-        let gap = if code && in_code { 0.0 } else { body * 0.5 };
-        in_code = code;
-        for (i, l) in wrap(&text, body, max).into_iter().enumerate() {
-            lines.push((l, body, if code { CODE_INK } else { INK }, if i == 0 { gap } else { 0.0 }));
+    let mut previous = Kind::Prose;
+    for (text, kind) in paragraphs {
+        // Code lines and table rows run on without a paragraph gap.
+        let gap = if kind != Kind::Prose && kind == previous { 0.0 } else { body * 0.5 };
+        previous = kind;
+        let ink = if kind == Kind::Code { CODE_INK } else { INK };
+        let wrapped = if kind == Kind::Row { vec![text] } else { wrap(&text, body, max) };
+        for (i, l) in wrapped.into_iter().enumerate() {
+            lines.push((l, body, ink, if i == 0 { gap } else { 0.0 }, kind));
         }
     }
-    let text_height: f32 = lines.iter().map(|(_, px, _, gap)| gap + line_height(*px)).sum();
+    let text_height: f32 = lines.iter().map(|(_, px, _, gap, _)| gap + line_height(*px)).sum();
     let extra = (text_height + 2.0 * margin).ceil() as u32;
     let mut out = RgbaImage::from_pixel(w, h + extra, PAPER);
     image::imageops::replace(&mut out, image, 0, 0);
     let clip = Rect { x: 0, y: h, width: w, height: extra };
     let mut y = h as f32 + margin;
-    for (text, px, ink, gap) in &lines {
+    for (text, px, ink, gap, kind) in &lines {
         y += gap;
-        let ascent = font().map_or(*px, |f| f.as_scaled(PxScale::from(*px)).ascent());
-        draw_text(&mut out, clip, (margin, y + ascent), text, *px, *ink);
+        let baseline = y + font().map_or(*px, |f| f.as_scaled(PxScale::from(*px)).ascent());
+        if *kind == Kind::Row {
+            for (i, cell) in text.split('\t').enumerate() {
+                draw_text(&mut out, clip, (margin + i as f32 * column, baseline), cell, *px, *ink);
+            }
+        } else {
+            draw_text(&mut out, clip, (margin, baseline), text, *px, *ink);
+        }
         y += line_height(*px);
     }
     out

@@ -281,9 +281,17 @@ mod never_panics {
             let _ = Lecture::from_ron("fuzz", "fuzz.ron", &text);
         }
 
-        /// Structural characters near the patches and values, where the patch code splices text.
+        /// Patches with any key (short, dotted, view letters, non-ASCII) and values both valid
+        /// and broken, where the patch code splits keys and splices text.
         #[test]
-        fn mutated_patches_load_or_fail(value in "[-+(){}\\[\\],:.\"a-zA-Z0-9 ]{0,24}", key in "[A-Da-z_.0-9]{0,20}") {
+        fn mutated_patches_load_or_fail(
+            value in prop_oneof![
+                Just("1.0".to_owned()), Just("true".to_owned()), Just("Phong".to_owned()),
+                Just("(1.0, 2.0, 3.0)".to_owned()), Just("None".to_owned()), Just("[1]".to_owned()),
+                "[-+(){}\\[\\],:.\"a-zA-Z0-9 ]{1,24}",
+            ],
+            key in "[A-Da-z_.0-9é]{0,20}",
+        ) {
             let text = ONE_STEP.replace("text\",", &format!("text\", patch: {{{key:?}: {value}}},"));
             let _ = Lecture::from_ron("fuzz", "fuzz.ron", &text);
         }

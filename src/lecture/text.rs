@@ -20,15 +20,25 @@ pub fn quotes(markdown: &str) -> Vec<String> {
     markdown.lines().filter_map(|l| l.trim_start().strip_prefix('>')).map(normalize).filter(|q| !q.is_empty()).collect()
 }
 
-/// `markdown` as plain paragraphs, each with whether it is a code line: one per paragraph,
-/// bullet item, quote, table row or code line. Emphasis and code marks are dropped, bullets
-/// become "• ", quotes get quotation marks, a table row's cells are joined by wide gaps and
-/// its separator row is left out; code lines keep their spaces.
-pub fn plain(markdown: &str) -> Vec<(String, bool)> {
+/// What a line of [`plain`] text is.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Kind {
+    /// A paragraph, bullet item or quote: wrapped freely.
+    Prose,
+    /// A line of a code block, spaces kept.
+    Code,
+    /// A table row, its cells separated by tabs.
+    Row,
+}
+
+/// `markdown` as plain lines: one per paragraph, bullet item, quote, table row or code line.
+/// Emphasis and code marks are dropped, bullets become "• ", quotes get quotation marks, a
+/// table's separator row is left out; code lines keep their spaces.
+pub fn plain(markdown: &str) -> Vec<(String, Kind)> {
     let (mut out, mut para, mut in_code) = (Vec::new(), Vec::<String>::new(), false);
-    let flush = |para: &mut Vec<String>, out: &mut Vec<(String, bool)>| {
+    let flush = |para: &mut Vec<String>, out: &mut Vec<(String, Kind)>| {
         if !para.is_empty() {
-            out.push((normalize(&para.join(" ")), false));
+            out.push((normalize(&para.join(" ")), Kind::Prose));
             para.clear();
         }
     };
@@ -40,7 +50,7 @@ pub fn plain(markdown: &str) -> Vec<(String, bool)> {
             continue;
         }
         if in_code {
-            out.push((line.trim_end().to_owned(), true));
+            out.push((line.trim_end().to_owned(), Kind::Code));
             continue;
         }
         if t.is_empty() {
@@ -49,7 +59,7 @@ pub fn plain(markdown: &str) -> Vec<(String, bool)> {
             flush(&mut para, &mut out);
             let cells: Vec<&str> = cells.trim_end_matches('|').split('|').map(str::trim).collect();
             if !cells.iter().all(|c| c.chars().all(|ch| ch == '-' || ch == ':')) {
-                out.push((cells.iter().map(|c| normalize(c)).collect::<Vec<_>>().join("   "), false));
+                out.push((cells.iter().map(|c| normalize(c)).collect::<Vec<_>>().join("\t"), Kind::Row));
             }
         } else if let Some(item) = t.strip_prefix("- ").or_else(|| t.strip_prefix("* ")) {
             flush(&mut para, &mut out);
@@ -83,8 +93,9 @@ mod tests {
     fn plain_text_of_markdown() {
         let md = "Intro **bold** and `code`\nstill intro.\n\n- item one\n> a quote\n\n| a | b |\n|---|---|\n| 1 | 2 |\n\n```\n  x = 1;\n```";
         let text: Vec<String> = plain(md).into_iter().map(|(t, _)| t).collect();
-        assert_eq!(text, ["Intro bold and code still intro.", "• item one", "“a quote”", "a   b", "1   2", "  x = 1;"]);
-        assert_eq!(plain(md).iter().filter(|(_, code)| *code).count(), 1);
+        assert_eq!(text, ["Intro bold and code still intro.", "• item one", "“a quote”", "a\tb", "1\t2", "  x = 1;"]);
+        let kinds: Vec<Kind> = plain(md).into_iter().map(|(_, k)| k).collect();
+        assert_eq!(kinds, [Kind::Prose, Kind::Prose, Kind::Prose, Kind::Row, Kind::Row, Kind::Code]);
         assert_eq!(quotes(md), ["a quote"]);
     }
 }
