@@ -297,3 +297,17 @@ mod never_panics {
         }
     }
 }
+
+/// The README's example step is a step that loads.
+#[test]
+fn the_readme_example_step_loads() {
+    let readme = include_str!("../../README.md");
+    let section = &readme[readme.find("### Lecture mode").unwrap()..];
+    let start = section.find("```ron\n").unwrap() + "```ron\n".len();
+    let example = &section[start..start + section[start..].find("```\n").unwrap()];
+    let lecture =
+        Lecture::from_ron("readme", "README.md", &format!("(steps: [{example}])")).unwrap_or_else(|e| panic!("{e}"));
+    let step = &lecture.steps[0];
+    assert_eq!((step.plot, step.probes.len()), (Some(Plot::Lobes), 2));
+    assert_eq!(step.first_view().unwrap().camera.distance, 4.0);
+}
