@@ -14,6 +14,9 @@ pub enum LectureError {
     NoSteps { file: String },
     #[error("{file}: step {number} '{title}': {error}")]
     Step { file: String, number: usize, title: String, error: Box<StepError> },
+    /// A step's scene that cannot be built, from [`super::Step::params`] (which has no number).
+    #[error(transparent)]
+    Scene(Box<StepError>),
     #[error("unknown lecture '{name}'; built in: {available} (or give a lecture file's path)")]
     Unknown { name: String, available: String },
     #[error("step {number} is out of range: lecture '{name}' has steps 1 to {count}")]

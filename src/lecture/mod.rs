@@ -215,7 +215,7 @@ impl Lecture {
     /// The scene of step `number` (from 1) after its patch; errors name the step.
     pub fn scene(&self, number: usize) -> Result<StepScene, LectureError> {
         let step = self.step(number)?;
-        step.params().map_err(|error| LectureError::Step {
+        step.build().map_err(|error| LectureError::Step {
             file: self.file.clone(),
             number,
             title: step.title.clone(),
@@ -230,8 +230,13 @@ impl Lecture {
 }
 
 impl Step {
-    /// The step's scene: its preset with the patch (and camera) applied, validated.
-    pub fn params(&self) -> Result<StepScene, StepError> {
+    /// The step's scene: its preset with the patch (and camera) applied, validated. (A step
+    /// does not know its number: [`Lecture::scene`] gives the same with the step named.)
+    pub fn params(&self) -> Result<StepScene, LectureError> {
+        self.build().map_err(|e| LectureError::Scene(Box::new(e)))
+    }
+
+    fn build(&self) -> Result<StepScene, StepError> {
         let preset = presets::load_any(&self.preset).map_err(|e| StepError::Preset(Box::new(e)))?;
         let (shared, per_view) = self.split_patch();
         let fix = |p: &Params, view: usize| -> Result<Params, StepError> {
@@ -287,7 +292,7 @@ impl Step {
 
     /// Every check of a loaded step: the scene builds, highlights name fields, probes fit.
     fn check(&self) -> Result<(), StepError> {
-        let scene = self.params()?;
+        let scene = self.build()?;
         let first = match &scene {
             Preset::Single(p) => p.as_ref(),
             Preset::Compare(c) => &c.views[0],
@@ -303,7 +308,7 @@ impl Step {
     }
 
     /// The single view, or view A of a comparison, after the patch.
-    pub fn first_view(&self) -> Result<Params, StepError> {
+    pub fn first_view(&self) -> Result<Params, LectureError> {
         Ok(match self.params()? {
             Preset::Single(p) => *p,
             Preset::Compare(c) => c.views.into_iter().next().unwrap_or_default(),

@@ -311,3 +311,19 @@ fn the_readme_example_step_loads() {
     assert_eq!((step.plot, step.probes.len()), (Some(Plot::Lobes), 2));
     assert_eq!(step.first_view().unwrap().camera.distance, 4.0);
 }
+
+#[test]
+fn the_window_starts_with_the_steps_scene_and_the_lecture() {
+    // Step 2 is a patched single preset: the window gets the patched params.
+    let start = WindowStart::at_step(builtin(), 2).unwrap();
+    assert_eq!((start.params.ambient, start.params.diffuse), (0.0, false));
+    assert_eq!(start.preset.as_deref(), Some("phong-cutoff"));
+    let (lecture, index) = start.lecture.unwrap();
+    assert_eq!((lecture.name.as_str(), index), ("advanced-lighting", 1));
+    // Step 3 is a compare preset: view A, and the preset's name so the window opens the figure.
+    let start = WindowStart::at_step(builtin(), 3).unwrap();
+    assert_eq!(start.preset.as_deref(), Some("compare-phong-cutoff"));
+    assert_eq!(start.params, builtin().steps[2].first_view().unwrap());
+    let e = WindowStart::at_step(builtin(), 22).unwrap_err().to_string();
+    assert!(e.contains("step 22 is out of range") && e.contains("steps 1 to 21"), "{e}");
+}
