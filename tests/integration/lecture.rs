@@ -48,7 +48,9 @@ fn a_step_looking_away_from_the_scene_would_fail_the_visibility_check() {
 
 #[test]
 fn the_cut_off_probes_sit_on_either_side_of_the_edge() {
-    // Step 2 shows only the specular term: beyond Phong's edge the floor is black.
+    // Step 2 shows only the specular term: beyond Phong's edge the floor is black. The edge
+    // (R·V = 0 on the floor seen from (0, 0, 3), light at the origin) is at y = 417.5 in the
+    // centre column; llvmpipe gives code 0 down to row 416, 4 at 418, 33 at 426.
     let lecture = builtin();
     let step = lecture.step(2).unwrap();
     let (w, h) = lecture::PROBE_SIZE;
