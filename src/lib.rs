@@ -13,6 +13,7 @@ pub mod figure;
 pub mod files;
 pub mod gpu;
 pub mod inspect;
+pub mod lecture;
 pub mod mesh;
 pub mod presets;
 pub mod reference;

@@ -4,13 +4,13 @@ use std::path::PathBuf;
 
 use anyhow::{Context, Result, bail};
 use clap::{Parser, Subcommand};
-use shadelab::figure::{self, Comparison, DifferenceSpace};
+use shadelab::figure;
 use shadelab::presets::Preset;
 use shadelab::{Params, export, gpu, presets, reference};
 
-mod cli {
-    pub mod inspect;
-}
+mod cli;
+
+use cli::figure::{DifferenceArg, FigureArgs, LayoutArg, compare_views};
 
 #[derive(Parser)]
 #[command(name = "shadelab", version, about = "Interactive shading playground for the Advanced Lighting lecture")]
@@ -73,10 +73,14 @@ enum Command {
         /// Draw a label chip on each view naming what differs ("A: Phong 8").
         #[arg(long)]
         labels: bool,
+        #[command(flatten)]
+        lecture: cli::lecture::RenderLectureArgs,
     },
     /// Explain one pixel: its inputs and terms as the GPU computed them, the f64 formula at
     /// the GPU's inputs and the f64 reference along the exact ray, with flags.
     Inspect(cli::inspect::InspectArgs),
+    /// Open the window at a step of a lecture (guided steps), or list its steps.
+    Lecture(cli::lecture::LectureArgs),
     /// Benchmark run time against error (a Pareto sweep of the quality knobs) and what
     /// specialising the shader buys. Exit status 1 if the default quality is off the Pareto
     /// front or misses the accuracy bar; 2 if the timings stay too noisy to judge (a noise
@@ -114,35 +118,6 @@ enum Command {
         #[arg(long, default_value_t = 1 << 20, value_parser = clap::value_parser!(u32).range(1..=4_194_240))]
         inputs: u32,
     },
-}
-
-#[derive(Clone, Copy, clap::ValueEnum)]
-enum LayoutArg {
-    Split,
-    SideBySide,
-    Grid,
-    Difference,
-}
-
-impl From<LayoutArg> for figure::Layout {
-    fn from(l: LayoutArg) -> Self {
-        match l {
-            LayoutArg::Split => Self::Split,
-            LayoutArg::SideBySide => Self::SideBySide,
-            LayoutArg::Grid => Self::Grid,
-            LayoutArg::Difference => Self::Difference,
-        }
-    }
-}
-
-#[derive(Clone, Copy, clap::ValueEnum)]
-enum DifferenceArg {
-    /// In linear light, each view's codes decoded by its own output settings.
-    Linear,
-    /// In the stored 8-bit codes.
-    Codes,
-    /// NVIDIA's perceptual FLIP of the codes as displayed (0..1, magma colours, mean written).
-    Flip,
 }
 
 fn parse_size(s: &str) -> Result<(u32, u32), String> {
@@ -271,7 +246,11 @@ fn run() -> Result<()> {
             divider,
             difference,
             labels,
+            lecture,
         }) => {
+            if let Some(name) = &lecture.lecture {
+                return cli::lecture::render(&lecture, name, size, &out, labels);
+            }
             let figure = FigureArgs { compare, layout, divider, difference, labels };
             render(preset, params, size, &out, reference.then(|| samples.unwrap_or(1)), figure)
         }
@@ -280,48 +259,7 @@ fn run() -> Result<()> {
         }
         Some(Command::Stability { inputs }) => stability(inputs),
         Some(Command::Inspect(args)) => Ok(cli::inspect::run(args)?),
-    }
-}
-
-/// The figure options of `shadelab render`.
-struct FigureArgs {
-    compare: Vec<String>,
-    layout: Option<LayoutArg>,
-    divider: Option<f64>,
-    difference: Option<DifferenceArg>,
-    labels: bool,
-}
-
-impl FigureArgs {
-    /// Any option that only a figure takes, by name.
-    fn figure_only(&self) -> Option<&'static str> {
-        [
-            (self.layout.is_some(), "--layout"),
-            (self.divider.is_some(), "--divider"),
-            (self.difference.is_some(), "--difference"),
-            (self.labels, "--labels"),
-        ]
-        .into_iter()
-        .find_map(|(given, name)| given.then_some(name))
-    }
-
-    /// `comparison` with the options given on the command line set over its own.
-    fn apply(&self, mut comparison: Comparison) -> Comparison {
-        if let Some(l) = self.layout {
-            comparison.layout = l.into();
-        }
-        if let Some(d) = self.divider {
-            comparison.divider = d;
-        }
-        if let Some(d) = self.difference {
-            comparison.difference = match d {
-                DifferenceArg::Linear => DifferenceSpace::Linear,
-                DifferenceArg::Codes => DifferenceSpace::Codes,
-                DifferenceArg::Flip => DifferenceSpace::Flip,
-            };
-        }
-        comparison.labels |= self.labels;
-        comparison
+        Some(Command::Lecture(args)) => cli::lecture::run(args),
     }
 }
 
@@ -378,38 +316,6 @@ fn render(
     }
     println!("{}", out.display());
     Ok(())
-}
-
-/// View A and the `--compare` views as a comparison: the layout is checked against the view
-/// count before any file is read.
-fn compare_views(a: Params, figure: &FigureArgs) -> Result<Comparison> {
-    let count = 1 + figure.compare.len();
-    let layout = match figure.layout {
-        Some(l) => l.into(),
-        None if count == 4 => figure::Layout::Grid,
-        None => figure::Layout::SideBySide,
-    };
-    figure::check_layout(layout, count, figure.divider.unwrap_or(0.5))?;
-    let mut views = vec![a];
-    for arg in &figure.compare {
-        views.push(load_view(arg)?);
-    }
-    Ok(figure.apply(Comparison::new(views, layout)))
-}
-
-/// A `--compare` view: a single preset's name, else a params or PNG file.
-fn load_view(arg: &str) -> Result<Params> {
-    if presets::source(arg).is_some() {
-        return presets::load(arg).with_context(|| format!("--compare {arg}"));
-    }
-    let path = std::path::Path::new(arg);
-    if path.exists() {
-        return export::load_params_file(path).with_context(|| format!("--compare {arg}"));
-    }
-    bail!(
-        "--compare '{arg}' is neither a preset nor a readable file; presets: {}",
-        presets::names().collect::<Vec<_>>().join(", ")
-    )
 }
 
 /// One view, as `render` did before figures.

@@ -16,6 +16,7 @@ mod flip;
 mod labels;
 mod render;
 
+pub(crate) use draw::{draw_text, font};
 pub use draw::{heat_color, legend_rect};
 pub use flip::{FlipMap, flip_map, magma_color};
 pub use labels::{facets, labels};

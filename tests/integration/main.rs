@@ -15,6 +15,7 @@ mod figure;
 mod gpu_vs_reference;
 mod inspect;
 mod inspector_app;
+mod lecture;
 mod params;
 mod plots_app;
 mod probe;

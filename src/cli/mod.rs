@@ -1,0 +1,5 @@
+//! Commands of the `shadelab` binary that live outside `main.rs`.
+
+pub mod figure;
+pub mod inspect;
+pub mod lecture;
