@@ -358,10 +358,11 @@ impl eframe::App for ShadelabApp {
                 self.plots_fit = end <= bottom + 0.5;
             });
         } else if let Some(kind) = self.big_plot {
-            // A third of the window beside the viewport (which shrinks: one re-render).
-            let width = (ctx.content_rect().width() / 3.0).round();
+            // A third of the window beside the viewport (which shrinks: one re-render), its
+            // text as large as the UI scale makes it, and at least 1.6 times the normal size.
+            let (width, zoom) = ((ctx.content_rect().width() / 3.0).round(), (1.6 / self.ui_scale).max(1.0));
             egui::Panel::right("big plot").exact_size(width).resizable(false).show(ui, |ui| {
-                plots::big_plot_ui(&shown, kind, ui, 1.6);
+                plots::big_plot_ui(&shown, kind, ui, zoom);
             });
         }
         egui::CentralPanel::default().frame(egui::Frame::NONE).show(ui, |ui| self.viewport_ui(ui));

@@ -126,7 +126,7 @@ fn presentation_shows_the_big_plot_beside_the_viewport() {
     h.key_press(egui::Key::P);
     settle(&mut h);
     assert_eq!(h.state().big_plot, Some(PlotKind::Lobes));
-    h.get_by_label("Curves: specular lobes");
+    h.get_by_label(&plots::big_plot_hint(PlotKind::Lobes));
     let beside = h.state().viewport_px.unwrap();
     assert!(beside[2] * 3 <= full[2] * 2 + 2, "the viewport did not make room: {full:?} → {beside:?}");
     assert_eq!(h.state().viewport_renders(), renders + 1, "showing the plot re-rendered more than once");
@@ -134,7 +134,7 @@ fn presentation_shows_the_big_plot_beside_the_viewport() {
         h.key_press(egui::Key::P);
         h.run();
         assert_eq!(h.state().big_plot, Some(kind));
-        h.get_by_label(&format!("Curves: {}", kind.name()));
+        h.get_by_label(&plots::big_plot_hint(kind));
     }
     assert_eq!(h.state().viewport_renders(), renders + 1, "switching plots re-rendered the viewport");
     h.key_press(egui::Key::P);

@@ -269,15 +269,18 @@ pub fn plots_ui(plots: &Plots<'_>, ui: &mut Ui, height: f32) -> f32 {
     ui.min_rect().bottom()
 }
 
+/// The line above the big plot.
+pub fn big_plot_hint(kind: PlotKind) -> String {
+    format!("{} · P: next plot", kind.name())
+}
+
 /// One plot filling `ui` (presentation mode's big plot), its text `zoom` times larger.
 pub fn big_plot_ui(plots: &Plots<'_>, kind: PlotKind, ui: &mut Ui, zoom: f32) {
     for font in ui.style_mut().text_styles.values_mut() {
         font.size *= zoom;
     }
-    ui.horizontal_wrapped(|ui| {
-        ui.heading(format!("Curves: {}", kind.name()));
-        ui.label(egui::RichText::new("P: next plot").small().weak());
-    });
+    // The plot's own title names it; this line only says how to change it.
+    ui.label(egui::RichText::new(big_plot_hint(kind)).small().weak());
     if plots.compare() {
         views_key(plots, ui);
     }

@@ -15,8 +15,8 @@ pub(super) fn rim_cel_plot(plots: &Plots<'_>, ui: &mut Ui, height: &mut Height<'
         key_row(
             ui,
             &[
-                ("rim".into(), Key("—", colour::NEUTRAL)),
-                ("cel".into(), Key("- -", colour::NEUTRAL)),
+                ("cel".into(), Key("—", colour::NEUTRAL)),
+                ("rim".into(), Key("- -", colour::NEUTRAL)),
                 ("thin: rim, off in the view".into(), Key("", colour::NEUTRAL)),
             ],
         );
@@ -47,11 +47,13 @@ pub(super) fn rim_cel_plot(plots: &Plots<'_>, ui: &mut Ui, height: &mut Height<'
                     let letter = crate::figure::LETTERS[i];
                     if p.rim.enabled || !p.cel.enabled {
                         let rim = Line::new(format!("{letter}: {rim_name}"), PlotPoints::from(rim)).color(color);
-                        pu.line(rim.width(plots.width(i, if p.rim.enabled { 2.5 } else { 1.0 })));
+                        // Dashed: dashes on a staircase break up, on the smooth rim they don't.
+                        let w = plots.width(i, if p.rim.enabled { 2.5 } else { 1.0 });
+                        pu.line(rim.width(w).style(style::dashed()));
                     }
                     if p.cel.enabled {
                         let cel = Line::new(format!("{letter}: {cel_name}"), PlotPoints::from(cel)).color(color);
-                        pu.line(cel.width(plots.width(i, 2.5)).style(style::dashed()));
+                        pu.line(cel.width(plots.width(i, 2.5)));
                     }
                 } else {
                     pu.line(Line::new(rim_name, PlotPoints::from(rim)).color(colour::WARM).width(rw));
