@@ -41,8 +41,8 @@ fn panel(h: &mut H, x0: u32) -> image::RgbaImage {
     image::imageops::crop_imm(&img, x0, 0, img.width() - x0, 770).to_image()
 }
 
-/// Where each probe of the test must be drawn: (plot, x, y), plot coordinates.
-fn expected(p: &Params, probe: &PlotProbe) -> Vec<(PlotKind, f64, f64)> {
+/// Where a probe must be drawn: (plot, x, y) in plot coordinates, the distance axis `log`.
+fn expected(p: &Params, probe: &PlotProbe, log: bool) -> Vec<(PlotKind, f64, f64)> {
     let mut v = Vec::new();
     for &deg in &probe.angle_deg {
         v.push((PlotKind::Lobes, deg, plots::lobe_value(p, p.specular.model, deg).unwrap()));
@@ -51,41 +51,21 @@ fn expected(p: &Params, probe: &PlotProbe) -> Vec<(PlotKind, f64, f64)> {
     let lum = plots::luminance(probe.linear);
     v.push((PlotKind::Transfer, lum, plots::encode(p, lum)));
     for &d in &probe.distances {
-        v.push((PlotKind::Attenuation, d, plots::attenuation_value(p, p.attenuation.mode, d)));
+        v.push((PlotKind::Attenuation, plots::distance_x(d, log), plots::attenuation_value(p, p.attenuation.mode, d)));
     }
     v
 }
 
-/// A probe appears as a point in its view's colour at its place on each plot's curve, and
-/// nowhere else; a probe of a view that does not exist draws nothing.
-#[test]
-fn a_probe_is_a_point_on_each_plot() {
-    let mut h = open("compare-phong-blinn");
-    h.state_mut().compare.views[1].attenuation.mode = AttenuationMode::Linear;
-    settle(&mut h);
-    let x0 = 900;
-    let before = panel(&mut h, x0);
-    let probe = PlotProbe {
-        number: 1,
-        view: 1,
-        angle_deg: vec![plots::lobe_angle_deg(SpecularModel::BlinnPhong, 0.97)],
-        n_dot_v: 0.3,
-        distances: vec![2.5, 6.0],
-        linear: [0.1, 0.3, 0.05],
-    };
-    let b = h.state().view(1);
-    assert_eq!(b.specular.model, SpecularModel::BlinnPhong);
-    h.state_mut().plot_probes = vec![PlotProbe { view: 7, ..probe.clone() }];
-    let changed = |img: &image::RgbaImage| img.pixels().zip(before.pixels()).filter(|(a, b)| a != b).count();
-    assert_eq!(changed(&panel(&mut h, x0)), 0, "a probe of a missing view drew something");
-    h.state_mut().plot_probes = vec![probe.clone()];
-    let after = panel(&mut h, x0);
-    let points: Vec<egui::Pos2> = expected(&b, &probe)
+/// Checks that `probe` changed `after` from `before` (the panel right of `x0`) only around
+/// its expected points, each with a dot in its view's colour.
+fn check_probe(h: &H, (before, after, x0): (&image::RgbaImage, &image::RgbaImage, u32), probe: &PlotProbe, log: bool) {
+    let p = h.state().view(probe.view);
+    let points: Vec<egui::Pos2> = expected(&p, probe, log)
         .into_iter()
-        .map(|(kind, x, y)| plots::plot_to_screen(&h.ctx, kind, false, x, y).expect("the plot was drawn"))
+        .map(|(kind, x, y)| plots::plot_to_screen(&h.ctx, kind, log, x, y).expect("the plot was drawn"))
         .collect();
-    assert_eq!(points.len(), 5);
-    let color = CHIP_COLORS[1];
+    assert_eq!(points.len(), probe.angle_deg.len() + 2 + probe.distances.len());
+    let color = CHIP_COLORS[probe.view];
     let mut far = 0;
     let mut near = vec![0; points.len()];
     for (x, y, px) in after.enumerate_pixels() {
@@ -103,12 +83,49 @@ fn a_probe_is_a_point_on_each_plot() {
             None => far += 1,
         }
     }
-    assert_eq!(far, 0, "the probe changed pixels away from its points");
+    assert_eq!(far, 0, "the probe changed pixels away from its points (log {log})");
     for (i, c) in points.iter().enumerate() {
-        assert!(near[i] >= 40, "point {i} at {c:?}: only {} pixels changed", near[i]);
+        assert!(near[i] >= 40, "point {i} at {c:?}: only {} pixels changed (log {log})", near[i]);
         let centre = after[(c.x as u32 - x0, c.y as u32)];
         let close = centre.0.iter().zip(color.to_array()).all(|(a, b)| a.abs_diff(b) <= 8);
-        assert!(close, "point {i} at {c:?} is {centre:?}, not view B's colour {color:?}");
+        assert!(close, "point {i} at {c:?} is {centre:?}, not the view's colour {color:?} (log {log})");
+    }
+}
+
+/// A probe appears as a point in its view's colour at its place on each plot's curve, and
+/// nowhere else, on a linear and a log distance axis; a probe of a view that does not exist
+/// draws nothing. With two views (the probe in B) and with one.
+#[test]
+fn a_probe_is_a_point_on_each_plot() {
+    let x0 = 900;
+    for (preset, view) in [("compare-phong-blinn", 1), ("default", 0)] {
+        let mut h = open(preset);
+        h.state_mut().compare.views[view].attenuation.mode = AttenuationMode::Linear;
+        h.state_mut().params.attenuation.mode = AttenuationMode::Linear;
+        settle(&mut h);
+        let model = h.state().view(view).specular.model;
+        assert_eq!(model, SpecularModel::BlinnPhong);
+        let probe = PlotProbe {
+            number: 1,
+            view,
+            angle_deg: vec![plots::lobe_angle_deg(model, 0.97)],
+            n_dot_v: 0.3,
+            distances: vec![2.5, 6.0],
+            linear: [0.1, 0.3, 0.05],
+        };
+        for log in [false, true] {
+            if log {
+                h.get_by_label("log d").click();
+            }
+            h.state_mut().plot_probes = Vec::new();
+            let before = panel(&mut h, x0);
+            h.state_mut().plot_probes = vec![PlotProbe { view: 7, ..probe.clone() }];
+            let changed = panel(&mut h, x0).pixels().zip(before.pixels()).filter(|(a, b)| a != b).count();
+            assert_eq!(changed, 0, "{preset}: a probe of a missing view drew something");
+            h.state_mut().plot_probes = vec![probe.clone()];
+            let after = panel(&mut h, x0);
+            check_probe(&h, (&before, &after, x0), &probe, log);
+        }
     }
 }
 
