@@ -106,7 +106,7 @@ fn a_probe_is_a_point_on_each_plot() {
         let model = h.state().view(view).specular.model;
         assert_eq!(model, SpecularModel::BlinnPhong);
         let probe = PlotProbe {
-            number: 1,
+            label: "1".into(),
             view,
             angle_deg: vec![plots::lobe_angle_deg(model, 0.97)],
             n_dot_v: 0.3,

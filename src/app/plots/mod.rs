@@ -22,8 +22,8 @@ use crate::figure::LETTERS;
 /// A probed pixel as the plots show it. The pixel inspector fills it; the plots only draw it.
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct PlotProbe {
-    /// The marker's number on the viewport.
-    pub number: usize,
+    /// The marker's label on the viewport: "·" for the current probe, 1.. for the pins.
+    pub label: String,
     /// The view it was read in (0 = A).
     pub view: usize,
     /// Per light: the lobe plot's θ in degrees for the view's specular model
@@ -218,12 +218,12 @@ fn probe_points(pu: &mut PlotUi<'_>, plots: &Plots<'_>, at: impl Fn(&PlotProbe, 
         if pts.is_empty() {
             continue;
         }
-        let name = format!("probe {} ({})", probe.number, LETTERS.get(probe.view).copied().unwrap_or('?'));
+        let name = format!("probe {} ({})", probe.label, LETTERS.get(probe.view).copied().unwrap_or('?'));
         let rim = Points::new(format!("{name} rim"), pts.clone()).radius(6.5).color(Color32::from_black_alpha(200));
         pu.points(rim.shape(MarkerShape::Circle).filled(true).allow_hover(false));
         pu.points(Points::new(name.clone(), pts.clone()).radius(4.5).color(color).shape(MarkerShape::Circle));
         for q in pts {
-            let number = egui::RichText::new(format!("  {}", probe.number)).color(color).strong();
+            let number = egui::RichText::new(format!("  {}", probe.label)).color(color).strong();
             pu.text(Text::new(name.clone(), PlotPoint::new(q[0], q[1]), number).anchor(egui::Align2::LEFT_BOTTOM));
         }
     }
