@@ -232,7 +232,8 @@ fn spawn_worker(flip: &mut FlipState, generation: u64) {
     let result = Arc::clone(&flip.result);
     std::thread::spawn(move || {
         let map = match (&images[0], &images[1]) {
-            (Some(a), Some(b)) => crate::figure::flip_map(a, b),
+            // A panic in the C++ side's asserts must not leave the window waiting for ever.
+            (Some(a), Some(b)) => std::panic::catch_unwind(|| crate::figure::flip_map(a, b)).ok().flatten(),
             _ => None,
         };
         *result.lock().unwrap_or_else(PoisonError::into_inner) = Some((generation, map));
