@@ -37,7 +37,8 @@ impl ShadelabApp {
     }
 
     pub(super) fn top_bar_ui(&mut self, ui: &mut egui::Ui) {
-        ui.horizontal(|ui| {
+        // Wrapped: at a large UI scale the bar takes two rows rather than losing its right end.
+        ui.horizontal_wrapped(|ui| {
             ui.strong("shadelab");
             ui.separator();
             let current = self.preset.clone().unwrap_or_else(|| "(custom)".into());

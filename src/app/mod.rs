@@ -352,21 +352,30 @@ impl eframe::App for ShadelabApp {
             let in_panel = ctx.input(|i| i.pointer.hover_pos()).is_some_and(|p| p.x < 380.0);
             self.reveal_panels = near_edge || (self.reveal_panels && in_panel);
         }
+        // At a large UI scale the side panels would leave no viewport: each keeps to its share
+        // of the window (at 1280×800 and scale 1 both keep their default widths).
+        let window_width = ctx.content_rect().width();
         if !self.presentation {
             egui::Panel::top("top").show(ui, |ui| self.top_bar_ui(ui));
             egui::Panel::bottom("status").show(ui, |ui| self.status_ui(ui));
-            egui::Panel::left("controls").resizable(true).default_size(340.0).show(ui, |ui| {
-                egui::ScrollArea::vertical().show(ui, |ui| controls::controls_ui(self, ui));
-            });
+            egui::Panel::left("controls").resizable(true).default_size(340.0).max_size(window_width * 0.3).show(
+                ui,
+                |ui| {
+                    egui::ScrollArea::vertical().show(ui, |ui| controls::controls_ui(self, ui));
+                },
+            );
         }
         let (views, labels) = (self.all_views(), self.chip_texts());
         let shown = plots::Plots { views: &views, labels: &labels, probes: &self.plot_probes };
         if !self.presentation {
-            egui::Panel::right("plots").resizable(true).default_size(300.0).show(ui, |ui| {
-                let (height, bottom) = (ui.available_height(), ui.max_rect().bottom());
-                let end = egui::ScrollArea::vertical().show(ui, |ui| plots::plots_ui(&shown, ui, height)).inner;
-                self.plots_fit = end <= bottom + 0.5;
-            });
+            egui::Panel::right("plots").resizable(true).default_size(300.0).max_size(window_width * 0.28).show(
+                ui,
+                |ui| {
+                    let (height, bottom) = (ui.available_height(), ui.max_rect().bottom());
+                    let end = egui::ScrollArea::vertical().show(ui, |ui| plots::plots_ui(&shown, ui, height)).inner;
+                    self.plots_fit = end <= bottom + 0.5;
+                },
+            );
         } else if let Some(kind) = self.big_plot {
             // A third of the window beside the viewport (which shrinks: one re-render), its
             // text as large as the UI scale makes it, and at least 1.6 times the normal size.
