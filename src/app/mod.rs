@@ -6,6 +6,7 @@ pub mod compare;
 mod composite;
 pub mod controls;
 mod exporting;
+pub mod inspector;
 mod keys;
 mod overlay;
 mod pace;

@@ -7,7 +7,7 @@
 
 mod columns;
 mod flags;
-mod table;
+pub mod table;
 pub mod tolerance;
 
 use serde::Serialize;

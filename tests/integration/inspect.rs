@@ -136,3 +136,59 @@ fn the_gpu_code_is_the_rendered_pixel_and_near_the_exact_rays() {
     }
     assert!(failures.is_empty(), "{}", failures.join("\n"));
 }
+
+/// A hand-made probe of the default scene's centre pixel whose light is behind the surface
+/// while its specular shows (`ungated` says so), or in front of it.
+fn synthetic(n_dot_l: f32) -> Inspection {
+    use shadelab::gpu::{GpuProbe, ProbeLight};
+    let light = ProbeLight {
+        l: [0.0, 0.0, 1.0],
+        distance: 2.0,
+        n_dot_l,
+        specular_cosine: Some(0.9),
+        attenuation: 1.0,
+        diffuse: [0.0; 3],
+        specular: [0.2; 3],
+    };
+    let probe = GpuProbe {
+        pixel: [80, 60],
+        hit: true,
+        front_facing: true,
+        position: [0.0, 0.0, 1.0],
+        normal_interpolated: [0.0, 0.0, 1.0],
+        normal: [0.0, 0.0, 1.0],
+        view: [0.0, 0.0, 1.0],
+        n_dot_v: 1.0,
+        uv: [0.0, 0.5],
+        ambient: Some([0.1, 0.05, 0.031]),
+        diffuse: Some([0.0; 3]),
+        specular: Some([0.2; 3]),
+        lights: vec![light],
+        linear: [0.3, 0.25, 0.231],
+        encoded: [0.58, 0.53, 0.52],
+        code: [148, 136, 133],
+        ..GpuProbe::default()
+    };
+    inspect::inspect(&Params::default(), W, H, &probe).expect("inspect")
+}
+
+#[test]
+fn the_panel_shows_each_probe_and_view_with_its_flags() {
+    use egui_kittest::kittest::Queryable;
+    use shadelab::app::inspector::{self, Entry};
+    let entries = vec![
+        Entry { probe: "live".into(), view: 'A', inspection: synthetic(-0.2) },
+        Entry { probe: "1".into(), view: 'B', inspection: synthetic(0.2) },
+    ];
+    let mut h = egui_kittest::Harness::builder().with_size(egui::vec2(1000.0, 1600.0)).build_ui(|ui| {
+        inspector::show(ui, &entries);
+    });
+    h.run();
+    assert!(h.query_by_label_contains("live probe · view A: pixel (80, 60)").is_some());
+    assert!(h.query_by_label_contains("probe 1 · view B").is_some());
+    // The flag shows for the live probe's light behind the surface, and only there.
+    let ungated = h.query_all_by_label_contains("ungated: N·L < 0").count();
+    assert_eq!(ungated, 1, "one table has the light behind the surface");
+    assert!(h.query_all_by_label("linear").count() >= 2);
+    assert!(h.query_all_by_label_contains("[148, 136, 133]").count() >= 2);
+}
