@@ -32,7 +32,11 @@ pub struct InspectArgs {
 /// What `inspect` can fail with; `main` prints it.
 #[derive(Debug, thiserror::Error)]
 pub enum InspectError {
-    #[error("--pixel {x},{y} is outside the {width}×{height} image: X is 0 to {}, Y 0 to {} (from the top-left)", width - 1, height - 1)]
+    #[error(
+        "--pixel {x},{y} is outside the {width}×{height} image: X is 0 to {}, Y 0 to {} (from the top-left)",
+        width - 1,
+        height - 1
+    )]
     Outside { x: u32, y: u32, width: u32, height: u32 },
     #[error("--size: {0}")]
     Size(RenderError),

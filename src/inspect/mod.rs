@@ -193,7 +193,11 @@ fn notes(params: &Params, gpu: &GpuProbe) -> Vec<String> {
     let q = &params.quality;
     let mut notes = Vec::new();
     if q.lighting == crate::scene::Lighting::PerVertex {
-        notes.push("per-vertex lighting: the GPU interpolates the lighting across triangles; the f64 columns light the pixel itself".into());
+        notes.push(
+            "per-vertex lighting: the GPU interpolates the lighting across triangles; \
+             the f64 columns light the pixel itself"
+                .into(),
+        );
     }
     if q.fast_pow {
         notes.push("fast pow: the GPU's specular uses exp(−n(1 − x)); the f64 columns the exact pow".into());
