@@ -3,11 +3,11 @@
 
 use glam::DVec3;
 
-use super::{BACKGROUND, Column, ColumnLight, InputLight, Inputs, Vec3, flags};
+use super::{BACKGROUND, Column, ColumnLight, InputLight, Inputs, Vec3, encode_and_store, flags};
 use crate::gpu::GpuProbe;
 use crate::reference::exact::ExactHit;
-use crate::scene::{Params, SpecularModel, TargetFormat, TextureFormat};
-use crate::shading::{self, Surface, decode_texture, encode_output, store_code};
+use crate::scene::{Params, SpecularModel};
+use crate::shading::{self, Surface, decode_texture};
 
 fn v3(a: [f32; 3]) -> Vec3 {
     a.map(f64::from)
@@ -128,12 +128,7 @@ fn from_terms(params: &Params, s: &Surface, uv: [f64; 2], texel: Option<(DVec3, 
             })
             .collect(),
     };
-    let encoded = encode_output(t.linear, params.output.encode, params.output.gamma);
-    let target = match params.output.target {
-        TargetFormat::Unorm => TextureFormat::Unorm,
-        TargetFormat::Srgb => TextureFormat::Srgb,
-    };
-    let code = encoded.to_array().map(|c| store_code(c, target));
+    let (encoded, code) = encode_and_store(params, t.linear);
     let array = |c: Option<DVec3>| c.map(|v| v.to_array());
     let mut column = Column {
         ambient: array(t.ambient),

@@ -1,7 +1,9 @@
 //! What a column's numbers do not say by themselves: a clipped value, a back face, a NaN, a
 //! specular lobe no `N·L` gate removes, a step edge the pixel sits on within float error.
 
-use super::{Column, Inputs, Tolerance};
+use glam::DVec3;
+
+use super::{Column, Inputs, Tolerance, Vec3, encode_and_store};
 use crate::scene::{Params, SpecularModel};
 
 /// The flag of a specular term that shows from a light behind the surface: the lecture's
@@ -31,11 +33,13 @@ pub(super) fn of(params: &Params, inputs: &Inputs, column: &Column, front_facing
         .iter()
         .zip(&column.lights)
         .enumerate()
-        .filter(|(_, (i, c))| i.n_dot_l < 0.0 && c.specular.iter().any(|s| *s > 0.0))
+        .filter(|(_, (i, c))| i.n_dot_l < 0.0 && column.linear.is_some_and(|sum| shows(params, sum, c.specular)))
         .map(|(k, _)| (k + 1).to_string())
         .collect();
     if !ungated.is_empty() {
-        flags.push(format!("{UNGATED}: the specular of light {} shows from behind the surface", ungated.join(", ")));
+        let which = ungated.join(", ");
+        flags
+            .push(format!("{UNGATED}: the specular of light {which} shows (changes the code) from behind the surface"));
     }
     if params.cel.enabled {
         let bands = f64::from(params.cel.bands);
@@ -59,6 +63,12 @@ pub(super) fn of(params: &Params, inputs: &Inputs, column: &Column, front_facing
         }
     }
     flags
+}
+
+/// Whether `part` of the linear `sum` changes the stored code: what "shows" means for a term.
+fn shows(params: &Params, sum: Vec3, part: Vec3) -> bool {
+    let sum = DVec3::from(sum);
+    encode_and_store(params, sum).1 != encode_and_store(params, sum - DVec3::from(part)).1
 }
 
 fn has_nan(inputs: &Inputs, c: &Column) -> bool {

@@ -211,6 +211,18 @@ fn notes(params: &Params, gpu: &GpuProbe) -> Vec<String> {
     notes
 }
 
+/// The output encode of a linear colour and the codes the target stores, as the shader and
+/// the target do (`shading::encode_output`, `shading::store_code`).
+fn encode_and_store(params: &Params, linear: glam::DVec3) -> (glam::DVec3, [u8; 3]) {
+    let o = &params.output;
+    let target = match o.target {
+        crate::scene::TargetFormat::Unorm => crate::scene::TextureFormat::Unorm,
+        crate::scene::TargetFormat::Srgb => crate::scene::TextureFormat::Srgb,
+    };
+    let encoded = crate::shading::encode_output(linear, o.encode, o.gamma);
+    (encoded, encoded.to_array().map(|c| crate::shading::store_code(c, target)))
+}
+
 /// The clear colour's codes: the background is no fragment's output.
 const BACKGROUND: [u8; 3] = [BACKGROUND_CODE; 3];
 

@@ -125,8 +125,11 @@ fn ungated_when_specular_shows_behind_the_light() {
     let flags = gpu_flags(&p, &probe);
     assert!(has(&flags, UNGATED), "{flags:?}");
     assert!(flags.iter().any(|f| f.contains("light 1")));
-    // Behind the surface but no specular: nothing to explain.
+    // Behind the surface but no specular, or too little to change the code: nothing to
+    // explain.
     probe.lights[0].specular = [0.0; 3];
+    assert!(!has(&gpu_flags(&p, &probe), UNGATED));
+    probe.lights[0].specular = [1e-5; 3];
     assert!(!has(&gpu_flags(&p, &probe), UNGATED));
     // Specular with the light in front: gated or not, N·L is not the reason.
     probe.lights[0].n_dot_l = 0.05;
