@@ -9,6 +9,8 @@ use crate::scene::{Params, SpecularModel};
 /// The flag of a specular term that shows from a light behind the surface: the lecture's
 /// shaders do not gate specular by `N·L > 0` (Blinn-Phong's `N·H` stays positive there).
 pub const UNGATED: &str = "ungated: N·L < 0";
+/// The flag of a lit pixel past Phong's cut-off (`R·V < 0`, the light in front).
+pub const PHONG_CUT_OFF: &str = "past Phong's cut-off";
 /// A cel band edge counts as "within float error" when `n·v · bands` is this close to an
 /// integer, relative to its size (at least 1): f32's `n·v` is good to a few 1e-7 (see
 /// [`Tolerance::MEASURED`]), so a pixel this close may fall in either band on any GPU.
@@ -51,6 +53,15 @@ pub(super) fn of(params: &Params, inputs: &Inputs, column: &Column, front_facing
         }
     }
     if params.specular.model == SpecularModel::Phong {
+        // The lecture's question "why is the highlight cut off here": the light is in front,
+        // yet Phong's lobe is 0 (Blinn-Phong's N·H would still be positive).
+        let cut: Vec<String> = (inputs.lights.iter().enumerate())
+            .filter(|(_, l)| l.n_dot_l > 0.0 && l.r_dot_v.is_some_and(|c| c < 0.0))
+            .map(|(k, _)| (k + 1).to_string())
+            .collect();
+        if !cut.is_empty() {
+            flags.push(format!("{PHONG_CUT_OFF}: R·V < 0, so the specular of light {} is 0", cut.join(", ")));
+        }
         for (k, light) in inputs.lights.iter().enumerate() {
             if let Some(r_dot_v) = light.r_dot_v
                 && r_dot_v.abs() <= Tolerance::MEASURED.at_gpu_inputs.cosine

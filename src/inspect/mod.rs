@@ -17,7 +17,7 @@ use crate::gpu::GpuProbe;
 use crate::reference::exact::ExactRays;
 use crate::scene::{BACKGROUND_CODE, Object, Params};
 
-pub use flags::{STEP_EDGE_RELATIVE, UNGATED};
+pub use flags::{PHONG_CUT_OFF, STEP_EDGE_RELATIVE, UNGATED};
 pub use tolerance::Tolerance;
 
 /// A colour `[r, g, b]` or a vector `[x, y, z]`, as in the JSON.

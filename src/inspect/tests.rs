@@ -158,6 +158,15 @@ fn step_edges_within_float_error() {
     assert!(has(&gpu_flags(&p, &probe), "step edge within float error: Phong"));
     probe.lights[0].specular_cosine = Some(1e-4);
     assert!(!has(&gpu_flags(&p, &probe), "step edge"));
+    // Past the cut-off with the light in front: said, with the light's number.
+    assert!(!has(&gpu_flags(&p, &probe), PHONG_CUT_OFF));
+    probe.lights[0].specular_cosine = Some(-0.2);
+    let flags = gpu_flags(&p, &probe);
+    assert!(probe.lights[0].n_dot_l > 0.0);
+    assert!(flags.iter().any(|f| f.starts_with(PHONG_CUT_OFF) && f.contains("light 1")), "{flags:?}");
+    // With the light behind the surface the cut-off is not why the specular is 0.
+    probe.lights[0].n_dot_l = -0.1;
+    assert!(!has(&gpu_flags(&p, &probe), PHONG_CUT_OFF));
 }
 
 #[test]
