@@ -7,6 +7,7 @@ mod composite;
 pub mod controls;
 mod exporting;
 pub mod flip;
+pub mod inspector;
 mod keys;
 mod overlay;
 mod pace;

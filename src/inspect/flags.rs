@@ -1,12 +1,16 @@
 //! What a column's numbers do not say by themselves: a clipped value, a back face, a NaN, a
 //! specular lobe no `N·L` gate removes, a step edge the pixel sits on within float error.
 
-use super::{Column, Inputs, Tolerance};
+use glam::DVec3;
+
+use super::{Column, Inputs, Tolerance, Vec3, encode_and_store};
 use crate::scene::{Params, SpecularModel};
 
 /// The flag of a specular term that shows from a light behind the surface: the lecture's
 /// shaders do not gate specular by `N·L > 0` (Blinn-Phong's `N·H` stays positive there).
 pub const UNGATED: &str = "ungated: N·L < 0";
+/// The flag of a lit pixel past Phong's cut-off (`R·V < 0`, the light in front).
+pub const PHONG_CUT_OFF: &str = "past Phong's cut-off";
 /// A cel band edge counts as "within float error" when `n·v · bands` is this close to an
 /// integer, relative to its size (at least 1): f32's `n·v` is good to a few 1e-7 (see
 /// [`Tolerance::MEASURED`]), so a pixel this close may fall in either band on any GPU.
@@ -31,11 +35,13 @@ pub(super) fn of(params: &Params, inputs: &Inputs, column: &Column, front_facing
         .iter()
         .zip(&column.lights)
         .enumerate()
-        .filter(|(_, (i, c))| i.n_dot_l < 0.0 && c.specular.iter().any(|s| *s > 0.0))
+        .filter(|(_, (i, c))| i.n_dot_l < 0.0 && column.linear.is_some_and(|sum| shows(params, sum, c.specular)))
         .map(|(k, _)| (k + 1).to_string())
         .collect();
     if !ungated.is_empty() {
-        flags.push(format!("{UNGATED}: the specular of light {} shows from behind the surface", ungated.join(", ")));
+        let which = ungated.join(", ");
+        flags
+            .push(format!("{UNGATED}: the specular of light {which} shows (changes the code) from behind the surface"));
     }
     if params.cel.enabled {
         let bands = f64::from(params.cel.bands);
@@ -47,6 +53,15 @@ pub(super) fn of(params: &Params, inputs: &Inputs, column: &Column, front_facing
         }
     }
     if params.specular.model == SpecularModel::Phong {
+        // The lecture's question "why is the highlight cut off here": the light is in front,
+        // yet Phong's lobe is 0 (Blinn-Phong's N·H would still be positive).
+        let cut: Vec<String> = (inputs.lights.iter().enumerate())
+            .filter(|(_, l)| l.n_dot_l > 0.0 && l.r_dot_v.is_some_and(|c| c < 0.0))
+            .map(|(k, _)| (k + 1).to_string())
+            .collect();
+        if !cut.is_empty() {
+            flags.push(format!("{PHONG_CUT_OFF}: R·V < 0, so the specular of light {} is 0", cut.join(", ")));
+        }
         for (k, light) in inputs.lights.iter().enumerate() {
             if let Some(r_dot_v) = light.r_dot_v
                 && r_dot_v.abs() <= Tolerance::MEASURED.at_gpu_inputs.cosine
@@ -59,6 +74,12 @@ pub(super) fn of(params: &Params, inputs: &Inputs, column: &Column, front_facing
         }
     }
     flags
+}
+
+/// Whether `part` of the linear `sum` changes the stored code: what "shows" means for a term.
+fn shows(params: &Params, sum: Vec3, part: Vec3) -> bool {
+    let sum = DVec3::from(sum);
+    encode_and_store(params, sum).1 != encode_and_store(params, sum - DVec3::from(part)).1
 }
 
 fn has_nan(inputs: &Inputs, c: &Column) -> bool {

@@ -7,7 +7,7 @@
 
 mod columns;
 mod flags;
-mod table;
+pub mod table;
 pub mod tolerance;
 
 use serde::Serialize;
@@ -17,7 +17,7 @@ use crate::gpu::GpuProbe;
 use crate::reference::exact::ExactRays;
 use crate::scene::{BACKGROUND_CODE, Object, Params};
 
-pub use flags::{STEP_EDGE_RELATIVE, UNGATED};
+pub use flags::{PHONG_CUT_OFF, STEP_EDGE_RELATIVE, UNGATED};
 pub use tolerance::Tolerance;
 
 /// A colour `[r, g, b]` or a vector `[x, y, z]`, as in the JSON.
@@ -193,7 +193,11 @@ fn notes(params: &Params, gpu: &GpuProbe) -> Vec<String> {
     let q = &params.quality;
     let mut notes = Vec::new();
     if q.lighting == crate::scene::Lighting::PerVertex {
-        notes.push("per-vertex lighting: the GPU interpolates the lighting across triangles; the f64 columns light the pixel itself".into());
+        notes.push(
+            "per-vertex lighting: the GPU interpolates the lighting across triangles; \
+             the f64 columns light the pixel itself"
+                .into(),
+        );
     }
     if q.fast_pow {
         notes.push("fast pow: the GPU's specular uses exp(−n(1 − x)); the f64 columns the exact pow".into());
@@ -205,6 +209,18 @@ fn notes(params: &Params, gpu: &GpuProbe) -> Vec<String> {
         ));
     }
     notes
+}
+
+/// The output encode of a linear colour and the codes the target stores, as the shader and
+/// the target do (`shading::encode_output`, `shading::store_code`).
+fn encode_and_store(params: &Params, linear: glam::DVec3) -> (glam::DVec3, [u8; 3]) {
+    let o = &params.output;
+    let target = match o.target {
+        crate::scene::TargetFormat::Unorm => crate::scene::TextureFormat::Unorm,
+        crate::scene::TargetFormat::Srgb => crate::scene::TextureFormat::Srgb,
+    };
+    let encoded = crate::shading::encode_output(linear, o.encode, o.gamma);
+    (encoded, encoded.to_array().map(|c| crate::shading::store_code(c, target)))
 }
 
 /// The clear colour's codes: the background is no fragment's output.

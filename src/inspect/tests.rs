@@ -125,8 +125,11 @@ fn ungated_when_specular_shows_behind_the_light() {
     let flags = gpu_flags(&p, &probe);
     assert!(has(&flags, UNGATED), "{flags:?}");
     assert!(flags.iter().any(|f| f.contains("light 1")));
-    // Behind the surface but no specular: nothing to explain.
+    // Behind the surface but no specular, or too little to change the code: nothing to
+    // explain.
     probe.lights[0].specular = [0.0; 3];
+    assert!(!has(&gpu_flags(&p, &probe), UNGATED));
+    probe.lights[0].specular = [1e-5; 3];
     assert!(!has(&gpu_flags(&p, &probe), UNGATED));
     // Specular with the light in front: gated or not, N·L is not the reason.
     probe.lights[0].n_dot_l = 0.05;
@@ -155,6 +158,15 @@ fn step_edges_within_float_error() {
     assert!(has(&gpu_flags(&p, &probe), "step edge within float error: Phong"));
     probe.lights[0].specular_cosine = Some(1e-4);
     assert!(!has(&gpu_flags(&p, &probe), "step edge"));
+    // Past the cut-off with the light in front: said, with the light's number.
+    assert!(!has(&gpu_flags(&p, &probe), PHONG_CUT_OFF));
+    probe.lights[0].specular_cosine = Some(-0.2);
+    let flags = gpu_flags(&p, &probe);
+    assert!(probe.lights[0].n_dot_l > 0.0);
+    assert!(flags.iter().any(|f| f.starts_with(PHONG_CUT_OFF) && f.contains("light 1")), "{flags:?}");
+    // With the light behind the surface the cut-off is not why the specular is 0.
+    probe.lights[0].n_dot_l = -0.1;
+    assert!(!has(&gpu_flags(&p, &probe), PHONG_CUT_OFF));
 }
 
 #[test]
