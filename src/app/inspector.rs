@@ -11,7 +11,8 @@ use crate::inspect::table::{self, Cell, HEADS};
 /// One table of the panel: which probe, which view, and its inspection.
 #[derive(Debug, Clone)]
 pub struct Entry {
-    /// "live", or the pinned probe's number "1" to "4".
+    /// "·" for the current probe (the last click, or under the pointer with Shift), or the
+    /// pinned probe's number "1" to "4".
     pub probe: String,
     /// The view's letter, 'A' to 'D'.
     pub view: char,
@@ -33,7 +34,7 @@ pub fn show(ui: &mut Ui, entries: &[Entry]) {
     }
     egui::ScrollArea::vertical().auto_shrink([false, true]).show(ui, |ui| {
         for (k, e) in entries.iter().enumerate() {
-            let probe = if e.probe == "live" { "live probe".to_owned() } else { format!("probe {}", e.probe) };
+            let probe = if e.probe == "·" { "current probe".to_owned() } else { format!("probe {}", e.probe) };
             let title = format!("{probe} · view {}: {}", e.view, table::heading(&e.inspection));
             egui::CollapsingHeader::new(title).id_salt(("inspector", k)).default_open(true).show(ui, |ui| {
                 inspection(ui, &e.inspection, k);

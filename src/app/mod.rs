@@ -404,6 +404,7 @@ impl eframe::App for ShadelabApp {
             );
         }
         self.keys_window(&ctx);
+        self.inspector_window(&ctx);
         self.export_window_ui(&ctx);
         self.write_status_file();
         self.autosave();

@@ -12,7 +12,7 @@ use crate::gpu::GpuProbe;
 pub const MAX_PINS: usize = 4;
 
 /// Where the user probes, and what the GPU said.
-#[derive(Debug, Clone, Default)]
+#[derive(Debug, Default)]
 pub struct Probing {
     /// The last click's pixel, or the pixel under the pointer while Shift is held.
     pub current: Option<[u32; 2]>,
@@ -21,6 +21,13 @@ pub struct Probing {
     /// The GPU's answers by view: the pixels asked (in the rendered target, so at reduced
     /// resolution while dragging), the target's size, and one probe per pixel.
     pub results: Vec<Option<ProbeResult>>,
+    /// The f64 columns of the results, remade only when the results change.
+    pub entries: Vec<super::inspector::Entry>,
+    /// What `entries` were made from (the results and the views' params).
+    made_from: Option<(Vec<Option<ProbeResult>>, Vec<Params>)>,
+    inspector: crate::inspect::Inspector,
+    /// Why the table could not be made (e.g. a texture file that vanished).
+    pub error: Option<String>,
 }
 
 /// One view's probes as the GPU answered them.
@@ -88,14 +95,82 @@ fn pixel_at(parts: &[ViewPart], rect: egui::Rect, ppp: f32, pos: egui::Pos2) -> 
 }
 
 impl ShadelabApp {
-    /// The GPU's latest probes into `probing.results`; whether more are on their way.
+    /// The GPU's latest probes into `probing.results` and the inspector's tables; whether
+    /// another frame is needed (more on their way, or new ones to draw).
     pub(super) fn take_probes(&mut self) -> bool {
         let Ok(report) = self.report.lock() else { return false };
         self.probing.results = report.probes.to_vec();
         let pending = report.probes_pending;
         drop(report);
         self.plot_probes = self.plot_points();
-        pending
+        // New answers are drawn in the next frame.
+        self.inspect_results() || pending
+    }
+
+    /// The inspector's tables: the GPU column with the f64 formula at its inputs and the f64
+    /// exact ray, per probe and view (one ray each; made again only when something changed).
+    fn inspect_results(&mut self) -> bool {
+        let views: Vec<Params> = (0..self.view_count()).map(|v| self.view(v)).collect();
+        let key = (self.probing.results.clone(), views);
+        if self.probing.made_from.as_ref() == Some(&key) {
+            return false;
+        }
+        let (results, views) = &key;
+        let mut entries = Vec::new();
+        let mut error = None;
+        for (v, (result, params)) in results.iter().zip(views).enumerate() {
+            let Some(result) = result.as_ref().filter(|_| !self.probing.pixels().is_empty()) else { continue };
+            let [w, h] = result.size;
+            match self.probing.inspector.inspect(&[(params, &result.probes)], w, h) {
+                Ok(mut per_view) => {
+                    for (k, inspection) in per_view.pop().unwrap_or_default().into_iter().enumerate() {
+                        let view = crate::figure::LETTERS.get(v).copied().unwrap_or('?');
+                        entries.push((k, super::inspector::Entry { probe: self.probing.label(k), view, inspection }));
+                    }
+                }
+                Err(e) => error = Some(crate::error::chain(&e)),
+            }
+        }
+        // Probe by probe, each with its views side by side in the list.
+        entries.sort_by_key(|(k, e)| (*k, e.view));
+        self.probing.entries = entries.into_iter().map(|(_, e)| e).collect();
+        self.probing.error = error;
+        self.probing.made_from = Some(key);
+        true
+    }
+
+    /// The inspector's window while any probe is set; closing it clears the probes.
+    pub(super) fn inspector_window(&mut self, ctx: &egui::Context) {
+        if self.probing.pixels().is_empty() {
+            return;
+        }
+        let mut open = true;
+        let screen = ctx.content_rect();
+        let height = (screen.height() * 0.4).max(120.0);
+        // Bottom left, over the controls and the viewport's lower edge: the scene's middle
+        // (where one probes) stays in view; the user can move it.
+        egui::Window::new("Pixel inspector")
+            .open(&mut open)
+            .pivot(egui::Align2::LEFT_BOTTOM)
+            .default_pos(egui::pos2(screen.left() + 8.0, screen.bottom() - 32.0))
+            .default_width(560.0)
+            .max_height(height)
+            .collapsible(true)
+            .show(ctx, |ui| {
+                ui.horizontal(|ui| {
+                    if ui.button("Clear probes").clicked() {
+                        self.clear_probes();
+                    }
+                    ui.label("click: probe · Shift+hover: live · Ctrl+click: pin (up to 4)");
+                });
+                if let Some(e) = &self.probing.error {
+                    ui.colored_label(ui.visuals().error_fg_color, e);
+                }
+                super::inspector::show(ui, &self.probing.entries);
+            });
+        if !open {
+            self.clear_probes();
+        }
     }
 
     /// Each view's probes as points on the plots (where the pixel lies on each curve).

@@ -5,6 +5,7 @@
 
 use egui::{Event, Modifiers, PointerButton};
 use egui_kittest::Harness;
+use egui_kittest::kittest::Queryable;
 use shadelab::app::ShadelabApp;
 use shadelab::{Params, presets};
 
@@ -77,6 +78,14 @@ fn a_click_probes_the_pixel_the_viewport_shows() {
         window.save(crate::common::output_dir().join("inspector-click.png")).unwrap();
     }
     assert!(d <= 1, "window {shown:?} vs probe {:?}", probe.code);
+    // The inspector's table: the GPU column with both f64 columns, for view A.
+    h.run();
+    let entries = &h.state().probing.entries;
+    assert_eq!(entries.len(), 1);
+    assert_eq!((entries[0].probe.as_str(), entries[0].view), ("·", 'A'));
+    assert_eq!(entries[0].inspection.gpu.code, probe.code);
+    assert!(entries[0].inspection.f64_exact.is_some(), "the exact ray hits the sphere at its centre");
+    h.get_by_label_contains("current probe · view A");
     // Once back, nothing more is rendered while nothing changes.
     let renders = h.state().viewport_renders();
     for _ in 0..3 {
