@@ -42,6 +42,12 @@ override DEBUG_OUTPUT: u32 = 0u;
 // PROBE, which keeps the terms apart; TARGET_SRGB says the target encodes (for `code`).
 override PROBE: bool = false;
 override TARGET_SRGB: bool = false;
+// False colour (`gpu::TermOutput`): one term as a scalar into a float target (x; y = 1 marks
+// a scene fragment): 0 off; 1 diffuse, 2 specular, 3 rim, each its largest channel in linear
+// light as it enters the sum; 4 attenuation and 5 N.L of the first light; 6 n.v.
+override TERM_OUTPUT: u32 = 0u;
+// The terms kept apart beyond what the image needs (the probe, false colour).
+override KEEP_TERMS: bool = PROBE || TERM_OUTPUT != 0u;
 
 override USE_PHONG: bool = SPECULAR_MODEL == SPECULAR_PHONG || SPECULAR_MODEL == GENERAL;
 override USE_BLINN: bool = SPECULAR_MODEL == SPECULAR_BLINN_PHONG || SPECULAR_MODEL == GENERAL;
@@ -209,7 +215,7 @@ fn light_point(world: vec3f, normal: vec3f) -> Terms {
         if flag(FLAG_CEL) {
             out.added = cel_shading(n, v, globals.cel_color, globals.cel_bands);
             lit = false;
-            if PROBE {
+            if KEEP_TERMS {
                 // The band cel_shading quantises n.v to.
                 out.cel_band = ceil(clamp(dot(n, v), 0.0, 1.0) * globals.cel_bands);
             }
@@ -263,7 +269,7 @@ fn light_point(world: vec3f, normal: vec3f) -> Terms {
             let specular = k * light.color * (globals.specular_strength * light.specular * spec);
             out.surface += k * light.color * surface;
             out.specular += specular;
-            if PROBE {
+            if KEEP_TERMS {
                 out.ambient += k * light.color * ambient;
                 out.diffuse += k * light.color * diffuse;
                 let cosine = specular_cosine(n, l, v, model);
@@ -276,7 +282,7 @@ fn light_point(world: vec3f, normal: vec3f) -> Terms {
         if flag(FLAG_RIM) {
             let rim = globals.rim_strength * rim_lighting(n, v, globals.rim_color, globals.rim_power);
             out.added += rim;
-            if PROBE {
+            if KEEP_TERMS {
                 out.rim = rim;
             }
         }
@@ -301,7 +307,7 @@ fn vs_main(in: VertexIn) -> VertexOut {
         out.surface_light = lighting.surface;
         out.specular_light = lighting.specular;
         out.added_light = lighting.added;
-        if PROBE {
+        if KEEP_TERMS {
             out.ambient_light = lighting.ambient;
             out.rim_light = lighting.rim;
         }
@@ -354,7 +360,7 @@ fn fragment_terms(in: VertexOut) -> Terms {
         t.surface = in.surface_light;
         t.specular = in.specular_light;
         t.added = in.added_light;
-        if PROBE {
+        if KEEP_TERMS {
             t.ambient = in.ambient_light;
             t.diffuse = in.surface_light - in.ambient_light;
             t.rim = in.rim_light;
@@ -373,10 +379,32 @@ fn tinted_specular(specular: vec3f, base: vec3f) -> vec3f {
     return specular;
 }
 
+fn largest(c: vec3f) -> f32 {
+    return max(c.x, max(c.y, c.z));
+}
+
+// The false-colour scalar of TERM_OUTPUT (per-vertex lighting has no per-light values: the
+// attenuation and N.L are then 0).
+fn term_value(in: VertexOut) -> f32 {
+    let t = fragment_terms(in);
+    let base = material_base(in.uv);
+    switch TERM_OUTPUT {
+        case 1u: { return largest(t.diffuse * base); }
+        case 2u: { return largest(tinted_specular(t.specular, base)); }
+        case 3u: { return largest(t.rim); }
+        case 4u: { return t.lights[0].attenuation; }
+        case 5u: { return t.lights[0].n_dot_l; }
+        default: { return dot(safe_normalize(in.normal), safe_normalize(globals.eye - in.world)); }
+    }
+}
+
 @fragment
 fn fs_main(in: VertexOut) -> @location(0) vec4f {
     if DEBUG_OUTPUT == 2u {
         return light_point(in.world, in.normal).raw;
+    }
+    if TERM_OUTPUT != 0u {
+        return vec4f(term_value(in), 1.0, 0.0, 1.0);
     }
     let lighting = fragment_terms(in);
     let base = material_base(in.uv);

@@ -30,7 +30,7 @@ pub use probe::{GpuProbe, ProbeLight};
 pub use probe_draw::InspectReadback;
 pub use readback::{ProbeReadback, map_read};
 pub use renderer::Renderer;
-pub use specialise::{DebugOutput, Features, PipelineMode};
+pub use specialise::{DebugOutput, Features, PipelineMode, TermOutput};
 pub use targets::{DEPTH_FORMAT, FLOAT_FORMAT, MAX_PIXELS, RenderTarget, check_size, color_format};
 pub use timing::{FrameTimer, PassTimer, WorkDoneTimer};
 pub use uniforms::{
@@ -61,6 +61,7 @@ struct PipelineKey {
     debug: DebugOutput,
     /// The probe variant (`fs_probe`, PROBE = true) of the same specialisation.
     probe: bool,
+    term: TermOutput,
 }
 
 impl PipelineKey {
@@ -72,6 +73,7 @@ impl PipelineKey {
         };
         let mut constants = self.features.constants(&quality);
         constants.push(("DEBUG_OUTPUT", f64::from(self.debug as u32)));
+        constants.push(("TERM_OUTPUT", f64::from(self.term as u32)));
         if self.probe {
             constants.push(("PROBE", 1.0));
             constants.push(("TARGET_SRGB", if self.format.is_srgb() { 1.0 } else { 0.0 }));

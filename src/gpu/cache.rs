@@ -162,6 +162,8 @@ impl Renderer {
             // The probe reads the image's terms, whatever a float render writes.
             debug: if probe { super::DebugOutput::Image } else { self.debug_output },
             probe,
+            // The probe draws over a false-colour pass probe the image's terms.
+            term: if probe { super::TermOutput::Off } else { self.term_output },
         }
     }
 

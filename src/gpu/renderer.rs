@@ -11,7 +11,7 @@ use super::targets::clear_color;
 use super::uniforms::globals;
 use super::view::{BindKey, Encoded, View, ViewSlot};
 use super::{
-    DebugOutput, FLOAT_FORMAT, Features, GpuProbe, Layouts, PipelineMode, RenderTarget, Tile, check_size,
+    DebugOutput, FLOAT_FORMAT, Features, GpuProbe, Layouts, PipelineMode, RenderTarget, TermOutput, Tile, check_size,
     clip_from_world, color_format, render_shader_source, texture_layout_entry, uniform_layout_entry, upload_texture,
 };
 use crate::error::RenderError;
@@ -39,6 +39,8 @@ pub struct Renderer {
     pub max_tile: u32,
     /// What the fragment shader writes ([`Renderer::render_float`] sets it for one render).
     pub(super) debug_output: DebugOutput,
+    /// The false-colour term of the view being encoded (`View::term`).
+    pub(super) term_output: TermOutput,
     /// The slot of the one-shot renders, each submitted before the next is recorded.
     own_slot: Option<ViewSlot>,
     bind_groups_made: u64,
@@ -106,6 +108,7 @@ impl Renderer {
             last_specialised: true,
             max_tile: device.limits().max_texture_dimension_2d,
             debug_output: DebugOutput::Image,
+            term_output: TermOutput::Off,
             own_slot: None,
             bind_groups_made: 0,
         })
@@ -156,7 +159,13 @@ impl Renderer {
         let (bind_group, made) =
             slot.bind_group(&self.device, &self.bind_group_layout, key, &texture_view, &self.samplers[sampler]);
         self.bind_groups_made += u64::from(made);
+        if view.term != TermOutput::Off && target.format != FLOAT_FORMAT {
+            let reason = "false colour is written into a float target".into();
+            return Err(RenderError::Size { width: target.width, height: target.height, reason });
+        }
+        self.term_output = view.term;
         let (pipeline, specialised) = self.pipeline(params, target.format, target.samples, false);
+        self.term_output = TermOutput::Off;
         self.last_specialised = specialised;
         let probe = if view.inspect.is_empty() {
             None
@@ -287,9 +296,30 @@ impl Renderer {
         let readback = Readback::record(&self.device, &mut encoder, &target.color, width, height, 16);
         self.queue.submit([encoder.finish()]);
         let bytes = readback.read_bytes(&self.device)?;
-        let f = |b: &[u8], i: usize| f32::from_le_bytes([b[i], b[i + 1], b[i + 2], b[i + 3]]);
-        let out = bytes.chunks_exact(16).map(|b| [f(b, 0), f(b, 4), f(b, 8), f(b, 12)]).collect();
-        Ok(out)
+        Ok(float_texels(&bytes))
+    }
+
+    /// One term of `params` at `width × height` as false colour: the value per pixel, row by
+    /// row, `None` where no scene fragment covers the pixel (single-sampled, untiled).
+    pub fn render_term(
+        &mut self,
+        params: &Params,
+        width: u32,
+        height: u32,
+        term: TermOutput,
+    ) -> Result<Vec<Option<f32>>, RenderError> {
+        check_size(width, height)?;
+        if width > self.max_tile || height > self.max_tile {
+            return Err(RenderError::Size { width, height, reason: "false colour is not tiled".into() });
+        }
+        let single = Params { quality: crate::scene::Quality { msaa: 1, ..params.quality }, ..params.clone() };
+        let target = RenderTarget::new(&self.device, width, height, FLOAT_FORMAT);
+        let mut encoder = self.device.create_command_encoder(&Default::default());
+        self.encode_own(&mut encoder, &View { term, ..View::new(&single, &target) })?;
+        let readback = Readback::record(&self.device, &mut encoder, &target.color, width, height, 16);
+        self.queue.submit([encoder.finish()]);
+        let texels = float_texels(&readback.read_bytes(&self.device)?);
+        Ok(texels.iter().map(|t| (t[1] > 0.5).then_some(t[0])).collect())
     }
 
     /// Encodes with the renderer's own slot (the caller submits before the next one).
@@ -328,6 +358,12 @@ fn begin_pass<'e>(
         occlusion_query_set: None,
         multiview_mask: None,
     })
+}
+
+/// RGBA f32 texels from a float target's bytes.
+fn float_texels(bytes: &[u8]) -> Vec<[f32; 4]> {
+    let f = |b: &[u8], i: usize| f32::from_le_bytes([b[i], b[i + 1], b[i + 2], b[i + 3]]);
+    bytes.chunks_exact(16).map(|b| [f(b, 0), f(b, 4), f(b, 8), f(b, 12)]).collect()
 }
 
 fn samplers(device: &wgpu::Device) -> [wgpu::Sampler; 3] {

@@ -133,3 +133,60 @@ pub enum DebugOutput {
     /// Σ n·l, Σ specular cosine (r·v or n·h), n·v and Σ attenuation, before any guard.
     Terms = 2,
 }
+
+/// One term of the image as false colour (`TERM_OUTPUT` in `shaders/render.wgsl`): a scalar
+/// per pixel in a float target, shown through the heat map over [`TermOutput::range`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
+pub enum TermOutput {
+    /// The image itself.
+    #[default]
+    Off = 0,
+    /// The diffuse term's largest channel, linear light, as it enters the sum.
+    Diffuse = 1,
+    /// The specular term's largest channel (after the tint), linear light.
+    Specular = 2,
+    /// The rim term's largest channel, linear light.
+    Rim = 3,
+    /// The first light's attenuation factor k.
+    Attenuation = 4,
+    /// The first light's N·L before any clamp.
+    NDotL = 5,
+    /// n·v before any clamp.
+    NDotV = 6,
+}
+
+impl TermOutput {
+    /// Every term, in the selector's order.
+    pub const ALL: [TermOutput; 6] =
+        [Self::Diffuse, Self::Specular, Self::Rim, Self::Attenuation, Self::NDotL, Self::NDotV];
+
+    pub fn label(self) -> &'static str {
+        match self {
+            Self::Off => "None",
+            Self::Diffuse => "Diffuse",
+            Self::Specular => "Specular",
+            Self::Rim => "Rim",
+            Self::Attenuation => "Attenuation (light 1)",
+            Self::NDotL => "N·L (light 1)",
+            Self::NDotV => "n·v",
+        }
+    }
+
+    /// What the value is, for the legend.
+    pub fn unit(self) -> &'static str {
+        match self {
+            Self::Off => "",
+            Self::Diffuse | Self::Specular | Self::Rim => "linear light, largest channel",
+            Self::Attenuation => "factor k",
+            Self::NDotL | Self::NDotV => "cosine",
+        }
+    }
+
+    /// The heat map's range: fixed −1..1 for the cosines, 0..`max_seen` for the others.
+    pub fn range(self, max_seen: f32) -> (f32, f32) {
+        match self {
+            Self::NDotL | Self::NDotV => (-1.0, 1.0),
+            _ => (0.0, if max_seen.is_finite() && max_seen > 0.0 { max_seen } else { 1.0 }),
+        }
+    }
+}

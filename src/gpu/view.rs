@@ -19,6 +19,8 @@ pub struct View<'a> {
     /// Pixels of the target whose fragment the probe variant of the shader records (the
     /// inspector's GPU column): drawn in the same pass, read back as [`super::GpuProbe`]s.
     pub inspect: &'a [[u32; 2]],
+    /// False colour: one term as a scalar into a float target ([`super::FLOAT_FORMAT`]).
+    pub term: super::TermOutput,
     /// Timestamps around the pass (the window's and the benchmark's timers).
     pub timestamps: Option<wgpu::RenderPassTimestampWrites<'a>>,
 }
@@ -33,6 +35,7 @@ impl<'a> View<'a> {
             tile: Tile::whole(target.width, target.height),
             probes: &[],
             inspect: &[],
+            term: super::TermOutput::Off,
             timestamps: None,
         }
     }

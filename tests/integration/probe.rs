@@ -6,7 +6,7 @@
 
 use crate::common;
 
-use shadelab::gpu::{GpuProbe, Renderer, View, render_shader_source};
+use shadelab::gpu::{GpuProbe, Renderer, TermOutput, View, render_shader_source};
 use shadelab::presets;
 use shadelab::scene::{Encode, Lighting, Params, TargetFormat};
 
@@ -267,4 +267,67 @@ fn planted_probe_bugs_are_caught() {
         let e = codes_match(&mut broken, case, &preset(case)).expect_err(from);
         println!("planted {from:?} → {to:?} caught: {}", e.chars().take(160).collect::<String>());
     }
+}
+
+/// The probe's value of a false-colour term.
+fn probe_term(p: &GpuProbe, term: TermOutput) -> f32 {
+    let largest = |c: Option<[f32; 3]>| c.map_or(0.0, |c| c[0].max(c[1]).max(c[2]));
+    let first = p.lights.first();
+    match term {
+        TermOutput::Diffuse => largest(p.diffuse),
+        TermOutput::Specular => largest(p.specular),
+        TermOutput::Rim => largest(p.rim),
+        TermOutput::Attenuation => first.map_or(0.0, |l| l.attenuation),
+        TermOutput::NDotL => first.map_or(0.0, |l| l.n_dot_l),
+        TermOutput::NDotV | TermOutput::Off => p.n_dot_v,
+    }
+}
+
+/// Every false-colour term against the probe at the same pixels: the same shader's values
+/// (relative 1e-6: two pipelines of one source; measured on llvmpipe: equal).
+fn terms_match_probes(renderer: &mut Renderer, p: &Params) -> Result<f32, String> {
+    let probes = probe_grid(renderer, p);
+    let mut worst = 0.0f32;
+    for term in TermOutput::ALL {
+        let values = renderer.render_term(p, SIZE.0, SIZE.1, term).map_err(|e| e.to_string())?;
+        for probe in &probes {
+            let v = values[(probe.pixel[1] * SIZE.0 + probe.pixel[0]) as usize];
+            match (probe.hit, v) {
+                (false, None) => {}
+                (true, Some(v)) => {
+                    let want = probe_term(probe, term);
+                    let d = (v - want).abs() / want.abs().max(1e-3);
+                    worst = worst.max(d);
+                    if d > 1e-6 {
+                        return Err(format!("{term:?} at {:?}: false colour {v}, probe {want}", probe.pixel));
+                    }
+                }
+                (hit, v) => return Err(format!("{term:?} at {:?}: probe hit {hit}, false colour {v:?}", probe.pixel)),
+            }
+        }
+    }
+    Ok(worst)
+}
+
+#[test]
+fn false_colour_terms_are_the_probed_values() {
+    let ctx = common::gpu();
+    let mut renderer = common::renderer(ctx);
+    for name in ["rim", "gamma-on-quadratic", "attenuation-klq", "phong-8"] {
+        let worst = terms_match_probes(&mut renderer, &preset(name)).unwrap_or_else(|e| panic!("{name}: {e}"));
+        println!("{name}: every term equals the probe's, worst relative difference {worst:e}");
+    }
+    // The sphere's centre faces the camera: n·v is 1 there.
+    let p = preset("default");
+    let nv = renderer.render_term(&p, SIZE.0, SIZE.1, TermOutput::NDotV).unwrap();
+    let centre = nv[(SIZE.1 / 2 * SIZE.0 + SIZE.0 / 2) as usize].expect("the centre is the sphere");
+    assert!((centre - 1.0).abs() < 2e-3, "n·v at the centre: {centre}");
+    assert_eq!(nv[0], None, "the corner is background");
+
+    let planted =
+        render_shader_source().replacen("case 4u: { return t.lights[0].attenuation; }", "case 4u: { return 1.0; }", 1);
+    assert_ne!(planted, render_shader_source(), "the planted line is gone");
+    let mut broken = Renderer::with_shader_source(&ctx.device, &ctx.queue, &planted).unwrap();
+    let e = terms_match_probes(&mut broken, &preset("attenuation-klq")).expect_err("a wrong term must be seen");
+    println!("planted attenuation = 1 caught: {e}");
 }
