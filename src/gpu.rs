@@ -28,7 +28,7 @@ mod view;
 pub use context::{GpuContext, backend_names, describe_adapter, device_descriptor};
 pub use probe::{GpuProbe, ProbeLight};
 pub use probe_draw::InspectReadback;
-pub use readback::{ProbeReadback, map_read};
+pub use readback::{ProbeReadback, TermReadback, map_read};
 pub use renderer::Renderer;
 pub use specialise::{DebugOutput, Features, PipelineMode, TermOutput};
 pub use targets::{DEPTH_FORMAT, FLOAT_FORMAT, MAX_PIXELS, RenderTarget, check_size, color_format};

@@ -28,6 +28,8 @@ pub(super) struct Pipelines {
     difference_uniform: wgpu::Buffer,
     composite_uniform: wgpu::Buffer,
     heat: wgpu::TextureView,
+    false_colour_layout: wgpu::BindGroupLayout,
+    false_colour: wgpu::RenderPipeline,
     /// Made when view A's or B's target changes (reset by `set_target`), not per frame.
     pub(super) difference_group: Option<wgpu::BindGroup>,
 }
@@ -103,7 +105,13 @@ impl Pipelines {
     pub(super) fn new(device: &wgpu::Device, queue: &wgpu::Queue, format: wgpu::TextureFormat) -> Self {
         let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
             label: Some("composite.wgsl"),
-            source: wgpu::ShaderSource::Wgsl(format!("{LECTURE_WGSL}\n{COMPOSITE_WGSL}\n{DIFFERENCE_WGSL}").into()),
+            source: wgpu::ShaderSource::Wgsl(
+                format!(
+                    "{LECTURE_WGSL}\n{COMPOSITE_WGSL}\n{DIFFERENCE_WGSL}\n{}",
+                    super::falsecolour::FALSE_COLOUR_WGSL
+                )
+                .into(),
+            ),
         });
         let uniform = |b| crate::gpu::uniform_layout_entry(b, wgpu::ShaderStages::FRAGMENT);
         let texture = |b| crate::gpu::texture_layout_entry(b, false);
@@ -115,7 +123,10 @@ impl Pipelines {
             label: Some("shadelab difference"),
             entries: &[uniform(0), texture(1), texture(2), uniform(3), texture(4)],
         });
+        let false_colour_layout = super::falsecolour::layout(device);
         Self {
+            false_colour: pipeline(device, &module, &false_colour_layout, "fs_false_colour", format),
+            false_colour_layout,
             composite: pipeline(device, &module, &layout, "fs_composite", format),
             difference: pipeline(device, &module, &difference_layout, "fs_difference", format),
             layout,
@@ -144,6 +155,8 @@ pub enum Paint {
     View(usize),
     /// |A − B| of slots 0 and 1: their outputs, the heat map's full scale, the space.
     Difference { outputs: [Output; 2], full_scale: f32, space: DifferenceSpace },
+    /// View slot `slot`'s false-colour target through the heat map.
+    FalseColour { slot: usize, term: crate::gpu::TermOutput },
 }
 
 /// One part of the viewport in one frame. The frame's first callback carries the jobs (every
@@ -220,6 +233,16 @@ impl egui_wgpu::CallbackTrait for ViewportCallback {
                 }
             }
             Paint::Difference { .. } => self.prepare_difference(device, queue, res),
+            Paint::FalseColour { slot, term } => {
+                let u = self.uniform(res);
+                let range = term.range(res.term_max().unwrap_or(1.0));
+                let p = &res.pipelines;
+                let Some(state) = res.views.get_mut(slot) else { return Vec::new() };
+                let Some(target) = state.target.as_ref() else { return Vec::new() };
+                queue.write_buffer(&state.uniform, 0, bytemuck::bytes_of(&u));
+                let with = (&p.false_colour_layout, &p.heat);
+                state.term.prepare(device, queue, with, &state.uniform, target, range);
+            }
         }
         Vec::new()
     }
@@ -234,6 +257,9 @@ impl egui_wgpu::CallbackTrait for ViewportCallback {
         let (pipeline, group) = match self.paint {
             Paint::View(slot) => (&res.pipelines.composite, res.views.get(slot).and_then(|v| v.bind_group.as_ref())),
             Paint::Difference { .. } => (&res.pipelines.difference, res.pipelines.difference_group.as_ref()),
+            Paint::FalseColour { slot, .. } => {
+                (&res.pipelines.false_colour, res.views.get(slot).and_then(|v| v.term.group.as_ref()))
+            }
         };
         let Some(group) = group else { return };
         pass.set_pipeline(pipeline);

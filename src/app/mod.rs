@@ -6,6 +6,7 @@ pub mod compare;
 mod composite;
 pub mod controls;
 mod exporting;
+mod falsecolour;
 mod keys;
 mod overlay;
 mod pace;
@@ -56,6 +57,8 @@ pub struct ShadelabApp {
     /// The encode Space restores when it turns gamma correction back on.
     gamma_on_encode: Encode,
     pub presentation: bool,
+    /// The term every view shows as false colour (`Off`: the images).
+    pub false_colour: gpu::TermOutput,
     pub show_keys: bool,
     pub show_export: bool,
     pub status: Option<Status>,
@@ -169,6 +172,7 @@ impl ShadelabApp {
             export: ExportSettings::default(),
             gamma_on_encode: Encode::Pow,
             presentation: false,
+            false_colour: gpu::TermOutput::Off,
             show_keys: false,
             show_export: false,
             status,
@@ -211,6 +215,16 @@ impl ShadelabApp {
     /// A render's GPU time has not come back yet.
     fn timing_pending(&self) -> bool {
         self.report.lock().map(|r| r.timing_pending).unwrap_or(false)
+    }
+
+    /// A false-colour readback (the range's largest value) is on its way.
+    pub fn term_pending(&self) -> bool {
+        self.report.lock().map(|r| r.term_pending).unwrap_or(false)
+    }
+
+    /// The false-colour heat map's range (`TermOutput::range` over the largest value seen).
+    pub fn false_colour_range(&self) -> (f32, f32) {
+        self.false_colour.range(self.report.lock().ok().and_then(|r| r.term_max).unwrap_or(1.0))
     }
 
     /// A specialised shader is compiling on a worker thread.
@@ -337,7 +351,10 @@ impl eframe::App for ShadelabApp {
             self.reveal_panels = near_edge || (self.reveal_panels && in_panel);
         }
         if !self.presentation {
-            egui::Panel::top("top").show(ui, |ui| self.top_bar_ui(ui));
+            egui::Panel::top("top").show(ui, |ui| {
+                self.top_bar_ui(ui);
+                falsecolour::selector_ui(&mut self.false_colour, ui);
+            });
             egui::Panel::bottom("status").show(ui, |ui| self.status_ui(ui));
             egui::Panel::left("controls").resizable(true).default_size(340.0).show(ui, |ui| {
                 egui::ScrollArea::vertical().show(ui, |ui| controls::controls_ui(self, ui));
@@ -372,7 +389,7 @@ impl eframe::App for ShadelabApp {
         self.export_window_ui(&ctx);
         self.write_status_file();
         self.autosave();
-        if self.scale > 1 || self.compiling() {
+        if self.scale > 1 || self.compiling() || self.term_pending() {
             // Come back for the full-resolution render once the drag has stopped, or to swap
             // in the specialised shader once its worker thread is done.
             ctx.request_repaint_after(std::time::Duration::from_millis(100));

@@ -157,7 +157,9 @@ impl ShadelabApp {
                     // full one returns on release.
                     params.scene.sphere_segments = params.scene.sphere_segments.min(PREVIEW_SPHERE_SEGMENTS);
                 }
-                viewport::Job { slot: v, params, size: [render[0].div_ceil(scale), render[1].div_ceil(scale)] }
+                let size = [render[0].div_ceil(scale), render[1].div_ceil(scale)];
+                let term = if difference { gpu::TermOutput::Off } else { self.false_colour };
+                viewport::Job { slot: v, params, size, term }
             })
             .collect();
         for (k, part) in parts.iter().enumerate() {
@@ -175,6 +177,8 @@ impl ShadelabApp {
                     full_scale: self.compare.full_scale[k],
                     space: self.compare.difference,
                 }
+            } else if self.false_colour != gpu::TermOutput::Off {
+                composite::Paint::FalseColour { slot: part.view, term: self.false_colour }
             } else {
                 composite::Paint::View(part.view)
             };
@@ -194,6 +198,9 @@ impl ShadelabApp {
         }
         if self.view_count() > 1 {
             self.overlay_ui(ui, rect, &parts, ppp);
+        }
+        if self.false_colour != gpu::TermOutput::Off && !difference {
+            falsecolour::legend_ui(ui, rect, self.false_colour, self.false_colour_range());
         }
     }
 }

@@ -7,7 +7,7 @@ use std::sync::{Arc, Mutex};
 
 use bytemuck::{Pod, Zeroable};
 
-use crate::gpu::{FrameTimer, RenderTarget, Renderer, View, ViewSlot, color_format};
+use crate::gpu::{FLOAT_FORMAT, FrameTimer, RenderTarget, Renderer, TermOutput, View, ViewSlot, color_format};
 use crate::scene::Params;
 
 /// What the viewport tells the app after each render.
@@ -35,6 +35,9 @@ pub struct ViewportReport {
     /// The size each view was asked for in the last frame that drew the viewport, by slot
     /// (compared views drop resolution together while dragging).
     pub sizes: Vec<(usize, [u32; 2])>,
+    /// False colour: the largest value seen over the views, and a readback still on its way.
+    pub term_max: Option<f32>,
+    pub term_pending: bool,
 }
 
 pub type SharedReport = Arc<Mutex<ViewportReport>>;
@@ -55,8 +58,9 @@ pub const MAX_VIEWS: usize = 4;
 pub(super) struct ViewState {
     slot: ViewSlot,
     pub(super) target: Option<RenderTarget>,
-    last: Option<(Params, [u32; 2])>,
+    last: Option<(Params, [u32; 2], TermOutput)>,
     last_specialised: bool,
+    pub(super) term: super::falsecolour::ViewTerm,
     pub(super) uniform: wgpu::Buffer,
     pub(super) bind_group: Option<wgpu::BindGroup>,
 }
@@ -88,6 +92,7 @@ impl ViewportResources {
                 target: None,
                 last: None,
                 last_specialised: false,
+                term: super::falsecolour::ViewTerm::new(device),
                 uniform: super::composite::uniform_buffer(device, std::mem::size_of::<CompositeUniform>()),
                 bind_group: None,
             })
@@ -109,6 +114,9 @@ impl ViewportResources {
     ) {
         // Every encoder recorded in an earlier frame has been submitted by egui.
         let timed = self.timer.begin_frame(device, queue);
+        for v in &mut self.views {
+            v.term.collect();
+        }
         let todo: Vec<&Job> = jobs.iter().filter(|j| j.slot < MAX_VIEWS && self.needs_render(j)).collect();
         for job in &todo {
             self.ensure_target(device, job);
@@ -130,11 +138,14 @@ impl ViewportResources {
         for (k, job) in todo.iter().enumerate() {
             let state = &mut self.views[job.slot];
             let Some(target) = state.target.as_ref() else { continue };
-            let view = View { timestamps: timestamps(k), ..View::new(&job.params, target) };
+            let view = View { timestamps: timestamps(k), term: job.term, ..View::new(&job.params, target) };
             let result = self.renderer.encode_view(encoder, &view, &mut state.slot).map(|_| ());
             state.last_specialised = self.renderer.last_specialised;
             if result.is_ok() {
-                state.last = Some((job.params.clone(), job.size));
+                state.last = Some((job.params.clone(), job.size, job.term));
+                if job.term != TermOutput::Off {
+                    state.term.record(device, encoder, target);
+                }
             }
             results.push(result);
         }
@@ -156,7 +167,7 @@ impl ViewportResources {
     fn needs_render(&mut self, job: &Job) -> bool {
         let (params, size) = (&job.params, job.size);
         let state = &self.views[job.slot];
-        let unchanged = state.last.as_ref().is_some_and(|(p, s)| p == params && *s == size);
+        let unchanged = state.last.as_ref().is_some_and(|(p, s, t)| p == params && *s == size && *t == job.term);
         let format = color_format(params.output.target);
         let upgrade = !state.last_specialised && self.renderer.specialised_ready(params, format, params.quality.msaa);
         !unchanged || state.target.is_none() || upgrade
@@ -164,7 +175,12 @@ impl ViewportResources {
 
     /// A target of the job's size, format and samples (a new one only when they change).
     fn ensure_target(&mut self, device: &wgpu::Device, job: &Job) {
-        let (format, samples, size) = (color_format(job.params.output.target), job.params.quality.msaa, job.size);
+        let (mut format, mut samples, size) =
+            (color_format(job.params.output.target), job.params.quality.msaa, job.size);
+        if job.term != TermOutput::Off {
+            // False colour is a scalar per pixel: a float target, single-sampled.
+            (format, samples) = (FLOAT_FORMAT, 1);
+        }
         let fits = self.views[job.slot]
             .target
             .as_ref()
@@ -187,6 +203,7 @@ impl ViewportResources {
             ],
         }));
         state.target = Some(target);
+        state.term.group = None;
         if slot < 2 {
             self.pipelines.difference_group = None;
         }
@@ -198,6 +215,8 @@ impl ViewportResources {
         let mut report = self.report.lock().unwrap_or_else(std::sync::PoisonError::into_inner);
         report.compiling = self.renderer.compiling();
         report.timing_pending = self.timer.pending();
+        report.term_pending = self.views.iter().any(|v| v.term.pending());
+        report.term_max = self.term_max();
         if let Some(ms) = timed {
             report.last_render_ms = Some(ms);
         }
@@ -215,12 +234,21 @@ impl ViewportResources {
 }
 
 /// One view to bring up to date in a frame: these params (with the shared camera) at this
-/// size, into view slot `slot`.
+/// size, into view slot `slot` (as the image, or one term in false colour).
 #[derive(Clone, PartialEq)]
 pub struct Job {
     pub slot: usize,
     pub params: Params,
     pub size: [u32; 2],
+    pub term: TermOutput,
+}
+
+impl ViewportResources {
+    /// The largest false-colour value seen over the views drawn in false colour.
+    pub(super) fn term_max(&self) -> Option<f32> {
+        let drawn = |v: &&ViewState| v.last.as_ref().is_some_and(|l| l.2 != TermOutput::Off);
+        self.views.iter().filter(drawn).filter_map(|v| v.term.max_seen).reduce(f32::max)
+    }
 }
 
 /// Side of the tiles an export is rendered in. Untiled, a 3840×2160 export with MSAA 4 needs

@@ -218,3 +218,38 @@ impl MapRead {
         &self.buffer
     }
 }
+
+/// The largest false-colour value of a float target (the heat map's "0..max seen"), copied
+/// back after the submit that rendered it and taken when ready: the window never waits.
+pub struct TermReadback {
+    readback: Readback,
+}
+
+impl TermReadback {
+    /// Records the copy of `target` (a [`super::FLOAT_FORMAT`] target of a false-colour view).
+    pub fn record(device: &wgpu::Device, encoder: &mut wgpu::CommandEncoder, target: &super::RenderTarget) -> Self {
+        Self { readback: Readback::record(device, encoder, &target.color, target.width, target.height, 16) }
+    }
+
+    /// Starts the copy back; call after the submit of the encoder it was recorded in.
+    pub fn start(&mut self) {
+        self.readback.read.start();
+    }
+
+    /// The largest finite value over the scene's pixels (`None` inside: no scene pixel), once
+    /// back; the outer `None` while the GPU is not done. Never waits.
+    pub fn try_take(&mut self) -> Option<Result<Option<f32>, RenderError>> {
+        let bytes = self.readback.read.try_take()?;
+        Some(bytes.map(|b| {
+            let row = (16 * self.readback.width) as usize;
+            let padded = self.readback.padded_row as usize;
+            let f = |t: &[u8], i: usize| f32::from_le_bytes([t[i], t[i + 1], t[i + 2], t[i + 3]]);
+            b.chunks(padded)
+                .take(self.readback.height as usize)
+                .flat_map(|r| r[..row.min(r.len())].chunks_exact(16))
+                .filter(|t| f(t, 4) > 0.5 && f(t, 0).is_finite())
+                .map(|t| f(t, 0))
+                .reduce(f32::max)
+        }))
+    }
+}

@@ -331,3 +331,65 @@ fn false_colour_terms_are_the_probed_values() {
     let e = terms_match_probes(&mut broken, &preset("attenuation-klq")).expect_err("a wrong term must be seen");
     println!("planted attenuation = 1 caught: {e}");
 }
+
+/// Paints frames until no shader compiles and no false-colour readback is on its way.
+fn settle_false_colour(h: &mut egui_kittest::Harness<'static, shadelab::app::ShadelabApp>) {
+    for _ in 0..200 {
+        h.step();
+        h.render().unwrap();
+        if !h.state().compiling() && !h.state().term_pending() {
+            h.step();
+            h.render().unwrap();
+            return;
+        }
+        std::thread::sleep(std::time::Duration::from_millis(25));
+    }
+    panic!("false colour never settled");
+}
+
+#[test]
+fn the_window_shows_a_term_in_heat_colours_with_its_range_and_idles() {
+    use egui_kittest::kittest::Queryable;
+    let ctx = common::gpu();
+    let mut renderer = common::renderer(ctx);
+    let params = preset("default");
+    let mut h = crate::app::harness(params.clone());
+    crate::app::settle(&mut h);
+    // The selector is in the top bar; choosing through the combo box's entry.
+    h.get_by_role_and_label(egui::accesskit::Role::ComboBox, "False colour").click();
+    h.run();
+    h.get_by_label("n·v").click();
+    h.run();
+    assert_eq!(h.state().false_colour, TermOutput::NDotV);
+    settle_false_colour(&mut h);
+    let window = h.render().unwrap();
+    let [x, y, w, hh] = h.state().viewport_px.expect("viewport");
+    // The sphere's centre faces the camera: n·v = 1, the top of the fixed −1..1 range.
+    let centre = window.get_pixel(x + w / 2, y + hh / 2).0;
+    let top = shadelab::figure::heat_color(1.0).0;
+    let d = (0..3).map(|c| centre[c].abs_diff(top[c])).max().unwrap();
+    assert!(d <= 1, "n·v = 1 shows {centre:?}, the heat map's top is {top:?}");
+    assert_eq!(h.state().false_colour_range(), (-1.0, 1.0));
+    let corner = window.get_pixel(x + 2, y + 2).0;
+    assert_eq!(corner[..3], [shadelab::scene::BACKGROUND_CODE; 3], "the background stays grey");
+
+    // Diffuse: 0..the largest value seen, which is the render's own maximum.
+    h.state_mut().false_colour = TermOutput::Diffuse;
+    settle_false_colour(&mut h);
+    let values = renderer.render_term(&params, w, hh, TermOutput::Diffuse).unwrap();
+    let max = values.iter().flatten().copied().fold(f32::MIN, f32::max);
+    assert_eq!(h.state().false_colour_range(), (0.0, max), "the range is 0..max seen");
+
+    // Idle: no renders while nothing changes.
+    let settled = h.state().viewport_renders();
+    for _ in 0..3 {
+        h.step();
+        h.render().unwrap();
+    }
+    assert_eq!(h.state().viewport_renders(), settled, "idle frames re-rendered the false colour");
+    // Back to the image.
+    h.state_mut().false_colour = TermOutput::Off;
+    settle_false_colour(&mut h);
+    let window = h.render().unwrap();
+    assert_ne!(window.get_pixel(x + w / 2, y + hh / 2).0, centre, "the image is back");
+}

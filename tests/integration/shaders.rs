@@ -1,6 +1,7 @@
 //! Every `shaders/*.wgsl` parses and validates with naga (no GPU needed). Files other than
 //! `lecture.wgsl` are validated as the renderer composes them: after `lecture.wgsl` (and
-//! `difference.wgsl` after `composite.wgsl` too, as the window's difference view composes it).
+//! `difference.wgsl` and `falsecolour.wgsl` after `composite.wgsl` too, as the window
+//! composes them).
 #![allow(clippy::unwrap_used, clippy::expect_used)] // Tests: a panic is the failure report.
 
 use std::path::Path;
@@ -27,7 +28,7 @@ fn every_shader_parses_and_validates() {
             let text = std::fs::read_to_string(&path).expect("read");
             let source = match name.as_str() {
                 "lecture.wgsl" => text,
-                "difference.wgsl" => {
+                "difference.wgsl" | "falsecolour.wgsl" => {
                     let composite = std::fs::read_to_string(dir.join("composite.wgsl")).expect("composite.wgsl");
                     format!("{lecture}\n{composite}\n{text}")
                 }

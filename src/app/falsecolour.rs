@@ -1,0 +1,138 @@
+//! False colour: one term of every shown view (diffuse, specular, rim, attenuation, N·L, n·v)
+//! rendered by the scene shader's `TERM_OUTPUT` variant into a float target and composited
+//! through the difference map's heat colours (`figure::heat_color`), with a legend and its
+//! range beside the viewport. The range is fixed for the cosines (−1..1) and 0..the largest
+//! value seen for the others, read back from the last render without waiting; all views share
+//! it, so their colours compare.
+
+use crate::gpu::{RenderTarget, TermOutput, TermReadback};
+
+pub(super) const FALSE_COLOUR_WGSL: &str = include_str!("../../shaders/falsecolour.wgsl");
+
+/// The false-colour pipeline's bind group layout: composite uniform, float image, range, heat.
+pub(super) fn layout(device: &wgpu::Device) -> wgpu::BindGroupLayout {
+    let uniform = |b| crate::gpu::uniform_layout_entry(b, wgpu::ShaderStages::FRAGMENT);
+    let texture = |b| crate::gpu::texture_layout_entry(b, false);
+    device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+        label: Some("shadelab false colour"),
+        entries: &[uniform(0), texture(1), uniform(2), texture(3)],
+    })
+}
+
+/// One view's false-colour state: its range uniform and bind group (made when the target
+/// changes), the largest value seen and the readback on its way.
+pub(super) struct ViewTerm {
+    range: wgpu::Buffer,
+    pub(super) group: Option<wgpu::BindGroup>,
+    pub(super) max_seen: Option<f32>,
+    /// The copy of the last render and whether its mapping was started (after the submit).
+    readback: Option<(TermReadback, bool)>,
+}
+
+impl ViewTerm {
+    pub(super) fn new(device: &wgpu::Device) -> Self {
+        Self { range: super::composite::uniform_buffer(device, 16), group: None, max_seen: None, readback: None }
+    }
+
+    /// Records the copy of a false-colour render (replacing one still on its way).
+    pub(super) fn record(&mut self, device: &wgpu::Device, encoder: &mut wgpu::CommandEncoder, target: &RenderTarget) {
+        self.readback = Some((TermReadback::record(device, encoder, target), false));
+    }
+
+    /// Starts or collects the readback: every encoder of an earlier frame has been submitted.
+    pub(super) fn collect(&mut self) {
+        let Some((readback, started)) = &mut self.readback else { return };
+        if !*started {
+            readback.start();
+            *started = true;
+            return;
+        }
+        if let Some(result) = readback.try_take() {
+            // A failed readback keeps the last range.
+            if let Ok(max) = result {
+                self.max_seen = max;
+            }
+            self.readback = None;
+        }
+    }
+
+    pub(super) fn pending(&self) -> bool {
+        self.readback.is_some()
+    }
+
+    /// Writes the range and makes the bind group for `target` if it is not made yet.
+    pub(super) fn prepare(
+        &mut self,
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        (layout, heat): (&wgpu::BindGroupLayout, &wgpu::TextureView),
+        composite: &wgpu::Buffer,
+        target: &RenderTarget,
+        range: (f32, f32),
+    ) {
+        let background = f32::from(crate::scene::BACKGROUND_CODE) / 255.0;
+        queue.write_buffer(&self.range, 0, bytemuck::cast_slice(&[range.0, range.1, background, 0.0]));
+        if self.group.is_some() {
+            return;
+        }
+        self.group = Some(device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("shadelab false colour"),
+            layout,
+            entries: &[
+                wgpu::BindGroupEntry { binding: 0, resource: composite.as_entire_binding() },
+                wgpu::BindGroupEntry { binding: 1, resource: wgpu::BindingResource::TextureView(&target.color_view) },
+                wgpu::BindGroupEntry { binding: 2, resource: self.range.as_entire_binding() },
+                wgpu::BindGroupEntry { binding: 3, resource: wgpu::BindingResource::TextureView(heat) },
+            ],
+        }));
+    }
+}
+
+/// The "False colour" selector.
+pub(super) fn selector_ui(term: &mut TermOutput, ui: &mut egui::Ui) {
+    egui::ComboBox::from_label("False colour")
+        .selected_text(term.label())
+        .show_ui(ui, |ui| {
+            ui.selectable_value(term, TermOutput::Off, TermOutput::Off.label());
+            for t in TermOutput::ALL {
+                ui.selectable_value(term, t, t.label());
+            }
+        })
+        .response
+        .on_hover_text("Show one term of every view as a heat map (the range is in the legend)");
+}
+
+/// The legend at the viewport's right edge: the term, its units, a colour bar and its range.
+pub(super) fn legend_ui(ui: &egui::Ui, viewport: egui::Rect, term: TermOutput, range: (f32, f32)) {
+    let painter = ui.painter_at(viewport);
+    let (bar_w, bar_h) = (18.0, (viewport.height() * 0.5).clamp(60.0, 320.0));
+    let right = viewport.right() - 16.0;
+    let top = viewport.top() + 40.0;
+    let bar = egui::Rect::from_min_size(egui::pos2(right - bar_w, top), egui::vec2(bar_w, bar_h));
+    let font = egui::FontId::proportional(14.0);
+    let text = egui::Color32::WHITE;
+    let label = format!("{}\n{}", term.label(), term.unit());
+    let title = painter.layout_no_wrap(label, font.clone(), text);
+    let backdrop = egui::Rect::from_min_max(
+        egui::pos2(bar.left() - 12.0 - title.size().x.max(60.0), top - title.size().y - 12.0),
+        egui::pos2(viewport.right() - 4.0, bar.bottom() + 8.0),
+    );
+    painter.rect_filled(backdrop, 4.0, egui::Color32::from_black_alpha(170));
+    painter.galley(egui::pos2(backdrop.left() + 6.0, top - title.size().y - 6.0), title, text);
+    let steps = 64;
+    for i in 0..steps {
+        // Top is the range's high end.
+        let t = 1.0 - (f64::from(i) + 0.5) / f64::from(steps);
+        let c = crate::figure::heat_color(t).0;
+        let y0 = bar.top() + bar_h * i as f32 / steps as f32;
+        let cell = egui::Rect::from_min_max(
+            egui::pos2(bar.left(), y0),
+            egui::pos2(bar.right(), y0 + bar_h / steps as f32 + 0.5),
+        );
+        painter.rect_filled(cell, 0.0, egui::Color32::from_rgb(c[0], c[1], c[2]));
+    }
+    let value = |v: f32| if v.abs() >= 0.01 || v == 0.0 { format!("{v:.3}") } else { format!("{v:.2e}") };
+    let at = |y: f32, v: f32, align| painter.text(egui::pos2(bar.left() - 6.0, y), align, value(v), font.clone(), text);
+    at(bar.top(), range.1, egui::Align2::RIGHT_TOP);
+    at(bar.bottom(), range.0, egui::Align2::RIGHT_BOTTOM);
+}
