@@ -157,6 +157,8 @@ pub enum Paint {
     Difference { outputs: [Output; 2], full_scale: f32, space: DifferenceSpace },
     /// View slot `slot`'s false-colour target through the heat map.
     FalseColour { slot: usize, term: crate::gpu::TermOutput },
+    /// |slot − its f64 reference| in codes through the difference map.
+    Error { slot: usize, reference: std::sync::Arc<image::RgbaImage>, generation: u64 },
 }
 
 /// One part of the viewport in one frame. The frame's first callback carries the jobs (every
@@ -209,6 +211,39 @@ impl ViewportCallback {
     }
 }
 
+impl ViewportCallback {
+    fn prepare_error(&self, device: &wgpu::Device, queue: &wgpu::Queue, res: &mut ViewportResources) {
+        let Paint::Error { slot, reference, generation } = &self.paint else { return };
+        let u = self.uniform(res);
+        let p = &res.pipelines;
+        queue.write_buffer(&p.composite_uniform, 0, bytemuck::bytes_of(&u));
+        let scale = [super::falsereference::ERROR_FULL_SCALE, 1.0, 0.0, 0.0];
+        let d = DifferenceUniform { a: [0.0; 4], b: [0.0; 4], scale };
+        queue.write_buffer(&p.difference_uniform, 0, bytemuck::bytes_of(&d));
+        if res.reference.as_ref().is_none_or(|r| r.generation != *generation) {
+            res.reference =
+                Some(super::falsereference::ReferenceTexture::upload(device, queue, reference, *generation));
+        }
+        let (Some(r), Some(a)) = (res.reference.as_mut(), res.views.get(*slot).and_then(|v| v.target.as_ref())) else {
+            return;
+        };
+        if r.group.is_some() {
+            return;
+        }
+        r.group = Some(device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("shadelab error vs f64"),
+            layout: &p.difference_layout,
+            entries: &[
+                wgpu::BindGroupEntry { binding: 0, resource: p.composite_uniform.as_entire_binding() },
+                wgpu::BindGroupEntry { binding: 1, resource: wgpu::BindingResource::TextureView(&a.codes_view) },
+                wgpu::BindGroupEntry { binding: 2, resource: wgpu::BindingResource::TextureView(&r.view) },
+                wgpu::BindGroupEntry { binding: 3, resource: p.difference_uniform.as_entire_binding() },
+                wgpu::BindGroupEntry { binding: 4, resource: wgpu::BindingResource::TextureView(&p.heat) },
+            ],
+        }));
+    }
+}
+
 impl egui_wgpu::CallbackTrait for ViewportCallback {
     fn prepare(
         &self,
@@ -233,6 +268,7 @@ impl egui_wgpu::CallbackTrait for ViewportCallback {
                 }
             }
             Paint::Difference { .. } => self.prepare_difference(device, queue, res),
+            Paint::Error { .. } => self.prepare_error(device, queue, res),
             Paint::FalseColour { slot, term } => {
                 let u = self.uniform(res);
                 let range = term.range(res.term_max().unwrap_or(1.0));
@@ -260,6 +296,7 @@ impl egui_wgpu::CallbackTrait for ViewportCallback {
             Paint::FalseColour { slot, .. } => {
                 (&res.pipelines.false_colour, res.views.get(slot).and_then(|v| v.term.group.as_ref()))
             }
+            Paint::Error { .. } => (&res.pipelines.difference, res.reference.as_ref().and_then(|r| r.group.as_ref())),
         };
         let Some(group) = group else { return };
         pass.set_pipeline(pipeline);

@@ -7,6 +7,35 @@
 
 use crate::gpu::{RenderTarget, TermOutput, TermReadback};
 
+/// What the viewport shows instead of the images.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum FalseColour {
+    #[default]
+    Off,
+    /// One term of every view.
+    Term(TermOutput),
+    /// |GPU − f64 reference| of view A in codes (`falsereference`).
+    ErrorVsF64,
+}
+
+impl FalseColour {
+    pub fn label(self) -> &'static str {
+        match self {
+            Self::Off => "None",
+            Self::Term(t) => t.label(),
+            Self::ErrorVsF64 => "Error vs f64",
+        }
+    }
+
+    /// The term the views render (the images for the error map).
+    pub fn term(self) -> TermOutput {
+        match self {
+            Self::Term(t) => t,
+            _ => TermOutput::Off,
+        }
+    }
+}
+
 pub(super) const FALSE_COLOUR_WGSL: &str = include_str!("../../shaders/falsecolour.wgsl");
 
 /// The false-colour pipeline's bind group layout: composite uniform, float image, range, heat.
@@ -89,13 +118,15 @@ impl ViewTerm {
 }
 
 /// The "False colour" selector.
-pub(super) fn selector_ui(term: &mut TermOutput, ui: &mut egui::Ui) {
+pub(super) fn selector_ui(choice: &mut FalseColour, ui: &mut egui::Ui) {
     egui::ComboBox::from_label("False colour")
-        .selected_text(term.label())
+        .selected_text(choice.label())
         .show_ui(ui, |ui| {
-            ui.selectable_value(term, TermOutput::Off, TermOutput::Off.label());
-            for t in TermOutput::ALL {
-                ui.selectable_value(term, t, t.label());
+            let all = std::iter::once(FalseColour::Off)
+                .chain(TermOutput::ALL.map(FalseColour::Term))
+                .chain([FalseColour::ErrorVsF64]);
+            for c in all {
+                ui.selectable_value(choice, c, c.label());
             }
         })
         .response
@@ -103,7 +134,7 @@ pub(super) fn selector_ui(term: &mut TermOutput, ui: &mut egui::Ui) {
 }
 
 /// The legend at the viewport's right edge: the term, its units, a colour bar and its range.
-pub(super) fn legend_ui(ui: &egui::Ui, viewport: egui::Rect, term: TermOutput, range: (f32, f32)) {
+pub(super) fn legend_ui(ui: &egui::Ui, viewport: egui::Rect, (title, unit): (&str, &str), range: (f32, f32)) {
     let painter = ui.painter_at(viewport);
     let (bar_w, bar_h) = (18.0, (viewport.height() * 0.5).clamp(60.0, 320.0));
     let right = viewport.right() - 16.0;
@@ -111,7 +142,7 @@ pub(super) fn legend_ui(ui: &egui::Ui, viewport: egui::Rect, term: TermOutput, r
     let bar = egui::Rect::from_min_size(egui::pos2(right - bar_w, top), egui::vec2(bar_w, bar_h));
     let font = egui::FontId::proportional(14.0);
     let text = egui::Color32::WHITE;
-    let label = format!("{}\n{}", term.label(), term.unit());
+    let label = format!("{title}\n{unit}");
     let title = painter.layout_no_wrap(label, font.clone(), text);
     let backdrop = egui::Rect::from_min_max(
         egui::pos2(bar.left() - 12.0 - title.size().x.max(60.0), top - title.size().y - 12.0),
@@ -135,4 +166,47 @@ pub(super) fn legend_ui(ui: &egui::Ui, viewport: egui::Rect, term: TermOutput, r
     let at = |y: f32, v: f32, align| painter.text(egui::pos2(bar.left() - 6.0, y), align, value(v), font.clone(), text);
     at(bar.top(), range.1, egui::Align2::RIGHT_TOP);
     at(bar.bottom(), range.0, egui::Align2::RIGHT_BOTTOM);
+}
+
+impl super::ShadelabApp {
+    /// "Error vs f64": keeps view A's reference up to date with its job (a new one only once
+    /// the view has stopped changing) and returns it when it matches what is drawn.
+    pub(super) fn error_reference(
+        &mut self,
+        ui: &egui::Ui,
+        jobs: &[super::viewport::Job],
+    ) -> Option<(std::sync::Arc<image::RgbaImage>, u64)> {
+        self.reference_pending = false;
+        if self.false_colour != FalseColour::ErrorVsF64 {
+            return None;
+        }
+        let job = jobs.iter().find(|j| j.slot == 0)?;
+        let settled = self.scale == 1 && ui.ctx().dragged_id().is_none();
+        self.reference_pending = self.reference.update(&job.params, job.size, settled);
+        self.reference.current(&job.params, job.size)
+    }
+
+    /// The legend of what the viewport shows, if it is not the images.
+    pub(super) fn false_colour_legend(&self, ui: &egui::Ui, rect: egui::Rect, difference: bool, have_reference: bool) {
+        let range = self.false_colour_range();
+        match self.false_colour {
+            FalseColour::Off => {}
+            _ if difference => {}
+            FalseColour::Term(t) => legend_ui(ui, rect, (t.label(), t.unit()), range),
+            FalseColour::ErrorVsF64 if have_reference => {
+                legend_ui(ui, rect, ("Error vs f64 (view A)", "|GPU − f64 reference|, 8-bit codes"), range);
+            }
+            FalseColour::ErrorVsF64 => {
+                let unit = self.reference.error.as_deref().unwrap_or("computing the f64 reference…");
+                legend_ui(ui, rect, ("Error vs f64 (view A)", unit), range);
+            }
+        }
+    }
+}
+
+impl super::ShadelabApp {
+    /// "Error vs f64": the reference is being computed (the window polls for it).
+    pub fn reference_pending(&self) -> bool {
+        self.reference_pending
+    }
 }

@@ -7,6 +7,7 @@ mod composite;
 pub mod controls;
 mod exporting;
 mod falsecolour;
+mod falsereference;
 mod keys;
 mod overlay;
 mod pace;
@@ -16,6 +17,7 @@ mod view;
 pub mod viewport;
 
 pub use exporting::{ExportSettings, ExportSize};
+pub use falsecolour::FalseColour;
 pub use keys::KEYS;
 
 use std::path::{Path, PathBuf};
@@ -58,7 +60,9 @@ pub struct ShadelabApp {
     gamma_on_encode: Encode,
     pub presentation: bool,
     /// The term every view shows as false colour (`Off`: the images).
-    pub false_colour: gpu::TermOutput,
+    pub false_colour: falsecolour::FalseColour,
+    reference: falsereference::ReferenceWorker,
+    reference_pending: bool,
     pub show_keys: bool,
     pub show_export: bool,
     pub status: Option<Status>,
@@ -172,7 +176,9 @@ impl ShadelabApp {
             export: ExportSettings::default(),
             gamma_on_encode: Encode::Pow,
             presentation: false,
-            false_colour: gpu::TermOutput::Off,
+            false_colour: falsecolour::FalseColour::Off,
+            reference: Default::default(),
+            reference_pending: false,
             show_keys: false,
             show_export: false,
             status,
@@ -224,7 +230,10 @@ impl ShadelabApp {
 
     /// The false-colour heat map's range (`TermOutput::range` over the largest value seen).
     pub fn false_colour_range(&self) -> (f32, f32) {
-        self.false_colour.range(self.report.lock().ok().and_then(|r| r.term_max).unwrap_or(1.0))
+        if self.false_colour == falsecolour::FalseColour::ErrorVsF64 {
+            return (0.0, falsereference::ERROR_FULL_SCALE);
+        }
+        self.false_colour.term().range(self.report.lock().ok().and_then(|r| r.term_max).unwrap_or(1.0))
     }
 
     /// A specialised shader is compiling on a worker thread.
@@ -389,7 +398,7 @@ impl eframe::App for ShadelabApp {
         self.export_window_ui(&ctx);
         self.write_status_file();
         self.autosave();
-        if self.scale > 1 || self.compiling() || self.term_pending() {
+        if self.scale > 1 || self.compiling() || self.term_pending() || self.reference_pending {
             // Come back for the full-resolution render once the drag has stopped, or to swap
             // in the specialised shader once its worker thread is done.
             ctx.request_repaint_after(std::time::Duration::from_millis(100));

@@ -158,10 +158,11 @@ impl ShadelabApp {
                     params.scene.sphere_segments = params.scene.sphere_segments.min(PREVIEW_SPHERE_SEGMENTS);
                 }
                 let size = [render[0].div_ceil(scale), render[1].div_ceil(scale)];
-                let term = if difference { gpu::TermOutput::Off } else { self.false_colour };
+                let term = if difference { gpu::TermOutput::Off } else { self.false_colour.term() };
                 viewport::Job { slot: v, params, size, term }
             })
             .collect();
+        let reference = self.error_reference(ui, &jobs);
         for (k, part) in parts.iter().enumerate() {
             let [x, y, w, h] = part.area;
             let clip = egui::Rect::from_min_size(
@@ -177,8 +178,10 @@ impl ShadelabApp {
                     full_scale: self.compare.full_scale[k],
                     space: self.compare.difference,
                 }
-            } else if self.false_colour != gpu::TermOutput::Off {
-                composite::Paint::FalseColour { slot: part.view, term: self.false_colour }
+            } else if let (0, Some((reference, generation))) = (part.view, reference.clone()) {
+                composite::Paint::Error { slot: 0, reference, generation }
+            } else if self.false_colour.term() != gpu::TermOutput::Off {
+                composite::Paint::FalseColour { slot: part.view, term: self.false_colour.term() }
             } else {
                 composite::Paint::View(part.view)
             };
@@ -199,8 +202,6 @@ impl ShadelabApp {
         if self.view_count() > 1 {
             self.overlay_ui(ui, rect, &parts, ppp);
         }
-        if self.false_colour != gpu::TermOutput::Off && !difference {
-            falsecolour::legend_ui(ui, rect, self.false_colour, self.false_colour_range());
-        }
+        self.false_colour_legend(ui, rect, difference, reference.is_some());
     }
 }

@@ -73,6 +73,8 @@ pub struct ViewportResources {
     pub(super) pipelines: super::composite::Pipelines,
     pub(super) surface_srgb: bool,
     pub(super) report: SharedReport,
+    /// "Error vs f64": view A's uploaded reference.
+    pub(super) reference: Option<super::falsereference::ReferenceTexture>,
 }
 
 impl ViewportResources {
@@ -99,7 +101,8 @@ impl ViewportResources {
             .collect();
         let timer = FrameTimer::new(device, queue);
         report.lock().unwrap_or_else(std::sync::PoisonError::into_inner).clock = timer.describe();
-        Ok(Self { renderer, timer, views, pipelines, surface_srgb: surface_format.is_srgb(), report })
+        let surface_srgb = surface_format.is_srgb();
+        Ok(Self { renderer, timer, views, pipelines, surface_srgb, report, reference: None })
     }
 
     /// Records every job whose view changed into egui's `encoder` (one encoder, no waits),
@@ -204,6 +207,9 @@ impl ViewportResources {
         }));
         state.target = Some(target);
         state.term.group = None;
+        if let Some(r) = self.reference.as_mut().filter(|_| slot == 0) {
+            r.group = None;
+        }
         if slot < 2 {
             self.pipelines.difference_group = None;
         }

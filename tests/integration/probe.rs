@@ -334,10 +334,10 @@ fn false_colour_terms_are_the_probed_values() {
 
 /// Paints frames until no shader compiles and no false-colour readback is on its way.
 fn settle_false_colour(h: &mut egui_kittest::Harness<'static, shadelab::app::ShadelabApp>) {
-    for _ in 0..200 {
+    for _ in 0..1200 {
         h.step();
         h.render().unwrap();
-        if !h.state().compiling() && !h.state().term_pending() {
+        if !h.state().compiling() && !h.state().term_pending() && !h.state().reference_pending() {
             h.step();
             h.render().unwrap();
             return;
@@ -360,7 +360,7 @@ fn the_window_shows_a_term_in_heat_colours_with_its_range_and_idles() {
     h.run();
     h.get_by_label("n·v").click();
     h.run();
-    assert_eq!(h.state().false_colour, TermOutput::NDotV);
+    assert_eq!(h.state().false_colour, shadelab::app::FalseColour::Term(TermOutput::NDotV));
     settle_false_colour(&mut h);
     let window = h.render().unwrap();
     let [x, y, w, hh] = h.state().viewport_px.expect("viewport");
@@ -374,7 +374,7 @@ fn the_window_shows_a_term_in_heat_colours_with_its_range_and_idles() {
     assert_eq!(corner[..3], [shadelab::scene::BACKGROUND_CODE; 3], "the background stays grey");
 
     // Diffuse: 0..the largest value seen, which is the render's own maximum.
-    h.state_mut().false_colour = TermOutput::Diffuse;
+    h.state_mut().false_colour = shadelab::app::FalseColour::Term(TermOutput::Diffuse);
     settle_false_colour(&mut h);
     let values = renderer.render_term(&params, w, hh, TermOutput::Diffuse).unwrap();
     let max = values.iter().flatten().copied().fold(f32::MIN, f32::max);
@@ -387,8 +387,40 @@ fn the_window_shows_a_term_in_heat_colours_with_its_range_and_idles() {
         h.render().unwrap();
     }
     assert_eq!(h.state().viewport_renders(), settled, "idle frames re-rendered the false colour");
+    // Error vs f64: |GPU − reference| in codes over the fixed 0..8 codes, once the reference
+    // (computed on a thread) is back.
+    h.state_mut().false_colour = shadelab::app::FalseColour::ErrorVsF64;
+    settle_false_colour(&mut h);
+    let window = h.render().unwrap();
+    assert_eq!(h.state().false_colour_range(), (0.0, 8.0));
+    let gpu = renderer.render_image(&params, w, hh).unwrap();
+    let reference =
+        shadelab::reference::render(&params, w, hh, shadelab::reference::Sampling::Centre).unwrap().to_rgba();
+    let diff = |px: u32, py: u32| {
+        let (g, r) = (gpu.get_pixel(px, py).0, reference.get_pixel(px, py).0);
+        (0..3).map(|c| g[c].abs_diff(r[c])).max().unwrap()
+    };
+    // Pixels that differ (the silhouette, one-code roundings) and some that do not, left of
+    // the legend.
+    let all = (0..hh).flat_map(|py| (0..w * 3 / 5).map(move |px| (px, py)));
+    let differ: Vec<_> = all.clone().filter(|&(px, py)| diff(px, py) > 0).step_by(7).take(40).collect();
+    let equal: Vec<_> = all.filter(|&(px, py)| diff(px, py) == 0).step_by(997).take(20).collect();
+    assert!(differ.len() >= 10, "only {} pixels differ from the reference", differ.len());
+    for &(px, py) in differ.iter().chain(&equal) {
+        let d = diff(px, py);
+        let want = shadelab::figure::heat_color(f64::from((f32::from(d) / 8.0 * 255.0).round()) / 255.0).0;
+        let shown = window.get_pixel(x + px, y + py).0;
+        let off = (0..3).map(|c| shown[c].abs_diff(want[c])).max().unwrap();
+        assert!(off <= 1, "({px}, {py}): error {d} codes should show {want:?}, shows {shown:?}");
+    }
+    let settled = h.state().viewport_renders();
+    for _ in 0..3 {
+        h.step();
+        h.render().unwrap();
+    }
+    assert_eq!(h.state().viewport_renders(), settled, "idle frames re-rendered the error map");
     // Back to the image.
-    h.state_mut().false_colour = TermOutput::Off;
+    h.state_mut().false_colour = shadelab::app::FalseColour::Off;
     settle_false_colour(&mut h);
     let window = h.render().unwrap();
     assert_ne!(window.get_pixel(x + w / 2, y + hh / 2).0, centre, "the image is back");

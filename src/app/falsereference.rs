@@ -1,0 +1,111 @@
+//! "Error vs f64": the f64 reference (`reference::render`) of the current view, computed on a
+//! background thread once the view has stopped changing (never during a drag), uploaded, and
+//! shown as |GPU − reference| in 8-bit codes through the difference map. A result for a view
+//! that changed meanwhile is dropped; one computation at a time.
+
+use std::sync::{Arc, mpsc};
+
+use image::RgbaImage;
+
+use crate::scene::Params;
+
+/// Full scale of the error map, in codes (fixed, stated in the legend).
+pub const ERROR_FULL_SCALE: f32 = 8.0;
+
+type Key = (Params, [u32; 2]);
+
+/// The reference of the current view: on its way, or ready with its generation (the viewport
+/// uploads a new generation once).
+#[derive(Default)]
+pub struct ReferenceWorker {
+    pending: Option<(Key, mpsc::Receiver<Result<RgbaImage, String>>)>,
+    ready: Option<(Key, Arc<RgbaImage>, u64)>,
+    generation: u64,
+    /// The last failure, for the legend.
+    pub error: Option<String>,
+}
+
+impl ReferenceWorker {
+    /// Brings the reference up to date with `params` at `size`: collects a finished one,
+    /// starts one when `settled` and none is current or on its way. Returns whether one is
+    /// on its way (the app polls for it).
+    pub fn update(&mut self, params: &Params, size: [u32; 2], settled: bool) -> bool {
+        let current = |k: &Key| k.0 == *params && k.1 == size;
+        if let Some((key, rx)) = &self.pending {
+            match rx.try_recv() {
+                Ok(result) => {
+                    if current(key) {
+                        self.generation += 1;
+                        match result {
+                            Ok(image) => self.ready = Some((key.clone(), Arc::new(image), self.generation)),
+                            Err(e) => self.error = Some(e),
+                        }
+                    }
+                    self.pending = None;
+                }
+                Err(mpsc::TryRecvError::Empty) => return true,
+                Err(mpsc::TryRecvError::Disconnected) => self.pending = None,
+            }
+        }
+        if self.ready.as_ref().is_some_and(|(k, _, _)| current(k)) || !settled {
+            return false;
+        }
+        let (tx, rx) = mpsc::channel();
+        let job = params.clone();
+        let spawned = std::thread::Builder::new().name("shadelab f64 reference".into()).spawn(move || {
+            let image = crate::reference::render(&job, size[0], size[1], crate::reference::Sampling::Centre)
+                .map(|r| r.to_rgba())
+                .map_err(|e| crate::error::chain(&e));
+            // The window may have closed meanwhile: nobody to tell.
+            let _ = tx.send(image);
+        });
+        match spawned {
+            Ok(_) => {
+                self.pending = Some(((params.clone(), size), rx));
+                self.error = None;
+                true
+            }
+            Err(e) => {
+                self.error = Some(format!("the reference thread did not start: {e}"));
+                false
+            }
+        }
+    }
+
+    /// The reference of `params` at `size` if it is ready, with its generation.
+    pub fn current(&self, params: &Params, size: [u32; 2]) -> Option<(Arc<RgbaImage>, u64)> {
+        let (k, image, generation) = self.ready.as_ref()?;
+        (k.0 == *params && k.1 == size).then(|| (Arc::clone(image), *generation))
+    }
+}
+
+/// The uploaded reference in the viewport's resources and its difference bind group.
+pub(super) struct ReferenceTexture {
+    pub(super) generation: u64,
+    pub(super) view: wgpu::TextureView,
+    pub(super) group: Option<wgpu::BindGroup>,
+}
+
+impl ReferenceTexture {
+    pub(super) fn upload(device: &wgpu::Device, queue: &wgpu::Queue, image: &RgbaImage, generation: u64) -> Self {
+        let (width, height) = image.dimensions();
+        let size = wgpu::Extent3d { width, height, depth_or_array_layers: 1 };
+        let texture = device.create_texture(&wgpu::TextureDescriptor {
+            label: Some("shadelab f64 reference"),
+            size,
+            mip_level_count: 1,
+            sample_count: 1,
+            dimension: wgpu::TextureDimension::D2,
+            format: wgpu::TextureFormat::Rgba8Unorm,
+            usage: wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_DST,
+            view_formats: &[],
+        });
+        queue.write_texture(
+            texture.as_image_copy(),
+            image.as_raw(),
+            wgpu::TexelCopyBufferLayout { offset: 0, bytes_per_row: Some(4 * width), rows_per_image: Some(height) },
+            size,
+        );
+        Self { generation, view: texture.create_view(&Default::default()), group: None }
+    }
+}
