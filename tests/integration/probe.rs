@@ -425,3 +425,32 @@ fn the_window_shows_a_term_in_heat_colours_with_its_range_and_idles() {
     let window = h.render().unwrap();
     assert_ne!(window.get_pixel(x + w / 2, y + hh / 2).0, centre, "the image is back");
 }
+
+#[test]
+fn probes_work_while_a_specialised_shader_compiles_and_over_false_colour() {
+    let ctx = common::gpu();
+    let mut renderer = common::renderer(ctx);
+    let p = preset("blinn-32");
+    let pixels = grid();
+    let expected = renderer.probe_pixels(&p, SIZE.0, SIZE.1, &pixels).unwrap();
+
+    // The window's mode: the general pipelines answer at once while the specialised ones
+    // compile on the worker; the values are the same shader's.
+    let mut window = common::renderer(ctx);
+    window.mode = shadelab::gpu::PipelineMode::Async;
+    let first = window.probe_pixels(&p, SIZE.0, SIZE.1, &pixels).unwrap();
+    assert!(!window.last_specialised, "the first frame is the general pipeline's");
+    for (a, b) in first.iter().zip(&expected) {
+        assert_eq!((a.hit, a.code), (b.hit, b.code), "{:?}: general vs specialised", a.pixel);
+    }
+
+    // Over a false-colour pass (float target, TERM_OUTPUT): the probe still reads the terms.
+    let target = shadelab::gpu::RenderTarget::new(&ctx.device, SIZE.0, SIZE.1, shadelab::gpu::FLOAT_FORMAT);
+    let mut slot = renderer.view_slot();
+    let mut encoder = ctx.device.create_command_encoder(&Default::default());
+    let view = View { inspect: &pixels, term: TermOutput::NDotL, ..View::new(&p, &target) };
+    let encoded = renderer.encode_view(&mut encoder, &view, &mut slot).unwrap();
+    ctx.queue.submit([encoder.finish()]);
+    let over = encoded.inspected.unwrap().wait(&ctx.device).unwrap();
+    assert!(over == expected, "probes over false colour differ from the image's");
+}
