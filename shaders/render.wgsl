@@ -149,21 +149,41 @@ struct VertexOut {
     @location(3) surface_light: vec3f,
     @location(4) specular_light: vec3f,
     @location(5) added_light: vec3f,
-    // Per-vertex lighting under PROBE only: the ambient part of surface_light, and the rim part
-    // of added_light (fs_main never reads them).
+}
+
+// VertexOut and, for per-vertex lighting, the ambient part of surface_light and the rim part
+// of added_light: the probe's and false colour's vertex output (`vs_probe`), so that the image
+// pipelines carry no varyings they do not read.
+struct ProbeVertexOut {
+    @builtin(position) @invariant clip: vec4f,
+    @location(0) world: vec3f,
+    @location(1) normal: vec3f,
+    @location(2) uv: vec2f,
+    @location(3) surface_light: vec3f,
+    @location(4) specular_light: vec3f,
+    @location(5) added_light: vec3f,
     @location(6) ambient_light: vec3f,
     @location(7) rim_light: vec3f,
 }
 
-// One light's part of a point's lighting, without the material colour (PROBE only).
+// The parts of per-vertex lighting only the probe and false colour read.
+struct VertexSplit {
+    ambient: vec3f,
+    rim: vec3f,
+}
+
+// One light's factors at a point (`light_terms`), shared by the sum (`light_point`) and the
+// probe's per-light values; distance, n.l and the specular cosine only where KEEP_TERMS or
+// DEBUG_OUTPUT 2 read them.
 struct LightTerms {
     l: vec3f,
     distance: f32,
     n_dot_l: f32,
     specular_cosine: f32,
     attenuation: f32,
-    diffuse: vec3f,
-    specular: vec3f,
+    ambient: f32,  // globals.ambient · light.ambient where the scene has ambient
+    diffuse: f32,  // light.diffuse · max(n.l, 0) where it has diffuse
+    specular: f32, // the specular model's lobe
 }
 
 // The lighting of one point, split so that the material colour can be applied per fragment:
@@ -175,13 +195,12 @@ struct Terms {
     specular: vec3f,
     added: vec3f,
     raw: vec4f, // DEBUG_OUTPUT 2 only
-    // PROBE only: the ambient and diffuse parts of surface, the rim part of added, the cel
-    // band, each light.
+    // KEEP_TERMS only: the ambient and diffuse parts of surface, the rim part of added, the
+    // cel band. (Per light: `light_terms` again, which gives the very same values.)
     ambient: vec3f,
     diffuse: vec3f,
     rim: vec3f,
     cel_band: f32,
-    lights: array<LightTerms, MAX_LIGHTS>,
 }
 
 // The lecture's specular terms, or their cosines through the fast-math pow.
@@ -203,6 +222,60 @@ fn specular_cosine(n: vec3f, l: vec3f, v: vec3f, model: u32) -> f32 {
     return select(dot(n, safe_normalize(l + v)), dot(v, reflect(-l, n)), model == SPECULAR_PHONG);
 }
 
+fn specular_model() -> u32 {
+    return select(SPECULAR_MODEL, globals.specular_model, SPECULAR_MODEL == GENERAL);
+}
+
+fn light_terms(i: u32, world: vec3f, n: vec3f, v: vec3f) -> LightTerms {
+    let model = specular_model();
+    let mode = select(ATTENUATION_MODE, globals.attenuation_mode, ATTENUATION_MODE == GENERAL);
+    let light = globals.lights[i];
+    let to_light = light.position - world;
+    var t: LightTerms;
+    t.l = safe_normalize(to_light);
+    t.attenuation = 1.0;
+    if USE_ATTENUATION {
+        let kq = globals.attenuation_k;
+        t.attenuation = attenuation(mode, length(to_light), kq.x, kq.y, kq.z);
+    }
+    if USE_AMBIENT {
+        if flag(FLAG_AMBIENT) {
+            t.ambient = globals.ambient * light.ambient;
+        }
+    }
+    if USE_DIFFUSE {
+        if flag(FLAG_DIFFUSE) {
+            t.diffuse = light.diffuse * lambert_diffuse(n, t.l);
+        }
+    }
+    if USE_PHONG {
+        if model == SPECULAR_PHONG {
+            t.specular = phong_term(n, t.l, v, globals.shininess);
+        }
+    }
+    if USE_BLINN {
+        if model == SPECULAR_BLINN_PHONG {
+            t.specular = blinn_phong_term(n, t.l, v, globals.shininess);
+        }
+    }
+    if KEEP_TERMS || DEBUG_OUTPUT == 2u {
+        t.distance = length(to_light);
+        t.n_dot_l = dot(n, t.l);
+        t.specular_cosine = specular_cosine(n, t.l, v, model);
+    }
+    return t;
+}
+
+// A light's diffuse and specular as they enter the sum, before the material colour.
+fn light_diffuse(i: u32, t: LightTerms) -> vec3f {
+    return t.attenuation * globals.lights[i].color * t.diffuse;
+}
+
+fn light_specular(i: u32, t: LightTerms) -> vec3f {
+    let light = globals.lights[i];
+    return t.attenuation * light.color * (globals.specular_strength * light.specular * t.specular);
+}
+
 fn light_point(world: vec3f, normal: vec3f) -> Terms {
     let n = safe_normalize(normal);
     let v = safe_normalize(globals.eye - world);
@@ -222,59 +295,29 @@ fn light_point(world: vec3f, normal: vec3f) -> Terms {
         }
     }
     if lit {
-        let model = select(SPECULAR_MODEL, globals.specular_model, SPECULAR_MODEL == GENERAL);
-        let mode = select(ATTENUATION_MODE, globals.attenuation_mode, ATTENUATION_MODE == GENERAL);
         for (var i = 0u; i < NUM_LIGHTS; i++) {
             if i >= globals.light_count {
                 break;
             }
-            let light = globals.lights[i];
-            let to_light = light.position - world;
-            let l = safe_normalize(to_light);
-            var k = 1.0;
-            if USE_ATTENUATION {
-                let kq = globals.attenuation_k;
-                k = attenuation(mode, length(to_light), kq.x, kq.y, kq.z);
-            }
-            var ambient = 0.0;
-            if USE_AMBIENT {
-                if flag(FLAG_AMBIENT) {
-                    ambient = globals.ambient * light.ambient;
-                }
-            }
-            var surface = ambient;
-            var diffuse = 0.0;
+            let t = light_terms(i, world, n, v);
+            let k = t.attenuation;
+            let color = globals.lights[i].color;
+            var surface = t.ambient;
             if USE_DIFFUSE {
                 if flag(FLAG_DIFFUSE) {
-                    diffuse = light.diffuse * lambert_diffuse(n, l);
-                    surface += diffuse;
-                }
-            }
-            var spec = 0.0;
-            if USE_PHONG {
-                if model == SPECULAR_PHONG {
-                    spec = phong_term(n, l, v, globals.shininess);
-                }
-            }
-            if USE_BLINN {
-                if model == SPECULAR_BLINN_PHONG {
-                    spec = blinn_phong_term(n, l, v, globals.shininess);
+                    surface += t.diffuse;
                 }
             }
             if DEBUG_OUTPUT == 2u {
-                out.raw.x += dot(n, l);
-                out.raw.y += specular_cosine(n, l, v, model);
+                out.raw.x += t.n_dot_l;
+                out.raw.y += t.specular_cosine;
                 out.raw.w += k;
             }
-            let specular = k * light.color * (globals.specular_strength * light.specular * spec);
-            out.surface += k * light.color * surface;
-            out.specular += specular;
+            out.surface += k * color * surface;
+            out.specular += light_specular(i, t);
             if KEEP_TERMS {
-                out.ambient += k * light.color * ambient;
-                out.diffuse += k * light.color * diffuse;
-                let cosine = specular_cosine(n, l, v, model);
-                let d = length(to_light);
-                out.lights[i] = LightTerms(l, d, dot(n, l), cosine, k, k * light.color * diffuse, specular);
+                out.ambient += k * color * t.ambient;
+                out.diffuse += light_diffuse(i, t);
             }
         }
     }
@@ -290,8 +333,8 @@ fn light_point(world: vec3f, normal: vec3f) -> Terms {
     return out;
 }
 
-@vertex
-fn vs_main(in: VertexIn) -> VertexOut {
+// Both vertex entry points: the same clip position (invariant) and lighting.
+fn vertex(in: VertexIn, split: ptr<function, VertexSplit>) -> VertexOut {
     var out: VertexOut;
     out.clip = globals.clip_from_world * vec4f(in.position, 1.0);
     out.world = in.position;
@@ -300,19 +343,36 @@ fn vs_main(in: VertexIn) -> VertexOut {
     out.surface_light = vec3f(0.0);
     out.specular_light = vec3f(0.0);
     out.added_light = vec3f(0.0);
-    out.ambient_light = vec3f(0.0);
-    out.rim_light = vec3f(0.0);
     if PER_VERTEX {
         let lighting = light_point(in.position, in.normal);
         out.surface_light = lighting.surface;
         out.specular_light = lighting.specular;
         out.added_light = lighting.added;
         if KEEP_TERMS {
-            out.ambient_light = lighting.ambient;
-            out.rim_light = lighting.rim;
+            (*split).ambient = lighting.ambient;
+            (*split).rim = lighting.rim;
         }
     }
     return out;
+}
+
+@vertex
+fn vs_main(in: VertexIn) -> VertexOut {
+    var split: VertexSplit;
+    return vertex(in, &split);
+}
+
+@vertex
+fn vs_probe(in: VertexIn) -> ProbeVertexOut {
+    var split: VertexSplit;
+    let v = vertex(in, &split);
+    return ProbeVertexOut(
+        v.clip, v.world, v.normal, v.uv, v.surface_light, v.specular_light, v.added_light, split.ambient, split.rim,
+    );
+}
+
+fn image_vertex(p: ProbeVertexOut) -> VertexOut {
+    return VertexOut(p.clip, p.world, p.normal, p.uv, p.surface_light, p.specular_light, p.added_light);
 }
 
 fn textured() -> bool {
@@ -353,17 +413,18 @@ fn encode_output(c: vec3f) -> vec3f {
     return c;
 }
 
-// A fragment's terms, lit per fragment or interpolated from the vertices.
-fn fragment_terms(in: VertexOut) -> Terms {
+// A fragment's terms, lit per fragment or interpolated from the vertices (`split`: the
+// interpolated parts the probe and false colour read).
+fn fragment_terms(in: VertexOut, split: VertexSplit) -> Terms {
     if PER_VERTEX {
         var t: Terms;
         t.surface = in.surface_light;
         t.specular = in.specular_light;
         t.added = in.added_light;
         if KEEP_TERMS {
-            t.ambient = in.ambient_light;
-            t.diffuse = in.surface_light - in.ambient_light;
-            t.rim = in.rim_light;
+            t.ambient = split.ambient;
+            t.diffuse = in.surface_light - split.ambient;
+            t.rim = split.rim;
         }
         return t;
     }
@@ -383,19 +444,41 @@ fn largest(c: vec3f) -> f32 {
     return max(c.x, max(c.y, c.z));
 }
 
+// How many lights the fragment has its own values of (none where cel replaces the lighting
+// or the vertices are lit).
+fn fragment_lights() -> u32 {
+    let cel = USE_CEL && flag(FLAG_CEL);
+    return select(0u, min(globals.light_count, NUM_LIGHTS), !cel && !PER_VERTEX);
+}
+
+// The first light's factors (zero where the fragment has none).
+fn first_light(in: VertexOut) -> LightTerms {
+    var t: LightTerms;
+    if fragment_lights() > 0u {
+        t = light_terms(0u, in.world, safe_normalize(in.normal), safe_normalize(globals.eye - in.world));
+    }
+    return t;
+}
+
 // The false-colour scalar of TERM_OUTPUT (per-vertex lighting has no per-light values: the
 // attenuation and N.L are then 0).
-fn term_value(in: VertexOut) -> f32 {
-    let t = fragment_terms(in);
+fn term_value(in: VertexOut, split: VertexSplit) -> f32 {
+    let t = fragment_terms(in, split);
     let base = material_base(in.uv);
     switch TERM_OUTPUT {
         case 1u: { return largest(t.diffuse * base); }
         case 2u: { return largest(tinted_specular(t.specular, base)); }
         case 3u: { return largest(t.rim); }
-        case 4u: { return t.lights[0].attenuation; }
-        case 5u: { return t.lights[0].n_dot_l; }
+        case 4u: { return first_light(in).attenuation; }
+        case 5u: { return first_light(in).n_dot_l; }
         default: { return dot(safe_normalize(in.normal), safe_normalize(globals.eye - in.world)); }
     }
+}
+
+// False colour (TERM_OUTPUT != 0): the term's value, and 1 to mark a scene fragment.
+@fragment
+fn fs_term(p: ProbeVertexOut) -> @location(0) vec4f {
+    return vec4f(term_value(image_vertex(p), VertexSplit(p.ambient_light, p.rim_light)), 1.0, 0.0, 1.0);
 }
 
 @fragment
@@ -403,10 +486,7 @@ fn fs_main(in: VertexOut) -> @location(0) vec4f {
     if DEBUG_OUTPUT == 2u {
         return light_point(in.world, in.normal).raw;
     }
-    if TERM_OUTPUT != 0u {
-        return vec4f(term_value(in), 1.0, 0.0, 1.0);
-    }
-    let lighting = fragment_terms(in);
+    let lighting = fragment_terms(in, VertexSplit());
     let base = material_base(in.uv);
     let color = lighting.surface * base + tinted_specular(lighting.specular, base) + lighting.added;
     if DEBUG_OUTPUT == 1u {
@@ -441,18 +521,19 @@ fn probe_code(x: vec3f) -> vec3f {
 // pass's depth (compare Equal) in a 1×1 scissor; writes the fragment's inputs and every term.
 // Early depth test: a fragment hidden behind the visible one must not write the slots.
 @fragment @early_depth_test(force)
-fn fs_probe(in: VertexOut, @builtin(front_facing) front: bool) -> @location(0) vec4f {
-    let t = fragment_terms(in);
+fn fs_probe(p: ProbeVertexOut, @builtin(front_facing) front: bool) -> @location(0) vec4f {
+    let in = image_vertex(p);
+    let t = fragment_terms(in, VertexSplit(p.ambient_light, p.rim_light));
     let texel = sample_texel(in.uv);
     let base = material_base(in.uv);
     let tinted = tinted_specular(vec3f(1.0), base);
     let color = t.surface * base + tinted_specular(t.specular, base) + t.added;
     let n = safe_normalize(in.normal);
     let v = safe_normalize(globals.eye - in.world);
-    let model = select(SPECULAR_MODEL, globals.specular_model, SPECULAR_MODEL == GENERAL);
+    let model = specular_model();
     let cel = USE_CEL && flag(FLAG_CEL);
     let lit = !cel;
-    let lights = select(0u, globals.light_count, lit && !PER_VERTEX && NUM_LIGHTS > 0u);
+    let lights = fragment_lights();
     probe_out[PROBE_HEADER] = vec4f(1.0, select(0.0, 1.0, front), dot(n, v), f32(lights));
     probe_out[PROBE_POSITION] = vec4f(in.world, 0.0);
     probe_out[PROBE_NORMAL_INTERPOLATED] = vec4f(in.normal, 0.0);
@@ -471,13 +552,13 @@ fn fs_probe(in: VertexOut, @builtin(front_facing) front: bool) -> @location(0) v
     probe_out[PROBE_ENCODED] = vec4f(encoded, 0.0);
     probe_out[PROBE_CODE] = vec4f(probe_code(encoded), 0.0);
     for (var i = 0u; i < lights; i++) {
-        let lt = t.lights[i];
+        let lt = light_terms(i, in.world, n, v);
         let s = PROBE_LIGHTS + i * PROBE_LIGHT_SLOTS;
         probe_out[s] = vec4f(lt.l, lt.distance);
         let has_specular = select(0.0, 1.0, model != SPECULAR_OFF);
         probe_out[s + 1u] = vec4f(lt.n_dot_l, lt.specular_cosine, lt.attenuation, has_specular);
-        probe_out[s + 2u] = vec4f(lt.diffuse * base, 0.0);
-        probe_out[s + 3u] = vec4f(lt.specular * tinted, 0.0);
+        probe_out[s + 2u] = vec4f(light_diffuse(i, lt) * base, 0.0);
+        probe_out[s + 3u] = vec4f(light_specular(i, lt) * tinted, 0.0);
     }
     return vec4f(color, 1.0);
 }

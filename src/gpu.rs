@@ -97,18 +97,22 @@ fn create_pipeline(
 ) -> wgpu::RenderPipeline {
     let constants = key.constants();
     let layout = if key.probe { &layouts.probe } else { &layouts.main };
-    let entry_point = match (key.probe, key.flat) {
-        (true, _) => "fs_probe",
-        (false, true) => "fs_flat",
-        (false, false) => "fs_main",
+    let term = key.term != TermOutput::Off;
+    let entry_point = match (key.probe, term, key.flat) {
+        (true, _, _) => "fs_probe",
+        (false, true, _) => "fs_term",
+        (false, false, true) => "fs_flat",
+        (false, false, false) => "fs_main",
     };
+    // The probe and false colour read the per-vertex split too: their own vertex output.
+    let vertex_entry = if key.probe || term { "vs_probe" } else { "vs_main" };
     let options = wgpu::PipelineCompilationOptions { constants: &constants, ..Default::default() };
     device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
         label: Some(if key.probe { "shadelab probe" } else { "shadelab scene" }),
         layout: Some(layout),
         vertex: wgpu::VertexState {
             module,
-            entry_point: Some("vs_main"),
+            entry_point: Some(vertex_entry),
             compilation_options: options.clone(),
             buffers: &[Some(wgpu::VertexBufferLayout {
                 array_stride: std::mem::size_of::<Vertex>() as u64,

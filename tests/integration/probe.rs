@@ -324,8 +324,11 @@ fn false_colour_terms_are_the_probed_values() {
     assert!((centre - 1.0).abs() < 2e-3, "n·v at the centre: {centre}");
     assert_eq!(nv[0], None, "the corner is background");
 
-    let planted =
-        render_shader_source().replacen("case 4u: { return t.lights[0].attenuation; }", "case 4u: { return 1.0; }", 1);
+    let planted = render_shader_source().replacen(
+        "case 4u: { return first_light(in).attenuation; }",
+        "case 4u: { return 1.0; }",
+        1,
+    );
     assert_ne!(planted, render_shader_source(), "the planted line is gone");
     let mut broken = Renderer::with_shader_source(&ctx.device, &ctx.queue, &planted).unwrap();
     let e = terms_match_probes(&mut broken, &preset("attenuation-klq")).expect_err("a wrong term must be seen");
