@@ -226,13 +226,17 @@ fn specular_model() -> u32 {
     return select(SPECULAR_MODEL, globals.specular_model, SPECULAR_MODEL == GENERAL);
 }
 
-fn light_terms(i: u32, world: vec3f, n: vec3f, v: vec3f) -> LightTerms {
+// `normal` is the normalised n (named as light_point's parameter, which the robustness
+// tests' planted lines use).
+fn light_terms(i: u32, world: vec3f, normal: vec3f, v: vec3f) -> LightTerms {
+    let n = normal;
     let model = specular_model();
     let mode = select(ATTENUATION_MODE, globals.attenuation_mode, ATTENUATION_MODE == GENERAL);
     let light = globals.lights[i];
     let to_light = light.position - world;
     var t: LightTerms;
-    t.l = safe_normalize(to_light);
+    let l = safe_normalize(to_light);
+    t.l = l;
     t.attenuation = 1.0;
     if USE_ATTENUATION {
         let kq = globals.attenuation_k;

@@ -171,8 +171,12 @@ impl ViewportResources {
         let (params, size) = (&job.params, job.size);
         let state = &self.views[job.slot];
         let unchanged = state.last.as_ref().is_some_and(|(p, s, t)| p == params && *s == size && *t == job.term);
-        let format = color_format(params.output.target);
-        let upgrade = !state.last_specialised && self.renderer.specialised_ready(params, format, params.quality.msaa);
+        let (format, samples) = match job.term {
+            TermOutput::Off => (color_format(params.output.target), params.quality.msaa),
+            _ => (FLOAT_FORMAT, 1),
+        };
+        let upgrade =
+            !state.last_specialised && self.renderer.specialised_term_ready(params, format, samples, job.term);
         !unchanged || state.target.is_none() || upgrade
     }
 

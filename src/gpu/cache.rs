@@ -235,9 +235,20 @@ impl Renderer {
 
     /// Whether the specialised pipeline for `params` is ready (compiled and collected).
     pub fn specialised_ready(&mut self, params: &Params, format: wgpu::TextureFormat, samples: u32) -> bool {
+        self.specialised_term_ready(params, format, samples, super::TermOutput::Off)
+    }
+
+    /// Whether the specialised pipeline for `params` drawing `term` in false colour is ready.
+    pub fn specialised_term_ready(
+        &mut self,
+        params: &Params,
+        format: wgpu::TextureFormat,
+        samples: u32,
+        term: super::TermOutput,
+    ) -> bool {
         self.collect_compiled();
         let key = self.pipeline_key(params, Features::of(params), format, samples, false);
-        self.caches.pipelines.contains(&key)
+        self.caches.pipelines.contains(&PipelineKey { term, ..key })
     }
 
     pub(super) fn ensure_mesh(&mut self, geometry: &SceneGeometry) -> GpuMesh {
