@@ -30,9 +30,9 @@ pub use probe::{GpuProbe, ProbeLight};
 pub use probe_draw::InspectReadback;
 /// For the window's late readbacks (its ꟻLIP map): mapped after the submit, taken with a try.
 pub(crate) use readback::MapRead;
-pub use readback::{ProbeReadback, map_read};
+pub use readback::{ProbeReadback, TermReadback, map_read};
 pub use renderer::Renderer;
-pub use specialise::{DebugOutput, Features, PipelineMode};
+pub use specialise::{DebugOutput, Features, PipelineMode, TermOutput};
 pub use targets::{DEPTH_FORMAT, FLOAT_FORMAT, MAX_PIXELS, RenderTarget, check_size, color_format};
 pub use timing::{FrameTimer, PassTimer, WorkDoneTimer};
 pub use uniforms::{
@@ -63,6 +63,7 @@ struct PipelineKey {
     debug: DebugOutput,
     /// The probe variant (`fs_probe`, PROBE = true) of the same specialisation.
     probe: bool,
+    term: TermOutput,
 }
 
 impl PipelineKey {
@@ -74,6 +75,7 @@ impl PipelineKey {
         };
         let mut constants = self.features.constants(&quality);
         constants.push(("DEBUG_OUTPUT", f64::from(self.debug as u32)));
+        constants.push(("TERM_OUTPUT", f64::from(self.term as u32)));
         if self.probe {
             constants.push(("PROBE", 1.0));
             constants.push(("TARGET_SRGB", if self.format.is_srgb() { 1.0 } else { 0.0 }));
@@ -97,18 +99,22 @@ fn create_pipeline(
 ) -> wgpu::RenderPipeline {
     let constants = key.constants();
     let layout = if key.probe { &layouts.probe } else { &layouts.main };
-    let entry_point = match (key.probe, key.flat) {
-        (true, _) => "fs_probe",
-        (false, true) => "fs_flat",
-        (false, false) => "fs_main",
+    let term = key.term != TermOutput::Off;
+    let entry_point = match (key.probe, term, key.flat) {
+        (true, _, _) => "fs_probe",
+        (false, true, _) => "fs_term",
+        (false, false, true) => "fs_flat",
+        (false, false, false) => "fs_main",
     };
+    // The probe and false colour read the per-vertex split too: their own vertex output.
+    let vertex_entry = if key.probe || term { "vs_probe" } else { "vs_main" };
     let options = wgpu::PipelineCompilationOptions { constants: &constants, ..Default::default() };
     device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
         label: Some(if key.probe { "shadelab probe" } else { "shadelab scene" }),
         layout: Some(layout),
         vertex: wgpu::VertexState {
             module,
-            entry_point: Some("vs_main"),
+            entry_point: Some(vertex_entry),
             compilation_options: options.clone(),
             buffers: &[Some(wgpu::VertexBufferLayout {
                 array_stride: std::mem::size_of::<Vertex>() as u64,

@@ -28,6 +28,8 @@ pub(super) struct Pipelines {
     difference_uniform: wgpu::Buffer,
     composite_uniform: wgpu::Buffer,
     heat: wgpu::TextureView,
+    false_colour_layout: wgpu::BindGroupLayout,
+    false_colour: wgpu::RenderPipeline,
     /// Made when view A's or B's target changes (reset by `set_target`), not per frame.
     pub(super) difference_group: Option<wgpu::BindGroup>,
     /// The ꟻLIP map of views A and B, made after they settle.
@@ -105,7 +107,13 @@ impl Pipelines {
     pub(super) fn new(device: &wgpu::Device, queue: &wgpu::Queue, format: wgpu::TextureFormat) -> Self {
         let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
             label: Some("composite.wgsl"),
-            source: wgpu::ShaderSource::Wgsl(format!("{LECTURE_WGSL}\n{COMPOSITE_WGSL}\n{DIFFERENCE_WGSL}").into()),
+            source: wgpu::ShaderSource::Wgsl(
+                format!(
+                    "{LECTURE_WGSL}\n{COMPOSITE_WGSL}\n{DIFFERENCE_WGSL}\n{}",
+                    super::falsecolour::FALSE_COLOUR_WGSL
+                )
+                .into(),
+            ),
         });
         let uniform = |b| crate::gpu::uniform_layout_entry(b, wgpu::ShaderStages::FRAGMENT);
         let texture = |b| crate::gpu::texture_layout_entry(b, false);
@@ -117,7 +125,10 @@ impl Pipelines {
             label: Some("shadelab difference"),
             entries: &[uniform(0), texture(1), texture(2), uniform(3), texture(4)],
         });
+        let false_colour_layout = super::falsecolour::layout(device);
         Self {
+            false_colour: pipeline(device, &module, &false_colour_layout, "fs_false_colour", format),
+            false_colour_layout,
             composite: pipeline(device, &module, &layout, "fs_composite", format),
             difference: pipeline(device, &module, &difference_layout, "fs_difference", format),
             layout,
@@ -149,6 +160,10 @@ pub enum Paint {
     Difference { outputs: [Output; 2], full_scale: f32, space: DifferenceSpace },
     /// The ꟻLIP map of slots 0 and 1 (`flip.rs`), shown once it is made.
     Flip,
+    /// View slot `slot`'s false-colour target through the heat map.
+    FalseColour { slot: usize, term: crate::gpu::TermOutput },
+    /// |slot − its f64 reference| in codes through the difference map.
+    Error { slot: usize, reference: std::sync::Arc<image::RgbaImage>, generation: u64 },
 }
 
 /// One part of the viewport in one frame. The frame's first callback carries the jobs (every
@@ -203,6 +218,39 @@ impl ViewportCallback {
     }
 }
 
+impl ViewportCallback {
+    fn prepare_error(&self, device: &wgpu::Device, queue: &wgpu::Queue, res: &mut ViewportResources) {
+        let Paint::Error { slot, reference, generation } = &self.paint else { return };
+        let u = self.uniform(res);
+        let p = &res.pipelines;
+        queue.write_buffer(&p.composite_uniform, 0, bytemuck::bytes_of(&u));
+        let scale = [super::falsereference::ERROR_FULL_SCALE, 1.0, 0.0, 0.0];
+        let d = DifferenceUniform { a: [0.0; 4], b: [0.0; 4], scale };
+        queue.write_buffer(&p.difference_uniform, 0, bytemuck::bytes_of(&d));
+        if res.reference.as_ref().is_none_or(|r| r.generation != *generation) {
+            res.reference =
+                Some(super::falsereference::ReferenceTexture::upload(device, queue, reference, *generation));
+        }
+        let (Some(r), Some(a)) = (res.reference.as_mut(), res.views.get(*slot).and_then(|v| v.target.as_ref())) else {
+            return;
+        };
+        if r.group.is_some() {
+            return;
+        }
+        r.group = Some(device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("shadelab error vs f64"),
+            layout: &p.difference_layout,
+            entries: &[
+                wgpu::BindGroupEntry { binding: 0, resource: p.composite_uniform.as_entire_binding() },
+                wgpu::BindGroupEntry { binding: 1, resource: wgpu::BindingResource::TextureView(&a.codes_view) },
+                wgpu::BindGroupEntry { binding: 2, resource: wgpu::BindingResource::TextureView(&r.view) },
+                wgpu::BindGroupEntry { binding: 3, resource: p.difference_uniform.as_entire_binding() },
+                wgpu::BindGroupEntry { binding: 4, resource: wgpu::BindingResource::TextureView(&p.heat) },
+            ],
+        }));
+    }
+}
+
 impl egui_wgpu::CallbackTrait for ViewportCallback {
     fn prepare(
         &self,
@@ -232,6 +280,17 @@ impl egui_wgpu::CallbackTrait for ViewportCallback {
                 let u = self.uniform(res);
                 queue.write_buffer(res.pipelines.flip.uniform(), 0, bytemuck::bytes_of(&u));
             }
+            Paint::Error { .. } => self.prepare_error(device, queue, res),
+            Paint::FalseColour { slot, term } => {
+                let u = self.uniform(res);
+                let range = term.range(res.term_max().unwrap_or(1.0));
+                let p = &res.pipelines;
+                let Some(state) = res.views.get_mut(slot) else { return Vec::new() };
+                let Some(target) = state.target.as_ref() else { return Vec::new() };
+                queue.write_buffer(&state.uniform, 0, bytemuck::bytes_of(&u));
+                let with = (&p.false_colour_layout, &p.heat);
+                state.term.prepare(device, queue, with, &state.uniform, target, range);
+            }
         }
         Vec::new()
     }
@@ -247,6 +306,10 @@ impl egui_wgpu::CallbackTrait for ViewportCallback {
             Paint::View(slot) => (&res.pipelines.composite, res.views.get(slot).and_then(|v| v.bind_group.as_ref())),
             Paint::Difference { .. } => (&res.pipelines.difference, res.pipelines.difference_group.as_ref()),
             Paint::Flip => (&res.pipelines.composite, res.pipelines.flip.bind_group()),
+            Paint::FalseColour { slot, .. } => {
+                (&res.pipelines.false_colour, res.views.get(slot).and_then(|v| v.term.group.as_ref()))
+            }
+            Paint::Error { .. } => (&res.pipelines.difference, res.reference.as_ref().and_then(|r| r.group.as_ref())),
         };
         let Some(group) = group else { return };
         pass.set_pipeline(pipeline);

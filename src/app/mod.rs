@@ -6,6 +6,8 @@ pub mod compare;
 mod composite;
 pub mod controls;
 mod exporting;
+mod falsecolour;
+mod falsereference;
 pub mod flip;
 pub mod inspector;
 mod keys;
@@ -16,9 +18,12 @@ pub mod probing;
 pub mod settings;
 mod view;
 pub mod viewport;
+mod window;
 
 pub use exporting::{ExportSettings, ExportSize, ExportViews};
+pub use falsecolour::FalseColour;
 pub use keys::KEYS;
+pub use window::run_window;
 
 use std::path::{Path, PathBuf};
 use std::sync::{Arc, Mutex};
@@ -63,6 +68,10 @@ pub struct ShadelabApp {
     pub big_plot: Option<plots::PlotKind>,
     /// The probes the plots mark (the pixel inspector fills them).
     pub plot_probes: Vec<plots::PlotProbe>,
+    /// The term every view shows as false colour (`Off`: the images).
+    pub false_colour: falsecolour::FalseColour,
+    reference: falsereference::ReferenceWorker,
+    reference_pending: bool,
     pub show_keys: bool,
     pub show_export: bool,
     pub status: Option<Status>,
@@ -180,6 +189,9 @@ impl ShadelabApp {
             presentation: false,
             big_plot: None,
             plot_probes: Vec::new(),
+            false_colour: falsecolour::FalseColour::Off,
+            reference: Default::default(),
+            reference_pending: false,
             show_keys: false,
             show_export: false,
             status,
@@ -223,6 +235,19 @@ impl ShadelabApp {
     /// A render's GPU time has not come back yet.
     fn timing_pending(&self) -> bool {
         self.report.lock().map(|r| r.timing_pending).unwrap_or(false)
+    }
+
+    /// A false-colour readback (the range's largest value) is on its way.
+    pub fn term_pending(&self) -> bool {
+        self.report.lock().map(|r| r.term_pending).unwrap_or(false)
+    }
+
+    /// The false-colour heat map's range (`TermOutput::range` over the largest value seen).
+    pub fn false_colour_range(&self) -> (f32, f32) {
+        if self.false_colour == falsecolour::FalseColour::ErrorVsF64 {
+            return (0.0, falsereference::ERROR_FULL_SCALE);
+        }
+        self.false_colour.term().range(self.report.lock().ok().and_then(|r| r.term_max).unwrap_or(1.0))
     }
 
     /// A specialised shader is compiling on a worker thread.
@@ -333,6 +358,28 @@ impl ShadelabApp {
     pub fn warnings(&self) -> Vec<&'static str> {
         self.params.warnings()
     }
+
+    /// The frames the window asks for after this one: none while idle.
+    fn request_frames(&mut self, ctx: &egui::Context) {
+        let pending = self.take_probes();
+        if self.scale > 1 || self.compiling() || self.term_pending() || self.reference_pending {
+            // Come back for the full-resolution render once the drag has stopped, or to swap
+            // in the specialised shader once its worker thread is done.
+            ctx.request_repaint_after(std::time::Duration::from_millis(100));
+        } else if self.timing_pending() && self.viewport_px.is_some() && self.timing_frames < TIMING_FRAMES {
+            // The last render's time is read back without waiting: one or two more frames
+            // (which render nothing) collect it for the status line. Only while the viewport
+            // is drawn (its callback collects it), and a few frames at most.
+            self.timing_frames += 1;
+            ctx.request_repaint_after(std::time::Duration::from_millis(30));
+        } else if pending && self.viewport_px.is_some() {
+            // The inspector's probes come back a frame or two after their render.
+            ctx.request_repaint_after(std::time::Duration::from_millis(16));
+        }
+        if self.viewport_renders() != self.timing_renders {
+            (self.timing_renders, self.timing_frames) = (self.viewport_renders(), 0);
+        }
+    }
 }
 
 impl eframe::App for ShadelabApp {
@@ -357,7 +404,10 @@ impl eframe::App for ShadelabApp {
         // of the window (at 1280×800 and scale 1 both keep their default widths).
         let window_width = ctx.content_rect().width();
         if !self.presentation {
-            egui::Panel::top("top").show(ui, |ui| self.top_bar_ui(ui));
+            egui::Panel::top("top").show(ui, |ui| {
+                self.top_bar_ui(ui);
+                falsecolour::selector_ui(&mut self.false_colour, ui);
+            });
             egui::Panel::bottom("status").show(ui, |ui| self.status_ui(ui));
             egui::Panel::left("controls").resizable(true).default_size(340.0).max_size(window_width * 0.3).show(
                 ui,
@@ -408,24 +458,7 @@ impl eframe::App for ShadelabApp {
         self.export_window_ui(&ctx);
         self.write_status_file();
         self.autosave();
-        let pending = self.take_probes();
-        if self.scale > 1 || self.compiling() {
-            // Come back for the full-resolution render once the drag has stopped, or to swap
-            // in the specialised shader once its worker thread is done.
-            ctx.request_repaint_after(std::time::Duration::from_millis(100));
-        } else if self.timing_pending() && self.viewport_px.is_some() && self.timing_frames < TIMING_FRAMES {
-            // The last render's time is read back without waiting: one or two more frames
-            // (which render nothing) collect it for the status line. Only while the viewport
-            // is drawn (its callback collects it), and a few frames at most.
-            self.timing_frames += 1;
-            ctx.request_repaint_after(std::time::Duration::from_millis(30));
-        } else if pending && self.viewport_px.is_some() {
-            // The inspector's probes come back a frame or two after their render.
-            ctx.request_repaint_after(std::time::Duration::from_millis(16));
-        }
-        if self.viewport_renders() != self.timing_renders {
-            (self.timing_renders, self.timing_frames) = (self.viewport_renders(), 0);
-        }
+        self.request_frames(&ctx);
     }
 
     fn on_exit(&mut self) {
@@ -436,53 +469,4 @@ impl eframe::App for ShadelabApp {
             }
         }
     }
-}
-
-/// eframe's device, asked for what the headless one gets: the adapter's limits and GPU
-/// timestamps where it has them (eframe's default is wgpu's default limits, no features).
-fn wgpu_options() -> egui_wgpu::WgpuConfiguration {
-    let mut setup = egui_wgpu::WgpuSetupCreateNew::without_display_handle();
-    setup.device_descriptor = std::sync::Arc::new(crate::gpu::device_descriptor);
-    egui_wgpu::WgpuConfiguration { wgpu_setup: egui_wgpu::WgpuSetup::CreateNew(setup), ..Default::default() }
-}
-
-/// Opens the window with the given params (and the preset they came from), or with the last
-/// session's settings (the default scene the first time); a figure PNG's comparison opens all
-/// its views.
-pub fn run_window(
-    start: Option<(Params, Option<String>)>,
-    figure: Option<crate::figure::Comparison>,
-) -> anyhow::Result<()> {
-    let options = eframe::NativeOptions {
-        viewport: egui::ViewportBuilder::default()
-            .with_inner_size(WINDOW_SIZE)
-            .with_min_inner_size([640.0, 400.0])
-            .with_title("shadelab — Advanced Lighting playground")
-            .with_drag_and_drop(true),
-        wgpu_options: wgpu_options(),
-        ..Default::default()
-    };
-
-    let build = move |cc: &eframe::CreationContext<'_>| {
-        let mut app = ShadelabApp::new(cc);
-        if let Some((params, preset)) = start {
-            app.params = params;
-            app.single_view();
-            app.preset = preset;
-            // A compare preset opens its views and layout.
-            if let Some(name) = app.preset.clone().filter(|n| presets::compare_names().any(|c| c == n)) {
-                app.apply_preset(&name);
-            }
-        }
-        if let Some(c) = &figure {
-            app.restore_comparison(c);
-        }
-        app
-    };
-    eframe::run_native("shadelab", options, Box::new(|cc| Ok(Box::new(build(cc))))).map_err(|e| {
-        anyhow::anyhow!(
-            "could not open the window: {e}. Without a GPU driver install the software rasteriser: \
-             `sudo apt-get install mesa-vulkan-drivers`"
-        )
-    })
 }

@@ -167,9 +167,11 @@ impl ShadelabApp {
                     .map(|p| [p[0] / scale, p[1] / scale])
                     .filter(|p| p[0] < size[0] && p[1] < size[1])
                     .collect();
-                viewport::Job { slot: v, params, size, inspect }
+                let term = if difference { gpu::TermOutput::Off } else { self.false_colour.term() };
+                viewport::Job { slot: v, params, size, inspect, term }
             })
             .collect();
+        let reference = self.error_reference(ui, &jobs);
         for (k, part) in parts.iter().enumerate() {
             let [x, y, w, h] = part.area;
             let clip = egui::Rect::from_min_size(
@@ -178,7 +180,15 @@ impl ShadelabApp {
             );
             // A split's views are both whole-viewport images, each shown on its side.
             let origin = if part.split { [px[0], px[1]] } else { [px[0] + x, px[1] + y] };
-            let paint = if difference { self.difference_paint() } else { composite::Paint::View(part.view) };
+            let paint = if difference {
+                self.difference_paint()
+            } else if let (0, Some((reference, generation))) = (part.view, reference.clone()) {
+                composite::Paint::Error { slot: 0, reference, generation }
+            } else if self.false_colour.term() != gpu::TermOutput::Off {
+                composite::Paint::FalseColour { slot: part.view, term: self.false_colour.term() }
+            } else {
+                composite::Paint::View(part.view)
+            };
             let callback = composite::ViewportCallback {
                 jobs: if k == 0 { std::mem::take(&mut jobs) } else { Vec::new() },
                 paint,
@@ -198,5 +208,6 @@ impl ShadelabApp {
             self.overlay_ui(ui, rect, &parts, ppp);
         }
         self.probe_markers_ui(ui, rect, &parts, ppp);
+        self.false_colour_legend(ui, rect, difference, reference.is_some());
     }
 }

@@ -7,7 +7,9 @@ use std::sync::{Arc, Mutex};
 
 use bytemuck::{Pod, Zeroable};
 
-use crate::gpu::{FrameTimer, InspectReadback, RenderTarget, Renderer, View, ViewSlot, color_format};
+use crate::gpu::{
+    FLOAT_FORMAT, FrameTimer, InspectReadback, RenderTarget, Renderer, TermOutput, View, ViewSlot, color_format,
+};
 use crate::scene::Params;
 
 /// What the viewport tells the app after each render.
@@ -39,6 +41,9 @@ pub struct ViewportReport {
     pub probes: [Option<super::probing::ProbeResult>; MAX_VIEWS],
     /// Probes are on their way back (the app paints once more to collect them).
     pub probes_pending: bool,
+    /// False colour: the largest value seen over the views, and a readback still on its way.
+    pub term_max: Option<f32>,
+    pub term_pending: bool,
 }
 
 pub type SharedReport = Arc<Mutex<ViewportReport>>;
@@ -59,10 +64,12 @@ pub const MAX_VIEWS: usize = 4;
 pub(super) struct ViewState {
     slot: ViewSlot,
     pub(super) target: Option<RenderTarget>,
-    last: Option<(Params, [u32; 2], Vec<[u32; 2]>)>,
+    /// The job it last drew.
+    last: Option<Job>,
     last_specialised: bool,
     /// The last render's inspector probes on their way back: started after its submit.
     inspecting: Option<Inspecting>,
+    pub(super) term: super::falsecolour::ViewTerm,
     pub(super) uniform: wgpu::Buffer,
     pub(super) bind_group: Option<wgpu::BindGroup>,
 }
@@ -82,6 +89,8 @@ pub struct ViewportResources {
     pub(super) pipelines: super::composite::Pipelines,
     pub(super) surface_srgb: bool,
     pub(super) report: SharedReport,
+    /// "Error vs f64": view A's uploaded reference.
+    pub(super) reference: Option<super::falsereference::ReferenceTexture>,
 }
 
 impl ViewportResources {
@@ -102,13 +111,15 @@ impl ViewportResources {
                 last: None,
                 last_specialised: false,
                 inspecting: None,
+                term: super::falsecolour::ViewTerm::new(device),
                 uniform: super::composite::uniform_buffer(device, std::mem::size_of::<CompositeUniform>()),
                 bind_group: None,
             })
             .collect();
         let timer = FrameTimer::new(device, queue);
         report.lock().unwrap_or_else(std::sync::PoisonError::into_inner).clock = timer.describe();
-        Ok(Self { renderer, timer, views, pipelines, surface_srgb: surface_format.is_srgb(), report })
+        let surface_srgb = surface_format.is_srgb();
+        Ok(Self { renderer, timer, views, pipelines, surface_srgb, report, reference: None })
     }
 
     /// Records every job whose view changed into egui's `encoder` (one encoder, no waits),
@@ -131,6 +142,9 @@ impl ViewportResources {
         }
         let timed = self.timer.begin_frame(device, queue);
         self.collect_probes();
+        for v in &mut self.views {
+            v.term.collect();
+        }
         let todo: Vec<&Job> = jobs.iter().filter(|j| j.slot < MAX_VIEWS && self.needs_render(j)).collect();
         for job in &todo {
             self.ensure_target(device, job);
@@ -152,7 +166,12 @@ impl ViewportResources {
         for (k, job) in todo.iter().enumerate() {
             let state = &mut self.views[job.slot];
             let Some(target) = state.target.as_ref() else { continue };
-            let view = View { timestamps: timestamps(k), inspect: &job.inspect, ..View::new(&job.params, target) };
+            let view = View {
+                timestamps: timestamps(k),
+                inspect: &job.inspect,
+                term: job.term,
+                ..View::new(&job.params, target)
+            };
             let result = self.renderer.encode_view(encoder, &view, &mut state.slot).map(|encoded| {
                 if let Some(readback) = encoded.inspected {
                     state.inspecting = Some(Inspecting { readback, started: false, size: job.size });
@@ -160,7 +179,10 @@ impl ViewportResources {
             });
             state.last_specialised = self.renderer.last_specialised;
             if result.is_ok() {
-                state.last = Some((job.params.clone(), job.size, job.inspect.clone()));
+                state.last = Some((*job).clone());
+                if job.term != TermOutput::Off {
+                    state.term.record(device, encoder, target);
+                }
             }
             results.push(result);
         }
@@ -180,17 +202,26 @@ impl ViewportResources {
     /// Whether a job's target does not hold it yet (or its specialised shader just arrived:
     /// the same image is drawn again with it).
     fn needs_render(&mut self, job: &Job) -> bool {
-        let (params, size) = (&job.params, job.size);
+        let params = &job.params;
         let state = &self.views[job.slot];
-        let unchanged = state.last.as_ref().is_some_and(|(p, s, i)| p == params && *s == size && *i == job.inspect);
-        let format = color_format(params.output.target);
-        let upgrade = !state.last_specialised && self.renderer.specialised_ready(params, format, params.quality.msaa);
+        let unchanged = state.last.as_ref() == Some(job);
+        let (format, samples) = match job.term {
+            TermOutput::Off => (color_format(params.output.target), params.quality.msaa),
+            _ => (FLOAT_FORMAT, 1),
+        };
+        let upgrade =
+            !state.last_specialised && self.renderer.specialised_term_ready(params, format, samples, job.term);
         !unchanged || state.target.is_none() || upgrade
     }
 
     /// A target of the job's size, format and samples (a new one only when they change).
     fn ensure_target(&mut self, device: &wgpu::Device, job: &Job) {
-        let (format, samples, size) = (color_format(job.params.output.target), job.params.quality.msaa, job.size);
+        let (mut format, mut samples, size) =
+            (color_format(job.params.output.target), job.params.quality.msaa, job.size);
+        if job.term != TermOutput::Off {
+            // False colour is a scalar per pixel: a float target, single-sampled.
+            (format, samples) = (FLOAT_FORMAT, 1);
+        }
         let fits = self.views[job.slot]
             .target
             .as_ref()
@@ -213,6 +244,10 @@ impl ViewportResources {
             ],
         }));
         state.target = Some(target);
+        state.term.group = None;
+        if let Some(r) = self.reference.as_mut().filter(|_| slot == 0) {
+            r.group = None;
+        }
         if slot < 2 {
             self.pipelines.difference_group = None;
         }
@@ -239,6 +274,8 @@ impl ViewportResources {
         let mut report = self.report.lock().unwrap_or_else(std::sync::PoisonError::into_inner);
         report.compiling = self.renderer.compiling();
         report.timing_pending = self.timer.pending();
+        report.term_pending = self.views.iter().any(|v| v.term.pending());
+        report.term_max = self.term_max();
         if let Some(ms) = timed {
             report.last_render_ms = Some(ms);
         }
@@ -256,7 +293,7 @@ impl ViewportResources {
 }
 
 /// One view to bring up to date in a frame: these params (with the shared camera) at this
-/// size, into view slot `slot`.
+/// size, into view slot `slot` (as the image, or one term in false colour).
 #[derive(Clone, PartialEq)]
 pub struct Job {
     pub slot: usize,
@@ -264,6 +301,15 @@ pub struct Job {
     pub size: [u32; 2],
     /// Pixels of the target the inspector probes (drawn in the same pass).
     pub inspect: Vec<[u32; 2]>,
+    pub term: TermOutput,
+}
+
+impl ViewportResources {
+    /// The largest false-colour value seen over the views drawn in false colour.
+    pub(super) fn term_max(&self) -> Option<f32> {
+        let drawn = |v: &&ViewState| v.last.as_ref().is_some_and(|l| l.term != TermOutput::Off);
+        self.views.iter().filter(drawn).filter_map(|v| v.term.max_seen).reduce(f32::max)
+    }
 }
 
 /// Side of the tiles an export is rendered in. Untiled, a 3840×2160 export with MSAA 4 needs

@@ -177,14 +177,14 @@ fn the_panel_shows_each_probe_and_view_with_its_flags() {
     use egui_kittest::kittest::Queryable;
     use shadelab::app::inspector::{self, Entry};
     let entries = vec![
-        Entry { probe: "live".into(), view: 'A', inspection: synthetic(-0.2) },
+        Entry { probe: "·".into(), view: 'A', inspection: synthetic(-0.2) },
         Entry { probe: "1".into(), view: 'B', inspection: synthetic(0.2) },
     ];
     let mut h = egui_kittest::Harness::builder().with_size(egui::vec2(1000.0, 1600.0)).build_ui(|ui| {
         inspector::show(ui, &entries);
     });
     h.run();
-    assert!(h.query_by_label_contains("live probe · view A: pixel (80, 60)").is_some());
+    assert!(h.query_by_label_contains("current probe · view A: pixel (80, 60)").is_some());
     assert!(h.query_by_label_contains("probe 1 · view B").is_some());
     // The flag shows for the live probe's light behind the surface, and only there.
     let ungated = h.query_all_by_label_contains("ungated: N·L < 0").count();

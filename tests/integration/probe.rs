@@ -6,7 +6,7 @@
 
 use crate::common;
 
-use shadelab::gpu::{GpuProbe, Renderer, View, render_shader_source};
+use shadelab::gpu::{GpuProbe, Renderer, TermOutput, View, render_shader_source};
 use shadelab::presets;
 use shadelab::scene::{Encode, Lighting, Params, TargetFormat};
 
@@ -267,4 +267,193 @@ fn planted_probe_bugs_are_caught() {
         let e = codes_match(&mut broken, case, &preset(case)).expect_err(from);
         println!("planted {from:?} → {to:?} caught: {}", e.chars().take(160).collect::<String>());
     }
+}
+
+/// The probe's value of a false-colour term.
+fn probe_term(p: &GpuProbe, term: TermOutput) -> f32 {
+    let largest = |c: Option<[f32; 3]>| c.map_or(0.0, |c| c[0].max(c[1]).max(c[2]));
+    let first = p.lights.first();
+    match term {
+        TermOutput::Diffuse => largest(p.diffuse),
+        TermOutput::Specular => largest(p.specular),
+        TermOutput::Rim => largest(p.rim),
+        TermOutput::Attenuation => first.map_or(0.0, |l| l.attenuation),
+        TermOutput::NDotL => first.map_or(0.0, |l| l.n_dot_l),
+        TermOutput::NDotV | TermOutput::Off => p.n_dot_v,
+    }
+}
+
+/// Every false-colour term against the probe at the same pixels: the same shader's values
+/// (relative 1e-6: two pipelines of one source; measured on llvmpipe: equal).
+fn terms_match_probes(renderer: &mut Renderer, p: &Params) -> Result<f32, String> {
+    let probes = probe_grid(renderer, p);
+    let mut worst = 0.0f32;
+    for term in TermOutput::ALL {
+        let values = renderer.render_term(p, SIZE.0, SIZE.1, term).map_err(|e| e.to_string())?;
+        for probe in &probes {
+            let v = values[(probe.pixel[1] * SIZE.0 + probe.pixel[0]) as usize];
+            match (probe.hit, v) {
+                (false, None) => {}
+                (true, Some(v)) => {
+                    let want = probe_term(probe, term);
+                    let d = (v - want).abs() / want.abs().max(1e-3);
+                    worst = worst.max(d);
+                    if d > 1e-6 {
+                        return Err(format!("{term:?} at {:?}: false colour {v}, probe {want}", probe.pixel));
+                    }
+                }
+                (hit, v) => return Err(format!("{term:?} at {:?}: probe hit {hit}, false colour {v:?}", probe.pixel)),
+            }
+        }
+    }
+    Ok(worst)
+}
+
+#[test]
+fn false_colour_terms_are_the_probed_values() {
+    let ctx = common::gpu();
+    let mut renderer = common::renderer(ctx);
+    for name in ["rim", "gamma-on-quadratic", "attenuation-klq", "phong-8"] {
+        let worst = terms_match_probes(&mut renderer, &preset(name)).unwrap_or_else(|e| panic!("{name}: {e}"));
+        println!("{name}: every term equals the probe's, worst relative difference {worst:e}");
+    }
+    // The sphere's centre faces the camera: n·v is 1 there.
+    let p = preset("default");
+    let nv = renderer.render_term(&p, SIZE.0, SIZE.1, TermOutput::NDotV).unwrap();
+    let centre = nv[(SIZE.1 / 2 * SIZE.0 + SIZE.0 / 2) as usize].expect("the centre is the sphere");
+    assert!((centre - 1.0).abs() < 2e-3, "n·v at the centre: {centre}");
+    assert_eq!(nv[0], None, "the corner is background");
+
+    let planted = render_shader_source().replacen(
+        "case 4u: { return first_light(in).attenuation; }",
+        "case 4u: { return 1.0; }",
+        1,
+    );
+    assert_ne!(planted, render_shader_source(), "the planted line is gone");
+    let mut broken = Renderer::with_shader_source(&ctx.device, &ctx.queue, &planted).unwrap();
+    let e = terms_match_probes(&mut broken, &preset("attenuation-klq")).expect_err("a wrong term must be seen");
+    println!("planted attenuation = 1 caught: {e}");
+}
+
+/// Paints frames until no shader compiles and no false-colour readback is on its way.
+fn settle_false_colour(h: &mut egui_kittest::Harness<'static, shadelab::app::ShadelabApp>) {
+    for _ in 0..1200 {
+        h.step();
+        h.render().unwrap();
+        if !h.state().compiling() && !h.state().term_pending() && !h.state().reference_pending() {
+            h.step();
+            h.render().unwrap();
+            return;
+        }
+        std::thread::sleep(std::time::Duration::from_millis(25));
+    }
+    panic!("false colour never settled");
+}
+
+#[test]
+fn the_window_shows_a_term_in_heat_colours_with_its_range_and_idles() {
+    use egui_kittest::kittest::Queryable;
+    let ctx = common::gpu();
+    let mut renderer = common::renderer(ctx);
+    let params = preset("default");
+    let mut h = crate::app::harness(params.clone());
+    crate::app::settle(&mut h);
+    // The selector is in the top bar; choosing through the combo box's entry.
+    h.get_by_role_and_label(egui::accesskit::Role::ComboBox, "False colour").click();
+    h.run();
+    h.get_by_label("n·v").click();
+    h.run();
+    assert_eq!(h.state().false_colour, shadelab::app::FalseColour::Term(TermOutput::NDotV));
+    settle_false_colour(&mut h);
+    let window = h.render().unwrap();
+    let [x, y, w, hh] = h.state().viewport_px.expect("viewport");
+    // The sphere's centre faces the camera: n·v = 1, the top of the fixed −1..1 range.
+    let centre = window.get_pixel(x + w / 2, y + hh / 2).0;
+    let top = shadelab::figure::heat_color(1.0).0;
+    let d = (0..3).map(|c| centre[c].abs_diff(top[c])).max().unwrap();
+    assert!(d <= 1, "n·v = 1 shows {centre:?}, the heat map's top is {top:?}");
+    assert_eq!(h.state().false_colour_range(), (-1.0, 1.0));
+    let corner = window.get_pixel(x + 2, y + 2).0;
+    assert_eq!(corner[..3], [shadelab::scene::BACKGROUND_CODE; 3], "the background stays grey");
+
+    // Diffuse: 0..the largest value seen, which is the render's own maximum.
+    h.state_mut().false_colour = shadelab::app::FalseColour::Term(TermOutput::Diffuse);
+    settle_false_colour(&mut h);
+    let values = renderer.render_term(&params, w, hh, TermOutput::Diffuse).unwrap();
+    let max = values.iter().flatten().copied().fold(f32::MIN, f32::max);
+    assert_eq!(h.state().false_colour_range(), (0.0, max), "the range is 0..max seen");
+
+    // Idle: no renders while nothing changes.
+    let settled = h.state().viewport_renders();
+    for _ in 0..3 {
+        h.step();
+        h.render().unwrap();
+    }
+    assert_eq!(h.state().viewport_renders(), settled, "idle frames re-rendered the false colour");
+    // Error vs f64: |GPU − reference| in codes over the fixed 0..8 codes, once the reference
+    // (computed on a thread) is back.
+    h.state_mut().false_colour = shadelab::app::FalseColour::ErrorVsF64;
+    settle_false_colour(&mut h);
+    let window = h.render().unwrap();
+    assert_eq!(h.state().false_colour_range(), (0.0, 8.0));
+    let gpu = renderer.render_image(&params, w, hh).unwrap();
+    let reference =
+        shadelab::reference::render(&params, w, hh, shadelab::reference::Sampling::Centre).unwrap().to_rgba();
+    let diff = |px: u32, py: u32| {
+        let (g, r) = (gpu.get_pixel(px, py).0, reference.get_pixel(px, py).0);
+        (0..3).map(|c| g[c].abs_diff(r[c])).max().unwrap()
+    };
+    // Pixels that differ (the silhouette, one-code roundings) and some that do not, left of
+    // the legend.
+    let all = (0..hh).flat_map(|py| (0..w * 3 / 5).map(move |px| (px, py)));
+    let differ: Vec<_> = all.clone().filter(|&(px, py)| diff(px, py) > 0).step_by(7).take(40).collect();
+    let equal: Vec<_> = all.filter(|&(px, py)| diff(px, py) == 0).step_by(997).take(20).collect();
+    assert!(differ.len() >= 10, "only {} pixels differ from the reference", differ.len());
+    for &(px, py) in differ.iter().chain(&equal) {
+        let d = diff(px, py);
+        let want = shadelab::figure::heat_color(f64::from((f32::from(d) / 8.0 * 255.0).round()) / 255.0).0;
+        let shown = window.get_pixel(x + px, y + py).0;
+        let off = (0..3).map(|c| shown[c].abs_diff(want[c])).max().unwrap();
+        assert!(off <= 1, "({px}, {py}): error {d} codes should show {want:?}, shows {shown:?}");
+    }
+    let settled = h.state().viewport_renders();
+    for _ in 0..3 {
+        h.step();
+        h.render().unwrap();
+    }
+    assert_eq!(h.state().viewport_renders(), settled, "idle frames re-rendered the error map");
+    // Back to the image.
+    h.state_mut().false_colour = shadelab::app::FalseColour::Off;
+    settle_false_colour(&mut h);
+    let window = h.render().unwrap();
+    assert_ne!(window.get_pixel(x + w / 2, y + hh / 2).0, centre, "the image is back");
+}
+
+#[test]
+fn probes_work_while_a_specialised_shader_compiles_and_over_false_colour() {
+    let ctx = common::gpu();
+    let mut renderer = common::renderer(ctx);
+    let p = preset("blinn-32");
+    let pixels = grid();
+    let expected = renderer.probe_pixels(&p, SIZE.0, SIZE.1, &pixels).unwrap();
+
+    // The window's mode: the general pipelines answer at once while the specialised ones
+    // compile on the worker; the values are the same shader's.
+    let mut window = common::renderer(ctx);
+    window.mode = shadelab::gpu::PipelineMode::Async;
+    let first = window.probe_pixels(&p, SIZE.0, SIZE.1, &pixels).unwrap();
+    assert!(!window.last_specialised, "the first frame is the general pipeline's");
+    for (a, b) in first.iter().zip(&expected) {
+        assert_eq!((a.hit, a.code), (b.hit, b.code), "{:?}: general vs specialised", a.pixel);
+    }
+
+    // Over a false-colour pass (float target, TERM_OUTPUT): the probe still reads the terms.
+    let target = shadelab::gpu::RenderTarget::new(&ctx.device, SIZE.0, SIZE.1, shadelab::gpu::FLOAT_FORMAT);
+    let mut slot = renderer.view_slot();
+    let mut encoder = ctx.device.create_command_encoder(&Default::default());
+    let view = View { inspect: &pixels, term: TermOutput::NDotL, ..View::new(&p, &target) };
+    let encoded = renderer.encode_view(&mut encoder, &view, &mut slot).unwrap();
+    ctx.queue.submit([encoder.finish()]);
+    let over = encoded.inspected.unwrap().wait(&ctx.device).unwrap();
+    assert!(over == expected, "probes over false colour differ from the image's");
 }

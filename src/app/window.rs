@@ -1,0 +1,52 @@
+//! Opening the real window: eframe's options (the device shadelab asks for) and the start.
+
+use super::*;
+
+/// eframe's device, asked for what the headless one gets: the adapter's limits and GPU
+/// timestamps where it has them (eframe's default is wgpu's default limits, no features).
+fn wgpu_options() -> egui_wgpu::WgpuConfiguration {
+    let mut setup = egui_wgpu::WgpuSetupCreateNew::without_display_handle();
+    setup.device_descriptor = std::sync::Arc::new(crate::gpu::device_descriptor);
+    egui_wgpu::WgpuConfiguration { wgpu_setup: egui_wgpu::WgpuSetup::CreateNew(setup), ..Default::default() }
+}
+
+/// Opens the window with the given params (and the preset they came from), or with the last
+/// session's settings (the default scene the first time); a figure PNG's comparison opens all
+/// its views.
+pub fn run_window(
+    start: Option<(Params, Option<String>)>,
+    figure: Option<crate::figure::Comparison>,
+) -> anyhow::Result<()> {
+    let options = eframe::NativeOptions {
+        viewport: egui::ViewportBuilder::default()
+            .with_inner_size(WINDOW_SIZE)
+            .with_min_inner_size([640.0, 400.0])
+            .with_title("shadelab — Advanced Lighting playground")
+            .with_drag_and_drop(true),
+        wgpu_options: wgpu_options(),
+        ..Default::default()
+    };
+
+    let build = move |cc: &eframe::CreationContext<'_>| {
+        let mut app = ShadelabApp::new(cc);
+        if let Some((params, preset)) = start {
+            app.params = params;
+            app.single_view();
+            app.preset = preset;
+            // A compare preset opens its views and layout.
+            if let Some(name) = app.preset.clone().filter(|n| presets::compare_names().any(|c| c == n)) {
+                app.apply_preset(&name);
+            }
+        }
+        if let Some(c) = &figure {
+            app.restore_comparison(c);
+        }
+        app
+    };
+    eframe::run_native("shadelab", options, Box::new(|cc| Ok(Box::new(build(cc))))).map_err(|e| {
+        anyhow::anyhow!(
+            "could not open the window: {e}. Without a GPU driver install the software rasteriser: \
+             `sudo apt-get install mesa-vulkan-drivers`"
+        )
+    })
+}
