@@ -112,7 +112,7 @@ impl ShadelabApp {
         let text = match self.viewport_px {
             Some([x, y, w, h]) => format!("viewport {x} {y} {w} {h}\n{rest}"),
             None => format!("viewport none\n{rest}"),
-        };
+        } + &self.lecture_status_line();
         if let Some((path, last)) = &mut self.status_file
             && *last != text
             && crate::files::write_bytes(path.as_path(), text.as_bytes()).is_ok()

@@ -6,6 +6,7 @@ use std::path::PathBuf;
 use egui::{RichText, Slider, Ui};
 
 use super::ShadelabApp;
+use super::lecture_ui::Mark;
 use crate::Params;
 use crate::scene::{
     AttenuationMode, BANDS_RANGE, Decode, Encode, GAMMA_RANGE, Light, MAX_LIGHTS, Object, RANGE_TABLE, RIM_POWER_RANGE,
@@ -119,19 +120,26 @@ fn formula(ui: &mut Ui, text: String) {
     ui.label(RichText::new(text).monospace().color(ui.visuals().strong_text_color()));
 }
 
-fn color_edit(ui: &mut Ui, label: &str, c: &mut [f64; 3], tip: &str) {
+fn color_edit(ui: &mut Ui, label: &str, c: &mut [f64; 3], tip: &str) -> egui::Response {
     ui.horizontal(|ui| {
         let mut f = c.map(|x| x.clamp(0.0, 1.0) as f32);
         if egui::color_picker::color_edit_button_rgb(ui, &mut f).on_hover_text(tip).changed() {
             *c = f.map(f64::from);
         }
         ui.label(label).on_hover_text(tip);
-    });
+    })
+    .response
 }
 
 /// All panels, in the lecture's order.
 pub fn controls_ui(app: &mut ShadelabApp, ui: &mut Ui) {
     // While comparing, a section whose values differ from another view's is marked.
+    // An open lecture comes first; the section to open one, last.
+    let lecture = app.lecture.is_some();
+    if lecture {
+        super::lecture_ui::lecture_section(app, ui);
+    }
+    super::lecture_ui::begin_marks(&app.lecture_highlight(), ui);
     let mark = super::compare::mark_ui;
     mark(app, ui, "Specular");
     specular_ui(&mut app.params, ui);
@@ -151,6 +159,9 @@ pub fn controls_ui(app: &mut ShadelabApp, ui: &mut Ui) {
     scene_ui(app, ui);
     presets_ui(app, ui);
     super::compare::compare_ui(app, ui);
+    if !lecture {
+        super::lecture_ui::lecture_section(app, ui);
+    }
 }
 
 fn specular_ui(p: &mut Params, ui: &mut Ui) {
@@ -164,20 +175,25 @@ fn specular_ui(p: &mut Params, ui: &mut Ui) {
             ui.selectable_value(m, SpecularModel::BlinnPhong, "Blinn-Phong").on_hover_text(
                 "Blinn 1977: the halfway vector h = (l+v)/|l+v| against the normal; its angle never exceeds 90° (key B)",
             );
-        });
+        }).mark(ui, "specular.model");
         let (lo, hi) = SHININESS_RANGE;
         ui.add(Slider::new(&mut p.specular.phong_exponent, lo..=hi).logarithmic(true).text("Phong exponent"))
-            .on_hover_text("Phong's shininess: low values give a large, rough highlight that is cut off at the edges");
+            .on_hover_text("Phong's shininess: low values give a large, rough highlight that is cut off at the edges")
+            .mark(ui, "specular.phong_exponent");
         ui.add(Slider::new(&mut p.specular.blinn_exponent, lo..=hi).logarithmic(true).text("Blinn-Phong exponent"))
-            .on_hover_text("Blinn-Phong's shininess: about 2-4× the Phong exponent gives a similar highlight");
+            .on_hover_text("Blinn-Phong's shininess: about 2-4× the Phong exponent gives a similar highlight")
+            .mark(ui, "specular.blinn_exponent");
         ui.add(Slider::new(&mut p.specular.strength, 0.0..=4.0).text("Specular strength"))
-            .on_hover_text("Scales the specular term (0.3 in the lecture's floor, 0.5 in the default scene)");
+            .on_hover_text("Scales the specular term (0.3 in the lecture's floor, 0.5 in the default scene)")
+            .mark(ui, "specular.strength");
         ui.checkbox(&mut p.specular.tinted, "Specular × material colour")
-            .on_hover_text("Multiply the highlight by the texture/base colour, as the gamma-correction sample does");
+            .on_hover_text("Multiply the highlight by the texture/base colour, as the gamma-correction sample does")
+            .mark(ui, "specular.tinted");
         ui.add(Slider::new(&mut p.ambient, 0.0..=1.0).text("Ambient"))
-            .on_hover_text("Ambient strength: light that reaches every surface");
+            .on_hover_text("Ambient strength: light that reaches every surface").mark(ui, "ambient");
         ui.checkbox(&mut p.diffuse, "Diffuse max(n·l, 0)")
-            .on_hover_text("Lambert: above 90° between normal and light the light is below the surface, so 0");
+            .on_hover_text("Lambert: above 90° between normal and light the light is below the surface, so 0")
+            .mark(ui, "diffuse");
         formula(ui, specular_formula(p));
         formula(ui, lighting_formula(p));
     });
@@ -187,26 +203,31 @@ fn rim_ui(p: &mut Params, ui: &mut Ui) {
     egui::CollapsingHeader::new("Rim lighting").default_open(true).show(ui, |ui| {
         ui.checkbox(&mut p.rim.enabled, "Rim on").on_hover_text(
             "Simulates a light behind the object: a bright rim where the view direction is perpendicular to the normal",
-        );
-        color_edit(ui, "C_rim", &mut p.rim.color, "Colour of the rim light, e.g. white (1, 1, 1)");
+        ).mark(ui, "rim.enabled");
+        color_edit(ui, "C_rim", &mut p.rim.color, "Colour of the rim light, e.g. white (1, 1, 1)")
+            .mark(ui, "rim.color");
         let (lo, hi) = RIM_POWER_RANGE;
         ui.add(Slider::new(&mut p.rim.power, lo..=hi).text("Rim power"))
-            .on_hover_text("r: higher powers keep the rim closer to the contour");
+            .on_hover_text("r: higher powers keep the rim closer to the contour")
+            .mark(ui, "rim.power");
         ui.add(Slider::new(&mut p.rim.strength, 0.0..=4.0).text("Rim strength"))
-            .on_hover_text("Scales the rim term, which is added to the lit colour");
+            .on_hover_text("Scales the rim term, which is added to the lit colour")
+            .mark(ui, "rim.strength");
         formula(ui, rim_formula(p));
     });
 }
 
 fn cel_ui(p: &mut Params, ui: &mut Ui) {
     egui::CollapsingHeader::new("Cel / toon shading").default_open(true).show(ui, |ui| {
-        ui.checkbox(&mut p.cel.enabled, "Cel on").on_hover_text(
-            "Non-photorealistic: shading quantised into a few constant colours; replaces the lit colour",
-        );
+        ui.checkbox(&mut p.cel.enabled, "Cel on")
+            .on_hover_text("Non-photorealistic: shading quantised into a few constant colours; replaces the lit colour")
+            .mark(ui, "cel.enabled");
         let (lo, hi) = BANDS_RANGE;
         ui.add(Slider::new(&mut p.cel.bands, lo..=hi).text("Bands"))
-            .on_hover_text("num, the number of colours used: the higher num, the more shading (lecture: 3, 5, 20)");
-        color_edit(ui, "C_cel", &mut p.cel.color, "Colour of the cel shading, e.g. white (1, 1, 1)");
+            .on_hover_text("num, the number of colours used: the higher num, the more shading (lecture: 3, 5, 20)")
+            .mark(ui, "cel.bands");
+        color_edit(ui, "C_cel", &mut p.cel.color, "Colour of the cel shading, e.g. white (1, 1, 1)")
+            .mark(ui, "cel.color");
         formula(ui, cel_formula(p));
     });
 }
@@ -222,7 +243,8 @@ fn gamma_ui(p: &mut Params, ui: &mut Ui) {
                 .on_hover_text("The lecture's manual correction: FragColor.rgb = pow(FragColor.rgb, vec3(1.0/gamma))");
             ui.selectable_value(e, Encode::Srgb, "exact sRGB")
                 .on_hover_text("The exact sRGB curve (linear toe, then 1.055·L^(1/2.4) − 0.055)");
-        });
+        })
+        .mark(ui, "output.encode");
         ui.horizontal(|ui| {
             ui.label("Target");
             let t = &mut p.output.target;
@@ -231,10 +253,12 @@ fn gamma_ui(p: &mut Params, ui: &mut Ui) {
             ui.selectable_value(t, TargetFormat::Srgb, "sRGB").on_hover_text(
                 "GL_FRAMEBUFFER_SRGB: the hardware encodes on write; with a shader encode too, gamma is applied twice",
             );
-        });
+        })
+        .mark(ui, "output.target");
         let (lo, hi) = GAMMA_RANGE;
         ui.add(Slider::new(&mut p.output.gamma, lo..=hi).text("γ (output)"))
-            .on_hover_text("The monitor's gamma: 2.2 estimates most displays");
+            .on_hover_text("The monitor's gamma: 2.2 estimates most displays")
+            .mark(ui, "output.gamma");
         formula(ui, gamma_formula(p));
     });
 }
@@ -251,12 +275,15 @@ fn texture_ui(app: &mut ShadelabApp, ui: &mut Ui) {
                     f.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default()
                 }
             };
-            egui::ComboBox::from_label("Texture").selected_text(label).show_ui(ui, |ui| {
-                ui.selectable_value(&mut p.texture.source, None, "none (base colour)")
-                    .on_hover_text("Use the linear base colour");
-                ui.selectable_value(&mut p.texture.source, Some(TextureSource::Wood), "wood")
-                    .on_hover_text("The project's floor texture, painted in sRGB like any diffuse texture");
-            });
+            egui::ComboBox::from_label("Texture")
+                .selected_text(label)
+                .show_ui(ui, |ui| {
+                    ui.selectable_value(&mut p.texture.source, None, "none (base colour)")
+                        .on_hover_text("Use the linear base colour");
+                    ui.selectable_value(&mut p.texture.source, Some(TextureSource::Wood), "wood")
+                        .on_hover_text("The project's floor texture, painted in sRGB like any diffuse texture");
+                })
+                .mark(ui, "texture.source");
         }
         ui.horizontal(|ui| {
             ui.label("Format");
@@ -265,17 +292,20 @@ fn texture_ui(app: &mut ShadelabApp, ui: &mut Ui) {
                 .on_hover_text("GL_RGB: colours read as they are stored (an sRGB texture is then never decoded)");
             ui.selectable_value(f, TextureFormat::Srgb, "sRGB")
                 .on_hover_text("GL_SRGB: corrected to linear space in hardware as soon as it is sampled");
-        });
+        })
+        .mark(ui, "texture.format");
         ui.horizontal(|ui| {
             ui.label("Shader decode");
             let d = &mut p.texture.decode;
             ui.selectable_value(d, Decode::None, "none").on_hover_text("No shader decode");
             ui.selectable_value(d, Decode::Pow, "pow(γ)")
                 .on_hover_text("diffuseColor = pow(texture(diffuse, texCoords).rgb, vec3(gamma)): after filtering");
-        });
+        })
+        .mark(ui, "texture.decode");
         let (lo, hi) = GAMMA_RANGE;
         ui.add(Slider::new(&mut p.texture.gamma, lo..=hi).text("γ (texture)"))
-            .on_hover_text("γ of the shader decode pow(c, γ)");
+            .on_hover_text("γ of the shader decode pow(c, γ)")
+            .mark(ui, "texture.gamma");
         formula(ui, texture_formula(p));
         ui.horizontal(|ui| {
             ui.add(
@@ -304,15 +334,20 @@ fn attenuation_ui(p: &mut Params, ui: &mut Ui) {
             );
             ui.selectable_value(m, AttenuationMode::ConstantLinearQuadratic, "Kc-Kl-Kq")
                 .on_hover_text("The more advanced function of the lighting lecture: more control");
-        });
+        })
+        .mark(ui, "attenuation.mode");
         let a = &mut p.attenuation;
-        ui.add(Slider::new(&mut a.kc, 0.0..=4.0).text("Kc")).on_hover_text(
-            "Constant term: keeps the denominator at least 1 so the light never gets brighter than its colour",
-        );
+        ui.add(Slider::new(&mut a.kc, 0.0..=4.0).text("Kc"))
+            .on_hover_text(
+                "Constant term: keeps the denominator at least 1 so the light never gets brighter than its colour",
+            )
+            .mark(ui, "attenuation.kc");
         ui.add(Slider::new(&mut a.kl, 0.0..=2.0).logarithmic(true).smallest_positive(1e-4).text("Kl"))
-            .on_hover_text("Linear term: reduces the intensity linearly with distance");
+            .on_hover_text("Linear term: reduces the intensity linearly with distance")
+            .mark(ui, "attenuation.kl");
         ui.add(Slider::new(&mut a.kq, 0.0..=4.0).logarithmic(true).smallest_positive(1e-6).text("Kq"))
-            .on_hover_text("Quadratic term: takes over at larger distances, as physical light does");
+            .on_hover_text("Quadratic term: takes over at larger distances, as physical light does")
+            .mark(ui, "attenuation.kq");
         egui::ComboBox::from_label("Range table").selected_text("choose a range").show_ui(ui, |ui| {
             for [range, kc, kl, kq] in RANGE_TABLE {
                 if ui.selectable_label(false, format!("{range:>5}: Kc {kc}, Kl {kl}, Kq {kq}")).clicked() {
@@ -326,34 +361,43 @@ fn attenuation_ui(p: &mut Params, ui: &mut Ui) {
 }
 
 fn lights_ui(p: &mut Params, ui: &mut Ui) {
-    egui::CollapsingHeader::new("Lights").default_open(false).show(ui, |ui| {
-        let mut count = p.lights.len();
-        ui.add(Slider::new(&mut count, 1..=MAX_LIGHTS).text("Light count"))
-            .on_hover_text("Point lights (1 to 8); the gamma figure uses four grey ones");
-        while p.lights.len() < count {
-            let i = p.lights.len() as f64;
-            p.lights.push(Light { position: [2.0 - i, 2.0, 2.0], ..Light::default() });
-        }
-        p.lights.truncate(count.max(1));
-        for (i, light) in p.lights.iter_mut().enumerate() {
-            egui::CollapsingHeader::new(format!("Light {}", i + 1)).default_open(i == 0).show(ui, |ui| {
-                ui.horizontal(|ui| {
-                    ui.label("position").on_hover_text("World position of the point light (x, y, z)");
-                    for v in &mut light.position {
-                        ui.add(egui::DragValue::new(v).speed(0.05).range(-100.0..=100.0))
-                            .on_hover_text("Drag to move the light");
-                    }
+    egui::CollapsingHeader::new("Lights")
+        .default_open(false)
+        .show(ui, |ui| {
+            let mut count = p.lights.len();
+            ui.add(Slider::new(&mut count, 1..=MAX_LIGHTS).text("Light count"))
+                .on_hover_text("Point lights (1 to 8); the gamma figure uses four grey ones")
+                .mark(ui, "lights");
+            while p.lights.len() < count {
+                let i = p.lights.len() as f64;
+                p.lights.push(Light { position: [2.0 - i, 2.0, 2.0], ..Light::default() });
+            }
+            p.lights.truncate(count.max(1));
+            for (i, light) in p.lights.iter_mut().enumerate() {
+                egui::CollapsingHeader::new(format!("Light {}", i + 1)).default_open(i == 0).show(ui, |ui| {
+                    ui.horizontal(|ui| {
+                        ui.label("position").on_hover_text("World position of the point light (x, y, z)");
+                        for v in &mut light.position {
+                            ui.add(egui::DragValue::new(v).speed(0.05).range(-100.0..=100.0))
+                                .on_hover_text("Drag to move the light");
+                        }
+                    });
+                    color_edit(ui, "colour", &mut light.color, "The light's colour (multiplies every term)")
+                        .mark(ui, &format!("lights.{i}.color"));
+                    ui.add(Slider::new(&mut light.ambient, 0.0..=4.0).text(format!("Light {} ambient", i + 1)))
+                        .on_hover_text("I_a: this light's ambient intensity (0.2 in LearnOpenGL's point light)")
+                        .mark(ui, &format!("lights.{i}.ambient"));
+                    ui.add(Slider::new(&mut light.diffuse, 0.0..=4.0).text(format!("Light {} diffuse", i + 1)))
+                        .on_hover_text("I_d: this light's diffuse intensity (0.5 in LearnOpenGL's point light)")
+                        .mark(ui, &format!("lights.{i}.diffuse"));
+                    ui.add(Slider::new(&mut light.specular, 0.0..=4.0).text(format!("Light {} specular", i + 1)))
+                        .on_hover_text("I_s: this light's specular intensity (1.0 in LearnOpenGL's point light)")
+                        .mark(ui, &format!("lights.{i}.specular"));
                 });
-                color_edit(ui, "colour", &mut light.color, "The light's colour (multiplies every term)");
-                ui.add(Slider::new(&mut light.ambient, 0.0..=4.0).text(format!("Light {} ambient", i + 1)))
-                    .on_hover_text("I_a: this light's ambient intensity (0.2 in LearnOpenGL's point light)");
-                ui.add(Slider::new(&mut light.diffuse, 0.0..=4.0).text(format!("Light {} diffuse", i + 1)))
-                    .on_hover_text("I_d: this light's diffuse intensity (0.5 in LearnOpenGL's point light)");
-                ui.add(Slider::new(&mut light.specular, 0.0..=4.0).text(format!("Light {} specular", i + 1)))
-                    .on_hover_text("I_s: this light's specular intensity (1.0 in LearnOpenGL's point light)");
-            });
-        }
-    });
+            }
+        })
+        .header_response
+        .mark(ui, "lights");
 }
 
 fn scene_ui(app: &mut ShadelabApp, ui: &mut Ui) {
@@ -381,15 +425,21 @@ fn scene_ui(app: &mut ShadelabApp, ui: &mut Ui) {
             ui.selectable_value(&mut q.msaa, 1, "MSAA 1").on_hover_text("One sample per pixel");
             ui.selectable_value(&mut q.msaa, 4, "MSAA 4").on_hover_text("Four samples per pixel: smoother silhouettes");
         });
-        color_edit(ui, "base colour (linear)", &mut p.base_color, "The material colour where there is no texture");
+        color_edit(ui, "base colour (linear)", &mut p.base_color, "The material colour where there is no texture")
+            .mark(ui, "base_color");
         let c = &mut p.camera;
         ui.add(Slider::new(&mut c.distance, 0.05..=50.0).logarithmic(true).text("Camera distance"))
-            .on_hover_text("Distance from the orbit target (mouse wheel)");
+            .on_hover_text("Distance from the orbit target (mouse wheel)")
+            .mark(ui, "camera.distance");
         ui.add(Slider::new(&mut c.yaw, -180.0..=180.0).text("Yaw °"))
-            .on_hover_text("Orbit around the vertical axis (left-drag)");
-        ui.add(Slider::new(&mut c.pitch, -89.0..=89.0).text("Pitch °")).on_hover_text("Orbit up and down (left-drag)");
+            .on_hover_text("Orbit around the vertical axis (left-drag)")
+            .mark(ui, "camera.yaw");
+        ui.add(Slider::new(&mut c.pitch, -89.0..=89.0).text("Pitch °"))
+            .on_hover_text("Orbit up and down (left-drag)")
+            .mark(ui, "camera.pitch");
         ui.add(Slider::new(&mut c.fov_y, 10.0..=120.0).text("Vertical FOV °"))
-            .on_hover_text("Field of view; the lecture uses 45°");
+            .on_hover_text("Field of view; the lecture uses 45°")
+            .mark(ui, "camera.fov_y");
         if ui.button("Reset camera").on_hover_text("Also: double-click the viewport").clicked() {
             let preset = app.preset.as_deref().and_then(|n| crate::presets::load(n).ok());
             app.params.camera = preset.map(|p| p.camera).unwrap_or_default();

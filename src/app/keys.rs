@@ -1,5 +1,5 @@
-//! Keyboard shortcuts: the lecture's toggles (B, Space, L), flip (F), the big plot (P) and
-//! the Keys window.
+//! Keyboard shortcuts: the lecture's toggles (B, Space, L), flip (F), the big plot (P), the
+//! guided lecture's steps (PageDown / PageUp, arrows, F5, ".") and the Keys window.
 
 use super::*;
 
@@ -50,6 +50,7 @@ impl ShadelabApp {
         if ctx.memory(|m| m.focused().is_some()) {
             return;
         }
+        self.lecture_keys(ctx);
         let (b, space, l, f, p, help, save, f11, esc) = ctx.input_mut(|i| {
             let question = i.events.iter().any(|e| matches!(e, egui::Event::Text(t) if t == "?"));
             (
@@ -110,6 +111,7 @@ impl ShadelabApp {
                 }
             });
             ui.label("Shortcuts work when no text field or button has keyboard focus.");
+            ui.label("A presentation clicker sends PageDown / PageUp (or the arrows), F5, Esc, \".\" and \"b\": its \"b\" toggles the model as B does.");
         });
         self.show_keys = open && self.show_keys;
     }
@@ -122,6 +124,11 @@ pub const KEYS: &[(&str, &str)] = &[
     ("L", "toggle attenuation 1/d / 1/d² (from none or Kc-Kl-Kq: 1/d)"),
     ("F", "compare views: flip A / B in place (switches to the flip layout first)"),
     ("P", "presentation mode: cycle the big plot beside the viewport (none, lobes, rim/cel, transfer, attenuation)"),
+    ("PageDown, Right, Down", "lecture: next step (a clicker's forward button)"),
+    ("PageUp, Left, Up", "lecture: previous step (a clicker's back button)"),
+    ("F5", "lecture: presentation mode from step 1"),
+    ("Shift+F5", "lecture: presentation mode at this step"),
+    (".", "lecture: blank the viewport (black); \".\" again or a step key shows it"),
     ("F1 or ?", "show or hide this list"),
     ("Ctrl+S", "export the viewport as PNG at the export resolution"),
     ("F11", "presentation mode (Esc leaves it)"),

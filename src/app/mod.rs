@@ -8,6 +8,8 @@ pub mod controls;
 mod exporting;
 pub mod flip;
 mod keys;
+pub mod lecture;
+pub mod lecture_ui;
 mod overlay;
 mod pace;
 pub mod plots;
@@ -18,6 +20,7 @@ pub mod viewport;
 
 pub use exporting::{ExportSettings, ExportSize, ExportViews};
 pub use keys::KEYS;
+pub use lecture::LectureState;
 
 use std::path::{Path, PathBuf};
 use std::sync::{Arc, Mutex};
@@ -76,6 +79,8 @@ pub struct ShadelabApp {
     pub plots_fit: bool,
     /// The pixel inspector's probes and the GPU's answers.
     pub probing: probing::Probing,
+    /// The guided lecture, when one is open (`shadelab lecture`, the Lecture section).
+    pub lecture: Option<LectureState>,
     /// Frames asked for since the last render to collect its time (at most `TIMING_FRAMES`).
     timing_frames: u32,
     timing_renders: u64,
@@ -189,6 +194,7 @@ impl ShadelabApp {
             viewport_px: None,
             plots_fit: false,
             probing: probing::Probing::default(),
+            lecture: None,
             timing_frames: 0,
             timing_renders: 0,
             file_field: String::new(),
@@ -346,6 +352,7 @@ impl eframe::App for ShadelabApp {
         for path in dropped {
             self.open_dropped(&path);
         }
+        self.lecture_frame(&ctx);
         self.handle_keys(&ctx);
         if self.presentation {
             let near_edge = ctx.input(|i| i.pointer.hover_pos()).is_some_and(|p| p.x < 12.0);
@@ -361,11 +368,13 @@ impl eframe::App for ShadelabApp {
         }
         let (views, labels) = (self.all_views(), self.chip_texts());
         let shown = plots::Plots { views: &views, labels: &labels, probes: &self.plot_probes };
+        let marked_plot = self.lecture_plot();
         if !self.presentation {
             egui::Panel::right("plots").resizable(true).default_size(300.0).show(ui, |ui| {
                 let (height, bottom) = (ui.available_height(), ui.max_rect().bottom());
                 let end = egui::ScrollArea::vertical().show(ui, |ui| plots::plots_ui(&shown, ui, height)).inner;
                 self.plots_fit = end <= bottom + 0.5;
+                lecture_ui::mark_plot(ui, marked_plot);
             });
         } else if let Some(kind) = self.big_plot {
             // A third of the window beside the viewport (which shrinks: one re-render), its
@@ -442,18 +451,7 @@ pub fn run_window(
     start: Option<(Params, Option<String>)>,
     figure: Option<crate::figure::Comparison>,
 ) -> anyhow::Result<()> {
-    let options = eframe::NativeOptions {
-        viewport: egui::ViewportBuilder::default()
-            .with_inner_size(WINDOW_SIZE)
-            .with_min_inner_size([640.0, 400.0])
-            .with_title("shadelab — Advanced Lighting playground")
-            .with_drag_and_drop(true),
-        wgpu_options: wgpu_options(),
-        ..Default::default()
-    };
-
-    let build = move |cc: &eframe::CreationContext<'_>| {
-        let mut app = ShadelabApp::new(cc);
+    run_window_with(move |app| {
         if let Some((params, preset)) = start {
             app.params = params;
             app.single_view();
@@ -466,6 +464,24 @@ pub fn run_window(
         if let Some(c) = &figure {
             app.restore_comparison(c);
         }
+    })
+}
+
+/// Opens the window, `setup` applied to the app eframe creates (after the saved settings).
+pub fn run_window_with(setup: impl FnOnce(&mut ShadelabApp) + 'static) -> anyhow::Result<()> {
+    let options = eframe::NativeOptions {
+        viewport: egui::ViewportBuilder::default()
+            .with_inner_size(WINDOW_SIZE)
+            .with_min_inner_size([640.0, 400.0])
+            .with_title("shadelab — Advanced Lighting playground")
+            .with_drag_and_drop(true),
+        wgpu_options: wgpu_options(),
+        ..Default::default()
+    };
+
+    let build = move |cc: &eframe::CreationContext<'_>| {
+        let mut app = ShadelabApp::new(cc);
+        setup(&mut app);
         app
     };
     eframe::run_native("shadelab", options, Box::new(|cc| Ok(Box::new(build(cc))))).map_err(|e| {

@@ -56,7 +56,11 @@ impl ShadelabApp {
                 egui::Color32::WHITE,
             );
         }
-        if self.presentation {
+        if self.lecture.as_ref().is_some_and(|l| l.blank) {
+            ui.painter().rect_filled(rect, 0.0, egui::Color32::BLACK);
+        } else if self.presentation && self.lecture.is_some() {
+            self.lecture_overlay(ui, rect);
+        } else if self.presentation {
             self.presentation_overlay(ui, rect);
         }
     }

@@ -49,13 +49,9 @@ pub fn run(args: LectureArgs) -> Result<()> {
         return Ok(());
     }
     let start = WindowStart::at_step(lecture, args.step)?;
-    // A compare step opens its comparison after the step's patch.
-    let figure = match start.lecture.as_ref().map(|(l, i)| l.steps[*i].params()).transpose()? {
-        Some(Preset::Compare(c)) => Some(c),
-        _ => None,
-    };
-    // TODO(lead): hand `start` whole to the window once its lecture mode takes it.
-    shadelab::app::run_window(Some((start.params, start.preset)), figure)
+    // The window opens the lecture at the step: its scene (a compare step's comparison after
+    // the patch), probes, plot and text.
+    shadelab::app::lecture::run_lecture_window(start)
 }
 
 /// `shadelab render --lecture NAME --step N [--caption]`: the step's single view or figure.

@@ -16,6 +16,7 @@ mod gpu_vs_reference;
 mod inspect;
 mod inspector_app;
 mod lecture;
+mod lecture_app;
 mod params;
 mod plots_app;
 mod probe;

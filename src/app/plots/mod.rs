@@ -210,6 +210,12 @@ pub fn plot_to_screen(ctx: &egui::Context, kind: PlotKind, log: bool, x: f64, y:
     Some(t.position_from_point(&PlotPoint::new(x, y)))
 }
 
+/// Where `kind`'s plot was drawn in the last frame (the lecture marks the step's plot).
+pub fn plot_frame(ctx: &egui::Context, kind: PlotKind) -> Option<egui::Rect> {
+    let get = |log| ctx.data(|d| d.get_temp::<PlotTransform>(transform_id(kind.plot_id(log))));
+    get(false).or_else(|| get(true)).map(|t| *t.frame())
+}
+
 /// Draws the probes' points: each a dot in its view's colour with a dark rim, numbered.
 /// `at` gives each probe's points on this plot (none: the probe is not on it).
 fn probe_points(pu: &mut PlotUi<'_>, plots: &Plots<'_>, at: impl Fn(&PlotProbe, &Params) -> Vec<[f64; 2]>) {
