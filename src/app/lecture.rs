@@ -136,6 +136,15 @@ impl ShadelabApp {
         }
     }
 
+    /// Opens a built-in lecture by name or a lecture file by path at step 1; a bad one is
+    /// reported (at file:line:column) and the window keeps what it shows.
+    pub fn open_lecture_named(&mut self, name_or_path: &str) {
+        match crate::lecture::load_any(name_or_path) {
+            Ok(lecture) => self.open_lecture(lecture, 0),
+            Err(e) => self.error(format!("lecture not opened: {e}")),
+        }
+    }
+
     /// Goes to step `index` (from 0, clamped to the lecture), easing numeric fields.
     pub fn go_to_step(&mut self, index: usize) {
         self.show_step(index, true);
@@ -289,6 +298,11 @@ impl ShadelabApp {
                 Some([px, py])
             })
             .collect();
+        // A comparison's probes in different parts at the same place are one probe: every
+        // view is probed at each.
+        let mut pins = pins;
+        let mut seen = std::collections::HashSet::new();
+        pins.retain(|p| seen.insert(*p));
         self.probing.pinned = pins.clone();
         if let Some(l) = &mut self.lecture {
             l.placed = Some(([w, h], pins));

@@ -13,7 +13,7 @@ pub const OVERLAY_TEXT: Color32 = Color32::WHITE;
 pub const OVERLAY_PANEL_ALPHA: u8 = 217;
 /// The overlay's body text height as a share of the window's height (issue: ≥ 3 %).
 pub const OVERLAY_BODY: f32 = 0.034;
-/// The overlay band's height at most, as a share of the viewport's: the centre stays free.
+/// The overlay band's bottom at most, as a share of the viewport's height: the centre stays free.
 pub const OVERLAY_MAX_HEIGHT: f32 = 0.36;
 /// The colour of marked controls and of the step's plot.
 pub const MARK: Color32 = Color32::from_rgb(245, 190, 40);
@@ -90,10 +90,7 @@ pub fn lecture_section(app: &mut ShadelabApp, ui: &mut Ui) {
         });
     });
     match action {
-        Some(Action::Open(name)) => match crate::lecture::load_any(&name) {
-            Ok(lecture) => app.open_lecture(lecture, 0),
-            Err(e) => app.error(format!("lecture not opened: {e}")),
-        },
+        Some(Action::Open(name)) => app.open_lecture_named(&name),
         Some(Action::Close) => {
             app.lecture = None;
             app.info("lecture closed");
@@ -224,7 +221,7 @@ impl ShadelabApp {
     }
 
     /// Presentation mode with a lecture: the step's title and text large in a band along the
-    /// viewport's bottom (the centre stays free), with "N / M".
+    /// viewport's top or bottom (the centre stays free), with "N / M".
     pub(super) fn lecture_overlay(&mut self, ui: &Ui, rect: Rect) {
         let Some(l) = &self.lecture else { return };
         let step = l.current();
@@ -245,7 +242,9 @@ impl ShadelabApp {
         }
         job.wrap.max_width = width;
         let painter = ui.painter_at(rect);
-        let max_height = rect.height() * OVERLAY_MAX_HEIGHT - margin - 2.0 * pad;
+        // Below the compare views' chips, if any.
+        let top = if self.view_count() > 1 { margin + 2.6 * body } else { margin };
+        let max_height = rect.height() * OVERLAY_MAX_HEIGHT - top - 2.0 * pad;
         let mut galley = painter.layout_job(job.clone());
         if galley.size().y > max_height {
             // Too long for the band: as many rows as fit, ending in "…".
@@ -254,10 +253,12 @@ impl ShadelabApp {
             galley = painter.layout_job(job);
         }
         let size = galley.size() + egui::vec2(2.0 * pad, 2.0 * pad);
-        let band = Rect::from_min_size(
-            egui::pos2(rect.left() + margin, rect.bottom() - margin - size.y),
-            egui::vec2(rect.width() - 2.0 * margin, size.y),
-        );
+        // The top by default (the floor scenes' highlight is in the lower half); the bottom
+        // when a probe of the step is in the upper half (the rim steps probe the top contour).
+        let low = l.current().probes.iter().any(|p| p[1] < crate::lecture::PROBE_SIZE.1 / 2);
+        let y = if low { rect.bottom() - margin - size.y } else { rect.top() + top };
+        let band =
+            Rect::from_min_size(egui::pos2(rect.left() + margin, y), egui::vec2(rect.width() - 2.0 * margin, size.y));
         painter.rect_filled(band, 6.0, Color32::from_black_alpha(OVERLAY_PANEL_ALPHA));
         painter.galley(band.min + egui::vec2(pad, pad), galley, OVERLAY_TEXT);
         let counter = format!("{} / {}", l.step + 1, l.lecture.steps.len());

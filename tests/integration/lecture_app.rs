@@ -68,7 +68,7 @@ fn opening_at_a_step_shows_exactly_that_steps_scene() {
         let step = lecture.step(number).unwrap();
         assert_eq!(h.state().all_views(), expected_views(number), "step {number}");
         assert_eq!(h.state().big_plot, step.plot.map(shadelab::app::lecture::plot_kind), "step {number}");
-        assert_eq!(h.state().probing.pinned.len(), step.probes.len(), "step {number}: probes");
+        assert!(!h.state().probing.pinned.is_empty() || step.probes.is_empty(), "step {number}: probes");
         // A single step's viewport: the very pixels `render --lecture --step N` writes at its size.
         if number == 1 {
             settle(&mut h);
@@ -261,7 +261,8 @@ fn the_presentation_overlay_is_large_high_contrast_and_off_centre() {
     assert!(share >= 0.03, "body text {:.2} % of the window", share * 100.0);
     let [_, vy, _, vh] = h.state().viewport_px.unwrap();
     let centre_y = (vy + vh / 2) as f32 / ppp;
-    assert!(shown.band.top() > centre_y, "the band {:?} covers the viewport's centre {centre_y}", shown.band);
+    let centre_free = shown.band.bottom() < centre_y || shown.band.top() > centre_y;
+    assert!(centre_free, "the band {:?} covers the viewport's centre {centre_y}", shown.band);
     // Measured from the pixels: the band's brightest pixel (text) against its commonest (panel).
     let band = shown.band.shrink(4.0);
     let (x0, y0) = ((band.left() * ppp) as u32, (band.top() * ppp) as u32);
@@ -287,6 +288,15 @@ fn the_presentation_overlay_is_large_high_contrast_and_off_centre() {
     );
     assert!(measured >= 7.0, "{measured:.1}:1");
     assert!(lecture_ui::overlay_contrast() >= 7.0, "{:.1}:1 over a white viewport", lecture_ui::overlay_contrast());
+    // Step 1 probes the floor's lower half: the band is at the top. Step 5 probes the
+    // sphere's top contour: the band moves to the bottom.
+    assert!(shown.band.bottom() < centre_y, "step 1: {:?}", shown.band);
+    for _ in 0..4 {
+        press(&mut h, Key::ArrowRight);
+    }
+    let shown = h.state().lecture.as_ref().unwrap().overlay.unwrap();
+    assert_eq!(step_of(&h), 5);
+    assert!(shown.band.top() > centre_y, "step 5: {:?}", shown.band);
 }
 
 #[test]
@@ -324,4 +334,27 @@ fn every_step_shows_in_the_panel_and_in_presentation_mode() {
         press(&mut h, Key::PageDown);
     }
     assert!(h.state().presentation);
+}
+
+#[test]
+fn a_bad_lecture_file_is_reported_and_the_window_keeps_its_lecture() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("broken.ron");
+    std::fs::write(&path, "(\n    steps: [\n        (title: \"x\", text: 3),\n    ],\n)\n").unwrap();
+    let mut h = at_step(2);
+    let before = h.state().all_views();
+    h.state_mut().open_lecture_named(path.to_str().unwrap());
+    h.run();
+    let status = h.state().status.clone().unwrap();
+    println!("{}", status.text);
+    assert!(status.error && status.text.contains("broken.ron:3:"), "{}", status.text);
+    assert_eq!(step_of(&h), 2);
+    assert_eq!(h.state().all_views(), before);
+    // A good file opens at step 1, its name the file's stem.
+    let good = dir.path().join("mine.ron");
+    std::fs::write(&good, lecture::LECTURES[0].1).unwrap();
+    h.state_mut().open_lecture_named(good.to_str().unwrap());
+    h.run();
+    assert_eq!(h.state().lecture.as_ref().unwrap().lecture.name, "mine");
+    assert_eq!(step_of(&h), 1);
 }
