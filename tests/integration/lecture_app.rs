@@ -96,11 +96,19 @@ fn opening_at_a_step_shows_exactly_that_steps_scene() {
 fn nothing_is_inherited_from_the_step_before() {
     // Step 5 (a comparison with its own camera) and then step 2 equals step 2 opened alone.
     let mut h = at_step(5);
+    h.state_mut().probing.current = Some([10, 10]);
     h.state_mut().go_to_step(1);
     h.run();
+    assert_eq!(h.state().probing.current, None, "the clicked probe stayed");
     assert_eq!(h.state().all_views(), expected_views(2));
     assert_eq!(h.state().view_count(), 1);
     assert_eq!(h.state().probing.pinned.len(), builtin().steps[1].probes.len());
+    // Step 4 has no probes and no camera of its own: none stay from step 2.
+    assert!(builtin().steps[3].probes.is_empty());
+    h.state_mut().go_to_step(3);
+    h.run();
+    assert!(h.state().probing.pinned.is_empty(), "{:?}", h.state().probing.pinned);
+    assert_eq!(h.state().all_views(), expected_views(4));
 }
 
 #[test]
@@ -309,6 +317,15 @@ fn the_steps_highlights_mark_their_controls() {
         assert!(marked.iter().any(|m| m == want), "{want} not marked: {marked:?}");
     }
     assert!(!marked.iter().any(|m| m.starts_with("rim") || m.starts_with("cel")), "{marked:?}");
+    // The step's plot (the lobes) is framed in the plots panel, the others are not.
+    let image = h.render().unwrap();
+    let gold = |kind| {
+        let r = shadelab::app::plots::plot_frame(&h.ctx, kind).expect("plot drawn");
+        let p = image.get_pixel((r.left() - 4.5) as u32, r.center().y as u32).0;
+        p[..3] == [lecture_ui::MARK.r(), lecture_ui::MARK.g(), lecture_ui::MARK.b()]
+    };
+    assert!(gold(shadelab::app::plots::PlotKind::Lobes), "the lobe plot is not framed");
+    assert!(!gold(shadelab::app::plots::PlotKind::Transfer), "the transfer plot is framed");
     // A step whose highlight is inside the (closed) Lights section marks its header.
     let lecture = builtin();
     let k = lecture.steps.iter().position(|s| s.highlight.iter().any(|p| p == "lights.0.color")).unwrap();
