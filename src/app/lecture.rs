@@ -371,3 +371,33 @@ impl ShadelabApp {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    #![allow(clippy::unwrap_used)]
+    use super::*;
+    use crate::scene::{Light, SpecularModel};
+
+    #[test]
+    fn lerp_moves_every_f64_and_switches_the_rest() {
+        let a = Params::default();
+        let mut b = Params::default();
+        b.ambient = 0.5;
+        b.camera.yaw = 40.0;
+        b.rim.color = [0.0, 1.0, 0.0];
+        b.specular.model = SpecularModel::Phong;
+        b.cel.bands = 20;
+        let m = lerp_params(&a, &b, 0.5);
+        assert!((m.ambient - (a.ambient + 0.5) / 2.0).abs() < 1e-12, "{}", m.ambient);
+        assert!((m.camera.yaw - (a.camera.yaw + 40.0) / 2.0).abs() < 1e-12);
+        assert!((m.rim.color[1] - (a.rim.color[1] + 1.0) / 2.0).abs() < 1e-12);
+        // A model and a count are not numbers to move through: they switch at once.
+        assert_eq!((m.specular.model, m.cel.bands), (SpecularModel::Phong, 20));
+        assert_eq!(lerp_params(&a, &b, 1.0), b);
+        assert_eq!(lerp_params(&a, &b, 0.0).ambient, a.ambient);
+        // Lists of another length are the new list.
+        let mut c = b.clone();
+        c.lights.push(Light::default());
+        assert_eq!(lerp_params(&a, &c, 0.5).lights, c.lights);
+    }
+}
