@@ -381,8 +381,7 @@ mod tests {
     #[test]
     fn lerp_moves_every_f64_and_switches_the_rest() {
         let a = Params::default();
-        let mut b = Params::default();
-        b.ambient = 0.5;
+        let mut b = Params { ambient: 0.5, ..Default::default() };
         b.camera.yaw = 40.0;
         b.rim.color = [0.0, 1.0, 0.0];
         b.specular.model = SpecularModel::Phong;
