@@ -11,6 +11,8 @@ mod falsereference;
 pub mod flip;
 pub mod inspector;
 mod keys;
+pub mod lecture;
+pub mod lecture_ui;
 mod overlay;
 mod pace;
 pub mod plots;
@@ -23,7 +25,8 @@ mod window;
 pub use exporting::{ExportSettings, ExportSize, ExportViews};
 pub use falsecolour::FalseColour;
 pub use keys::KEYS;
-pub use window::run_window;
+pub use lecture::LectureState;
+pub use window::{run_window, run_window_with};
 
 use std::path::{Path, PathBuf};
 use std::sync::{Arc, Mutex};
@@ -86,6 +89,8 @@ pub struct ShadelabApp {
     pub plots_fit: bool,
     /// The pixel inspector's probes and the GPU's answers.
     pub probing: probing::Probing,
+    /// The guided lecture, when one is open (`shadelab lecture`, the Lecture section).
+    pub lecture: Option<LectureState>,
     /// Frames asked for since the last render to collect its time (at most `TIMING_FRAMES`).
     timing_frames: u32,
     timing_renders: u64,
@@ -202,6 +207,7 @@ impl ShadelabApp {
             viewport_px: None,
             plots_fit: false,
             probing: probing::Probing::default(),
+            lecture: None,
             timing_frames: 0,
             timing_renders: 0,
             file_field: String::new(),
@@ -394,6 +400,7 @@ impl eframe::App for ShadelabApp {
         for path in dropped {
             self.open_dropped(&path);
         }
+        self.lecture_frame(&ctx);
         self.handle_keys(&ctx);
         if self.presentation {
             let near_edge = ctx.input(|i| i.pointer.hover_pos()).is_some_and(|p| p.x < 12.0);
@@ -418,6 +425,7 @@ impl eframe::App for ShadelabApp {
         }
         let (views, labels) = (self.all_views(), self.chip_texts());
         let shown = plots::Plots { views: &views, labels: &labels, probes: &self.plot_probes };
+        let marked_plot = self.lecture_plot();
         if !self.presentation {
             egui::Panel::right("plots").resizable(true).default_size(300.0).max_size(window_width * 0.28).show(
                 ui,
@@ -425,6 +433,7 @@ impl eframe::App for ShadelabApp {
                     let (height, bottom) = (ui.available_height(), ui.max_rect().bottom());
                     let end = egui::ScrollArea::vertical().show(ui, |ui| plots::plots_ui(&shown, ui, height)).inner;
                     self.plots_fit = end <= bottom + 0.5;
+                    lecture_ui::mark_plot(ui, marked_plot);
                 },
             );
         } else if let Some(kind) = self.big_plot {

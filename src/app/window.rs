@@ -17,18 +17,7 @@ pub fn run_window(
     start: Option<(Params, Option<String>)>,
     figure: Option<crate::figure::Comparison>,
 ) -> anyhow::Result<()> {
-    let options = eframe::NativeOptions {
-        viewport: egui::ViewportBuilder::default()
-            .with_inner_size(WINDOW_SIZE)
-            .with_min_inner_size([640.0, 400.0])
-            .with_title("shadelab — Advanced Lighting playground")
-            .with_drag_and_drop(true),
-        wgpu_options: wgpu_options(),
-        ..Default::default()
-    };
-
-    let build = move |cc: &eframe::CreationContext<'_>| {
-        let mut app = ShadelabApp::new(cc);
+    run_window_with(move |app| {
         if let Some((params, preset)) = start {
             app.params = params;
             app.single_view();
@@ -41,6 +30,24 @@ pub fn run_window(
         if let Some(c) = &figure {
             app.restore_comparison(c);
         }
+    })
+}
+
+/// Opens the window, `setup` applied to the app eframe creates (after the saved settings).
+pub fn run_window_with(setup: impl FnOnce(&mut ShadelabApp) + 'static) -> anyhow::Result<()> {
+    let options = eframe::NativeOptions {
+        viewport: egui::ViewportBuilder::default()
+            .with_inner_size(WINDOW_SIZE)
+            .with_min_inner_size([640.0, 400.0])
+            .with_title("shadelab — Advanced Lighting playground")
+            .with_drag_and_drop(true),
+        wgpu_options: wgpu_options(),
+        ..Default::default()
+    };
+
+    let build = move |cc: &eframe::CreationContext<'_>| {
+        let mut app = ShadelabApp::new(cc);
+        setup(&mut app);
         app
     };
     eframe::run_native("shadelab", options, Box::new(|cc| Ok(Box::new(build(cc))))).map_err(|e| {
