@@ -47,10 +47,11 @@ impl ShadelabApp {
     pub(super) fn handle_keys(&mut self, ctx: &egui::Context) {
         // Shortcuts only when no widget has keyboard focus: Space must not also press a
         // focused button or type into a field.
-        if ctx.memory(|m| m.focused().is_some()) {
+        let focused = ctx.memory(|m| m.focused().is_some());
+        self.lecture_keys(ctx, focused);
+        if focused {
             return;
         }
-        self.lecture_keys(ctx);
         let (b, space, l, f, p, help, save, f11, esc) = ctx.input_mut(|i| {
             let question = i.events.iter().any(|e| matches!(e, egui::Event::Text(t) if t == "?"));
             (
@@ -110,7 +111,7 @@ impl ShadelabApp {
                     ui.end_row();
                 }
             });
-            ui.label("Shortcuts work when no text field or button has keyboard focus.");
+            ui.label("Shortcuts work when no text field or button has keyboard focus; the lecture's PageDown, PageUp, F5 and \".\" also while a button or slider has it (not a text field).");
             ui.label("A presentation clicker sends PageDown / PageUp (or the arrows), F5, Esc, \".\" and \"b\": its \"b\" toggles the model as B does.");
         });
         self.show_keys = open && self.show_keys;

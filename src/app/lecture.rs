@@ -339,19 +339,21 @@ impl ShadelabApp {
         self.lecture.as_ref().map(|l| format!("lecture_step {}\n", l.counter())).unwrap_or_default()
     }
 
-    /// The lecture keys (only with a lecture open and no widget focused: the caller checks
-    /// focus). PageDown, Right, Down: next; PageUp, Left, Up: previous; F5 / Shift+F5; ".".
-    pub(super) fn lecture_keys(&mut self, ctx: &egui::Context) {
-        if self.lecture.is_none() {
+    /// The lecture keys, with a lecture open. While a text field has focus, none (they type).
+    /// While another widget has focus (a button just clicked), PageDown / PageUp, F5 and "."
+    /// still act (a clicker must keep working), but not the arrows: they move a focused
+    /// slider or egui's focus.
+    pub(super) fn lecture_keys(&mut self, ctx: &egui::Context, focused: bool) {
+        if self.lecture.is_none() || ctx.text_edit_focused() {
             return;
         }
         let (next, previous, f5, shift_f5, dot) = ctx.input_mut(|i| {
-            let mut any = |keys: [Key; 3]| {
+            let mut any = |keys: &[Key]| {
                 // Every one consumed (no short circuit): two at once still count as one step.
-                keys.into_iter().filter(|&k| i.consume_key(Modifiers::NONE, k)).count() > 0
+                keys.iter().filter(|&&k| i.consume_key(Modifiers::NONE, k)).count() > 0
             };
-            let next = any([Key::PageDown, Key::ArrowRight, Key::ArrowDown]);
-            let previous = any([Key::PageUp, Key::ArrowLeft, Key::ArrowUp]);
+            let next = any(&[Key::PageDown]) | (!focused && any(&[Key::ArrowRight, Key::ArrowDown]));
+            let previous = any(&[Key::PageUp]) | (!focused && any(&[Key::ArrowLeft, Key::ArrowUp]));
             let shift_f5 = i.consume_key(Modifiers::SHIFT, Key::F5);
             let dot = i.consume_key(Modifiers::NONE, Key::Period)
                 || i.events.iter().any(|e| matches!(e, egui::Event::Text(t) if t == "."));

@@ -375,3 +375,23 @@ fn a_bad_lecture_file_is_reported_and_the_window_keeps_its_lecture() {
     assert_eq!(h.state().lecture.as_ref().unwrap().lecture.name, "mine");
     assert_eq!(step_of(&h), 1);
 }
+
+#[test]
+fn page_keys_still_act_after_a_button_was_clicked_but_arrows_do_not() {
+    // A lecturer clicks "next >" once and then uses the clicker: the button keeps keyboard
+    // focus, PageDown must still go on; an arrow moves egui's focus instead.
+    let mut h = at_step(1);
+    h.get_by_label("next >").focus();
+    h.run();
+    assert!(h.ctx.memory(|m| m.focused().is_some()));
+    press(&mut h, Key::PageDown);
+    assert_eq!(step_of(&h), 2, "PageDown ignored while a button had focus");
+    press(&mut h, Key::PageUp);
+    assert_eq!(step_of(&h), 1);
+    h.get_by_role_and_label(egui::accesskit::Role::Slider, "Ambient").focus();
+    h.run();
+    let ambient = h.state().params.ambient;
+    press(&mut h, Key::ArrowRight);
+    assert_eq!(step_of(&h), 1, "an arrow changed the step while a slider had focus");
+    assert_ne!(h.state().params.ambient, ambient, "the focused slider did not get the arrow");
+}
