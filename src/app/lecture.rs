@@ -12,6 +12,8 @@ pub const EASE_SECONDS: f64 = 0.3;
 
 /// The lecture the window is showing.
 pub struct LectureState {
+    /// Has at least one step: a lecture without steps does not load (`LectureError::NoSteps`),
+    /// which the indexing here relies on.
     pub lecture: Lecture,
     /// The step shown, from 0.
     pub step: usize,
