@@ -117,16 +117,20 @@ impl ShadelabApp {
         let painter = ui.painter_at(rect);
         let big = egui::FontId::monospace(26.0);
         let shadow = egui::Color32::from_black_alpha(170);
-        let mut y = rect.top() + 20.0;
+        // Below the compared views' label chips; wrapped inside the viewport (a big plot may
+        // narrow it).
+        let chips = self.view_count() > 1 && self.compare.labels;
+        let mut y = rect.top() + if chips { 50.0 } else { 20.0 };
+        let wrap = (rect.width() - 52.0).max(100.0);
         for line in controls::formula_summary(&self.params) {
-            let galley = painter.layout_no_wrap(line, big.clone(), egui::Color32::WHITE);
+            let galley = painter.layout(line, big.clone(), egui::Color32::WHITE, wrap);
             let r = egui::Rect::from_min_size(egui::pos2(rect.left() + 20.0, y), galley.size()).expand(6.0);
             painter.rect_filled(r, 4.0, shadow);
-            painter.galley(egui::pos2(rect.left() + 20.0, y), galley, egui::Color32::WHITE);
-            y += 42.0;
+            y += galley.size().y + 16.0;
+            painter.galley(r.min + egui::vec2(6.0, 6.0), galley, egui::Color32::WHITE);
         }
-        let hint = "B Phong/Blinn · Space gamma · L 1/d or 1/d² · F flip · F1 keys · Ctrl+S export · F11 exit";
-        let galley = painter.layout_no_wrap(hint.into(), egui::FontId::proportional(22.0), egui::Color32::WHITE);
+        let hint = "B Phong/Blinn · Space gamma · L 1/d or 1/d² · F flip · P plot · F1 keys · Ctrl+S export · F11 exit";
+        let galley = painter.layout(hint.into(), egui::FontId::proportional(22.0), egui::Color32::WHITE, wrap);
         let pos = egui::pos2(rect.left() + 20.0, rect.bottom() - galley.size().y - 20.0);
         painter.rect_filled(egui::Rect::from_min_size(pos, galley.size()).expand(6.0), 4.0, shadow);
         painter.galley(pos, galley, egui::Color32::WHITE);
