@@ -106,6 +106,9 @@ pub enum RenderError {
     Shader(String),
     #[error("the GPU rejected the shader module")]
     ShaderModule(#[source] wgpu::Error),
+    /// A shader error placed in its file: `FILE:LINE:COL: message`.
+    #[error(transparent)]
+    ShaderAt(#[from] crate::gpu::ShaderError),
     #[error("waiting for the GPU failed")]
     Poll(#[from] wgpu::PollError),
     #[error("GPU readback failed")]

@@ -20,6 +20,7 @@ mod probe_draw;
 pub mod probe_layout;
 mod readback;
 mod renderer;
+mod shader_source;
 mod specialise;
 mod targets;
 mod timing;
@@ -32,6 +33,10 @@ pub use probe_draw::InspectReadback;
 pub(crate) use readback::MapRead;
 pub use readback::{ProbeReadback, map_read};
 pub use renderer::Renderer;
+pub use shader_source::{
+    COMPOSITE_FILE, Composed, LECTURE_FILE, RENDER_FILE, SHADER_FILES, ShaderError, ShaderFile, ShaderSet,
+    builtin_text, copy_builtin_to, declared_overrides, has_entry_point,
+};
 pub use specialise::{DebugOutput, Features, PipelineMode};
 pub use targets::{DEPTH_FORMAT, FLOAT_FORMAT, MAX_PIXELS, RenderTarget, check_size, color_format};
 pub use timing::{FrameTimer, PassTimer, WorkDoneTimer};
@@ -87,6 +92,9 @@ impl PipelineKey {
 struct Layouts {
     main: wgpu::PipelineLayout,
     probe: wgpu::PipelineLayout,
+    /// The override constants the module declares: only these are passed (a user's edited
+    /// shader may drop one, and wgpu refuses a constant the module lacks).
+    overrides: std::sync::Arc<std::collections::HashSet<String>>,
 }
 
 fn create_pipeline(
@@ -95,7 +103,8 @@ fn create_pipeline(
     layouts: &Layouts,
     key: &PipelineKey,
 ) -> wgpu::RenderPipeline {
-    let constants = key.constants();
+    let mut constants = key.constants();
+    constants.retain(|(name, _)| layouts.overrides.contains(*name));
     let layout = if key.probe { &layouts.probe } else { &layouts.main };
     let entry_point = match (key.probe, key.flat) {
         (true, _) => "fs_probe",
@@ -230,8 +239,18 @@ fn upload_texture(
 
 /// Renders one image headlessly: open a GPU, render, read back. For the CLI and tests.
 pub fn render_headless(params: &Params, width: u32, height: u32) -> Result<RgbaImage, RenderError> {
+    render_headless_with(params, width, height, &ShaderSet::builtin())
+}
+
+/// [`render_headless`] with a shader set (`--shader-dir`).
+pub fn render_headless_with(
+    params: &Params,
+    width: u32,
+    height: u32,
+    shaders: &ShaderSet,
+) -> Result<RgbaImage, RenderError> {
     check_size(width, height)?;
     let ctx = GpuContext::headless()?;
-    let mut renderer = Renderer::new(&ctx.device, &ctx.queue)?;
+    let mut renderer = Renderer::with_shaders(&ctx.device, &ctx.queue, shaders)?;
     renderer.render_image(params, width, height)
 }

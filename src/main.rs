@@ -26,6 +26,10 @@ struct Cli {
     /// Open the window with this params file (RON, or a PNG exported by shadelab).
     #[arg(long, value_name = "FILE")]
     params: Option<PathBuf>,
+    /// Compile the lecture's shaders from DIR: each of lecture.wgsl, render.wgsl and
+    /// composite.wgsl found there replaces the built-in one (the window watches DIR).
+    #[arg(long, global = true, value_name = "DIR")]
+    shader_dir: Option<PathBuf>,
 }
 
 #[derive(Subcommand)]
@@ -206,6 +210,7 @@ fn run() -> Result<()> {
             return Ok(());
         }
     };
+    let shaders = cli::shaders::load(cli.shader_dir.as_deref())?;
     match cli.command {
         None => {
             // A figure PNG opens its whole comparison.
@@ -222,7 +227,7 @@ fn run() -> Result<()> {
                 (None, Some(path)) => Some((export::load_params_file(&path)?, None)),
                 (None, None) => None,
             };
-            shadelab::app::run_window(start, figure)
+            shadelab::app::run_window(start, figure, cli.shader_dir)
         }
         Some(Command::Presets { describe }) => {
             for name in presets::all_names() {
@@ -249,17 +254,17 @@ fn run() -> Result<()> {
             lecture,
         }) => {
             if let Some(name) = &lecture.lecture {
-                return cli::lecture::render(&lecture, name, size, &out, labels);
+                return cli::lecture::render(&lecture, name, size, &out, labels, &shaders);
             }
             let figure = FigureArgs { compare, layout, divider, difference, labels };
-            render(preset, params, size, &out, reference.then(|| samples.unwrap_or(1)), figure)
+            render(preset, params, size, &out, reference.then(|| samples.unwrap_or(1)), figure, &shaders)
         }
         Some(Command::Bench { quick, csv, plot, size, rounds, frames, no_specialisation }) => {
             bench(BenchArgs { quick, csv, plot, size, rounds, frames, no_specialisation })
         }
-        Some(Command::Stability { inputs }) => stability(inputs),
-        Some(Command::Inspect(args)) => Ok(cli::inspect::run(args)?),
-        Some(Command::Lecture(args)) => cli::lecture::run(args),
+        Some(Command::Stability { inputs }) => stability(inputs, &shaders),
+        Some(Command::Inspect(args)) => Ok(cli::inspect::run(args, &shaders)?),
+        Some(Command::Lecture(args)) => cli::lecture::run(args, cli.shader_dir),
     }
 }
 
@@ -271,6 +276,7 @@ fn render(
     out: &std::path::Path,
     reference: Option<u32>,
     figure: FigureArgs,
+    shaders: &gpu::ShaderSet,
 ) -> Result<()> {
     // Every check before any work: a bad --out is reported before the render.
     if out.extension().is_none_or(|e| !e.eq_ignore_ascii_case("png")) {
@@ -292,7 +298,7 @@ fn render(
             if let Some(option) = figure.figure_only() {
                 bail!("{option} needs --compare or a compare preset (`shadelab presets` lists them)");
             }
-            return render_one(&p, w, h, out, reference);
+            return render_one(&p, (w, h), out, reference, shaders);
         }
         Preset::Single(a) => compare_views(*a, &figure)?,
         Preset::Compare(_) if !figure.compare.is_empty() => {
@@ -306,7 +312,7 @@ fn render(
     comparison.validate()?;
     figure::check_size(&comparison, w, h)?;
     let ctx = gpu::GpuContext::headless()?;
-    let mut renderer = gpu::Renderer::new(&ctx.device, &ctx.queue)?;
+    let mut renderer = gpu::Renderer::with_shaders(&ctx.device, &ctx.queue, shaders)?;
     let image = figure::render(&comparison, w, h, &mut renderer)?;
     export::write_figure_png(out, &image, &comparison)?;
     for (letter, view) in figure::LETTERS.iter().zip(&comparison.views) {
@@ -319,11 +325,17 @@ fn render(
 }
 
 /// One view, as `render` did before figures.
-fn render_one(p: &Params, w: u32, h: u32, out: &std::path::Path, reference: Option<u32>) -> Result<()> {
+fn render_one(
+    p: &Params,
+    (w, h): (u32, u32),
+    out: &std::path::Path,
+    reference: Option<u32>,
+    shaders: &gpu::ShaderSet,
+) -> Result<()> {
     let image = match reference {
         Some(1) => reference::render(p, w, h, reference::Sampling::Centre)?.to_rgba(),
         Some(n) => reference::render(p, w, h, reference::Sampling::Supersampled(n))?.to_rgba(),
-        None => gpu::render_headless(p, w, h)?,
+        None => gpu::render_headless_with(p, w, h, shaders)?,
     };
     // The error names the file already.
     export::write_png(out, &image, Some(p))?;
@@ -399,10 +411,10 @@ fn bench(args: BenchArgs) -> Result<()> {
 }
 
 /// `shadelab stability`.
-fn stability(inputs: u32) -> Result<()> {
+fn stability(inputs: u32, shaders: &gpu::ShaderSet) -> Result<()> {
     let ctx = gpu::GpuContext::headless()?;
     println!("adapter: {}\n", ctx.describe());
-    let reports = shadelab::stability::run(&ctx.device, &ctx.queue, inputs as usize)?;
+    let reports = shadelab::stability::run_with(&ctx.device, &ctx.queue, inputs as usize, &shaders.lecture)?;
     println!("{}", shadelab::stability::table(&reports));
     let bad: Vec<&str> = reports.iter().filter(|r| r.failures + r.non_finite > 0).map(|r| r.function.name()).collect();
     if !bad.is_empty() {

@@ -40,6 +40,7 @@ impl ShadelabApp {
         ui.horizontal(|ui| {
             ui.strong("shadelab");
             ui.separator();
+            ui.toggle_value(&mut self.shader.show, "Shaders…");
             let current = self.preset.clone().unwrap_or_else(|| "(custom)".into());
             egui::ComboBox::from_label("Preset").selected_text(current).show_ui(ui, |ui| {
                 for name in presets::all_names() {
@@ -99,7 +100,7 @@ impl ShadelabApp {
         let pp = |q| prepare.percentile(q).unwrap_or(0.0);
         let rest = format!(
             "views {}\nrenders {}\nframes {}\nrender_ms {ms:.2}\nscale {}\ncompiling {compiling}\nframe_ms_p50 {:.2}\nframe_ms_p95 {:.2}\n\
-             prepare_ms_p50 {:.2}\nprepare_ms_p95 {:.2}\n",
+             prepare_ms_p50 {:.2}\nprepare_ms_p95 {:.2}\n{}\n",
             self.view_count(),
             self.viewport_renders(),
             self.frames,
@@ -108,6 +109,7 @@ impl ShadelabApp {
             p(0.95),
             pp(0.5),
             pp(0.95),
+            self.shader.status_line(),
         );
         let text = match self.viewport_px {
             Some([x, y, w, h]) => format!("viewport {x} {y} {w} {h}\n{rest}"),

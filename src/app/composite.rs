@@ -9,7 +9,7 @@ use crate::figure::DifferenceSpace;
 use crate::gpu::{COMPOSITE_WGSL, LECTURE_WGSL};
 use crate::scene::{Encode, Output, TargetFormat};
 
-const DIFFERENCE_WGSL: &str = include_str!("../../shaders/difference.wgsl");
+pub(super) const DIFFERENCE_WGSL: &str = include_str!("../../shaders/difference.wgsl");
 
 #[repr(C)]
 #[derive(Debug, Clone, Copy, Pod, Zeroable)]
@@ -102,6 +102,29 @@ fn heat_table(device: &wgpu::Device, queue: &wgpu::Queue) -> wgpu::TextureView {
 }
 
 impl Pipelines {
+    /// A user's composite.wgsl (composed as `new` composes it): both pipelines rebuilt on the
+    /// same layouts (the views' bind groups stay valid), in an error scope; on an error the
+    /// old ones stay. The message is wgpu's.
+    pub(super) fn replace_module(
+        &mut self,
+        device: &wgpu::Device,
+        source: &str,
+        format: wgpu::TextureFormat,
+    ) -> Result<(), String> {
+        let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
+        let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+            label: Some("composite.wgsl"),
+            source: wgpu::ShaderSource::Wgsl(source.into()),
+        });
+        let composite = pipeline(device, &module, &self.layout, "fs_composite", format);
+        let difference = pipeline(device, &module, &self.difference_layout, "fs_difference", format);
+        if let Some(e) = pollster::block_on(scope.pop()) {
+            return Err(crate::error::chain(&e));
+        }
+        (self.composite, self.difference) = (composite, difference);
+        Ok(())
+    }
+
     pub(super) fn new(device: &wgpu::Device, queue: &wgpu::Queue, format: wgpu::TextureFormat) -> Self {
         let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
             label: Some("composite.wgsl"),

@@ -13,6 +13,7 @@ mod pace;
 pub mod plots;
 pub mod probing;
 pub mod settings;
+pub mod shader_edit;
 mod view;
 pub mod viewport;
 
@@ -94,6 +95,8 @@ pub struct ShadelabApp {
     persist: bool,
     /// The settings as last saved, and when: saved again every 30 s while they change.
     last_saved: Option<(Saved, std::time::Instant)>,
+    /// Live shader editing: the shader folder, its watcher, the last load's error, the editor.
+    pub shader: shader_edit::ShaderEdit,
 }
 
 impl ShadelabApp {
@@ -201,6 +204,7 @@ impl ShadelabApp {
             pace: pace::FramePace::default(),
             persist: false,
             last_saved: None,
+            shader: shader_edit::ShaderEdit::default(),
         }
     }
 
@@ -347,6 +351,7 @@ impl eframe::App for ShadelabApp {
             self.open_dropped(&path);
         }
         self.handle_keys(&ctx);
+        self.poll_shaders(&ctx);
         if self.presentation {
             let near_edge = ctx.input(|i| i.pointer.hover_pos()).is_some_and(|p| p.x < 12.0);
             let in_panel = ctx.input(|i| i.pointer.hover_pos()).is_some_and(|p| p.x < 380.0);
@@ -393,8 +398,10 @@ impl eframe::App for ShadelabApp {
                 },
             );
         }
+        self.shader_banner(&ctx);
         self.keys_window(&ctx);
         self.export_window_ui(&ctx);
+        self.shader_window(&ctx);
         self.write_status_file();
         self.autosave();
         let pending = self.take_probes();
@@ -441,6 +448,7 @@ fn wgpu_options() -> egui_wgpu::WgpuConfiguration {
 pub fn run_window(
     start: Option<(Params, Option<String>)>,
     figure: Option<crate::figure::Comparison>,
+    shader_dir: Option<PathBuf>,
 ) -> anyhow::Result<()> {
     let options = eframe::NativeOptions {
         viewport: egui::ViewportBuilder::default()
@@ -465,6 +473,9 @@ pub fn run_window(
         }
         if let Some(c) = &figure {
             app.restore_comparison(c);
+        }
+        if let Some(dir) = shader_dir {
+            app.set_shader_dir(dir);
         }
         app
     };

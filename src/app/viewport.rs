@@ -111,6 +111,17 @@ impl ViewportResources {
         Ok(Self { renderer, timer, views, pipelines, surface_srgb: surface_format.is_srgb(), report })
     }
 
+    /// A user's shaders' renderer (live shader editing) replaces the current one: each view
+    /// gets a slot of the new renderer and draws again.
+    pub(super) fn replace_renderer(&mut self, renderer: Renderer) {
+        for state in &mut self.views {
+            state.slot = renderer.view_slot();
+            state.last = None;
+            state.inspecting = None;
+        }
+        self.renderer = renderer;
+    }
+
     /// Records every job whose view changed into egui's `encoder` (one encoder, no waits),
     /// and collects the time of earlier renders without waiting. The timer's pair spans the
     /// frame's views: the first pass writes the beginning, the last the end.

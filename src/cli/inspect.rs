@@ -52,7 +52,7 @@ fn parse_pixel(s: &str) -> Result<[u32; 2], String> {
 }
 
 /// `shadelab inspect`: every check before the GPU opens.
-pub fn run(args: InspectArgs) -> Result<(), InspectError> {
+pub fn run(args: InspectArgs, shaders: &shadelab::gpu::ShaderSet) -> Result<(), InspectError> {
     let (w, h) = args.size;
     shadelab::gpu::check_size(w, h).map_err(InspectError::Size)?;
     let [x, y] = args.pixel;
@@ -65,7 +65,7 @@ pub fn run(args: InspectArgs) -> Result<(), InspectError> {
         (None, Some(path)) => export::load_params_file(path)?,
         (None, None) => Params::default(),
     };
-    let probe = gpu_probe(&params, w, h, [x, y])?;
+    let probe = gpu_probe(&params, (w, h), [x, y], shaders)?;
     let inspection = shadelab::inspect::inspect(&params, w, h, &probe)?;
     if args.json {
         println!("{}", inspection.to_json());
@@ -76,8 +76,13 @@ pub fn run(args: InspectArgs) -> Result<(), InspectError> {
 }
 
 /// The GPU column: the one call to the probe shader (`Renderer::probe_pixels`).
-fn gpu_probe(params: &Params, w: u32, h: u32, pixel: [u32; 2]) -> Result<GpuProbe, InspectError> {
+fn gpu_probe(
+    params: &Params,
+    (w, h): (u32, u32),
+    pixel: [u32; 2],
+    shaders: &shadelab::gpu::ShaderSet,
+) -> Result<GpuProbe, InspectError> {
     let ctx = shadelab::gpu::GpuContext::headless()?;
-    let mut renderer = shadelab::gpu::Renderer::new(&ctx.device, &ctx.queue)?;
+    let mut renderer = shadelab::gpu::Renderer::with_shaders(&ctx.device, &ctx.queue, shaders)?;
     renderer.probe_pixels(params, w, h, &[pixel])?.into_iter().next().ok_or(InspectError::NoProbe)
 }

@@ -42,7 +42,7 @@ pub struct RenderLectureArgs {
 }
 
 /// `shadelab lecture`: the list, or the window at the step.
-pub fn run(args: LectureArgs) -> Result<()> {
+pub fn run(args: LectureArgs, shader_dir: Option<std::path::PathBuf>) -> Result<()> {
     let lecture = lecture::load_any(&args.lecture)?;
     if args.list {
         print!("{}", lecture.list());
@@ -55,11 +55,18 @@ pub fn run(args: LectureArgs) -> Result<()> {
         _ => None,
     };
     // TODO(lead): hand `start` whole to the window once its lecture mode takes it.
-    shadelab::app::run_window(Some((start.params, start.preset)), figure)
+    shadelab::app::run_window(Some((start.params, start.preset)), figure, shader_dir)
 }
 
 /// `shadelab render --lecture NAME --step N [--caption]`: the step's single view or figure.
-pub fn render(args: &RenderLectureArgs, name: &str, (w, h): (u32, u32), out: &Path, labels: bool) -> Result<()> {
+pub fn render(
+    args: &RenderLectureArgs,
+    name: &str,
+    (w, h): (u32, u32),
+    out: &Path,
+    labels: bool,
+    shaders: &gpu::ShaderSet,
+) -> Result<()> {
     // Every check before any work: a bad --out is reported before the render.
     if out.extension().is_none_or(|e| !e.eq_ignore_ascii_case("png")) {
         bail!("--out {} must name a .png file", out.display());
@@ -72,7 +79,7 @@ pub fn render(args: &RenderLectureArgs, name: &str, (w, h): (u32, u32), out: &Pa
     let caption = |image| if args.caption { lecture::caption(&image, step) } else { image };
     match lecture.scene(number)? {
         Preset::Single(p) => {
-            let image = caption(gpu::render_headless(&p, w, h)?);
+            let image = caption(gpu::render_headless_with(&p, w, h, shaders)?);
             export::write_png(out, &image, Some(&p))?;
             for w in p.warnings() {
                 eprintln!("shadelab: warning: {w}");
@@ -82,7 +89,7 @@ pub fn render(args: &RenderLectureArgs, name: &str, (w, h): (u32, u32), out: &Pa
             c.labels |= labels;
             figure::check_size(&c, w, h)?;
             let ctx = gpu::GpuContext::headless()?;
-            let mut renderer = gpu::Renderer::new(&ctx.device, &ctx.queue)?;
+            let mut renderer = gpu::Renderer::with_shaders(&ctx.device, &ctx.queue, shaders)?;
             let image = caption(figure::render(&c, w, h, &mut renderer)?);
             export::write_figure_png(out, &image, &c)?;
             for (letter, view) in figure::LETTERS.iter().zip(&c.views) {

@@ -3,3 +3,4 @@
 pub mod figure;
 pub mod inspect;
 pub mod lecture;
+pub mod shaders;

@@ -56,7 +56,8 @@ pub(super) enum Outcome<P> {
     Panicked,
 }
 
-type Compiled = (PipelineKey, Outcome<wgpu::RenderPipeline>);
+/// `None`: wgpu rejected the pipeline (its error scope, on the worker, caught it).
+type Compiled = (PipelineKey, Outcome<Option<wgpu::RenderPipeline>>);
 
 /// Specialised pipelines compiled on one worker thread, collected when they are done. One
 /// long-lived thread rather than one per request: a burst of toggles neither starts several
@@ -103,6 +104,23 @@ fn compile_worker<K, P>(compile: impl Fn(&K) -> P, jobs: mpsc::Receiver<K>, done
     }
 }
 
+/// `create_pipeline` inside a validation error scope, pushed and popped on the calling
+/// thread (wgpu's scopes are per thread): the worker's rejected pipeline is reported, not
+/// left to the uncaptured-error handler.
+fn checked_pipeline(
+    device: &wgpu::Device,
+    module: &wgpu::ShaderModule,
+    layouts: &super::Layouts,
+    key: &PipelineKey,
+) -> Result<wgpu::RenderPipeline, String> {
+    let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
+    let pipeline = create_pipeline(device, module, layouts, key);
+    match pollster::block_on(scope.pop()) {
+        Some(e) => Err(crate::error::chain(&e)),
+        None => Ok(pipeline),
+    }
+}
+
 /// Where the renderer keeps what it built.
 pub(super) struct Caches {
     pub(super) pipelines: Lru<PipelineKey, wgpu::RenderPipeline>,
@@ -133,10 +151,10 @@ impl Renderer {
         for (key, pipeline) in done {
             self.compiler.pending.remove(&key);
             match pipeline {
-                Outcome::Built(p) => self.caches.pipelines.insert(key, p, 0),
+                Outcome::Built(Some(p)) => self.caches.pipelines.insert(key, p, 0),
                 // Asked for again if the params come back to it.
                 Outcome::Skipped => {}
-                Outcome::Panicked => {
+                Outcome::Built(None) | Outcome::Panicked => {
                     self.compiler.failed.insert(key);
                 }
             }
@@ -175,6 +193,18 @@ impl Renderer {
         p
     }
 
+    /// Builds the general pipeline of the default scene's target in an error scope: a user's
+    /// module naga accepts may still not fit the layouts (a changed binding). The message is
+    /// wgpu's.
+    pub(super) fn check_general_pipeline(&mut self) -> Result<(), String> {
+        let params = Params::default();
+        let format = super::color_format(params.output.target);
+        let key = self.pipeline_key(&params, Features::general(), format, params.quality.msaa, false);
+        let p = checked_pipeline(&self.device, &self.module, &self.layouts, &key)?;
+        self.caches.pipelines.insert(key, p, 0);
+        Ok(())
+    }
+
     /// Asks the worker for `key`'s pipeline unless it is already asked for; without a worker
     /// thread it is compiled here.
     fn request(&mut self, key: PipelineKey) {
@@ -187,7 +217,7 @@ impl Renderer {
             let done = self.compiler.done_tx.clone();
             let spawned = std::thread::Builder::new()
                 .name("shadelab shader compiler".into())
-                .spawn(move || compile_worker(|key| create_pipeline(&device, &module, &layouts, key), rx, done));
+                .spawn(move || compile_worker(|key| checked_pipeline(&device, &module, &layouts, key).ok(), rx, done));
             self.compiler.jobs = spawned.ok().map(|_| tx);
         }
         let sent = self.compiler.jobs.as_ref().is_some_and(|jobs| jobs.send(key).is_ok());

@@ -11,8 +11,8 @@ use super::targets::clear_color;
 use super::uniforms::globals;
 use super::view::{BindKey, Encoded, View, ViewSlot};
 use super::{
-    DebugOutput, FLOAT_FORMAT, Features, GpuProbe, Layouts, PipelineMode, RenderTarget, Tile, check_size,
-    clip_from_world, color_format, render_shader_source, texture_layout_entry, uniform_layout_entry, upload_texture,
+    Composed, DebugOutput, FLOAT_FORMAT, Features, GpuProbe, Layouts, PipelineMode, RenderTarget, ShaderSet, Tile,
+    check_size, clip_from_world, color_format, texture_layout_entry, uniform_layout_entry, upload_texture,
 };
 use crate::error::RenderError;
 use crate::scene::{Filtering, Params, TextureFormat};
@@ -51,32 +51,51 @@ const EARLY_DEPTH_TEST: &str = "@early_depth_test(force)";
 
 impl Renderer {
     pub fn new(device: &wgpu::Device, queue: &wgpu::Queue) -> Result<Self, RenderError> {
-        Self::with_shader_source(device, queue, &render_shader_source())
+        Self::with_shaders(device, queue, &ShaderSet::builtin())
     }
 
-    /// A renderer compiled from other shader text (the tests plant bugs this way).
+    /// A renderer compiled from other shader text (the tests plant bugs this way); its
+    /// errors are placed as in one file, `render.wgsl`.
     pub fn with_shader_source(device: &wgpu::Device, queue: &wgpu::Queue, source: &str) -> Result<Self, RenderError> {
+        Self::with_composed(device, queue, &Composed::new(&[(super::RENDER_FILE, source)]))
+    }
+
+    /// A renderer compiled from a shader set (`--shader-dir`). A user's shaders get their
+    /// general pipeline built at once, in an error scope: a module naga accepts may still
+    /// not fit the pipeline layout, and that is reported here, not at the first frame.
+    pub fn with_shaders(device: &wgpu::Device, queue: &wgpu::Queue, shaders: &ShaderSet) -> Result<Self, RenderError> {
+        let composed = shaders.render_source();
+        let mut renderer = Self::with_composed(device, queue, &composed)?;
+        if !shaders.is_builtin() {
+            renderer.check_general_pipeline().map_err(|e| composed.error_at_entry("fs_main", e))?;
+        }
+        Ok(renderer)
+    }
+
+    fn with_composed(device: &wgpu::Device, queue: &wgpu::Queue, composed: &Composed) -> Result<Self, RenderError> {
         // The probe shader needs early depth tests (Vulkan and GLES 3.1 have them, Metal and
         // DX12 not): without them the module is compiled without that attribute, so the
         // scene still renders, and the inspector's GPU column says it is unavailable.
         let probe_supported = device.features().contains(wgpu::Features::SHADER_EARLY_DEPTH_TEST);
         let stripped;
-        let source = if probe_supported {
-            source
+        let composed = if probe_supported {
+            composed
         } else {
-            stripped = source.replace(EARLY_DEPTH_TEST, "");
+            // Same length, so the error map still holds.
+            stripped = composed.blanked(EARLY_DEPTH_TEST);
             &stripped
         };
+        let source = composed.source.as_str();
         let capabilities = if probe_supported {
             naga::valid::Capabilities::EARLY_DEPTH_TEST
         } else {
             naga::valid::Capabilities::empty()
         };
         // Validate with naga first: wgpu would only report a bad module at first use.
-        let parsed = naga::front::wgsl::parse_str(source).map_err(|e| RenderError::Shader(e.emit_to_string(source)))?;
-        naga::valid::Validator::new(naga::valid::ValidationFlags::all(), capabilities)
-            .validate(&parsed)
-            .map_err(|e| RenderError::Shader(e.emit_to_string(source)))?;
+        let parsed = composed.validate(capabilities)?;
+        // A user's render.wgsl without the probe: the scene draws, the inspector says why not.
+        let probe_supported = probe_supported && super::has_entry_point(&parsed, "fs_probe");
+        let overrides = std::sync::Arc::new(super::declared_overrides(&parsed));
         let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
         let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
             label: Some("render.wgsl"),
@@ -109,6 +128,7 @@ impl Renderer {
         let layouts = Layouts {
             main: pipeline_layout("shadelab", &[Some(&bind_group_layout)]),
             probe: pipeline_layout("shadelab probe", &[Some(&bind_group_layout), Some(&probe_group_layout)]),
+            overrides,
         };
         let white =
             upload_texture(device, queue, &[RgbaImage::from_pixel(1, 1, image::Rgba([255; 4]))], TextureFormat::Unorm);

@@ -270,6 +270,18 @@ pub fn run(device: &wgpu::Device, queue: &wgpu::Queue, count: usize) -> Result<V
     run_chunked(device, queue, count, chunk_len(device))
 }
 
+/// [`run`] over a user's `lecture.wgsl` (`--shader-dir`): its errors are placed in it.
+pub fn run_with(
+    device: &wgpu::Device,
+    queue: &wgpu::Queue,
+    count: usize,
+    lecture: &crate::gpu::ShaderFile,
+) -> Result<Vec<Report>, RenderError> {
+    let composed = crate::gpu::Composed::new(&[(lecture.name, &lecture.text), ("stability.wgsl", STABILITY_WGSL)]);
+    composed.validate(naga::valid::Capabilities::empty())?;
+    run_source(device, queue, count, chunk_len(device), composed.source)
+}
+
 /// [`run`] with at most `chunk` inputs per dispatch (the tests force small chunks).
 pub fn run_chunked(
     device: &wgpu::Device,
@@ -277,7 +289,16 @@ pub fn run_chunked(
     count: usize,
     chunk: usize,
 ) -> Result<Vec<Report>, RenderError> {
-    let source = format!("{}\n{STABILITY_WGSL}", crate::gpu::LECTURE_WGSL);
+    run_source(device, queue, count, chunk, format!("{}\n{STABILITY_WGSL}", crate::gpu::LECTURE_WGSL))
+}
+
+fn run_source(
+    device: &wgpu::Device,
+    queue: &wgpu::Queue,
+    count: usize,
+    chunk: usize,
+    source: String,
+) -> Result<Vec<Report>, RenderError> {
     let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
         label: Some("stability.wgsl"),
         source: wgpu::ShaderSource::Wgsl(source.into()),

@@ -572,3 +572,45 @@ fn caption_adds_the_step_text_under_the_unchanged_image() {
     let inked = ink.filter(|(x, y)| captioned.get_pixel(*x, *y).0[0] < 230).count();
     assert!(inked > 2600, "{inked} inked pixels in the caption");
 }
+
+/// `--shader-dir`: a broken lecture.wgsl exits 1 with FILE:LINE:COL in the user's file; an
+/// edited one changes the image; a missing file falls back to the built-in one.
+#[test]
+fn shader_dir_errors_point_into_the_users_file_and_edits_change_the_image() {
+    let dir = tmpdir();
+    let lecture = shadelab::gpu::LECTURE_WGSL;
+    let line = lecture.lines().position(|l| l.starts_with("fn lambert_diffuse")).unwrap() + 2;
+    let broken = lecture.replacen("return max(dot(n, l), 0.0);", "return max(dot(n, lx), 0.0);", 1);
+    assert_ne!(broken, lecture, "the planted line is there");
+    std::fs::write(dir.path().join("lecture.wgsl"), &broken).unwrap();
+    let out_png = dir.path().join("out.png");
+    let args =
+        |d: &Path| ["--shader-dir", text(d), "render", "--size", "64x48", "--out", text(&out_png)].map(str::to_owned);
+    let run = |d: &Path| shadelab(&args(d).iter().map(String::as_str).collect::<Vec<_>>());
+    let out = run(dir.path());
+    assert_eq!(out.status.code(), Some(1), "{}", stderr(&out));
+    // The unknown name `lx` is at column 23 of that line of lecture.wgsl.
+    let expected = format!("lecture.wgsl:{line}:23: ");
+    assert!(stderr(&out).contains(&expected), "want {expected:?} in: {}", stderr(&out));
+    // Only a render.wgsl: lecture.wgsl falls back to the built-in one.
+    let plain = tmpdir();
+    let out = run(plain.path());
+    assert!(out.status.success(), "{}", stderr(&out));
+    let original = image::open(&out_png).unwrap().to_rgba8();
+    std::fs::write(plain.path().join("render.wgsl"), shadelab::gpu::RENDER_WGSL).unwrap();
+    let out = run(plain.path());
+    assert!(out.status.success(), "a missing lecture.wgsl falls back: {}", stderr(&out));
+    assert_eq!(image::open(&out_png).unwrap().to_rgba8(), original, "the same shaders, the same image");
+    let edited = lecture.replacen("return max(dot(n, l), 0.0);", "return 0.0;", 1);
+    std::fs::write(dir.path().join("lecture.wgsl"), edited).unwrap();
+    let out = run(dir.path());
+    assert!(out.status.success(), "{}", stderr(&out));
+    let dark = image::open(&out_png).unwrap().to_rgba8();
+    let changed = dark.pixels().zip(original.pixels()).filter(|(a, b)| a != b).count();
+    assert!(changed > 64 * 48 / 10, "no diffuse darkens the sphere: {changed} pixels changed");
+    let out = shadelab(&["stability", "--inputs", "64", "--shader-dir", text(plain.path())]);
+    assert!(out.status.success(), "stability takes --shader-dir: {}", stderr(&out));
+    std::fs::write(plain.path().join("lecture.wgsl"), &broken).unwrap();
+    let out = shadelab(&["stability", "--inputs", "64", "--shader-dir", text(plain.path())]);
+    assert!(stderr(&out).contains(&expected), "stability places the error: {}", stderr(&out));
+}

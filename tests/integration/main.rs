@@ -21,6 +21,7 @@ mod plots_app;
 mod probe;
 mod properties;
 mod robustness;
+mod shader_app;
 mod shaders;
 mod specialisation;
 mod stability;

@@ -1,0 +1,281 @@
+//! The in-app shader editor: WGSL highlighting (egui_extras has none), line numbers, the
+//! error's span underlined with its message on hover, Ctrl+S saving atomically into the
+//! shader folder, where the watcher picks the save up as it does an outside editor's.
+
+use egui::text::{CCursor, LayoutJob};
+use egui::{Color32, FontId, Stroke, TextFormat};
+
+use super::super::ShadelabApp;
+use crate::files::Kind;
+use crate::gpu::{SHADER_FILES, ShaderError, builtin_text};
+
+/// One file open in the editor.
+#[derive(Debug, Clone)]
+pub struct Editor {
+    pub file: &'static str,
+    pub text: String,
+}
+
+const KEYWORDS: &[&str] = &[
+    "fn",
+    "let",
+    "var",
+    "const",
+    "override",
+    "struct",
+    "return",
+    "if",
+    "else",
+    "for",
+    "while",
+    "loop",
+    "break",
+    "continue",
+    "switch",
+    "case",
+    "default",
+    "discard",
+    "alias",
+    "true",
+    "false",
+    "uniform",
+    "storage",
+    "function",
+    "private",
+    "workgroup",
+    "read",
+    "write",
+    "read_write",
+];
+const TYPES: &[&str] = &[
+    "f32",
+    "f16",
+    "i32",
+    "u32",
+    "bool",
+    "vec2f",
+    "vec3f",
+    "vec4f",
+    "vec2u",
+    "vec3u",
+    "vec4u",
+    "vec2i",
+    "vec3i",
+    "vec4i",
+    "vec2",
+    "vec3",
+    "vec4",
+    "mat2x2f",
+    "mat3x3f",
+    "mat4x4f",
+    "mat4x4",
+    "array",
+    "atomic",
+    "sampler",
+    "texture_2d",
+    "texture_storage_2d",
+    "ptr",
+];
+
+/// `text` as a highlighted layout job; the error's span (on its line) underlined in red.
+pub fn highlight(text: &str, error: Option<&ShaderError>, font: &FontId) -> LayoutJob {
+    let mut job = LayoutJob::default();
+    let span = error.and_then(|e| error_range(text, e));
+    let push = |job: &mut LayoutJob, range: std::ops::Range<usize>, color: Color32| {
+        // Split at the error span's ends so only it is underlined.
+        let mut cuts = vec![range.start, range.end];
+        if let Some(s) = &span {
+            cuts.extend([s.start, s.end].into_iter().filter(|c| range.contains(c)));
+        }
+        cuts.sort_unstable();
+        for w in cuts.windows(2).filter(|w| w[0] < w[1]) {
+            let under = span.as_ref().is_some_and(|s| s.start <= w[0] && w[1] <= s.end);
+            let underline = if under { Stroke::new(2.0, Color32::RED) } else { Stroke::NONE };
+            let format = TextFormat { font_id: font.clone(), color, underline, ..Default::default() };
+            job.append(&text[w[0]..w[1]], 0.0, format);
+        }
+    };
+    let bytes = text.as_bytes();
+    let mut i = 0;
+    while i < text.len() {
+        let rest = &text[i..];
+        let c = rest.chars().next().unwrap_or(' ');
+        let (len, color) = if rest.starts_with("//") {
+            (rest.find('\n').unwrap_or(rest.len()), Color32::from_rgb(110, 150, 110))
+        } else if c == '@' {
+            (1 + word_len(&rest[1..]), Color32::from_rgb(200, 120, 220))
+        } else if c.is_ascii_digit() {
+            let n = rest.find(|ch: char| !(ch.is_ascii_alphanumeric() || ch == '.' || ch == '_')).unwrap_or(rest.len());
+            (n, Color32::from_rgb(220, 170, 100))
+        } else if c.is_alphabetic() || c == '_' {
+            let n = word_len(rest);
+            let word = &rest[..n];
+            let color = if KEYWORDS.contains(&word) {
+                Color32::from_rgb(110, 160, 240)
+            } else if TYPES.contains(&word) {
+                Color32::from_rgb(90, 200, 190)
+            } else {
+                Color32::from_gray(220)
+            };
+            (n, color)
+        } else {
+            (c.len_utf8(), Color32::from_gray(200))
+        };
+        let len = len.max(1).min(bytes.len() - i);
+        let end = (i + len..=text.len()).find(|&e| text.is_char_boundary(e)).unwrap_or(text.len());
+        push(&mut job, i..end, color);
+        i = end;
+    }
+    job
+}
+
+fn word_len(s: &str) -> usize {
+    s.find(|c: char| !(c.is_alphanumeric() || c == '_')).unwrap_or(s.len())
+}
+
+/// The byte range of `e`'s span in `text` (its line and column, `len` characters).
+pub fn error_range(text: &str, e: &ShaderError) -> Option<std::ops::Range<usize>> {
+    let line_start =
+        if e.line <= 1 { 0 } else { text.match_indices('\n').nth(e.line as usize - 2).map(|(p, _)| p + 1)? };
+    let line = &text[line_start..];
+    let line = &line[..line.find('\n').unwrap_or(line.len())];
+    let mut chars = line.char_indices().map(|(p, _)| p).chain([line.len()]);
+    let start = chars.nth(e.column.saturating_sub(1) as usize)?;
+    let end = line[start..].char_indices().nth(e.len as usize).map_or(line.len(), |(p, _)| start + p);
+    Some(line_start + start..line_start + end.max(start))
+}
+
+impl ShadelabApp {
+    /// Opens `file` of the shader folder (or its built-in text) in the editor.
+    pub fn open_in_editor(&mut self, file: &'static str) {
+        let text = match self.shader.dir.as_ref().map(|d| d.join(file)) {
+            Some(path) if path.exists() => match crate::files::read_text(&path, Kind::Shader) {
+                Ok(text) => text,
+                Err(e) => {
+                    self.error(e.to_string());
+                    return;
+                }
+            },
+            _ => builtin_text(file).to_owned(),
+        };
+        self.shader.editor = Some(Editor { file, text });
+    }
+
+    /// Saves the editor's file atomically into the shader folder (the watcher reloads it).
+    pub fn save_editor(&mut self) {
+        let (Some(dir), Some(editor)) = (self.shader.dir.clone(), self.shader.editor.as_ref()) else {
+            self.error("no shader folder: use \"Edit shaders…\" first");
+            return;
+        };
+        let path = dir.join(editor.file);
+        match crate::files::write_bytes(&path, editor.text.as_bytes()) {
+            Ok(()) => self.info(format!("saved {}", path.display())),
+            Err(e) => self.error(e.to_string()),
+        }
+    }
+
+    /// The "Shaders" window: the folder, "Edit shaders…", "revert to built-in", the editor.
+    pub(in crate::app) fn shader_window(&mut self, ctx: &egui::Context) {
+        let mut open = self.shader.show;
+        let mut action = None;
+        egui::Window::new("Shaders").open(&mut open).default_size([640.0, 520.0]).show(ctx, |ui| {
+            ui.horizontal(|ui| {
+                ui.label("Folder");
+                ui.text_edit_singleline(&mut self.shader.dir_field);
+                if ui.button("Edit shaders…").clicked() {
+                    action = Some(Action::EditIn);
+                }
+                if ui.button("revert to built-in").clicked() {
+                    action = Some(Action::Revert);
+                }
+            });
+            ui.horizontal(|ui| {
+                for name in SHADER_FILES {
+                    let selected = self.shader.editor.as_ref().is_some_and(|e| e.file == name);
+                    if ui.selectable_label(selected, name).clicked() {
+                        action = Some(Action::Open(name));
+                    }
+                }
+            });
+            if self.editor_ui(ui) {
+                action = Some(Action::Save);
+            }
+        });
+        self.shader.show = open;
+        match action {
+            Some(Action::EditIn) => self.edit_shaders_in(self.shader.dir_field.trim().into()),
+            Some(Action::Revert) => self.revert_shaders(),
+            Some(Action::Open(name)) => self.open_in_editor(name),
+            Some(Action::Save) => self.save_editor(),
+            None => {}
+        }
+    }
+
+    /// The code editor; true when Ctrl+S was pressed while it had focus.
+    fn editor_ui(&mut self, ui: &mut egui::Ui) -> bool {
+        let error = self.shader.error.as_ref().and_then(|p| p.at.clone());
+        let Some(editor) = self.shader.editor.as_mut() else { return false };
+        let error = error.filter(|e| e.file == editor.file);
+        let font = FontId::monospace(13.0);
+        let mut layouter = |ui: &egui::Ui, buf: &dyn egui::TextBuffer, wrap: f32| {
+            let mut job = highlight(buf.as_str(), error.as_ref(), &font);
+            job.wrap.max_width = wrap;
+            ui.fonts_mut(|f| f.layout_job(job))
+        };
+        let lines = editor.text.lines().count().max(1);
+        let numbers: String = (1..=lines).map(|n| format!("{n:>4}\n")).collect();
+        let mut save = false;
+        egui::ScrollArea::both().auto_shrink([false; 2]).show(ui, |ui| {
+            ui.horizontal_top(|ui| {
+                ui.label(egui::RichText::new(numbers).font(font.clone()).color(Color32::GRAY));
+                let output = egui::TextEdit::multiline(&mut editor.text)
+                    .code_editor()
+                    .desired_width(f32::INFINITY)
+                    .layouter(&mut layouter)
+                    .show(ui);
+                let response = &output.response.response;
+                save = response.has_focus() && ui.input_mut(|i| i.consume_key(egui::Modifiers::COMMAND, egui::Key::S));
+                if let Some(e) = &error
+                    && let Some(range) = error_range(&editor.text, e)
+                {
+                    let chars = editor.text[..range.start].chars().count();
+                    let rect = output.galley.pos_from_cursor(CCursor::new(chars));
+                    let rect = rect.translate(output.galley_pos.to_vec2()).expand2(egui::vec2(20.0, 2.0));
+                    if ui.input(|i| i.pointer.hover_pos()).is_some_and(|p| rect.contains(p)) {
+                        response.clone().on_hover_text(e.message.clone());
+                    }
+                }
+            });
+        });
+        save
+    }
+}
+
+enum Action {
+    EditIn,
+    Revert,
+    Open(&'static str),
+    Save,
+}
+
+#[cfg(test)]
+mod tests {
+    #![allow(clippy::unwrap_used)]
+    use super::*;
+
+    #[test]
+    fn the_error_span_is_underlined_and_only_it() {
+        let text = "fn a() {\n    let x = ;\n}\n";
+        let e = ShaderError { file: "lecture.wgsl".into(), line: 2, column: 13, len: 1, message: "m".into() };
+        assert_eq!(error_range(text, &e), Some(22..23));
+        let job = highlight(text, Some(&e), &FontId::monospace(13.0));
+        let under: Vec<&str> = job
+            .sections
+            .iter()
+            .filter(|s| s.format.underline != Stroke::NONE)
+            .map(|s| &job.text[s.byte_range.start.0..s.byte_range.end.0])
+            .collect();
+        assert_eq!(under, [";"]);
+        assert_eq!(job.text, text, "highlighting keeps the text");
+    }
+}

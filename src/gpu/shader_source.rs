@@ -1,0 +1,275 @@
+//! The shader files a renderer compiles: the built-in ones, or a user's from a folder
+//! (`--shader-dir`), and the map from a composed source back to each file, so that every
+//! error is reported as `FILE:LINE:COL: message` in the file the user edits.
+
+use std::path::{Path, PathBuf};
+
+use crate::files::{FileError, Kind};
+
+/// The files a shader folder may hold, in the order they are composed.
+pub const SHADER_FILES: [&str; 3] = [LECTURE_FILE, RENDER_FILE, COMPOSITE_FILE];
+pub const LECTURE_FILE: &str = "lecture.wgsl";
+pub const RENDER_FILE: &str = "render.wgsl";
+pub const COMPOSITE_FILE: &str = "composite.wgsl";
+
+/// One shader file's text and where it came from.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct ShaderFile {
+    pub name: &'static str,
+    pub text: String,
+    /// The user's file; `None` for the built-in text.
+    pub path: Option<PathBuf>,
+}
+
+impl ShaderFile {
+    fn builtin(name: &'static str) -> Self {
+        Self { name, text: builtin_text(name).to_owned(), path: None }
+    }
+}
+
+/// The built-in text of one of [`SHADER_FILES`] (empty for any other name).
+pub fn builtin_text(name: &str) -> &'static str {
+    match name {
+        LECTURE_FILE => super::LECTURE_WGSL,
+        RENDER_FILE => super::RENDER_WGSL,
+        COMPOSITE_FILE => super::COMPOSITE_WGSL,
+        _ => "",
+    }
+}
+
+/// The three shader files, built-in by default.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct ShaderSet {
+    pub lecture: ShaderFile,
+    pub render: ShaderFile,
+    pub composite: ShaderFile,
+}
+
+impl Default for ShaderSet {
+    fn default() -> Self {
+        Self::builtin()
+    }
+}
+
+impl ShaderSet {
+    pub fn builtin() -> Self {
+        Self {
+            lecture: ShaderFile::builtin(LECTURE_FILE),
+            render: ShaderFile::builtin(RENDER_FILE),
+            composite: ShaderFile::builtin(COMPOSITE_FILE),
+        }
+    }
+
+    /// Each file found in `dir` (through the capped reader) replaces the built-in one; a
+    /// missing file falls back to it. Any other read failure is an error.
+    pub fn from_dir(dir: &Path) -> Result<Self, FileError> {
+        let read = |name: &'static str| -> Result<ShaderFile, FileError> {
+            let path = dir.join(name);
+            match crate::files::read_text(&path, Kind::Shader) {
+                Ok(text) => Ok(ShaderFile { name, text, path: Some(path) }),
+                Err(FileError::Read { error, .. }) if error.kind() == std::io::ErrorKind::NotFound => {
+                    Ok(ShaderFile::builtin(name))
+                }
+                Err(e) => Err(e),
+            }
+        };
+        Ok(Self { lecture: read(LECTURE_FILE)?, render: read(RENDER_FILE)?, composite: read(COMPOSITE_FILE)? })
+    }
+
+    /// Whether every file is the built-in one.
+    pub fn is_builtin(&self) -> bool {
+        [&self.lecture, &self.render, &self.composite].iter().all(|f| f.path.is_none())
+    }
+
+    /// The scene's shader: `lecture.wgsl` followed by `render.wgsl`.
+    pub fn render_source(&self) -> Composed {
+        Composed::new(&[(self.lecture.name, &self.lecture.text), (self.render.name, &self.render.text)])
+    }
+
+    /// The viewport's composite: `lecture.wgsl`, `composite.wgsl`, then `extra` (built in).
+    pub fn composite_source(&self, extra: (&'static str, &str)) -> Composed {
+        Composed::new(&[(self.lecture.name, &self.lecture.text), (self.composite.name, &self.composite.text), extra])
+    }
+}
+
+/// Writes the built-in files into `dir` (atomically, each), for a user to edit.
+pub fn copy_builtin_to(dir: &Path) -> Result<(), FileError> {
+    for name in SHADER_FILES {
+        crate::files::write_bytes(&dir.join(name), builtin_text(name).as_bytes())?;
+    }
+    Ok(())
+}
+
+/// A shader error at a place in a user's file: `FILE:LINE:COL: message`.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error("{file}:{line}:{column}: {message}")]
+pub struct ShaderError {
+    pub file: String,
+    /// 1-based.
+    pub line: u32,
+    /// 1-based, in characters.
+    pub column: u32,
+    /// How many characters of the line the error's span covers (at least 1).
+    pub len: u32,
+    pub message: String,
+}
+
+#[derive(Debug, Clone)]
+struct Part {
+    name: &'static str,
+    /// Byte range of the part in the composed source.
+    start: usize,
+    end: usize,
+}
+
+/// Several files composed into one source, one newline between each, with the map back.
+#[derive(Debug, Clone)]
+pub struct Composed {
+    pub source: String,
+    parts: Vec<Part>,
+}
+
+impl Composed {
+    pub fn new(files: &[(&'static str, &str)]) -> Self {
+        let mut source = String::new();
+        let mut parts = Vec::with_capacity(files.len());
+        for (i, (name, text)) in files.iter().enumerate() {
+            if i > 0 {
+                source.push('\n');
+            }
+            let start = source.len();
+            source.push_str(text);
+            parts.push(Part { name, start, end: source.len() });
+        }
+        Self { source, parts }
+    }
+
+    /// The same source with every `pattern` replaced by spaces: same length, so the map
+    /// back to the files still holds.
+    pub fn blanked(&self, pattern: &str) -> Self {
+        Self { source: self.source.replace(pattern, &" ".repeat(pattern.len())), parts: self.parts.clone() }
+    }
+
+    /// An error at byte range `span` of the composed source, placed in its file. A span on a
+    /// separator is placed in the file before it.
+    pub fn error_at(&self, span: std::ops::Range<usize>, message: String) -> ShaderError {
+        let offset = span.start.min(self.source.len());
+        let part = self.parts.iter().rev().find(|p| p.start <= offset).or(self.parts.first());
+        let (name, start, end) = part.map_or(("shader", 0, self.source.len()), |p| (p.name, p.start, p.end));
+        let text = &self.source[start..end];
+        let local = offset.saturating_sub(start).min(text.len());
+        let local = (0..=local).rev().find(|&i| text.is_char_boundary(i)).unwrap_or(0);
+        let before = &text[..local];
+        let line = before.matches('\n').count() as u32 + 1;
+        let line_start = before.rfind('\n').map_or(0, |p| p + 1);
+        let column = text[line_start..local].chars().count() as u32 + 1;
+        let line_end = text[local..].find('\n').map_or(text.len(), |p| local + p);
+        let span_end = span.end.saturating_sub(start).clamp(local, line_end);
+        let span_end = (local..=span_end).rev().find(|&i| text.is_char_boundary(i)).unwrap_or(local);
+        let len = (text[local..span_end].chars().count() as u32).max(1);
+        ShaderError { file: name.to_owned(), line, column, len, message }
+    }
+
+    /// An error about entry point `entry` (a pipeline error carries no span): placed at its
+    /// `fn`, or at the start of the last file when it has none.
+    pub fn error_at_entry(&self, entry: &str, message: String) -> ShaderError {
+        let needle = format!("fn {entry}(");
+        let at = self.source.find(&needle).map_or_else(|| self.parts.last().map_or(0, |p| p.start), |p| p + 3);
+        self.error_at(at..at + entry.len(), message)
+    }
+
+    /// Parses and validates with naga: the module, or the first error in its user's file.
+    pub fn validate(&self, capabilities: naga::valid::Capabilities) -> Result<naga::Module, ShaderError> {
+        let module = naga::front::wgsl::parse_str(&self.source).map_err(|e| {
+            let span = e.labels().next().map_or(0..0, |(s, _)| s.to_range().unwrap_or(0..0));
+            let label = e.labels().next().map(|(_, l)| l.to_owned()).filter(|l| !l.is_empty());
+            let message = match label {
+                Some(l) if l != e.message() => format!("{}: {l}", e.message()),
+                _ => e.message().to_owned(),
+            };
+            self.error_at(span, message)
+        })?;
+        naga::valid::Validator::new(naga::valid::ValidationFlags::all(), capabilities).validate(&module).map_err(
+            |e| {
+                let span = e.spans().next().and_then(|(s, _)| s.to_range()).unwrap_or(0..0);
+                self.error_at(span, crate::error::chain(e.as_inner()))
+            },
+        )?;
+        Ok(module)
+    }
+}
+
+/// The names of the override constants `module` declares: only those are passed to a
+/// pipeline (wgpu refuses a constant the module lacks, and an edited file may drop one).
+pub fn declared_overrides(module: &naga::Module) -> std::collections::HashSet<String> {
+    module.overrides.iter().filter_map(|(_, o)| o.name.clone()).collect()
+}
+
+/// Whether `module` has an entry point named `name`.
+pub fn has_entry_point(module: &naga::Module, name: &str) -> bool {
+    module.entry_points.iter().any(|e| e.name == name)
+}
+
+#[cfg(test)]
+mod tests {
+    #![allow(clippy::unwrap_used, clippy::expect_used)]
+    use super::*;
+
+    /// A planted error at a known line of each file is reported in that file at that line
+    /// (render.wgsl's not offset by lecture.wgsl's lines).
+    #[test]
+    fn errors_point_into_each_users_file() {
+        let plant = |text: &str, line: usize| {
+            let mut lines: Vec<String> = text.lines().map(str::to_owned).collect();
+            lines.insert(line - 1, "    let broken = ;".into());
+            lines.join("\n")
+        };
+        let caps = naga::valid::Capabilities::EARLY_DEPTH_TEST;
+        let mut set = ShaderSet::builtin();
+        assert!(set.render_source().validate(caps).is_ok(), "the built-in shaders validate");
+        // Inside a function body of each file: lecture.wgsl's first function.
+        let lecture_line = set.lecture.text.lines().position(|l| l.starts_with("fn ")).unwrap() + 2;
+        set.lecture.text = plant(&set.lecture.text, lecture_line);
+        let e = set.render_source().validate(caps).unwrap_err();
+        assert_eq!((e.file.as_str(), e.line, e.column), (LECTURE_FILE, lecture_line as u32, 18), "{e}");
+        let mut set = ShaderSet::builtin();
+        let render_line = set.render.text.lines().position(|l| l.starts_with("fn vs_main")).unwrap() + 2;
+        set.render.text = plant(&set.render.text, render_line);
+        let e = set.render_source().validate(caps).unwrap_err();
+        assert_eq!((e.file.as_str(), e.line, e.column), (RENDER_FILE, render_line as u32, 18), "{e}");
+        assert!(e.to_string().starts_with(&format!("render.wgsl:{render_line}:18: ")), "{e}");
+    }
+
+    /// A validation error (not a parse error) is placed too: a call to a function that
+    /// takes two arguments with one.
+    #[test]
+    fn validation_errors_are_placed() {
+        let mut set = ShaderSet::builtin();
+        let line = set.composite.text.lines().count() + 2;
+        set.composite.text.push_str("\nfn planted() -> f32 { let x: f32 = 1u; return x; }\n");
+        let e = set.composite_source(("difference.wgsl", "")).validate(naga::valid::Capabilities::all());
+        let e = e.unwrap_err();
+        assert_eq!((e.file.as_str(), e.line), (COMPOSITE_FILE, line as u32), "{e}");
+    }
+
+    #[test]
+    fn a_missing_file_falls_back_and_a_present_one_replaces() {
+        let dir = tempfile::tempdir().unwrap();
+        std::fs::write(dir.path().join(LECTURE_FILE), "// mine\n").unwrap();
+        let set = ShaderSet::from_dir(dir.path()).unwrap();
+        assert_eq!(set.lecture.text, "// mine\n");
+        assert_eq!(set.lecture.path.as_deref(), Some(dir.path().join(LECTURE_FILE).as_path()));
+        assert_eq!(set.render, ShaderSet::builtin().render);
+        assert!(!set.is_builtin());
+        std::fs::create_dir(dir.path().join(RENDER_FILE)).unwrap();
+        assert!(ShaderSet::from_dir(dir.path()).is_err(), "a folder named render.wgsl is not read");
+    }
+
+    #[test]
+    fn spans_on_multibyte_lines_count_characters() {
+        let c = Composed::new(&[("a.wgsl", "x\n"), ("b.wgsl", "// é\né = 1;")]);
+        let at = c.source.rfind("= 1").unwrap();
+        let e = c.error_at(at..at + 3, "m".into());
+        assert_eq!((e.file.as_str(), e.line, e.column, e.len), ("b.wgsl", 2, 3, 3));
+    }
+}

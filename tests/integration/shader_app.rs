@@ -1,0 +1,96 @@
+//! Live shader editing the way a user meets it: the real app through egui_kittest, files
+//! written into its watched shader folder.
+#![allow(clippy::unwrap_used, clippy::expect_used)] // Tests: a panic is the failure report.
+
+use std::path::Path;
+use std::time::Duration;
+
+use egui_kittest::Harness;
+use egui_kittest::kittest::Queryable;
+use shadelab::Params;
+use shadelab::app::ShadelabApp;
+use shadelab::gpu::{LECTURE_WGSL, RENDER_WGSL, Renderer, ShaderSet};
+
+use super::app::{harness, settle};
+use crate::common;
+
+/// The viewport's lower two thirds (the banner covers its top edge), as painted.
+fn viewport(h: &mut Harness<'static, ShadelabApp>) -> image::RgbaImage {
+    let window = h.render().unwrap();
+    let [x, y, w, hh] = h.state().viewport_px.expect("viewport");
+    image::imageops::crop_imm(&window, x, y + hh / 3, w, hh - hh / 3).to_image()
+}
+
+/// Paints frames until `loads` shader loads have finished (the watcher's events arrive on
+/// their own time: bounded by a frame count, not a clock), then until nothing compiles.
+fn wait_for_load(h: &mut Harness<'static, ShadelabApp>, loads: u64) {
+    for _ in 0..400 {
+        if h.state().shader.loads >= loads && !h.state().shader.busy() {
+            settle(h);
+            return;
+        }
+        h.step();
+        h.render().unwrap();
+        std::thread::sleep(Duration::from_millis(25));
+    }
+    panic!("shader load {loads} never finished (status: {})", h.state().shader.status_line());
+}
+
+fn write(dir: &Path, name: &str, text: &str) {
+    shadelab::files::write_bytes(&dir.join(name), text.as_bytes()).unwrap();
+}
+
+#[test]
+fn edits_show_errors_keep_the_last_good_image_and_restores_come_back() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut h = harness(Params::default());
+    settle(&mut h);
+    let original = viewport(&mut h);
+    // An edit: no diffuse term. The viewport changes.
+    let dark = LECTURE_WGSL.replacen("return max(dot(n, l), 0.0);", "return 0.0;", 1);
+    assert_ne!(dark, LECTURE_WGSL);
+    write(dir.path(), "lecture.wgsl", &dark);
+    h.state_mut().set_shader_dir(dir.path().to_owned());
+    wait_for_load(&mut h, 1);
+    assert_eq!(h.state().shader.status_line(), "shader ok");
+    let edited = viewport(&mut h);
+    let changed = edited.pixels().zip(original.pixels()).filter(|(a, b)| a != b).count();
+    assert!(changed > (edited.width() * edited.height() / 20) as usize, "the edit shows: {changed} pixels");
+    // A broken edit, saved as an outside editor would: the error at its line, the image kept.
+    let line = LECTURE_WGSL.lines().position(|l| l.starts_with("fn lambert_diffuse")).unwrap() + 2;
+    write(dir.path(), "lecture.wgsl", &dark.replacen("return 0.0;", "return lx;", 1));
+    wait_for_load(&mut h, 2);
+    assert_eq!(h.state().shader.status_line(), format!("shader error lecture.wgsl:{line}:12"));
+    let banner = format!("showing the last good shader — error at lecture.wgsl:{line}:12: ");
+    h.get_by_label_contains(&banner);
+    assert_eq!(viewport(&mut h), edited, "the last good shader keeps drawing");
+    // Restored: the original image, and the banner is gone.
+    write(dir.path(), "lecture.wgsl", LECTURE_WGSL);
+    wait_for_load(&mut h, 3);
+    assert_eq!(h.state().shader.status_line(), "shader ok");
+    assert!(h.query_by_label_contains("showing the last good shader").is_none());
+    assert_eq!(viewport(&mut h), original, "the built-in text draws the built-in image");
+}
+
+/// An edited render.wgsl that drops an override (turned into a constant) still compiles its
+/// specialised pipelines: only the constants the module declares are passed (wgpu refuses
+/// one the module lacks), and the ones it keeps still compile the disabled terms out.
+#[test]
+fn an_edited_shader_that_drops_an_override_still_specialises() {
+    let ctx = common::gpu();
+    let mut set = ShaderSet::builtin();
+    set.render.text = RENDER_WGSL.replacen("override USE_RIM: bool = true;", "const USE_RIM: bool = false;", 1);
+    assert_ne!(set.render.text, RENDER_WGSL);
+    set.render.path = Some("edited/render.wgsl".into());
+    let mut edited = Renderer::with_shaders(&ctx.device, &ctx.queue, &set).unwrap();
+    let mut builtin = Renderer::new(&ctx.device, &ctx.queue).unwrap();
+    let params = Params::default();
+    assert!(!params.rim.enabled, "the default scene has no rim: the constant changes nothing");
+    let a = edited.render_image(&params, 96, 64).unwrap();
+    assert!(edited.last_specialised);
+    assert_eq!(a, builtin.render_image(&params, 96, 64).unwrap());
+    // The kept overrides still specialise: with the diffuse term compiled out by its
+    // override, the sphere changes exactly as the built-in shader's does.
+    let no_diffuse = Params { diffuse: false, ..Params::default() };
+    assert_eq!(edited.render_image(&no_diffuse, 96, 64).unwrap(), builtin.render_image(&no_diffuse, 96, 64).unwrap());
+}
