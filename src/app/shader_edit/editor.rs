@@ -267,7 +267,7 @@ mod tests {
     fn the_error_span_is_underlined_and_only_it() {
         let text = "fn a() {\n    let x = ;\n}\n";
         let e = ShaderError { file: "lecture.wgsl".into(), line: 2, column: 13, len: 1, message: "m".into() };
-        assert_eq!(error_range(text, &e), Some(22..23));
+        assert_eq!(error_range(text, &e), Some(21..22));
         let job = highlight(text, Some(&e), &FontId::monospace(13.0));
         let under: Vec<&str> = job
             .sections
