@@ -97,6 +97,10 @@ fn wait_until_settled(path: &Path) -> AppStatus {
     }
 }
 
+/// The tests of this file run one at a time: two would pick the same free display (neither
+/// Xvfb holds its lock yet), and the idle test measures CPU time that another window steals.
+static ONE_WINDOW: std::sync::Mutex<()> = std::sync::Mutex::new(());
+
 /// An Xvfb on a display no other X server holds (a killed one may have left its lock behind).
 fn start_xvfb() -> (Killed, String) {
     let first = 50 + std::process::id() % 200;
@@ -117,6 +121,7 @@ fn start_xvfb() -> (Killed, String) {
 
 #[test]
 fn real_window_starts_shows_the_default_scene_and_idles() {
+    let _one = ONE_WINDOW.lock().unwrap_or_else(std::sync::PoisonError::into_inner);
     let dir = tempfile::tempdir().unwrap();
     let tmp = dir.path();
     let (_xvfb, display) = start_xvfb();
@@ -211,4 +216,45 @@ fn check_idle(pid: u32, status_file: &Path) {
     // A tick is 10 ms; a loaded machine has been seen charging one to a sleeping process.
     assert!(ticks <= IDLE_TICKS, "the idle window used {ticks} CPU ticks in 10 s (at most {IDLE_TICKS})");
     assert!(after.renders >= 1);
+}
+
+/// `--shader-dir` in the real window: a broken lecture.wgsl is reported in the status file at
+/// its line and column (the built-in shader keeps drawing), a fixed one saved over it (as an
+/// editor does: write a temp file, rename) clears it, with no input to the window.
+#[test]
+fn real_window_watches_the_shader_folder() {
+    let _one = ONE_WINDOW.lock().unwrap_or_else(std::sync::PoisonError::into_inner);
+    let dir = tempfile::tempdir().unwrap();
+    let tmp = dir.path();
+    let shaders = tmp.join("shaders");
+    std::fs::create_dir(&shaders).unwrap();
+    let lecture = shadelab::gpu::LECTURE_WGSL;
+    let line = lecture.lines().position(|l| l.starts_with("fn lambert_diffuse")).unwrap() + 2;
+    let broken = lecture.replacen("return max(dot(n, l), 0.0);", "return max(dot(n, lx), 0.0);", 1);
+    std::fs::write(shaders.join("lecture.wgsl"), &broken).unwrap();
+    let (_xvfb, display) = start_xvfb();
+    let status_file = tmp.join("status.txt");
+    let _app = Killed(
+        Command::new(env!("CARGO_BIN_EXE_shadelab"))
+            .args(["--shader-dir", shaders.to_str().unwrap()])
+            .env("DISPLAY", &display)
+            .env_remove("WAYLAND_DISPLAY")
+            .env("XDG_DATA_HOME", tmp.join("data"))
+            .env("XDG_CONFIG_HOME", tmp.join("config"))
+            .env("SHADELAB_STATUS_FILE", &status_file)
+            .stdout(Stdio::null())
+            .stderr(Stdio::null())
+            .spawn()
+            .expect("shadelab"),
+    );
+    let shader_line = || {
+        let text = std::fs::read_to_string(&status_file).unwrap_or_default();
+        text.lines().find(|l| l.starts_with("shader")).map(str::to_owned)
+    };
+    let error = format!("shader error lecture.wgsl:{line}:23");
+    wait_for(|| shader_line().as_deref() == Some(error.as_str()), 60, "the broken shader's error");
+    // The first load failed: the built-in shader draws.
+    wait_for(|| status(&status_file).is_some_and(|s| s.renders >= 1), 60, "the built-in shader's render");
+    shadelab::files::write_bytes(&shaders.join("lecture.wgsl"), lecture.as_bytes()).unwrap();
+    wait_for(|| shader_line().as_deref() == Some("shader ok"), 60, "the fixed shader");
 }

@@ -45,6 +45,8 @@ pub struct ShaderEdit {
     pub show: bool,
     pub dir_field: String,
     pub editor: Option<editor::Editor>,
+    /// The UI's context, for the watcher's thread to ask for a frame (set on the first one).
+    waker: std::sync::Arc<std::sync::Mutex<Option<egui::Context>>>,
 }
 
 impl ShaderEdit {
@@ -67,8 +69,16 @@ impl ShadelabApp {
     /// Compiles the shaders from `dir` and watches it.
     pub fn set_shader_dir(&mut self, dir: PathBuf) {
         let (tx, rx) = mpsc::channel();
+        let waker = self.shader.waker.clone();
+        // Each change wakes the UI (an idle window paints nothing, so it would not look).
+        let handler = move |result: DebounceEventResult| {
+            let _ = tx.send(result);
+            if let Some(ctx) = waker.lock().ok().and_then(|c| c.clone()) {
+                ctx.request_repaint();
+            }
+        };
         // 150 ms: an editor's save (write, rename) lands as one change.
-        match new_debouncer(Duration::from_millis(150), None, tx) {
+        match new_debouncer(Duration::from_millis(150), None, handler) {
             Ok(mut watcher) => match watcher.watch(&dir, RecursiveMode::NonRecursive) {
                 Ok(()) => {
                     self.shader.watcher = Some(watcher);
@@ -110,6 +120,10 @@ impl ShadelabApp {
         {
             return;
         }
+        // After the empty-file check: a save in progress does not blank the editor.
+        if let Some(editor) = self.shader.editor.as_mut() {
+            editor.follow(&set);
+        }
         let Some(rs) = self.render_state.clone() else { return };
         self.shader.requested = Some(set.clone());
         let (tx, rx) = mpsc::channel();
@@ -125,6 +139,11 @@ impl ShadelabApp {
 
     /// Each frame: a change in the folder starts a load; a finished load is swapped in.
     pub(super) fn poll_shaders(&mut self, ctx: &egui::Context) {
+        if let Ok(mut waker) = self.shader.waker.lock()
+            && waker.is_none()
+        {
+            *waker = Some(ctx.clone());
+        }
         let changed = self.shader.changes.as_ref().is_some_and(|rx| {
             let names = |r: &DebounceEventResult| match r {
                 Ok(events) => events.iter().any(|e| {
@@ -149,9 +168,6 @@ impl ShadelabApp {
             ctx.request_repaint();
         } else if self.shader.busy() {
             ctx.request_repaint_after(Duration::from_millis(30));
-        } else if self.shader.watcher.is_some() {
-            // The watcher's events arrive between frames: look again soon.
-            ctx.request_repaint_after(Duration::from_millis(200));
         }
     }
 

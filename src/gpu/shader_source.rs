@@ -184,7 +184,8 @@ impl Composed {
             let span = e.labels().next().map_or(0..0, |(s, _)| s.to_range().unwrap_or(0..0));
             let label = e.labels().next().map(|(_, l)| l.to_owned()).filter(|l| !l.is_empty());
             let message = match label {
-                Some(l) if l != e.message() => format!("{}: {l}", e.message()),
+                // naga's label often repeats its message: said once.
+                Some(l) if !e.message().contains(&l) => format!("{}: {l}", e.message()),
                 _ => e.message().to_owned(),
             };
             self.error_at(span, message)

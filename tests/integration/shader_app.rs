@@ -94,3 +94,43 @@ fn an_edited_shader_that_drops_an_override_still_specialises() {
     let no_diffuse = Params { diffuse: false, ..Params::default() };
     assert_eq!(edited.render_image(&no_diffuse, 96, 64).unwrap(), builtin.render_image(&no_diffuse, 96, 64).unwrap());
 }
+
+/// "Edit shaders…": the built-in files are copied into the folder typed, it becomes the
+/// shader folder, and lecture.wgsl opens in the editor.
+#[test]
+fn edit_shaders_copies_the_built_in_files_and_opens_the_lecture() {
+    let dir = tempfile::tempdir().unwrap();
+    let target = dir.path().join("mine");
+    let mut h = harness(Params::default());
+    h.get_by_label("Shaders…").click();
+    h.run();
+    h.state_mut().shader.dir_field = target.display().to_string();
+    h.get_by_label("Edit shaders…").click();
+    h.run();
+    for name in shadelab::gpu::SHADER_FILES {
+        let text = std::fs::read_to_string(target.join(name)).unwrap();
+        assert_eq!(text, shadelab::gpu::builtin_text(name), "{name} is the built-in text");
+    }
+    assert_eq!(h.state().shader.dir.as_deref(), Some(target.as_path()));
+    let editor = h.state().shader.editor.clone().expect("the editor is open");
+    assert_eq!((editor.file, editor.text.as_str()), ("lecture.wgsl", LECTURE_WGSL));
+    wait_for_load(&mut h, 1);
+    assert_eq!(h.state().shader.status_line(), "shader ok");
+}
+
+/// A user's render.wgsl without the probe entry point: the scene still draws, and the
+/// inspector's GPU column says it is unavailable.
+#[test]
+fn a_render_shader_without_the_probe_draws_and_the_probe_is_unavailable() {
+    let ctx = common::gpu();
+    let mut set = ShaderSet::builtin();
+    set.render.text = RENDER_WGSL.replacen("fn fs_probe(", "fn fs_probe_renamed(", 1);
+    assert_ne!(set.render.text, RENDER_WGSL);
+    set.render.path = Some("edited/render.wgsl".into());
+    let mut r = Renderer::with_shaders(&ctx.device, &ctx.queue, &set).unwrap();
+    let params = Params::default();
+    let image = r.render_image(&params, 64, 48).unwrap();
+    assert_eq!(image, Renderer::new(&ctx.device, &ctx.queue).unwrap().render_image(&params, 64, 48).unwrap());
+    let probe = r.probe_pixels(&params, 64, 48, &[[32, 24]]);
+    assert!(matches!(probe, Err(shadelab::RenderError::ProbeUnsupported)), "{probe:?}");
+}

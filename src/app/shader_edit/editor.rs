@@ -14,6 +14,21 @@ use crate::gpu::{SHADER_FILES, ShaderError, builtin_text};
 pub struct Editor {
     pub file: &'static str,
     pub text: String,
+    /// The text as last read or saved: an unmodified editor follows outside saves.
+    pub disk: String,
+}
+
+impl Editor {
+    /// An outside save of this file shows here unless the editor has unsaved changes.
+    pub fn follow(&mut self, set: &crate::gpu::ShaderSet) {
+        let on_disk = [&set.lecture, &set.render, &set.composite].into_iter().find(|f| f.name == self.file);
+        if let Some(f) = on_disk
+            && self.text == self.disk
+            && f.text != self.disk
+        {
+            (self.text, self.disk) = (f.text.clone(), f.text.clone());
+        }
+    }
 }
 
 const KEYWORDS: &[&str] = &[
@@ -158,7 +173,7 @@ impl ShadelabApp {
             },
             _ => builtin_text(file).to_owned(),
         };
-        self.shader.editor = Some(Editor { file, text });
+        self.shader.editor = Some(Editor { file, disk: text.clone(), text });
     }
 
     /// Saves the editor's file atomically into the shader folder (the watcher reloads it).
@@ -168,8 +183,14 @@ impl ShadelabApp {
             return;
         };
         let path = dir.join(editor.file);
-        match crate::files::write_bytes(&path, editor.text.as_bytes()) {
-            Ok(()) => self.info(format!("saved {}", path.display())),
+        let text = editor.text.clone();
+        match crate::files::write_bytes(&path, text.as_bytes()) {
+            Ok(()) => {
+                if let Some(e) = self.shader.editor.as_mut() {
+                    e.disk = text;
+                }
+                self.info(format!("saved {}", path.display()));
+            }
             Err(e) => self.error(e.to_string()),
         }
     }
@@ -180,8 +201,8 @@ impl ShadelabApp {
         let mut action = None;
         egui::Window::new("Shaders").open(&mut open).default_size([640.0, 520.0]).show(ctx, |ui| {
             ui.horizontal(|ui| {
-                ui.label("Folder");
-                ui.text_edit_singleline(&mut self.shader.dir_field);
+                let label = ui.label("Folder");
+                ui.text_edit_singleline(&mut self.shader.dir_field).labelled_by(label.id);
                 if ui.button("Edit shaders…").clicked() {
                     action = Some(Action::EditIn);
                 }
@@ -217,14 +238,15 @@ impl ShadelabApp {
         let Some(editor) = self.shader.editor.as_mut() else { return false };
         let error = error.filter(|e| e.file == editor.file);
         let font = FontId::monospace(13.0);
-        let mut layouter = |ui: &egui::Ui, buf: &dyn egui::TextBuffer, wrap: f32| {
-            let mut job = highlight(buf.as_str(), error.as_ref(), &font);
-            job.wrap.max_width = wrap;
+        // No wrapping: one row per line, so the line numbers stay beside their lines.
+        let mut layouter = |ui: &egui::Ui, buf: &dyn egui::TextBuffer, _wrap: f32| {
+            let job = highlight(buf.as_str(), error.as_ref(), &font);
             ui.fonts_mut(|f| f.layout_job(job))
         };
         let lines = editor.text.lines().count().max(1);
         let numbers: String = (1..=lines).map(|n| format!("{n:>4}\n")).collect();
         let mut save = false;
+        let title = ui.label(format!("Editing {} (Ctrl+S saves)", editor.file));
         egui::ScrollArea::both().auto_shrink([false; 2]).show(ui, |ui| {
             ui.horizontal_top(|ui| {
                 ui.label(egui::RichText::new(numbers).font(font.clone()).color(Color32::GRAY));
@@ -233,16 +255,25 @@ impl ShadelabApp {
                     .desired_width(f32::INFINITY)
                     .layouter(&mut layouter)
                     .show(ui);
-                let response = &output.response.response;
+                let response = &output.response.response.clone().labelled_by(title.id);
                 save = response.has_focus() && ui.input_mut(|i| i.consume_key(egui::Modifiers::COMMAND, egui::Key::S));
                 if let Some(e) = &error
                     && let Some(range) = error_range(&editor.text, e)
                 {
-                    let chars = editor.text[..range.start].chars().count();
-                    let rect = output.galley.pos_from_cursor(CCursor::new(chars));
-                    let rect = rect.translate(output.galley_pos.to_vec2()).expand2(egui::vec2(20.0, 2.0));
+                    let at = |byte: usize| {
+                        let cursor = CCursor::new(editor.text[..byte].chars().count());
+                        output.galley.pos_from_cursor(cursor).translate(output.galley_pos.to_vec2())
+                    };
+                    let rect = at(range.start).union(at(range.end)).expand(2.0);
+                    // Drawn here rather than as the text edit's tooltip, which egui hides while
+                    // the editor has focus (as it has while the user types).
                     if ui.input(|i| i.pointer.hover_pos()).is_some_and(|p| rect.contains(p)) {
-                        response.clone().on_hover_text(e.message.clone());
+                        egui::Area::new(egui::Id::unique("shader error message"))
+                            .order(egui::Order::Tooltip)
+                            .fixed_pos(rect.left_bottom())
+                            .show(ui.ctx(), |ui| {
+                                egui::Frame::popup(ui.style()).show(ui, |ui| ui.label(&e.message));
+                            });
                     }
                 }
             });
