@@ -255,6 +255,8 @@ fn real_window_watches_the_shader_folder() {
     wait_for(|| shader_line().as_deref() == Some(error.as_str()), 60, "the broken shader's error");
     // The first load failed: the built-in shader draws.
     wait_for(|| status(&status_file).is_some_and(|s| s.renders >= 1), 60, "the built-in shader's render");
+    // Idle first: the save alone must wake the window (nothing else paints a frame).
+    wait_until_settled(&status_file);
     shadelab::files::write_bytes(&shaders.join("lecture.wgsl"), lecture.as_bytes()).unwrap();
-    wait_for(|| shader_line().as_deref() == Some("shader ok"), 60, "the fixed shader");
+    wait_for(|| shader_line().as_deref() == Some("shader ok"), 30, "the fixed shader");
 }
