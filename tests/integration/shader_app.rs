@@ -134,3 +134,40 @@ fn a_render_shader_without_the_probe_draws_and_the_probe_is_unavailable() {
     let probe = r.probe_pixels(&params, 64, 48, &[[32, 24]]);
     assert!(matches!(probe, Err(shadelab::RenderError::ProbeUnsupported)), "{probe:?}");
 }
+
+/// composite.wgsl is watched too: red and blue swapped in the composite swap them on screen;
+/// a broken composite is reported in composite.wgsl and the last good one keeps drawing.
+#[test]
+fn an_edited_composite_changes_the_screen_and_a_broken_one_is_placed() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut h = harness(Params::default());
+    settle(&mut h);
+    let original = viewport(&mut h);
+    let builtin = shadelab::gpu::COMPOSITE_WGSL;
+    let swapped = builtin.replacen("return vec4f(c.rgb, 1.0);", "return vec4f(c.bgr, 1.0);", 1).replacen(
+        "srgb_to_linear(c.r), srgb_to_linear(c.g), srgb_to_linear(c.b)",
+        "srgb_to_linear(c.b), srgb_to_linear(c.g), srgb_to_linear(c.r)",
+        1,
+    );
+    assert_ne!(swapped, builtin);
+    write(dir.path(), "composite.wgsl", &swapped);
+    h.state_mut().set_shader_dir(dir.path().to_owned());
+    wait_for_load(&mut h, 1);
+    assert_eq!(h.state().shader.status_line(), "shader ok");
+    let shown = viewport(&mut h);
+    let mut expected = original.clone();
+    for p in expected.pixels_mut() {
+        p.0.swap(0, 2);
+    }
+    assert_eq!(shown, expected, "the edited composite swaps red and blue");
+    let line = builtin.lines().position(|l| l.contains("return vec4f(c.rgb, 1.0);")).unwrap() + 1;
+    write(
+        dir.path(),
+        "composite.wgsl",
+        &swapped.replacen("return vec4f(c.bgr, 1.0);", "return vec4f(c.bgrq, 1.0);", 1),
+    );
+    wait_for_load(&mut h, 2);
+    let status = h.state().shader.status_line();
+    assert!(status.starts_with(&format!("shader error composite.wgsl:{line}:")), "{status}");
+    assert_eq!(viewport(&mut h), expected, "the last good composite keeps drawing");
+}
