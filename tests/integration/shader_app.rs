@@ -63,13 +63,13 @@ fn edits_show_errors_keep_the_last_good_image_and_restores_come_back() {
     assert_eq!(h.state().shader.status_line(), format!("shader error lecture.wgsl:{line}:12"));
     let banner = format!("showing the last good shader — error at lecture.wgsl:{line}:12: ");
     h.get_by_label_contains(&banner);
-    assert_eq!(viewport(&mut h), edited, "the last good shader keeps drawing");
+    assert!(viewport(&mut h) == edited, "the last good shader keeps drawing");
     // Restored: the original image, and the banner is gone.
     write(dir.path(), "lecture.wgsl", LECTURE_WGSL);
     wait_for_load(&mut h, 3);
     assert_eq!(h.state().shader.status_line(), "shader ok");
     assert!(h.query_by_label_contains("showing the last good shader").is_none());
-    assert_eq!(viewport(&mut h), original, "the built-in text draws the built-in image");
+    assert!(viewport(&mut h) == original, "the built-in text draws the built-in image");
 }
 
 /// An edited render.wgsl that drops an override (turned into a constant) still compiles its
@@ -88,11 +88,13 @@ fn an_edited_shader_that_drops_an_override_still_specialises() {
     assert!(!params.rim.enabled, "the default scene has no rim: the constant changes nothing");
     let a = edited.render_image(&params, 96, 64).unwrap();
     assert!(edited.last_specialised);
-    assert_eq!(a, builtin.render_image(&params, 96, 64).unwrap());
+    assert!(a == builtin.render_image(&params, 96, 64).unwrap(), "same image as the built-in shader");
     // The kept overrides still specialise: with the diffuse term compiled out by its
     // override, the sphere changes exactly as the built-in shader's does.
     let no_diffuse = Params { diffuse: false, ..Params::default() };
-    assert_eq!(edited.render_image(&no_diffuse, 96, 64).unwrap(), builtin.render_image(&no_diffuse, 96, 64).unwrap());
+    let (x, y) =
+        (edited.render_image(&no_diffuse, 96, 64).unwrap(), builtin.render_image(&no_diffuse, 96, 64).unwrap());
+    assert!(x == y, "the diffuse term is compiled out the same way");
 }
 
 /// "Edit shaders…": the built-in files are copied into the folder typed, it becomes the
@@ -130,7 +132,8 @@ fn a_render_shader_without_the_probe_draws_and_the_probe_is_unavailable() {
     let mut r = Renderer::with_shaders(&ctx.device, &ctx.queue, &set).unwrap();
     let params = Params::default();
     let image = r.render_image(&params, 64, 48).unwrap();
-    assert_eq!(image, Renderer::new(&ctx.device, &ctx.queue).unwrap().render_image(&params, 64, 48).unwrap());
+    let builtin = Renderer::new(&ctx.device, &ctx.queue).unwrap().render_image(&params, 64, 48).unwrap();
+    assert!(image == builtin, "the scene draws as with the built-in shader");
     let probe = r.probe_pixels(&params, 64, 48, &[[32, 24]]);
     assert!(matches!(probe, Err(shadelab::RenderError::ProbeUnsupported)), "{probe:?}");
 }
@@ -159,7 +162,7 @@ fn an_edited_composite_changes_the_screen_and_a_broken_one_is_placed() {
     for p in expected.pixels_mut() {
         p.0.swap(0, 2);
     }
-    assert_eq!(shown, expected, "the edited composite swaps red and blue");
+    assert!(shown == expected, "the edited composite swaps red and blue");
     let line = builtin.lines().position(|l| l.contains("return vec4f(c.rgb, 1.0);")).unwrap() + 1;
     write(
         dir.path(),
@@ -169,5 +172,5 @@ fn an_edited_composite_changes_the_screen_and_a_broken_one_is_placed() {
     wait_for_load(&mut h, 2);
     let status = h.state().shader.status_line();
     assert!(status.starts_with(&format!("shader error composite.wgsl:{line}:")), "{status}");
-    assert_eq!(viewport(&mut h), expected, "the last good composite keeps drawing");
+    assert!(viewport(&mut h) == expected, "the last good composite keeps drawing");
 }
