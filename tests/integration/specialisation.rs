@@ -85,14 +85,22 @@ impl<'m> Reach<'m> {
 
 /// Calls reachable from both entry points after specialising for `params`.
 fn reachable(params: &Params) -> (BTreeSet<String>, bool) {
-    let source = render_shader_source();
-    let module = naga::front::wgsl::parse_str(&source).unwrap();
+    reachable_in(&render_shader_source(), params)
+}
+
+/// [`reachable`] in any composed source, given only the constants it declares (as the
+/// renderer passes them to a user's edited shader).
+fn reachable_in(source: &str, params: &Params) -> (BTreeSet<String>, bool) {
+    let module = naga::front::wgsl::parse_str(source).unwrap();
+    let declared = shadelab::gpu::declared_overrides(&module);
     let info = naga::valid::Validator::new(naga::valid::ValidationFlags::all(), naga::valid::Capabilities::all())
         .validate(&module)
         .unwrap();
     let mut constants = naga::back::PipelineConstants::default();
     for (name, value) in Features::of(params).constants(&params.quality) {
-        constants.insert(name.to_owned(), value);
+        if declared.contains(name) {
+            constants.insert(name.to_owned(), value);
+        }
     }
     let mut calls = BTreeSet::new();
     let mut samples = false;
@@ -203,4 +211,20 @@ fn quality_variants_render_and_stay_close() {
         assert!(stats.max_diff > 0, "{quality:?} changed nothing");
         assert!(stats.mean_diff < 8.0, "{quality:?}: {stats}");
     }
+}
+
+/// A user's render.wgsl that drops an override (FAST_POW made a constant): the overrides it
+/// keeps still compile disabled terms out.
+#[test]
+fn an_edited_shader_still_compiles_out_disabled_terms() {
+    let edited =
+        render_shader_source().replacen("override FAST_POW: bool = false;", "const FAST_POW: bool = false;", 1);
+    assert_ne!(edited, render_shader_source(), "the planted edit is there");
+    let mut all = presets::load("gamma-on-quadratic").unwrap();
+    all.rim.enabled = true;
+    let (calls, _) = reachable_in(&edited, &all);
+    assert!(calls.contains("rim_lighting") && calls.contains("lambert_diffuse"), "{calls:?}");
+    let off = Params { diffuse: false, rim: shadelab::scene::Rim { enabled: false, ..all.rim.clone() }, ..all };
+    let (calls, _) = reachable_in(&edited, &off);
+    assert!(!calls.contains("rim_lighting") && !calls.contains("lambert_diffuse"), "{calls:?}");
 }
