@@ -71,8 +71,14 @@ impl LectureState {
 }
 
 /// `shadelab lecture`: the window at the start's step, the lecture open in it.
-pub fn run_lecture_window(start: crate::lecture::WindowStart) -> anyhow::Result<()> {
+pub fn run_lecture_window(
+    start: crate::lecture::WindowStart,
+    shader_dir: Option<std::path::PathBuf>,
+) -> anyhow::Result<()> {
     run_window_with(move |app| {
+        if let Some(dir) = shader_dir {
+            app.set_shader_dir(dir);
+        }
         (app.params, app.preset) = (start.params, start.preset);
         app.single_view();
         if let Some((lecture, index)) = start.lecture {

@@ -18,6 +18,7 @@ mod pace;
 pub mod plots;
 pub mod probing;
 pub mod settings;
+pub mod shader_edit;
 mod view;
 pub mod viewport;
 mod window;
@@ -109,6 +110,8 @@ pub struct ShadelabApp {
     persist: bool,
     /// The settings as last saved, and when: saved again every 30 s while they change.
     last_saved: Option<(Saved, std::time::Instant)>,
+    /// Live shader editing: the shader folder, its watcher, the last load's error, the editor.
+    pub shader: shader_edit::ShaderEdit,
 }
 
 impl ShadelabApp {
@@ -220,6 +223,7 @@ impl ShadelabApp {
             pace: pace::FramePace::default(),
             persist: false,
             last_saved: None,
+            shader: shader_edit::ShaderEdit::default(),
         }
     }
 
@@ -402,6 +406,7 @@ impl eframe::App for ShadelabApp {
         }
         self.lecture_frame(&ctx);
         self.handle_keys(&ctx);
+        self.poll_shaders(&ctx);
         if self.presentation {
             let near_edge = ctx.input(|i| i.pointer.hover_pos()).is_some_and(|p| p.x < 12.0);
             let in_panel = ctx.input(|i| i.pointer.hover_pos()).is_some_and(|p| p.x < 380.0);
@@ -462,9 +467,11 @@ impl eframe::App for ShadelabApp {
                 },
             );
         }
+        self.shader_banner(&ctx);
         self.keys_window(&ctx);
         self.inspector_window(&ctx);
         self.export_window_ui(&ctx);
+        self.shader_window(&ctx);
         self.write_status_file();
         self.autosave();
         self.request_frames(&ctx);

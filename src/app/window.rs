@@ -16,8 +16,12 @@ fn wgpu_options() -> egui_wgpu::WgpuConfiguration {
 pub fn run_window(
     start: Option<(Params, Option<String>)>,
     figure: Option<crate::figure::Comparison>,
+    shader_dir: Option<PathBuf>,
 ) -> anyhow::Result<()> {
     run_window_with(move |app| {
+        if let Some(dir) = shader_dir {
+            app.set_shader_dir(dir);
+        }
         if let Some((params, preset)) = start {
             app.params = params;
             app.single_view();

@@ -22,6 +22,7 @@ mod plots_app;
 mod probe;
 mod properties;
 mod robustness;
+mod shader_app;
 mod shaders;
 mod specialisation;
 mod stability;
