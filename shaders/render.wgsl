@@ -28,6 +28,7 @@ override USE_CEL: bool = true;
 override ATTENUATION_MODE: u32 = GENERAL; // ATTENUATION_* in lecture.wgsl, or GENERAL
 override USE_TEXTURE: bool = true;
 override TEXTURE_DECODE: u32 = GENERAL;   // DECODE_*, or GENERAL
+override USE_SPECULAR_MAP: bool = true;   // spec · map(uv).r (general: a 1×1 white map)
 override OUTPUT_ENCODE: u32 = GENERAL;    // ENCODE_*, or GENERAL
 override NUM_LIGHTS: u32 = 8u;            // loop bound: the active lights (general: all 8)
 // Quality knobs (always specialised, part of every pipeline's key).
@@ -62,6 +63,7 @@ const FLAG_TINTED: u32 = 4u;
 const FLAG_RIM: u32 = 8u;
 const FLAG_CEL: u32 = 16u;
 const FLAG_TEXTURE: u32 = 32u;
+const FLAG_SPECULAR_MAP: u32 = 64u;
 
 struct Light {
     position: vec3f,
@@ -120,14 +122,17 @@ const PROBE_CEL: u32 = 12u;         // colour, band (w)
 const PROBE_LINEAR: u32 = 13u;
 const PROBE_ENCODED: u32 = 14u;
 const PROBE_CODE: u32 = 15u;
-const PROBE_LIGHTS: u32 = 16u;      // then PROBE_LIGHT_SLOTS per light:
+const PROBE_SPECULAR_MAP: u32 = 16u; // the map's value (x), has a map (w)
+const PROBE_LIGHTS: u32 = 17u;      // then PROBE_LIGHT_SLOTS per light:
 const PROBE_LIGHT_SLOTS: u32 = 4u;  // l + distance; n.l, specular cosine, k, has specular;
                                     // diffuse; specular
-const PROBE_SLOTS: u32 = 48u;
+const PROBE_SLOTS: u32 = 49u;
 
 @group(0) @binding(0) var<uniform> globals: Globals;
 @group(0) @binding(1) var material_texture: texture_2d<f32>;
 @group(0) @binding(2) var material_sampler: sampler;
+// A map is data: Rgba8Unorm reads it as stored, Rgba8UnormSrgb (the mistake) decodes it.
+@group(0) @binding(3) var specular_map: texture_2d<f32>;
 
 fn flag(bit: u32) -> bool {
     return (globals.flags & bit) != 0u;
@@ -444,6 +449,21 @@ fn tinted_specular(specular: vec3f, base: vec3f) -> vec3f {
     return specular;
 }
 
+// The specular map's value at uv (its red channel), 1 without a map.
+fn specular_map_value(uv: vec2f) -> f32 {
+    if USE_SPECULAR_MAP {
+        if flag(FLAG_SPECULAR_MAP) {
+            return textureSample(specular_map, material_sampler, uv).r;
+        }
+    }
+    return 1.0;
+}
+
+// The specular term as it enters the sum: tinted, then scaled by the map (`map`).
+fn mapped_specular(specular: vec3f, base: vec3f, map: f32) -> vec3f {
+    return tinted_specular(specular, base) * map;
+}
+
 fn largest(c: vec3f) -> f32 {
     return max(c.x, max(c.y, c.z));
 }
@@ -471,7 +491,7 @@ fn term_value(in: VertexOut, split: VertexSplit) -> f32 {
     let base = material_base(in.uv);
     switch TERM_OUTPUT {
         case 1u: { return largest(t.diffuse * base); }
-        case 2u: { return largest(tinted_specular(t.specular, base)); }
+        case 2u: { return largest(mapped_specular(t.specular, base, specular_map_value(in.uv))); }
         case 3u: { return largest(t.rim); }
         case 4u: { return first_light(in).attenuation; }
         case 5u: { return first_light(in).n_dot_l; }
@@ -492,7 +512,8 @@ fn fs_main(in: VertexOut) -> @location(0) vec4f {
     }
     let lighting = fragment_terms(in, VertexSplit());
     let base = material_base(in.uv);
-    let color = lighting.surface * base + tinted_specular(lighting.specular, base) + lighting.added;
+    let map = specular_map_value(in.uv);
+    let color = lighting.surface * base + mapped_specular(lighting.specular, base, map) + lighting.added;
     if DEBUG_OUTPUT == 1u {
         return vec4f(color, 1.0);
     }
@@ -530,8 +551,9 @@ fn fs_probe(p: ProbeVertexOut, @builtin(front_facing) front: bool) -> @location(
     let t = fragment_terms(in, VertexSplit(p.ambient_light, p.rim_light));
     let texel = sample_texel(in.uv);
     let base = material_base(in.uv);
-    let tinted = tinted_specular(vec3f(1.0), base);
-    let color = t.surface * base + tinted_specular(t.specular, base) + t.added;
+    let map = specular_map_value(in.uv);
+    let tinted = mapped_specular(vec3f(1.0), base, map);
+    let color = t.surface * base + mapped_specular(t.specular, base, map) + t.added;
     let n = safe_normalize(in.normal);
     let v = safe_normalize(globals.eye - in.world);
     let model = specular_model();
@@ -548,7 +570,8 @@ fn fs_probe(p: ProbeVertexOut, @builtin(front_facing) front: bool) -> @location(
     probe_out[PROBE_TEXEL_DECODED] = vec4f(decode_texel(texel), 0.0);
     probe_term(PROBE_AMBIENT, t.ambient * base, lit && USE_AMBIENT && flag(FLAG_AMBIENT));
     probe_term(PROBE_DIFFUSE, t.diffuse * base, lit && USE_DIFFUSE && flag(FLAG_DIFFUSE));
-    probe_term(PROBE_SPECULAR, tinted_specular(t.specular, base), lit && model != SPECULAR_OFF);
+    probe_term(PROBE_SPECULAR, mapped_specular(t.specular, base, map), lit && model != SPECULAR_OFF);
+    probe_term(PROBE_SPECULAR_MAP, vec3f(map, 0.0, 0.0), USE_SPECULAR_MAP && flag(FLAG_SPECULAR_MAP));
     probe_term(PROBE_RIM, t.rim, USE_RIM && flag(FLAG_RIM));
     probe_out[PROBE_CEL] = vec4f(t.added - t.rim, t.cel_band);
     probe_out[PROBE_LINEAR] = vec4f(color, 0.0);

@@ -23,6 +23,8 @@ pub const PRESETS: &[(&str, &str)] = &[
     ("gamma-on-quadratic", include_str!("../assets/presets/gamma-on-quadratic.ron")),
     ("srgb-texture-off", include_str!("../assets/presets/srgb-texture-off.ron")),
     ("srgb-texture-on", include_str!("../assets/presets/srgb-texture-on.ron")),
+    ("srgb-specular-map-linear", include_str!("../assets/presets/srgb-specular-map-linear.ron")),
+    ("srgb-specular-map-srgb", include_str!("../assets/presets/srgb-specular-map-srgb.ron")),
     ("attenuation-klq", include_str!("../assets/presets/attenuation-klq.ron")),
     ("spheres-rim", include_str!("../assets/presets/spheres-rim.ron")),
 ];
@@ -36,6 +38,7 @@ pub const COMPARE_PRESETS: &[(&str, &str)] = &[
     ("compare-cel", include_str!("../assets/presets/compare-cel.ron")),
     ("compare-gamma-attenuation", include_str!("../assets/presets/compare-gamma-attenuation.ron")),
     ("compare-srgb-texture", include_str!("../assets/presets/compare-srgb-texture.ron")),
+    ("compare-specular-map", include_str!("../assets/presets/compare-specular-map.ron")),
 ];
 
 /// The single-view preset names, in lecture order (what the window's preset menu lists).
@@ -194,6 +197,17 @@ mod tests {
         assert_eq!(
             views("compare-srgb-texture"),
             (Layout::SideBySide, vec![load("srgb-texture-off"), load("srgb-texture-on")])
+        );
+        assert_eq!(
+            views("compare-specular-map"),
+            (Layout::SideBySide, vec![load("srgb-specular-map-linear"), load("srgb-specular-map-srgb")])
+        );
+        let (linear, srgb) = (load("srgb-specular-map-linear"), load("srgb-specular-map-srgb"));
+        assert_eq!(linear.specular_map.format, crate::scene::TextureFormat::Unorm);
+        assert_eq!(
+            Params { specular_map: linear.specular_map.clone(), ..srgb.clone() },
+            linear,
+            "only the format differs"
         );
         let rim_off = Params { rim: crate::scene::Rim { enabled: false, ..load("rim").rim }, ..load("rim") };
         assert_eq!(views("compare-rim"), (Layout::SideBySide, vec![rim_off, load("rim")]));

@@ -219,6 +219,12 @@ pub fn shade(params: &Params, s: &Surface) -> DVec3 {
 /// (the GPU-vs-reference bars were measured on it); the totals are summed separately, so
 /// they add up to `linear` within rounding (~1e-15), not bit for bit.
 pub fn shade_terms(params: &Params, s: &Surface) -> Terms {
+    shade_terms_mapped(params, s, 1.0)
+}
+
+/// [`shade_terms`] with the specular term scaled by a specular map's value at the point
+/// (`spec · map(uv)`, LearnOpenGL's specular maps; 1 without a map).
+pub fn shade_terms_mapped(params: &Params, s: &Surface, specular_map: f64) -> Terms {
     let n = safe_normalize(s.normal);
     let v = safe_normalize(params.eye() - s.position);
     let mut t = Terms {
@@ -239,7 +245,7 @@ pub fn shade_terms(params: &Params, s: &Surface) -> Terms {
         let cel = cel_shading(n, v, DVec3::from(params.cel.color), bands);
         (t.cel, t.cel_band, t.linear) = (Some(cel), Some(cel_band(n, v, bands)), cel);
     } else {
-        light_terms(params, s, &mut t);
+        light_terms(params, s, specular_map, &mut t);
     }
     if params.rim.enabled {
         let rim = params.rim.strength * rim_lighting(n, v, DVec3::from(params.rim.color), params.rim.power);
@@ -250,7 +256,7 @@ pub fn shade_terms(params: &Params, s: &Surface) -> Terms {
 }
 
 /// The lights' part of [`shade_terms`]: per light and the totals.
-fn light_terms(params: &Params, s: &Surface, t: &mut Terms) {
+fn light_terms(params: &Params, s: &Surface, specular_map: f64, t: &mut Terms) {
     let (n, v) = (t.n, t.v);
     let spec = &params.specular;
     let att = &params.attenuation;
@@ -272,7 +278,7 @@ fn light_terms(params: &Params, s: &Surface, t: &mut Terms) {
                 (blinn_phong_specular(n, l, v, spec.blinn_exponent), Some(blinn_phong_n_dot_h(n, l, v)))
             }
         };
-        let specular = spec.strength * light.specular * s_term;
+        let specular = spec.strength * light.specular * s_term * specular_map;
         let tint = if spec.tinted { s.base } else { DVec3::ONE };
         t.linear += k * c * ((ambient + diffuse) * s.base + specular * tint);
         let one = LightTerms {

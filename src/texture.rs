@@ -14,6 +14,10 @@ use crate::shading::{linear_to_srgb, srgb_to_linear};
 pub const WOOD_SIZE: u32 = 512;
 /// The shipped floor texture, made by [`generate_wood`] (a test keeps the two equal).
 pub const WOOD_PNG: &[u8] = include_bytes!("../assets/wood.png");
+/// Side of the generated specular map (half the wood's: it only has to follow the planks).
+pub const WOOD_SPECULAR_SIZE: u32 = 256;
+/// The shipped specular map, made by [`generate_wood_specular`] (a test keeps the two equal).
+pub const WOOD_SPECULAR_PNG: &[u8] = include_bytes!("../assets/textures/wood-specular.png");
 /// Largest texture side accepted from a file (larger ones are refused with this limit named).
 /// Refused from 16384 up: a 16384² texture is 1 GiB of RGBA before its mips, and no floor
 /// at playground sizes shows more than a few thousand texels across.
@@ -25,6 +29,12 @@ pub fn load(source: &TextureSource) -> Result<RgbaImage, TextureError> {
         TextureSource::Wood => image::load_from_memory_with_format(WOOD_PNG, image::ImageFormat::Png)
             .map(|i| i.to_rgba8())
             .map_err(|e| TextureError::Decode { path: "assets/wood.png".into(), reason: e.to_string() }),
+        TextureSource::WoodSpecular => image::load_from_memory_with_format(WOOD_SPECULAR_PNG, image::ImageFormat::Png)
+            .map(|i| i.to_rgba8())
+            .map_err(|e| TextureError::Decode {
+                path: "assets/textures/wood-specular.png".into(),
+                reason: e.to_string(),
+            }),
         TextureSource::Solid(c) => Ok(RgbaImage::from_pixel(4, 4, image::Rgba([c[0], c[1], c[2], 255]))),
         TextureSource::File(path) => load_file(path),
     }
@@ -101,6 +111,29 @@ pub fn generate_wood(size: u32) -> RgbaImage {
         }
         let c = c.clamp(DVec3::ZERO, DVec3::splat(255.0));
         image::Rgba([c.x.round() as u8, c.y.round() as u8, c.z.round() as u8, 255])
+    })
+}
+
+/// The wood's specular map: grey, matte (0) in the plank gaps and shiny along the planks
+/// with the grain (codes 64..=192, mid-greys on purpose: there an sRGB decode visibly darkens
+/// them), aligned with [`generate_wood`] at the same UVs and seamless under repeat.
+pub fn generate_wood_specular(size: u32) -> RgbaImage {
+    let planks = 4.0;
+    // Distances in the wood's texels, so the gaps line up at any size.
+    let to_wood = f64::from(WOOD_SIZE);
+    RgbaImage::from_fn(size, size, |x, y| {
+        let (u, v) = ((f64::from(x) + 0.5) / f64::from(size), (f64::from(y) + 0.5) / f64::from(size));
+        let plank = (v * planks).floor() as i64;
+        let within = v * planks - plank as f64;
+        let offset = if plank % 2 == 0 { 0.0 } else { 0.5 };
+        let along = (u + offset).rem_euclid(1.0);
+        let warp = noise(u * 8.0, v * 8.0, 8, 3 + plank) * 2.0;
+        let grain = ((within * 6.0 + warp) * std::f64::consts::TAU).sin() * 0.5 + 0.5;
+        let edge = within.min(1.0 - within) * to_wood / planks;
+        let end = along.min(1.0 - along) * to_wood;
+        let value = if edge < 2.0 || end < 2.0 { 0.0 } else { 64.0 + 128.0 * grain };
+        let c = value.round().clamp(0.0, 255.0) as u8;
+        image::Rgba([c, c, c, 255])
     })
 }
 
@@ -261,6 +294,23 @@ mod tests {
         }
         let shipped = load(&TextureSource::Wood).unwrap();
         assert!(shipped == made, "assets/wood.png differs from generate_wood(); run with UPDATE_ASSETS=1");
+    }
+
+    /// `UPDATE_ASSETS=1 cargo test shipped_wood_specular` rewrites the asset.
+    #[test]
+    fn shipped_wood_specular_matches_generator() {
+        let made = generate_wood_specular(WOOD_SPECULAR_SIZE);
+        if std::env::var_os("UPDATE_ASSETS").is_some() {
+            // Stored grey (a quarter of the bytes); loading expands it to the same RGBA.
+            let grey = image::DynamicImage::ImageRgba8(made.clone()).to_luma8();
+            grey.save(concat!(env!("CARGO_MANIFEST_DIR"), "/assets/textures/wood-specular.png")).unwrap();
+        }
+        let shipped = load(&TextureSource::WoodSpecular).unwrap();
+        assert!(shipped.as_raw() == made.as_raw(), "wood-specular.png differs from generate_wood_specular()");
+        // Mid-greys and matte gaps both present (the sRGB mistake needs values inside 0..1).
+        let reds: Vec<u8> = made.pixels().map(|p| p[0]).collect();
+        assert!(reds.contains(&0) && reds.iter().any(|&r| (100..160).contains(&r)));
+        assert!(reds.iter().all(|&r| r == 0 || (64..=192).contains(&r)));
     }
 
     #[test]

@@ -243,14 +243,7 @@ fn texture_ui(app: &mut ShadelabApp, ui: &mut Ui) {
     egui::CollapsingHeader::new("sRGB textures").default_open(true).show(ui, |ui| {
         let p = &mut app.params;
         {
-            let label = match &p.texture.source {
-                None => "none (base colour)".to_owned(),
-                Some(TextureSource::Wood) => "wood".to_owned(),
-                Some(TextureSource::Solid(c)) => format!("solid {c:?}"),
-                Some(TextureSource::File(f)) => {
-                    f.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default()
-                }
-            };
+            let label = source_label(&p.texture.source, "none (base colour)");
             egui::ComboBox::from_label("Texture").selected_text(label).show_ui(ui, |ui| {
                 ui.selectable_value(&mut p.texture.source, None, "none (base colour)")
                     .on_hover_text("Use the linear base colour");
@@ -288,6 +281,59 @@ fn texture_ui(app: &mut ShadelabApp, ui: &mut Ui) {
                 app.load_texture_file(&path);
             }
         });
+        specular_map_ui(&mut app.params.specular_map, ui);
+    });
+}
+
+fn source_label(source: &Option<TextureSource>, none: &str) -> String {
+    match source {
+        None => none.to_owned(),
+        Some(TextureSource::Wood) => "wood".to_owned(),
+        Some(TextureSource::WoodSpecular) => "wood specular".to_owned(),
+        Some(TextureSource::Solid(c)) => format!("solid {c:?}"),
+        Some(TextureSource::File(f)) => f.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default(),
+    }
+}
+
+/// The specular map row: none / the built-in / a file, and its own format toggle, so that
+/// the lecture's mistake (a data map stored as sRGB) can be made and seen.
+fn specular_map_ui(m: &mut crate::scene::SpecularMap, ui: &mut Ui) {
+    let label = source_label(&m.source, "none");
+    egui::ComboBox::from_label("Specular map").selected_text(label).show_ui(ui, |ui| {
+        ui.selectable_value(&mut m.source, None, "none").on_hover_text("The specular term is not scaled");
+        ui.selectable_value(&mut m.source, Some(TextureSource::WoodSpecular), "wood specular")
+            .on_hover_text("spec · map(uv).r: shiny planks, matte gaps (made by the project's own code)");
+    });
+    ui.horizontal(|ui| {
+        ui.label("Map format");
+        let f = &mut m.format;
+        ui.selectable_value(f, TextureFormat::Unorm, "linear (right)")
+            .on_hover_text("A specular map is data, not colour: its values are read as stored");
+        ui.selectable_value(f, TextureFormat::Srgb, "sRGB (wrong for data)").on_hover_text(
+            "The hardware decodes the values as if they were sRGB colours: 0.5 reads as 0.21, highlights darken",
+        );
+    });
+    // The field's text and the last load error live in egui's memory (no app state needed).
+    let (id, error_id) =
+        (egui::Id::unique("shadelab specular map path"), egui::Id::unique("shadelab specular map error"));
+    let mut field: String = ui.data_mut(|d| d.get_temp(id)).unwrap_or_default();
+    let mut error: String = ui.data_mut(|d| d.get_temp(error_id)).unwrap_or_default();
+    ui.horizontal(|ui| {
+        ui.add(egui::TextEdit::singleline(&mut field).hint_text("path to a grey PNG").desired_width(180.0));
+        if ui.button("Load map").clicked() {
+            let path = PathBuf::from(field.trim());
+            match crate::files::check_readable(&path, crate::files::Kind::Texture) {
+                Ok(()) => (m.source, error) = (Some(TextureSource::File(path)), String::new()),
+                Err(e) => error = e.to_string(),
+            }
+        }
+    });
+    if !error.is_empty() {
+        ui.colored_label(ui.visuals().error_fg_color, &error);
+    }
+    ui.data_mut(|d| {
+        d.insert_temp(id, field);
+        d.insert_temp(error_id, error);
     });
 }
 

@@ -274,18 +274,35 @@ impl Renderer {
         let Some(source) = &params.texture.source else { return Ok(None) };
         let t = &params.texture;
         let key = TextureKey(source.clone(), t.format, texture::mips_in_linear_light(t.format, t.decode));
+        self.ensure_image(key).map(Some)
+    }
+
+    /// The scene's specular map and its id, uploaded on first use. A map is data: a Unorm
+    /// map's mips average the stored values, an sRGB one's (the mistake) the decoded values,
+    /// as the hardware would. It shares the textures' cache (same key, same texels).
+    pub(super) fn ensure_specular_map(
+        &mut self,
+        params: &Params,
+    ) -> Result<Option<(u64, wgpu::TextureView)>, RenderError> {
+        let Some(source) = &params.specular_map.source else { return Ok(None) };
+        let format = params.specular_map.format;
+        self.ensure_image(TextureKey(source.clone(), format, format == TextureFormat::Srgb)).map(Some)
+    }
+
+    fn ensure_image(&mut self, key: TextureKey) -> Result<(u64, wgpu::TextureView), RenderError> {
+        let (source, format) = (&key.0, key.1);
         if let Some(cached) = self.caches.textures.get(&key) {
-            return Ok(Some(cached.clone()));
+            return Ok(cached.clone());
         }
         let image = texture::load(source)?;
         let image = fit_to_limit(image, self.device.limits().max_texture_dimension_2d);
         let levels = texture::mip_chain(&image, key.2);
         let bytes = levels.iter().map(|l| l.as_raw().len() as u64).sum();
-        let view = upload_texture(&self.device, &self.queue, &levels, t.format);
+        let view = upload_texture(&self.device, &self.queue, &levels, format);
         let id = self.caches.next_texture;
         self.caches.next_texture += 1;
         self.caches.textures.insert(key, (id, view.clone()), bytes);
-        Ok(Some((id, view)))
+        Ok((id, view))
     }
 }
 

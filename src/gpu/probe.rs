@@ -45,6 +45,9 @@ pub struct GpuProbe {
     /// the texture format has one), and the material colour after it; `None` untextured.
     pub texel_raw: Option<[f32; 3]>,
     pub texel_decoded: Option<[f32; 3]>,
+    /// The filtered specular map's value (red channel, after a hardware sRGB decode where
+    /// its format has one) that scales the specular term; `None` without a map.
+    pub specular_map: Option<f32>,
     /// Totals over the lights, linear light, as they enter the sum.
     pub ambient: Option<[f32; 3]>,
     pub diffuse: Option<[f32; 3]>,

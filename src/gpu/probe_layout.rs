@@ -20,9 +20,11 @@ pub const CEL: u32 = 12;
 pub const LINEAR: u32 = 13;
 pub const ENCODED: u32 = 14;
 pub const CODE: u32 = 15;
-pub const LIGHTS: u32 = 16;
+/// The specular map's value (x), and 1 in w where the scene has a map.
+pub const SPECULAR_MAP: u32 = 16;
+pub const LIGHTS: u32 = 17;
 pub const LIGHT_SLOTS: u32 = 4;
-pub const SLOTS: u32 = 48;
+pub const SLOTS: u32 = 49;
 /// Bytes of one probe's slots.
 pub const PROBE_BYTES: u64 = SLOTS as u64 * 16;
 
@@ -44,6 +46,7 @@ pub const PROBE_LAYOUT: &[(&str, u32)] = &[
     ("PROBE_LINEAR", LINEAR),
     ("PROBE_ENCODED", ENCODED),
     ("PROBE_CODE", CODE),
+    ("PROBE_SPECULAR_MAP", SPECULAR_MAP),
     ("PROBE_LIGHTS", LIGHTS),
     ("PROBE_LIGHT_SLOTS", LIGHT_SLOTS),
     ("PROBE_SLOTS", SLOTS),
@@ -111,6 +114,7 @@ pub(super) fn decode(bytes: &[u8], pixel: [u32; 2], sample: Option<u32>) -> GpuP
         uv: [u, v],
         texel_raw: textured.then(|| s.v3(TEXEL_RAW)),
         texel_decoded: textured.then(|| s.v3(TEXEL_DECODED)),
+        specular_map: s.term(SPECULAR_MAP).map(|[m, _, _]| m),
         ambient: s.term(AMBIENT),
         diffuse: s.term(DIFFUSE),
         specular: s.term(SPECULAR),

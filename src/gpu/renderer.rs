@@ -98,6 +98,7 @@ impl Renderer {
                     ty: wgpu::BindingType::Sampler(wgpu::SamplerBindingType::Filtering),
                     count: None,
                 },
+                texture_layout_entry(3, true),
             ],
         });
         let probe_group_layout = probe_layout(device);
@@ -174,12 +175,15 @@ impl Renderer {
         let mesh = self.ensure_mesh(&params.scene);
         let texture = if features.texture { self.ensure_texture(params)? } else { None };
         let (texture_id, texture_view) = texture.unwrap_or((WHITE_TEXTURE, self.white.clone()));
+        let map = if features.specular_map { self.ensure_specular_map(params)? } else { None };
+        let (map_id, map_view) = map.unwrap_or((WHITE_TEXTURE, self.white.clone()));
         let clip = clip_from_world(view.camera, view.tile, target.width, target.height);
         self.queue.write_buffer(&slot.uniforms, 0, bytemuck::bytes_of(&globals(params, view.camera, clip)));
         let sampler = filtering_index(params.quality.filtering);
-        let key = BindKey { texture: texture_id, sampler };
+        let key = BindKey { texture: texture_id, specular_map: map_id, sampler };
+        let views = [&texture_view, &map_view];
         let (bind_group, made) =
-            slot.bind_group(&self.device, &self.bind_group_layout, key, &texture_view, &self.samplers[sampler]);
+            slot.bind_group(&self.device, &self.bind_group_layout, key, views, &self.samplers[sampler]);
         self.bind_groups_made += u64::from(made);
         if view.term != TermOutput::Off && target.format != FLOAT_FORMAT {
             let reason = "false colour is written into a float target".into();
@@ -212,7 +216,7 @@ impl Renderer {
             let stride = stride(&self.device);
             for (i, p) in view.inspect.iter().enumerate() {
                 // Offsets are below the buffer's size, which fits in u32 for any probe count
-                // a view can ask for (5 probes: 3840 bytes).
+                // a view can ask for (5 probes: 5120 bytes).
                 pass.set_bind_group(1, group, &[(stride * i as u64) as u32]);
                 pass.set_scissor_rect(p[0], p[1], 1, 1);
                 pass.draw_indexed(0..mesh.count, 0, 0..1);

@@ -16,6 +16,8 @@ pub struct Features {
     pub attenuation: u32,
     pub texture: bool,
     pub texture_decode: u32,
+    /// The specular term is scaled by a specular map (only where there is a specular term).
+    pub specular_map: bool,
     pub output_encode: u32,
     pub lights: u32,
 }
@@ -54,6 +56,7 @@ impl Features {
             } else {
                 DecodeCode::None
             } as u32,
+            specular_map: params.specular_map.source.is_some() && specular_model != SpecularCode::Off as u32,
             output_encode: match params.output.encode {
                 Encode::None => EncodeCode::None,
                 Encode::Pow => EncodeCode::Pow,
@@ -80,6 +83,7 @@ impl Features {
             attenuation: GENERAL,
             texture: true,
             texture_decode: GENERAL,
+            specular_map: true,
             output_encode: GENERAL,
             lights: MAX_LIGHTS as u32,
         }
@@ -98,6 +102,7 @@ impl Features {
             ("ATTENUATION_MODE", f64::from(self.attenuation)),
             ("USE_TEXTURE", b(self.texture)),
             ("TEXTURE_DECODE", f64::from(self.texture_decode)),
+            ("USE_SPECULAR_MAP", b(self.specular_map)),
             ("OUTPUT_ENCODE", f64::from(self.output_encode)),
             ("NUM_LIGHTS", f64::from(self.lights)),
             ("PER_VERTEX", b(quality.lighting == Lighting::PerVertex)),

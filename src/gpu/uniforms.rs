@@ -56,6 +56,7 @@ pub mod flag {
     pub const RIM: u32 = 8;
     pub const CEL: u32 = 16;
     pub const TEXTURE: u32 = 32;
+    pub const SPECULAR_MAP: u32 = 64;
 }
 
 /// Every named constant of the interface, as WGSL spells it.
@@ -79,6 +80,7 @@ pub const SHADER_CONSTANTS: &[(&str, u32)] = &[
     ("FLAG_RIM", flag::RIM),
     ("FLAG_CEL", flag::CEL),
     ("FLAG_TEXTURE", flag::TEXTURE),
+    ("FLAG_SPECULAR_MAP", flag::SPECULAR_MAP),
     ("MAX_LIGHTS", MAX_LIGHTS as u32),
 ];
 
@@ -205,7 +207,8 @@ pub(super) fn globals(params: &Params, camera: &Camera, clip: DMat4) -> Globals 
         | bit(f.specular_tinted, flag::TINTED)
         | bit(f.rim, flag::RIM)
         | bit(f.cel, flag::CEL)
-        | bit(f.texture, flag::TEXTURE);
+        | bit(f.texture, flag::TEXTURE)
+        | bit(f.specular_map, flag::SPECULAR_MAP);
     let mut lights = [GpuLight::zeroed(); MAX_LIGHTS];
     for (dst, l) in lights.iter_mut().zip(&params.lights) {
         *dst = GpuLight {

@@ -55,6 +55,7 @@ pub struct Encoded {
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub(super) struct BindKey {
     pub(super) texture: u64,
+    pub(super) specular_map: u64,
     pub(super) sampler: usize,
 }
 
@@ -86,7 +87,8 @@ impl ViewSlot {
         device: &wgpu::Device,
         layout: &wgpu::BindGroupLayout,
         key: BindKey,
-        texture: &wgpu::TextureView,
+        // The material texture and the specular map.
+        textures: [&wgpu::TextureView; 2],
         sampler: &wgpu::Sampler,
     ) -> (wgpu::BindGroup, bool) {
         if let Some((k, group)) = &self.bind_group
@@ -99,8 +101,9 @@ impl ViewSlot {
             layout,
             entries: &[
                 wgpu::BindGroupEntry { binding: 0, resource: self.uniforms.as_entire_binding() },
-                wgpu::BindGroupEntry { binding: 1, resource: wgpu::BindingResource::TextureView(texture) },
+                wgpu::BindGroupEntry { binding: 1, resource: wgpu::BindingResource::TextureView(textures[0]) },
                 wgpu::BindGroupEntry { binding: 2, resource: wgpu::BindingResource::Sampler(sampler) },
+                wgpu::BindGroupEntry { binding: 3, resource: wgpu::BindingResource::TextureView(textures[1]) },
             ],
         });
         self.bind_group = Some((key, group.clone()));

@@ -66,6 +66,7 @@ pub(super) fn from_probe(params: &Params, g: &GpuProbe) -> (Option<Inputs>, Colu
         uv: g.uv.map(f64::from),
         texel_raw: g.texel_raw.map(v3),
         texel_decoded: g.texel_decoded.map(v3),
+        specular_map: g.specular_map.map(f64::from),
         lights,
     };
     let mut column = Column {
@@ -99,17 +100,18 @@ pub(super) fn at_gpu_inputs(params: &Params, g: &GpuProbe) -> Column {
     let texel = g.texel_raw.map(|raw| (dv(raw), decode_texture(dv(raw), t.decode, t.gamma)));
     let base = texel.map_or(DVec3::from(params.base_color), |(_, decoded)| decoded);
     let surface = Surface { position: dv(g.position), normal: dv(g.normal_interpolated), base };
-    from_terms(params, &surface, g.uv.map(f64::from), texel)
+    from_terms(params, &surface, g.uv.map(f64::from), texel, g.specular_map.map(f64::from))
 }
 
 /// The f64 reference along the exact ray.
 pub(super) fn exact(params: &Params, hit: &ExactHit) -> Column {
-    from_terms(params, &hit.surface(), hit.uv, hit.texel_raw.zip(hit.texel_decoded))
+    from_terms(params, &hit.surface(), hit.uv, hit.texel_raw.zip(hit.texel_decoded), hit.specular_map)
 }
 
-/// A column from [`shading::shade_terms`]; `texel` is the raw and the decoded texel.
-fn from_terms(params: &Params, s: &Surface, uv: [f64; 2], texel: Option<(DVec3, DVec3)>) -> Column {
-    let t = shading::shade_terms(params, s);
+/// A column from [`shading::shade_terms_mapped`]; `texel` is the raw and the decoded texel,
+/// `map` the specular map's value.
+fn from_terms(params: &Params, s: &Surface, uv: [f64; 2], texel: Option<(DVec3, DVec3)>, map: Option<f64>) -> Column {
+    let t = shading::shade_terms_mapped(params, s, map.unwrap_or(1.0));
     let model = params.specular.model;
     let inputs = Inputs {
         position: s.position.to_array(),
@@ -119,6 +121,7 @@ fn from_terms(params: &Params, s: &Surface, uv: [f64; 2], texel: Option<(DVec3, 
         uv,
         texel_raw: texel.map(|(raw, _)| raw.to_array()),
         texel_decoded: texel.map(|(_, decoded)| decoded.to_array()),
+        specular_map: map,
         lights: t
             .lights
             .iter()

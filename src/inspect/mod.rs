@@ -59,6 +59,9 @@ pub struct Inputs {
     /// The filtered texel before and after the shader's decode; `null` untextured.
     pub texel_raw: Option<Vec3>,
     pub texel_decoded: Option<Vec3>,
+    /// The filtered specular map's value (red channel after its format's decode) that scales
+    /// the specular term; `null` without a map.
+    pub specular_map: Option<f64>,
     /// Empty where cel replaces the lighting, or (GPU) per-vertex lighting interpolates it.
     pub lights: Vec<InputLight>,
 }

@@ -109,6 +109,7 @@ pub fn rows(i: &Inspection) -> Vec<Row> {
     t.input("UV", |x| text(format!("[{:.4}, {:.4}]", x.uv[0], x.uv[1])));
     t.input("texel raw", |x| opt(x.texel_raw, plain));
     t.input("texel decoded", |x| opt(x.texel_decoded, light));
+    t.input_if_any("specular map", |x| x.specular_map.map(scalar));
     let lights = sources.iter().flatten().map(|(_, c)| c.lights.len()).max().unwrap_or(0);
     for k in 0..lights {
         let n = k + 1;

@@ -19,7 +19,7 @@ fn synthetic(params: &Params, w: u32, h: u32, x: u32, y: u32) -> GpuProbe {
     let Some(hit) = rays.pixel(x, y).expect("inside") else {
         return GpuProbe { pixel: [x, y], ..GpuProbe::default() };
     };
-    let t = shading::shade_terms(params, &hit.surface());
+    let t = shading::shade_terms_mapped(params, &hit.surface(), hit.specular_map.unwrap_or(1.0));
     let p = params;
     let encoded = shading::encode_output(t.linear, p.output.encode, p.output.gamma);
     let code = encoded.to_array().map(|c| shading::store_code(c, crate::scene::TextureFormat::Unorm));
@@ -36,6 +36,7 @@ fn synthetic(params: &Params, w: u32, h: u32, x: u32, y: u32) -> GpuProbe {
         uv: hit.uv.map(|u| u as f32),
         texel_raw: hit.texel_raw.map(f),
         texel_decoded: hit.texel_decoded.map(f),
+        specular_map: hit.specular_map.map(|m| m as f32),
         ambient: t.ambient.map(f),
         diffuse: t.diffuse.map(f),
         specular: t.specular.map(f),

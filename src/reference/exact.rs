@@ -32,6 +32,9 @@ pub struct ExactHit {
     pub texel_decoded: Option<DVec3>,
     /// The material colour `shade` uses: the decoded texel or the base colour.
     pub base: DVec3,
+    /// The filtered specular map's value (red channel, after its format's decode); `None`
+    /// without a map.
+    pub specular_map: Option<f64>,
 }
 
 impl ExactHit {
@@ -52,6 +55,7 @@ pub struct ExactRays {
     height: u32,
     rays: super::Rays,
     texture: Option<Arc<MipTexture>>,
+    specular_map: Option<Arc<MipTexture>>,
 }
 
 impl ExactRays {
@@ -59,8 +63,8 @@ impl ExactRays {
         crate::gpu::check_size(width, height)?;
         params.validate()?;
         let caster = Caster::new(params, width, height)?;
-        let (rays, texture) = (caster.rays, caster.texture);
-        Ok(Self { params: params.clone(), width, height, rays, texture })
+        let (rays, texture, specular_map) = (caster.rays, caster.texture, caster.specular_map);
+        Ok(Self { params: params.clone(), width, height, rays, texture, specular_map })
     }
 
     /// Follows new params or a new size, keeping the texture where its params are unchanged.
@@ -68,7 +72,7 @@ impl ExactRays {
         if *params == self.params && (width, height) == (self.width, self.height) {
             return Ok(());
         }
-        if params.texture != self.params.texture {
+        if params.texture != self.params.texture || params.specular_map != self.params.specular_map {
             *self = Self::new(params, width, height)?;
             return Ok(());
         }
@@ -95,11 +99,17 @@ impl ExactRays {
             return Err(RenderError::Probe { x, y, width: self.width, height: self.height });
         }
         let p = &self.params;
-        let caster = Caster { params: p, rays: self.rays.clone(), texture: self.texture.clone() };
+        let caster = Caster {
+            params: p,
+            rays: self.rays.clone(),
+            texture: self.texture.clone(),
+            specular_map: self.specular_map.clone(),
+        };
         let (px, py) = (f64::from(x) + 0.5, f64::from(y) + 0.5);
         // Bounded and at a one-pixel footprint, as `render`'s centre sample.
         let Some(hit) = caster.cast(px, py, true) else { return Ok(None) };
         let texel_raw = caster.texel(&hit, px, py, 1.0);
+        let specular_map = caster.specular_map(&hit, px, py, 1.0);
         let texel_decoded = texel_raw.map(|raw| decode_texture(raw, p.texture.decode, p.texture.gamma));
         let Hit { position, normal, uv, .. } = hit;
         let shape = match p.scene.object {
@@ -107,7 +117,7 @@ impl ExactRays {
             Object::Floor => Shape::Floor,
         };
         let base = texel_decoded.unwrap_or(DVec3::from(p.base_color));
-        Ok(Some(ExactHit { shape, position, normal, uv, texel_raw, texel_decoded, base }))
+        Ok(Some(ExactHit { shape, position, normal, uv, texel_raw, texel_decoded, base, specular_map }))
     }
 }
 

@@ -115,6 +115,8 @@ struct Caster<'a> {
     rays: Rays,
     /// Shared, so the inspector's exact rays keep it between frames (`exact::ExactRays`).
     texture: Option<std::sync::Arc<MipTexture>>,
+    /// The specular map, its mips averaged in the space its format samples (decoded for sRGB).
+    specular_map: Option<std::sync::Arc<MipTexture>>,
 }
 
 impl<'a> Caster<'a> {
@@ -133,7 +135,8 @@ impl<'a> Caster<'a> {
             }
             None => None,
         };
-        Ok(Self { params, rays: Rays::new(&params.camera, width, height), texture })
+        let specular_map = specular_map(params)?;
+        Ok(Self { params, rays: Rays::new(&params.camera, width, height), texture, specular_map })
     }
 
     /// The nearest hit between the near and far planes through image point (px, py); with
@@ -204,6 +207,14 @@ impl<'a> Caster<'a> {
         Some(tex.trilinear(hit.uv, lod))
     }
 
+    /// The specular map's value at a hit (its red channel after the format's decode), or
+    /// `None` without a map.
+    fn specular_map(&self, hit: &Hit, px: f64, py: f64, scale: f64) -> Option<f64> {
+        let map = self.specular_map.as_ref()?;
+        let lod = self.lod(map, px, py, hit.uv, scale);
+        Some(map.trilinear(hit.uv, lod).x)
+    }
+
     /// The stored value (0..1, in the target's encoding before quantisation) and the region
     /// of one sample; `scale` is the sample's footprint in pixels.
     fn sample(&self, px: f64, py: f64, scale: f64) -> (DVec3, u32) {
@@ -221,7 +232,9 @@ impl<'a> Caster<'a> {
             None => DVec3::from(p.base_color),
         };
         let surface = Surface { position: hit.position, normal: hit.normal, base };
-        let color = encode_output(shading::shade(p, &surface), p.output.encode, p.output.gamma);
+        let map = self.specular_map(&hit, px, py, scale).unwrap_or(1.0);
+        let linear = shading::shade_terms_mapped(p, &surface, map).linear;
+        let color = encode_output(linear, p.output.encode, p.output.gamma);
         let stored = color.clamp(DVec3::ZERO, DVec3::ONE);
         (stored, hit.id * REGION_OBJECT + self.sub_region(&hit))
     }
@@ -247,6 +260,16 @@ impl<'a> Caster<'a> {
         }
         0
     }
+}
+
+/// The reference's own chain of the params' specular map: a map is data, so a Unorm map's
+/// mips average the stored values and an sRGB one's the decoded values, as the hardware's
+/// sampler sees them.
+fn specular_map(params: &Params) -> Result<Option<std::sync::Arc<MipTexture>>, crate::error::TextureError> {
+    let Some(source) = &params.specular_map.source else { return Ok(None) };
+    let format = params.specular_map.format;
+    let base = crate::texture::load(source)?;
+    Ok(Some(std::sync::Arc::new(MipTexture::new(&base, format, format == crate::scene::TextureFormat::Srgb))))
 }
 
 /// Renders `params` at `width × height` on the CPU.

@@ -164,6 +164,9 @@ pub enum Decode {
 pub enum TextureSource {
     /// The project's own wood texture, `assets/wood.png`.
     Wood,
+    /// The wood's specular map, `assets/textures/wood-specular.png` (grey: shiny planks,
+    /// matte gaps and grain), made by `texture::generate_wood_specular`.
+    WoodSpecular,
     /// A single 8-bit colour (used to test lighting exactly on textured scenes).
     Solid([u8; 3]),
     /// A PNG or JPEG file.
@@ -184,6 +187,24 @@ pub struct Texture {
 impl Default for Texture {
     fn default() -> Self {
         Self { source: None, format: TextureFormat::Unorm, decode: Decode::None, gamma: 2.2 }
+    }
+}
+
+/// A map that scales the specular term per fragment, LearnOpenGL's `spec · texture(specular,
+/// uv).r`: its **red channel** after the format's decode (grey maps have r = g = b). A map is
+/// data, so it belongs in a linear format; `Srgb` is the lecture's mistake: the hardware
+/// decodes the values and every mid-grey highlight gets darker.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct SpecularMap {
+    /// `None`: no map (the specular term is unscaled).
+    pub source: Option<TextureSource>,
+    pub format: TextureFormat,
+}
+
+impl Default for SpecularMap {
+    fn default() -> Self {
+        Self { source: None, format: TextureFormat::Unorm }
     }
 }
 
@@ -372,6 +393,8 @@ pub struct Params {
     pub cel: Cel,
     pub output: Output,
     pub texture: Texture,
+    /// Absent in older params files: no map.
+    pub specular_map: SpecularMap,
     pub attenuation: Attenuation,
     pub lights: Vec<Light>,
     /// Linear base colour of the material, used when there is no texture.
@@ -393,6 +416,7 @@ impl Default for Params {
             cel: Cel::default(),
             output: Output::default(),
             texture: Texture::default(),
+            specular_map: SpecularMap::default(),
             attenuation: Attenuation::default(),
             lights: vec![Light::default()],
             base_color: [1.0, 0.5, 0.31],
@@ -435,13 +459,16 @@ impl Params {
     /// Makes a relative texture path relative to the folder of `file` (the params file or
     /// PNG it came from), and checks that the texture can be opened, naming it if not.
     pub fn resolve_paths(&mut self, file: &Path) -> Result<(), ParamsError> {
-        let Some(TextureSource::File(texture)) = &mut self.texture.source else { return Ok(()) };
-        if texture.is_relative() {
-            let folder = file.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
-            *texture = folder.join(&*texture);
+        for source in [&mut self.texture.source, &mut self.specular_map.source] {
+            let Some(TextureSource::File(texture)) = source else { continue };
+            if texture.is_relative() {
+                let folder = file.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
+                *texture = folder.join(&*texture);
+            }
+            crate::files::check_readable(texture, crate::files::Kind::Texture)
+                .map_err(|error| ParamsError::MissingTexture { path: file.to_owned(), error })?;
         }
-        crate::files::check_readable(texture, crate::files::Kind::Texture)
-            .map_err(|error| ParamsError::MissingTexture { path: file.to_owned(), error })
+        Ok(())
     }
 
     /// The eye position in world space.
@@ -452,3 +479,6 @@ impl Params {
 
 /// A params file is a few kilobytes; anything this large is not one.
 pub const MAX_PARAMS_BYTES: usize = crate::files::PARAMS_LIMIT as usize;
+
+#[cfg(test)]
+mod specular_map_tests;

@@ -59,10 +59,17 @@ fn report_failure(name: &str, gpu: &RgbaImage, expected: &RgbaImage, numbers: &s
     eprintln!("{name}: outside the bar: {numbers}\n  images: {}", files.join(", "));
 }
 
+/// A constant mid-grey specular map in place of the real one: 128 reads as 0.502 linear and
+/// 0.216 through an sRGB format, so the two map presets still differ.
+const SOLID_MAP: [u8; 3] = [128, 128, 128];
+
 fn with_solid_texture(p: &Params) -> Params {
     let mut p = p.clone();
     if p.texture.source.is_some() {
         p.texture.source = Some(TextureSource::Solid(SOLID));
+    }
+    if p.specular_map.source.is_some() {
+        p.specular_map.source = Some(TextureSource::Solid(SOLID_MAP));
     }
     p
 }
@@ -153,6 +160,42 @@ fn the_strict_comparison_catches_planted_bugs() {
     gpu_params.texture.format = TextureFormat::Unorm;
     let (stats, ok) = strict(&mut r, "planted-missed-decode", &gpu_params, &reference_params);
     assert!(!ok, "missed decode passed: {stats}");
+    // The specular map ignored by the shader, on the map preset stored as sRGB.
+    let mut r = planted(ctx, MAP_SAMPLE, "return 1.0;");
+    let p = with_solid_texture(&presets::load("srgb-specular-map-srgb").expect("preset"));
+    let (stats, ok) = strict(&mut r, "planted-map-ignored", &p, &p);
+    assert!(!ok, "an ignored specular map passed: {stats}");
+}
+
+/// The shader's one read of the specular map (planted bugs replace it).
+const MAP_SAMPLE: &str = "return textureSample(specular_map, material_sampler, uv).r;";
+
+/// Per pixel, how much darker `b` is than `a` (sum of the three codes; negative: brighter).
+fn darker(a: &RgbaImage, b: &RgbaImage) -> Vec<i32> {
+    a.pixels().zip(b.pixels()).map(|(x, y)| (0..3).map(|c| i32::from(x[c]) - i32::from(y[c])).sum()).collect()
+}
+
+/// The map stored as sRGB darkens the highlight wherever the map is neither 0 nor 1, and
+/// never brightens a pixel; the reference agrees. Fails with the map's read planted away.
+#[test]
+fn a_specular_map_stored_as_srgb_darkens_the_highlight() {
+    let ctx = common::gpu();
+    let (linear, srgb) =
+        (presets::load("srgb-specular-map-linear").unwrap(), presets::load("srgb-specular-map-srgb").unwrap());
+    let count = |r: &mut Renderer| {
+        let d = darker(&r.render_image(&linear, W, H).unwrap(), &r.render_image(&srgb, W, H).unwrap());
+        (d.iter().filter(|&&x| x > 3).count(), d.iter().copied().min().unwrap_or(0))
+    };
+    let (dark, brightest) = count(&mut common::renderer(ctx));
+    let reference = |p: &Params| reference::render(p, W, H, Sampling::Centre).unwrap().to_rgba();
+    let ref_dark = darker(&reference(&linear), &reference(&srgb)).iter().filter(|&&x| x > 3).count();
+    println!("sRGB map darker by > 3 codes: GPU {dark} px, reference {ref_dark} px; most brightened {brightest}");
+    // Measured on lavapipe (llvmpipe): GPU 25987 px, reference 25969 px of 307200; at most
+    // 1 code brighter (rounding).
+    assert!(dark > 20000 && ref_dark > 20000, "GPU {dark}, reference {ref_dark}");
+    assert!(brightest >= -1, "a pixel got brighter by {} codes", -brightest);
+    let (planted_dark, _) = count(&mut planted(ctx, MAP_SAMPLE, "return 1.0;"));
+    assert_eq!(planted_dark, 0, "the planted shader ignores the map and its format");
 }
 
 #[test]

@@ -103,7 +103,60 @@ fn solid(p: &Params) -> Params {
     if p.texture.source.is_some() {
         p.texture.source = Some(shadelab::scene::TextureSource::Solid([200, 150, 110]));
     }
+    if p.specular_map.source.is_some() {
+        p.specular_map.source = Some(shadelab::scene::TextureSource::Solid([128, 128, 128]));
+    }
     p
+}
+
+/// The largest |GPU − f64 exact| of the specular map's value over the grid's hits, and how
+/// many hits had one; `gpu` is probed, `reference` is what the exact rays sample.
+fn map_difference(renderer: &mut Renderer, gpu: &Params, reference: &Params) -> (f64, usize) {
+    let probes = renderer.probe_pixels(gpu, W, H, &grid()).expect("probe");
+    let rays = reference::exact::ExactRays::new(reference, W, H).expect("rays");
+    let (mut worst, mut n) = (0.0f64, 0);
+    for g in &probes {
+        let i = inspect::inspect_with(&rays, g).expect("inspect");
+        let exact = i.f64_exact.as_ref().and_then(|c| c.inputs.as_ref()).and_then(|x| x.specular_map);
+        if let (Some(a), Some(b)) = (i.inputs.as_ref().and_then(|x| x.specular_map), exact) {
+            worst = worst.max((a - b).abs());
+            n += 1;
+        }
+    }
+    (worst, n)
+}
+
+/// Largest |GPU − f64 exact| of the filtered specular map at the probes (the real map,
+/// trilinear, 160×120 grid): measured on lavapipe (llvmpipe) 0.0127 stored linear, 0.0115 as
+/// sRGB (8-bit mips and the GPU's LOD estimate against the f64 chain); reading the sRGB map
+/// as linear is 0.2 and more off.
+const MAP_TOLERANCE: f64 = 0.015;
+
+/// The probe reports the specular map's value, equal to the f64 reference's own filter of
+/// the map within [`MAP_TOLERANCE`]; a GPU reading the map through the wrong format is not.
+#[test]
+fn the_probe_reports_the_specular_map_value() {
+    let mut renderer = common::renderer(common::gpu());
+    for name in ["srgb-specular-map-linear", "srgb-specular-map-srgb"] {
+        let p = presets::load(name).expect("preset");
+        let (worst, n) = map_difference(&mut renderer, &p, &p);
+        println!("{name:28} {n:4} hits, worst |map GPU − f64| {worst:.5}");
+        assert!(n > 300 && worst <= MAP_TOLERANCE, "{name}: {n} hits, worst {worst}");
+        let table = inspect::table::rows(&inspections(&mut renderer, &p, &[[80, 100]])[0]);
+        assert!(table.iter().any(|r| r.label == "specular map"), "no map row");
+    }
+    let (gpu, mut wrong) = (
+        presets::load("srgb-specular-map-srgb").expect("preset"),
+        presets::load("srgb-specular-map-srgb").expect("preset"),
+    );
+    wrong.specular_map.format = shadelab::scene::TextureFormat::Unorm;
+    let (worst, _) = map_difference(&mut renderer, &gpu, &wrong);
+    println!("GPU sRGB vs f64 Unorm: worst {worst:.4}");
+    assert!(worst > 4.0 * MAP_TOLERANCE, "the wrong format passed: {worst}");
+    // Without a map the probe has none.
+    let plain =
+        renderer.probe_pixels(&presets::load("srgb-texture-on").expect("preset"), W, H, &[[80, 100]]).expect("probe");
+    assert!(plain[0].hit && plain[0].specular_map.is_none());
 }
 
 #[test]

@@ -135,7 +135,9 @@ fn the_shader_interface_matches_the_rust_side() {
         ("    _pad2: f32,\n}", "    _pad2: f32,\n    extra: f32,\n}"),
         ("const PROBE_RIM: u32 = 11u;", "const PROBE_RIM: u32 = 12u;"),
         ("const PROBE_CODE: u32 = 15u;", "const PROBE_CODE: u32 = 15u;\nconst PROBE_FLAGS: u32 = 47u;"),
-        ("const PROBE_SLOTS: u32 = 48u;", "const PROBE_SLOTS: u32 = 47u;"),
+        ("const PROBE_SLOTS: u32 = 49u;", "const PROBE_SLOTS: u32 = 48u;"),
+        ("const PROBE_SPECULAR_MAP: u32 = 16u;", "const PROBE_SPECULAR_MAP: u32 = 17u;"),
+        ("const FLAG_SPECULAR_MAP: u32 = 64u;", "const FLAG_SPECULAR_MAP: u32 = 128u;"),
     ] {
         let planted = source.replacen(from, to, 1);
         assert_ne!(planted, source, "planted text {from:?} not found");

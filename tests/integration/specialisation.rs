@@ -22,6 +22,8 @@ struct Reach<'m> {
     module: &'m Module,
     calls: BTreeSet<String>,
     samples_texture: bool,
+    /// The textures the reachable samples read, by their WGSL names.
+    images: BTreeSet<String>,
     seen: HashSet<Handle<Function>>,
 }
 
@@ -42,8 +44,11 @@ impl<'m> Reach<'m> {
             match stmt {
                 Statement::Emit(range) => {
                     for e in range.clone() {
-                        if matches!(f.expressions[e], Expression::ImageSample { .. }) {
+                        if let Expression::ImageSample { image, .. } = f.expressions[e] {
                             self.samples_texture = true;
+                            if let Expression::GlobalVariable(g) = f.expressions[image] {
+                                self.images.extend(self.module.global_variables[g].name.clone());
+                            }
                         }
                     }
                 }
@@ -85,7 +90,13 @@ impl<'m> Reach<'m> {
 
 /// Calls reachable from both entry points after specialising for `params`.
 fn reachable(params: &Params) -> (BTreeSet<String>, bool) {
-    let source = render_shader_source();
+    let (calls, samples, _) = reach(&render_shader_source(), params);
+    (calls, samples)
+}
+
+/// [`reachable`] in `source`, with the textures sampled.
+fn reach(source: &str, params: &Params) -> (BTreeSet<String>, bool, BTreeSet<String>) {
+    let source = source.to_owned();
     let module = naga::front::wgsl::parse_str(&source).unwrap();
     let info = naga::valid::Validator::new(naga::valid::ValidationFlags::all(), naga::valid::Capabilities::all())
         .validate(&module)
@@ -96,17 +107,46 @@ fn reachable(params: &Params) -> (BTreeSet<String>, bool) {
     }
     let mut calls = BTreeSet::new();
     let mut samples = false;
+    let mut images = BTreeSet::new();
     for (stage, entry) in [(naga::ShaderStage::Vertex, "vs_main"), (naga::ShaderStage::Fragment, "fs_main")] {
         let (m, _) =
             naga::back::pipeline_constants::process_overrides(&module, &info, Some((stage, entry)), &constants)
                 .expect("overrides");
         let ep = m.entry_points.iter().find(|e| e.name == entry).expect("entry point");
-        let mut reach = Reach { module: &m, calls: BTreeSet::new(), samples_texture: false, seen: HashSet::new() };
+        let mut reach = Reach {
+            module: &m,
+            calls: BTreeSet::new(),
+            samples_texture: false,
+            images: BTreeSet::new(),
+            seen: HashSet::new(),
+        };
         reach.block(&ep.function, &ep.function.body);
         calls.extend(reach.calls);
         samples |= reach.samples_texture;
+        images.extend(reach.images);
     }
-    (calls, samples)
+    (calls, samples, images)
+}
+
+/// A scene without a specular map (or without a specular term) does not sample one: the
+/// override `USE_SPECULAR_MAP` compiles it out. Shown to fail with the guard planted away.
+#[test]
+fn a_scene_without_a_specular_map_does_not_sample_one() {
+    let source = render_shader_source();
+    let images = |p: &Params| reach(&source, p).2;
+    let with_map = presets::load("srgb-specular-map-srgb").unwrap();
+    assert_eq!(images(&with_map), BTreeSet::from(["material_texture".into(), "specular_map".into()]));
+    let without = presets::load("srgb-texture-on").unwrap();
+    assert_eq!(without.specular_map.source, None);
+    assert_eq!(images(&without), BTreeSet::from(["material_texture".to_owned()]));
+    let mut no_specular = with_map.clone();
+    no_specular.specular.model = SpecularModel::Off;
+    assert!(!images(&no_specular).contains("specular_map"));
+    // The planted bug: the override's guard gone, the map is sampled without a map.
+    let guard = "    if USE_SPECULAR_MAP {\n        if flag(FLAG_SPECULAR_MAP) {";
+    assert!(source.contains(guard));
+    let planted = source.replacen(guard, "    if true {\n        if flag(FLAG_SPECULAR_MAP) {", 1);
+    assert!(reach(&planted, &without).2.contains("specular_map"), "the walker misses a reachable sample");
 }
 
 #[test]
