@@ -24,6 +24,11 @@ impl Params {
                 w.push("sRGB texture never decoded (output is gamma-corrected)");
             }
         }
+        // A map is data; a solid one is a test input, not a painted map.
+        let map = &self.specular_map;
+        if map.format == TextureFormat::Srgb && !matches!(map.source, None | Some(TextureSource::Solid(_))) {
+            w.push("specular map stored as sRGB (a map is data: its values are decoded)");
+        }
         w
     }
 }
@@ -38,6 +43,11 @@ mod tests {
         assert_eq!(w("default"), Vec::<&str>::new());
         assert_eq!(w("srgb-texture-on"), Vec::<&str>::new());
         assert_eq!(w("srgb-texture-off"), vec!["sRGB texture never decoded (output is gamma-corrected)"]);
+        assert_eq!(w("srgb-specular-map-linear"), Vec::<&str>::new());
+        assert_eq!(
+            w("srgb-specular-map-srgb"),
+            vec!["specular map stored as sRGB (a map is data: its values are decoded)"]
+        );
         let mut p = crate::Params::default();
         p.output.target = crate::scene::TargetFormat::Srgb;
         assert_eq!(p.warnings(), vec!["gamma applied twice (shader encode and sRGB target)"]);
