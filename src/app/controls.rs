@@ -304,7 +304,8 @@ fn specular_map_ui(m: &mut crate::scene::SpecularMap, ui: &mut Ui) {
         ui.selectable_value(&mut m.source, Some(TextureSource::WoodSpecular), "wood specular")
             .on_hover_text("spec · map(uv).r: shiny planks, matte gaps (made by the project's own code)");
     });
-    ui.horizontal(|ui| {
+    // Wrapped: the two long labels must not widen the side panel.
+    ui.horizontal_wrapped(|ui| {
         ui.label("Map format");
         let f = &mut m.format;
         ui.selectable_value(f, TextureFormat::Unorm, "linear (right)")

@@ -388,3 +388,15 @@ fn the_plots_fit_the_default_window() {
     h.run();
     assert!(!h.state().plots_fit, "420 px cannot hold four plots: the check does not measure");
 }
+
+/// The specular map's own format toggle sets the map's format, not the diffuse texture's.
+#[test]
+fn the_specular_map_format_toggle_sets_the_maps_format() {
+    let mut h = harness(presets::load("srgb-specular-map-linear").unwrap());
+    h.get_by_label("sRGB (wrong for data)").click_accesskit();
+    h.run();
+    assert_eq!(h.state().params, presets::load("srgb-specular-map-srgb").unwrap());
+    h.get_by_label("linear (right)").click_accesskit();
+    h.run();
+    assert_eq!(h.state().params, presets::load("srgb-specular-map-linear").unwrap());
+}
