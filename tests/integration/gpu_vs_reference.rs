@@ -31,8 +31,9 @@ const MAX_EXCLUDED: f64 = 0.10;
 /// 0 is out of reach, since f32 arithmetic rounds some values just across a half code.
 const MAX_CODE_DIFF: u8 = 1;
 /// Mean FLIP of the real-texture floor presets against the 4×4-supersampled reference.
-/// Bounded by lavapipe (llvmpipe, LLVM 15.0.6, 256 bits): measured 0.0043–0.0071 against the
-/// reference's own f64 mips (worst srgb-texture-on, see the table
+/// Bounded by lavapipe (llvmpipe, LLVM 15.0.6, 256 bits): measured 0.0043–0.0076 against the
+/// reference's own f64 mips (worst the two specular-map presets, 0.0076, then
+/// srgb-texture-on, 0.0071; see the table
 /// `real_texture_presets_meet_the_flip_bar` prints); a missed texture decode scores 0.188,
 /// floor UVs scaled by 1.01 score 0.065.
 const MAX_FLIP: f64 = 0.008;
