@@ -17,8 +17,9 @@ fn params_without_the_specular_map_load_unchanged() {
     assert_eq!(q.specular_map, SpecularMap { source: Some(TextureSource::WoodSpecular), format: TextureFormat::Srgb });
     assert_eq!(Params { specular_map: SpecularMap::default(), ..q.clone() }, p);
     // A field only partly given keeps the rest's defaults; a misspelt field is refused.
-    let partial = old.replacen("texture: (", "specular_map: (format: Srgb),\n    texture: (", 1);
-    assert_eq!(Params::from_ron(&partial).expect("partial").specular_map.format, TextureFormat::Srgb);
+    let partial = old.replacen("texture: (", "specular_map: (source: Some(WoodSpecular)),\n    texture: (", 1);
+    let map = Params::from_ron(&partial).expect("partial").specular_map;
+    assert_eq!((map.source, map.format), (Some(TextureSource::WoodSpecular), TextureFormat::Unorm));
     let typo = old.replacen("texture: (", "specular_map: (formats: Srgb),\n    texture: (", 1);
     assert!(Params::from_ron(&typo).is_err());
 }
