@@ -13,108 +13,8 @@ use crate::scene::{
     SHININESS_RANGE, SpecularModel, TargetFormat, TextureFormat, TextureSource,
 };
 
-pub fn attenuation_name(mode: AttenuationMode) -> &'static str {
-    match mode {
-        AttenuationMode::None => "none",
-        AttenuationMode::Linear => "1/d",
-        AttenuationMode::Quadratic => "1/d²",
-        AttenuationMode::ConstantLinearQuadratic => "Kc-Kl-Kq",
-    }
-}
-
-fn rgb(c: [f64; 3]) -> String {
-    format!("({:.2}, {:.2}, {:.2})", c[0], c[1], c[2])
-}
-
-pub fn specular_formula(p: &Params) -> String {
-    let s = &p.specular;
-    match s.model {
-        SpecularModel::Off => "spec = 0 (specular off)".into(),
-        SpecularModel::Phong => {
-            format!("spec = {:.2} · pow(max(v·reflect(−l, n), 0), {:.1})", s.strength, s.phong_exponent)
-        }
-        SpecularModel::BlinnPhong => {
-            format!("spec = {:.2} · pow(max(n·h, 0), {:.1}),  h = (l + v)/‖l + v‖", s.strength, s.blinn_exponent)
-        }
-    }
-}
-
-pub fn lighting_formula(p: &Params) -> String {
-    let diffuse = if p.diffuse { " + max(n·l, 0)·I_d" } else { "" };
-    let tint = if p.specular.tinted { "·base" } else { "" };
-    format!("L = Σ att · C_light · (({:.2}·I_a{diffuse}) · base + spec·I_s{tint})", p.ambient)
-}
-
-pub fn rim_formula(p: &Params) -> String {
-    let r = &p.rim;
-    format!("L_rim = {:.1} · {} · clamp(1 − n·v, 0, 1)^{:.1}", r.strength, rgb(r.color), r.power)
-}
-
-pub fn cel_formula(p: &Params) -> String {
-    let c = &p.cel;
-    format!("L_cel = {} · ceil({} · max(n·v, 0)) / {}", rgb(c.color), c.bands, c.bands)
-}
-
-pub fn gamma_formula(p: &Params) -> String {
-    let o = &p.output;
-    let shader = match o.encode {
-        Encode::None => "out = c".to_owned(),
-        Encode::Pow => format!("out = pow(c, 1/{:.2})", o.gamma),
-        Encode::Srgb => "out = sRGB(c)  (exact IEC 61966-2-1 curve)".to_owned(),
-    };
-    match o.target {
-        TargetFormat::Unorm => format!("{shader} -> Unorm target"),
-        TargetFormat::Srgb => format!("{shader} -> sRGB target (encodes again in hardware)"),
-    }
-}
-
-pub fn texture_formula(p: &Params) -> String {
-    let t = &p.texture;
-    if t.source.is_none() {
-        return format!("base = {} (no texture)", rgb(p.base_color));
-    }
-    let fetch = match t.format {
-        TextureFormat::Unorm => "texture(uv)",
-        TextureFormat::Srgb => "srgb_to_linear(texture(uv))",
-    };
-    match t.decode {
-        Decode::None => format!("base = {fetch}"),
-        Decode::Pow => format!("base = pow({fetch}, {:.2})", t.gamma),
-    }
-}
-
-pub fn attenuation_formula(p: &Params) -> String {
-    let a = &p.attenuation;
-    match a.mode {
-        AttenuationMode::None => "att = 1".into(),
-        AttenuationMode::Linear => "att = 1 / d".into(),
-        AttenuationMode::Quadratic => "att = 1 / d²".into(),
-        AttenuationMode::ConstantLinearQuadratic => {
-            format!("att = 1 / ({:.2} + {:.4}·d + {:.6}·d²)", a.kc, a.kl, a.kq)
-        }
-    }
-}
-
-/// The formulas in force, for the presentation overlay.
-pub fn formula_summary(p: &Params) -> Vec<String> {
-    let mut lines = Vec::new();
-    if p.cel.enabled {
-        lines.push(cel_formula(p));
-    } else {
-        lines.push(specular_formula(p));
-        if p.attenuation.mode != AttenuationMode::None {
-            lines.push(attenuation_formula(p));
-        }
-    }
-    if p.rim.enabled {
-        lines.push(rim_formula(p));
-    }
-    if p.texture.source.is_some() {
-        lines.push(texture_formula(p));
-    }
-    lines.push(gamma_formula(p));
-    lines
-}
+pub use super::formulas::{attenuation_name, formula_summary};
+use super::formulas::*;
 
 fn formula(ui: &mut Ui, text: String) {
     ui.label(RichText::new(text).monospace().color(ui.visuals().strong_text_color()));
@@ -267,14 +167,7 @@ fn texture_ui(app: &mut ShadelabApp, ui: &mut Ui) {
     egui::CollapsingHeader::new("sRGB textures").default_open(true).show(ui, |ui| {
         let p = &mut app.params;
         {
-            let label = match &p.texture.source {
-                None => "none (base colour)".to_owned(),
-                Some(TextureSource::Wood) => "wood".to_owned(),
-                Some(TextureSource::Solid(c)) => format!("solid {c:?}"),
-                Some(TextureSource::File(f)) => {
-                    f.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default()
-                }
-            };
+            let label = source_label(&p.texture.source, "none (base colour)");
             egui::ComboBox::from_label("Texture")
                 .selected_text(label)
                 .show_ui(ui, |ui| {
@@ -318,6 +211,60 @@ fn texture_ui(app: &mut ShadelabApp, ui: &mut Ui) {
                 app.load_texture_file(&path);
             }
         });
+        specular_map_ui(&mut app.params.specular_map, ui);
+    });
+}
+
+fn source_label(source: &Option<TextureSource>, none: &str) -> String {
+    match source {
+        None => none.to_owned(),
+        Some(TextureSource::Wood) => "wood".to_owned(),
+        Some(TextureSource::WoodSpecular) => "wood specular".to_owned(),
+        Some(TextureSource::Solid(c)) => format!("solid {c:?}"),
+        Some(TextureSource::File(f)) => f.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default(),
+    }
+}
+
+/// The specular map row: none / the built-in / a file, and its own format toggle, so that
+/// the lecture's mistake (a data map stored as sRGB) can be made and seen.
+fn specular_map_ui(m: &mut crate::scene::SpecularMap, ui: &mut Ui) {
+    let label = source_label(&m.source, "none");
+    egui::ComboBox::from_label("Specular map").selected_text(label).show_ui(ui, |ui| {
+        ui.selectable_value(&mut m.source, None, "none").on_hover_text("The specular term is not scaled");
+        ui.selectable_value(&mut m.source, Some(TextureSource::WoodSpecular), "wood specular")
+            .on_hover_text("spec · map(uv).r: shiny planks, matte gaps (made by the project's own code)");
+    });
+    // Wrapped: the two long labels must not widen the side panel.
+    ui.horizontal_wrapped(|ui| {
+        ui.label("Map format");
+        let f = &mut m.format;
+        ui.selectable_value(f, TextureFormat::Unorm, "linear (right)")
+            .on_hover_text("A specular map is data, not colour: its values are read as stored");
+        ui.selectable_value(f, TextureFormat::Srgb, "sRGB (wrong for data)").on_hover_text(
+            "The hardware decodes the values as if they were sRGB colours: 0.5 reads as 0.21, highlights darken",
+        );
+    });
+    // The field's text and the last load error live in egui's memory (no app state needed).
+    let (id, error_id) =
+        (egui::Id::unique("shadelab specular map path"), egui::Id::unique("shadelab specular map error"));
+    let mut field: String = ui.data_mut(|d| d.get_temp(id)).unwrap_or_default();
+    let mut error: String = ui.data_mut(|d| d.get_temp(error_id)).unwrap_or_default();
+    ui.horizontal(|ui| {
+        ui.add(egui::TextEdit::singleline(&mut field).hint_text("path to a grey PNG").desired_width(180.0));
+        if ui.button("Load map").clicked() {
+            let path = PathBuf::from(field.trim());
+            match crate::files::check_readable(&path, crate::files::Kind::Texture) {
+                Ok(()) => (m.source, error) = (Some(TextureSource::File(path)), String::new()),
+                Err(e) => error = e.to_string(),
+            }
+        }
+    });
+    if !error.is_empty() {
+        ui.colored_label(ui.visuals().error_fg_color, &error);
+    }
+    ui.data_mut(|d| {
+        d.insert_temp(id, field);
+        d.insert_temp(error_id, error);
     });
 }
 

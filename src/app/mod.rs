@@ -9,6 +9,7 @@ mod exporting;
 mod falsecolour;
 mod falsereference;
 pub mod flip;
+mod formulas;
 pub mod inspector;
 mod keys;
 pub mod lecture;
