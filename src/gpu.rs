@@ -34,8 +34,8 @@ pub(crate) use readback::MapRead;
 pub use readback::{ProbeReadback, TermReadback, map_read};
 pub use renderer::Renderer;
 pub use shader_source::{
-    COMPOSITE_FILE, Composed, LECTURE_FILE, RENDER_FILE, SHADER_FILES, ShaderError, ShaderFile, ShaderSet,
-    builtin_text, copy_builtin_to, declared_overrides, has_entry_point,
+    COMPOSITE_FILE, Composed, INSPECT_FILE, LECTURE_FILE, RENDER_FILE, SHADER_FILES, ShaderError, ShaderFile,
+    ShaderSet, builtin_text, copy_builtin_to, declared_overrides, has_entry_point,
 };
 pub use specialise::{DebugOutput, Features, PipelineMode, TermOutput};
 pub use targets::{DEPTH_FORMAT, FLOAT_FORMAT, MAX_PIXELS, RenderTarget, check_size, color_format};
@@ -52,9 +52,11 @@ pub const LECTURE_WGSL: &str = include_str!("../shaders/lecture.wgsl");
 pub const COMPOSITE_WGSL: &str = include_str!("../shaders/composite.wgsl");
 /// The scene's vertex and fragment shaders.
 pub const RENDER_WGSL: &str = include_str!("../shaders/render.wgsl");
-/// The render shader as compiled: `lecture.wgsl` followed by `render.wgsl`.
+/// The pixel inspector's and false colour's entry points, composed after `render.wgsl`.
+pub const INSPECT_WGSL: &str = include_str!("../shaders/inspect.wgsl");
+/// The render shader as compiled: `lecture.wgsl`, `render.wgsl`, then `inspect.wgsl`.
 pub fn render_shader_source() -> String {
-    format!("{LECTURE_WGSL}\n{RENDER_WGSL}")
+    format!("{LECTURE_WGSL}\n{RENDER_WGSL}\n{INSPECT_WGSL}")
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]

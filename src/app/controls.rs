@@ -13,8 +13,8 @@ use crate::scene::{
     SHININESS_RANGE, SpecularModel, TargetFormat, TextureFormat, TextureSource,
 };
 
-pub use super::formulas::{attenuation_name, formula_summary};
 use super::formulas::*;
+pub use super::formulas::{attenuation_name, formula_summary};
 
 fn formula(ui: &mut Ui, text: String) {
     ui.label(RichText::new(text).monospace().color(ui.visuals().strong_text_color()));

@@ -106,4 +106,3 @@ pub fn formula_summary(p: &Params) -> Vec<String> {
     lines.push(gamma_formula(p));
     lines
 }
-

@@ -7,9 +7,11 @@ use std::path::{Path, PathBuf};
 use crate::files::{FileError, Kind};
 
 /// The files a shader folder may hold, in the order they are composed.
-pub const SHADER_FILES: [&str; 3] = [LECTURE_FILE, RENDER_FILE, COMPOSITE_FILE];
+pub const SHADER_FILES: [&str; 4] = [LECTURE_FILE, RENDER_FILE, INSPECT_FILE, COMPOSITE_FILE];
 pub const LECTURE_FILE: &str = "lecture.wgsl";
 pub const RENDER_FILE: &str = "render.wgsl";
+/// The inspector's and false colour's entry points (composed after `render.wgsl`).
+pub const INSPECT_FILE: &str = "inspect.wgsl";
 pub const COMPOSITE_FILE: &str = "composite.wgsl";
 
 /// One shader file's text and where it came from.
@@ -32,16 +34,18 @@ pub fn builtin_text(name: &str) -> &'static str {
     match name {
         LECTURE_FILE => super::LECTURE_WGSL,
         RENDER_FILE => super::RENDER_WGSL,
+        INSPECT_FILE => super::INSPECT_WGSL,
         COMPOSITE_FILE => super::COMPOSITE_WGSL,
         _ => "",
     }
 }
 
-/// The three shader files, built-in by default.
+/// The shader files, built-in by default.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct ShaderSet {
     pub lecture: ShaderFile,
     pub render: ShaderFile,
+    pub inspect: ShaderFile,
     pub composite: ShaderFile,
 }
 
@@ -56,6 +60,7 @@ impl ShaderSet {
         Self {
             lecture: ShaderFile::builtin(LECTURE_FILE),
             render: ShaderFile::builtin(RENDER_FILE),
+            inspect: ShaderFile::builtin(INSPECT_FILE),
             composite: ShaderFile::builtin(COMPOSITE_FILE),
         }
     }
@@ -73,17 +78,26 @@ impl ShaderSet {
                 Err(e) => Err(e),
             }
         };
-        Ok(Self { lecture: read(LECTURE_FILE)?, render: read(RENDER_FILE)?, composite: read(COMPOSITE_FILE)? })
+        Ok(Self {
+            lecture: read(LECTURE_FILE)?,
+            render: read(RENDER_FILE)?,
+            inspect: read(INSPECT_FILE)?,
+            composite: read(COMPOSITE_FILE)?,
+        })
     }
 
     /// Whether every file is the built-in one.
     pub fn is_builtin(&self) -> bool {
-        [&self.lecture, &self.render, &self.composite].iter().all(|f| f.path.is_none())
+        [&self.lecture, &self.render, &self.inspect, &self.composite].iter().all(|f| f.path.is_none())
     }
 
-    /// The scene's shader: `lecture.wgsl` followed by `render.wgsl`.
+    /// The scene's shader: `lecture.wgsl`, `render.wgsl`, then `inspect.wgsl`.
     pub fn render_source(&self) -> Composed {
-        Composed::new(&[(self.lecture.name, &self.lecture.text), (self.render.name, &self.render.text)])
+        Composed::new(&[
+            (self.lecture.name, &self.lecture.text),
+            (self.render.name, &self.render.text),
+            (self.inspect.name, &self.inspect.text),
+        ])
     }
 
     /// The viewport's composite: `lecture.wgsl`, `composite.wgsl`, then `extra` (built in).

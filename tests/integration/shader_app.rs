@@ -9,7 +9,7 @@ use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable;
 use shadelab::Params;
 use shadelab::app::ShadelabApp;
-use shadelab::gpu::{LECTURE_WGSL, RENDER_WGSL, Renderer, ShaderSet};
+use shadelab::gpu::{INSPECT_WGSL, LECTURE_WGSL, RENDER_WGSL, Renderer, ShaderSet};
 
 use super::app::{harness, settle};
 use crate::common;
@@ -126,8 +126,8 @@ fn edit_shaders_copies_the_built_in_files_and_opens_the_lecture() {
 fn a_render_shader_without_the_probe_draws_and_the_probe_is_unavailable() {
     let ctx = common::gpu();
     let mut set = ShaderSet::builtin();
-    set.render.text = RENDER_WGSL.replacen("fn fs_probe(", "fn fs_probe_renamed(", 1);
-    assert_ne!(set.render.text, RENDER_WGSL);
+    set.inspect.text = INSPECT_WGSL.replacen("fn fs_probe(", "fn fs_probe_renamed(", 1);
+    assert_ne!(set.inspect.text, INSPECT_WGSL);
     set.render.path = Some("edited/render.wgsl".into());
     let mut r = Renderer::with_shaders(&ctx.device, &ctx.queue, &set).unwrap();
     let params = Params::default();

@@ -1,7 +1,7 @@
 //! Every `shaders/*.wgsl` parses and validates with naga (no GPU needed). Files other than
 //! `lecture.wgsl` are validated as the renderer composes them: after `lecture.wgsl` (and
 //! `difference.wgsl` and `falsecolour.wgsl` after `composite.wgsl` too, as the window
-//! composes them).
+//! composes them, and `inspect.wgsl` after `render.wgsl`).
 #![allow(clippy::unwrap_used, clippy::expect_used)] // Tests: a panic is the failure report.
 
 use std::path::Path;
@@ -31,6 +31,11 @@ fn every_shader_parses_and_validates() {
                 "difference.wgsl" | "falsecolour.wgsl" => {
                     let composite = std::fs::read_to_string(dir.join("composite.wgsl")).expect("composite.wgsl");
                     format!("{lecture}\n{composite}\n{text}")
+                }
+                // The inspector's entry points read the render shader's terms.
+                "inspect.wgsl" => {
+                    let render = std::fs::read_to_string(dir.join("render.wgsl")).expect("render.wgsl");
+                    format!("{lecture}\n{render}\n{text}")
                 }
                 _ => format!("{lecture}\n{text}"),
             };
