@@ -31,14 +31,14 @@ pub use probe::{GpuProbe, ProbeLight};
 pub use probe_draw::InspectReadback;
 /// For the window's late readbacks (its ꟻLIP map): mapped after the submit, taken with a try.
 pub(crate) use readback::MapRead;
-pub use readback::{ProbeReadback, TermReadback, map_read};
+pub use readback::{ProbeReadback, Readback, TermReadback, map_read};
 pub use renderer::Renderer;
 pub use shader_source::{
     COMPOSITE_FILE, Composed, INSPECT_FILE, LECTURE_FILE, RENDER_FILE, SHADER_FILES, ShaderError, ShaderFile,
     ShaderSet, builtin_text, copy_builtin_to, declared_overrides, has_entry_point,
 };
 pub use specialise::{DebugOutput, Features, PipelineMode, TermOutput};
-pub use targets::{DEPTH_FORMAT, FLOAT_FORMAT, MAX_PIXELS, RenderTarget, check_size, color_format};
+pub use targets::{DEPTH_FORMAT, FLOAT_FORMAT, MAX_PIXELS, RenderTarget, check_size, color_format, rgba8_texture_view};
 pub use timing::{FrameTimer, PassTimer, WorkDoneTimer};
 pub use uniforms::{
     AttenuationCode, DecodeCode, EncodeCode, GENERAL, GLOBALS_LAYOUT, Globals, GpuLight, LIGHT_LAYOUT,

@@ -82,25 +82,9 @@ fn pipeline(
 
 /// The heat map's colours as a 256-texel table, from `figure::heat_color` (the one copy).
 fn heat_table(device: &wgpu::Device, queue: &wgpu::Queue) -> wgpu::TextureView {
-    let bytes: Vec<u8> = (0..256).flat_map(|i| crate::figure::heat_color(f64::from(i) / 255.0).0).collect();
-    let size = wgpu::Extent3d { width: 256, height: 1, depth_or_array_layers: 1 };
-    let texture = device.create_texture(&wgpu::TextureDescriptor {
-        label: Some("shadelab heat colours"),
-        size,
-        mip_level_count: 1,
-        sample_count: 1,
-        dimension: wgpu::TextureDimension::D2,
-        format: wgpu::TextureFormat::Rgba8Unorm,
-        usage: wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_DST,
-        view_formats: &[],
-    });
-    queue.write_texture(
-        texture.as_image_copy(),
-        &bytes,
-        wgpu::TexelCopyBufferLayout { offset: 0, bytes_per_row: Some(1024), rows_per_image: Some(1) },
-        size,
-    );
-    texture.create_view(&Default::default())
+    let table =
+        image::RgbaImage::from_fn(256, 1, |i, _| image::Rgba(crate::figure::heat_color(f64::from(i) / 255.0).0));
+    crate::gpu::rgba8_texture_view(device, queue, "shadelab heat colours", &table)
 }
 
 impl Pipelines {

@@ -88,24 +88,7 @@ pub(super) struct ReferenceTexture {
 
 impl ReferenceTexture {
     pub(super) fn upload(device: &wgpu::Device, queue: &wgpu::Queue, image: &RgbaImage, generation: u64) -> Self {
-        let (width, height) = image.dimensions();
-        let size = wgpu::Extent3d { width, height, depth_or_array_layers: 1 };
-        let texture = device.create_texture(&wgpu::TextureDescriptor {
-            label: Some("shadelab f64 reference"),
-            size,
-            mip_level_count: 1,
-            sample_count: 1,
-            dimension: wgpu::TextureDimension::D2,
-            format: wgpu::TextureFormat::Rgba8Unorm,
-            usage: wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_DST,
-            view_formats: &[],
-        });
-        queue.write_texture(
-            texture.as_image_copy(),
-            image.as_raw(),
-            wgpu::TexelCopyBufferLayout { offset: 0, bytes_per_row: Some(4 * width), rows_per_image: Some(height) },
-            size,
-        );
-        Self { generation, view: texture.create_view(&Default::default()), group: None }
+        let view = crate::gpu::rgba8_texture_view(device, queue, "shadelab f64 reference", image);
+        Self { generation, view, group: None }
     }
 }

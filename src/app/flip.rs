@@ -183,25 +183,7 @@ impl ViewportResources {
         if stale {
             return;
         }
-        let image = map.to_image();
-        let size = wgpu::Extent3d { width: map.width, height: map.height, depth_or_array_layers: 1 };
-        let texture = device.create_texture(&wgpu::TextureDescriptor {
-            label: Some("shadelab FLIP map"),
-            size,
-            mip_level_count: 1,
-            sample_count: 1,
-            dimension: wgpu::TextureDimension::D2,
-            format: wgpu::TextureFormat::Rgba8Unorm,
-            usage: wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_DST,
-            view_formats: &[],
-        });
-        queue.write_texture(
-            texture.as_image_copy(),
-            image.as_raw(),
-            wgpu::TexelCopyBufferLayout { offset: 0, bytes_per_row: Some(4 * map.width), rows_per_image: None },
-            size,
-        );
-        let view = texture.create_view(&Default::default());
+        let view = crate::gpu::rgba8_texture_view(device, queue, "shadelab FLIP map", &map.to_image());
         let group = device.create_bind_group(&wgpu::BindGroupDescriptor {
             label: Some("shadelab FLIP map"),
             layout: &self.pipelines.layout,

@@ -78,56 +78,10 @@ fn render_views(renderer: &mut Renderer, jobs: &[(&Params, (u32, u32))]) -> Resu
         // Each view encoded before the submit needs its own slot (its own uniforms).
         let mut slot = renderer.view_slot();
         renderer.encode_view(&mut encoder, &View::new(params, target), &mut slot)?;
-        copies.push(Copy::record(&device, &mut encoder, target));
+        copies.push(gpu::Readback::record(&device, &mut encoder, &target.color, target.width, target.height, 4));
     }
     renderer.queue().submit([encoder.finish()]);
     copies.into_iter().map(|c| c.read(&device)).collect()
-}
-
-/// A target's colour copied into a mappable buffer in the same encoder as its pass.
-struct Copy {
-    buffer: wgpu::Buffer,
-    width: u32,
-    height: u32,
-    row: u32,
-}
-
-impl Copy {
-    fn record(device: &wgpu::Device, encoder: &mut wgpu::CommandEncoder, target: &RenderTarget) -> Self {
-        let (width, height) = (target.width, target.height);
-        let row = (4 * width).div_ceil(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT) * wgpu::COPY_BYTES_PER_ROW_ALIGNMENT;
-        let buffer = device.create_buffer(&wgpu::BufferDescriptor {
-            label: Some("shadelab figure readback"),
-            size: u64::from(row) * u64::from(height),
-            usage: wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::COPY_DST,
-            mapped_at_creation: false,
-        });
-        encoder.copy_texture_to_buffer(
-            target.color.as_image_copy(),
-            wgpu::TexelCopyBufferInfo {
-                buffer: &buffer,
-                layout: wgpu::TexelCopyBufferLayout {
-                    offset: 0,
-                    bytes_per_row: Some(row),
-                    rows_per_image: Some(height),
-                },
-            },
-            wgpu::Extent3d { width, height, depth_or_array_layers: 1 },
-        );
-        Self { buffer, width, height, row }
-    }
-
-    fn read(self, device: &wgpu::Device) -> Result<RgbaImage, RenderError> {
-        let data = gpu::map_read(device, &self.buffer)?;
-        let tight = 4 * self.width as usize;
-        let mut bytes = Vec::with_capacity(tight * self.height as usize);
-        for chunk in data.chunks(self.row as usize).take(self.height as usize) {
-            bytes.extend_from_slice(&chunk[..tight]);
-        }
-        let got = bytes.len();
-        RgbaImage::from_raw(self.width, self.height, bytes)
-            .ok_or(RenderError::ReadbackSize { expected: tight * self.height as usize, got })
-    }
 }
 
 /// Each part's area filled from its view's render; a grid's empty fourth cell keeps the

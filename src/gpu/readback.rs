@@ -113,7 +113,9 @@ fn read_buffer(device: &wgpu::Device, size: u64, label: &str) -> wgpu::Buffer {
 }
 
 /// A copy of a colour texture into a mappable buffer, with rows padded to 256 bytes.
-pub(super) struct Readback {
+/// A whole texture copied into a mappable buffer in the encoder of its pass, read once the
+/// encoder is submitted (the one-shot renders, figures).
+pub struct Readback {
     read: MapRead,
     width: u32,
     height: u32,
@@ -122,7 +124,7 @@ pub(super) struct Readback {
 }
 
 impl Readback {
-    pub(super) fn record(
+    pub fn record(
         device: &wgpu::Device,
         encoder: &mut wgpu::CommandEncoder,
         texture: &wgpu::Texture,
@@ -147,7 +149,7 @@ impl Readback {
         Ok(out)
     }
 
-    pub(super) fn read(self, device: &wgpu::Device) -> Result<RgbaImage, RenderError> {
+    pub fn read(self, device: &wgpu::Device) -> Result<RgbaImage, RenderError> {
         let (w, h) = (self.width, self.height);
         let bytes = self.read_bytes(device)?;
         let got = bytes.len();

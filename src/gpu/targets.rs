@@ -124,3 +124,32 @@ pub(super) fn clear_color(format: wgpu::TextureFormat) -> wgpu::Color {
     let c = if format.is_srgb() { srgb_to_linear(code) } else { code };
     wgpu::Color { r: c, g: c, b: c, a: 1.0 }
 }
+
+/// A view of `image` as a sampled `Rgba8Unorm` texture, one level (the window's heat table,
+/// ꟻLIP map and f64 reference image).
+pub fn rgba8_texture_view(
+    device: &wgpu::Device,
+    queue: &wgpu::Queue,
+    label: &str,
+    image: &image::RgbaImage,
+) -> wgpu::TextureView {
+    let (width, height) = image.dimensions();
+    let size = wgpu::Extent3d { width, height, depth_or_array_layers: 1 };
+    let texture = device.create_texture(&wgpu::TextureDescriptor {
+        label: Some(label),
+        size,
+        mip_level_count: 1,
+        sample_count: 1,
+        dimension: wgpu::TextureDimension::D2,
+        format: wgpu::TextureFormat::Rgba8Unorm,
+        usage: wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_DST,
+        view_formats: &[],
+    });
+    queue.write_texture(
+        texture.as_image_copy(),
+        image.as_raw(),
+        wgpu::TexelCopyBufferLayout { offset: 0, bytes_per_row: Some(4 * width), rows_per_image: Some(height) },
+        size,
+    );
+    texture.create_view(&Default::default())
+}
