@@ -156,7 +156,10 @@ impl ViewportResources {
         for v in &mut self.views {
             v.term.collect();
         }
-        let todo: Vec<&Job> = jobs.iter().filter(|j| j.slot < MAX_VIEWS && self.needs_render(j)).collect();
+        // A part squeezed to no pixels (a tiny window split in several) has nothing to render: a
+        // zero-sized target is a wgpu validation error.
+        let drawable = |j: &&Job| j.slot < MAX_VIEWS && j.size[0] > 0 && j.size[1] > 0;
+        let todo: Vec<&Job> = jobs.iter().filter(drawable).filter(|j| self.needs_render(j)).collect();
         for job in &todo {
             self.ensure_target(device, job);
         }
