@@ -315,11 +315,7 @@ fn render(
     let mut renderer = gpu::Renderer::with_shaders(&ctx.device, &ctx.queue, shaders)?;
     let image = figure::render(&comparison, w, h, &mut renderer)?;
     export::write_figure_png(out, &image, &comparison)?;
-    for (letter, view) in figure::LETTERS.iter().zip(&comparison.views) {
-        for w in view.warnings() {
-            eprintln!("shadelab: warning: view {letter}: {w}");
-        }
-    }
+    cli::figure::print_warnings(&comparison);
     println!("{}", out.display());
     Ok(())
 }

@@ -107,3 +107,12 @@ fn load_view(arg: &str) -> Result<Params> {
         presets::names().collect::<Vec<_>>().join(", ")
     )
 }
+
+/// Each view's warnings (conversions applied twice or never), named by its letter.
+pub fn print_warnings(comparison: &Comparison) {
+    for (letter, view) in figure::LETTERS.iter().zip(&comparison.views) {
+        for w in view.warnings() {
+            eprintln!("shadelab: warning: view {letter}: {w}");
+        }
+    }
+}

@@ -88,11 +88,7 @@ pub fn render(
             let mut renderer = gpu::Renderer::with_shaders(&ctx.device, &ctx.queue, shaders)?;
             let image = caption(figure::render(&c, w, h, &mut renderer)?);
             export::write_figure_png(out, &image, &c)?;
-            for (letter, view) in figure::LETTERS.iter().zip(&c.views) {
-                for w in view.warnings() {
-                    eprintln!("shadelab: warning: view {letter}: {w}");
-                }
-            }
+            super::figure::print_warnings(&c);
         }
     }
     println!("{}", out.display());
