@@ -6,6 +6,7 @@ use std::path::PathBuf;
 use egui::{RichText, Slider, Ui};
 
 use super::ShadelabApp;
+use super::file_field::{PathKind, path_field_ui};
 use super::lecture_ui::Mark;
 use crate::Params;
 use crate::scene::{
@@ -201,12 +202,9 @@ fn texture_ui(app: &mut ShadelabApp, ui: &mut Ui) {
             .mark(ui, "texture.gamma");
         formula(ui, texture_formula(p));
         ui.horizontal(|ui| {
-            ui.add(
-                egui::TextEdit::singleline(&mut app.texture_field)
-                    .hint_text("path to a PNG or JPEG")
-                    .desired_width(180.0),
-            );
-            if ui.button("Load texture").on_hover_text("Or drop a PNG/JPEG on the window").clicked() {
+            let chosen = path_field_ui(ui, "texture", &mut app.texture_field, PathKind::Texture);
+            if ui.button("Load texture").on_hover_text("Or drop a PNG/JPEG on the window").clicked() | chosen.is_some()
+            {
                 let path = PathBuf::from(app.texture_field.trim());
                 app.load_texture_file(&path);
             }
@@ -250,11 +248,14 @@ fn specular_map_ui(m: &mut crate::scene::SpecularMap, ui: &mut Ui) {
     let mut field: String = ui.data_mut(|d| d.get_temp(id)).unwrap_or_default();
     let mut error: String = ui.data_mut(|d| d.get_temp(error_id)).unwrap_or_default();
     ui.horizontal(|ui| {
-        ui.add(egui::TextEdit::singleline(&mut field).hint_text("path to a grey PNG").desired_width(180.0));
-        if ui.button("Load map").clicked() {
+        let chosen = path_field_ui(ui, "specular map", &mut field, PathKind::SpecularMap);
+        if ui.button("Load map").clicked() | chosen.is_some() {
             let path = PathBuf::from(field.trim());
             match crate::files::check_readable(&path, crate::files::Kind::Texture) {
-                Ok(()) => (m.source, error) = (Some(TextureSource::File(path)), String::new()),
+                Ok(()) => {
+                    super::file_field::with_recent(ui.ctx(), |r| r.push(PathKind::SpecularMap, &path));
+                    (m.source, error) = (Some(TextureSource::File(path)), String::new());
+                }
                 Err(e) => error = e.to_string(),
             }
         }
@@ -407,22 +408,19 @@ fn presets_ui(app: &mut ShadelabApp, ui: &mut Ui) {
             }
         });
         ui.horizontal(|ui| {
-            ui.add(
-                egui::TextEdit::singleline(&mut app.file_field)
-                    .hint_text("params .ron or exported .png")
-                    .desired_width(180.0),
-            );
-            if ui.button("Load").on_hover_text("Or drop the file on the window").clicked() {
+            let chosen = path_field_ui(ui, "params", &mut app.file_field, PathKind::Params);
+            if ui.button("Load").on_hover_text("Or drop the file on the window").clicked() | chosen.is_some() {
                 let path = PathBuf::from(app.file_field.trim());
                 app.load_params_file(&path);
             }
         });
         ui.horizontal(|ui| {
-            ui.add(egui::TextEdit::singleline(&mut app.save_field).hint_text("my-scene.ron").desired_width(180.0));
+            let chosen = path_field_ui(ui, "save params", &mut app.save_field, PathKind::SaveParams);
             if ui
                 .button("Save as")
                 .on_hover_text("Write the current settings as a params file (never overwrites)")
                 .clicked()
+                | chosen.is_some()
             {
                 let path = PathBuf::from(app.save_field.trim());
                 if app.save_field.trim().is_empty() {

@@ -246,8 +246,8 @@ impl ShadelabApp {
                 });
             }
             ui.horizontal(|ui| {
-                let label = ui.label("Folder");
-                ui.text_edit_singleline(&mut self.export.folder).labelled_by(label.id);
+                ui.label("Folder");
+                super::file_field::path_field_ui(ui, "export folder", &mut self.export.folder, super::file_field::PathKind::ExportFolder);
             });
             ui.horizontal(|ui| {
                 let label = ui.label("Name");

@@ -90,7 +90,13 @@ pub fn lecture_section(app: &mut ShadelabApp, ui: &mut Ui) {
         });
     });
     match action {
-        Some(Action::Open(name)) => app.open_lecture_named(&name),
+        Some(Action::Open(name)) => {
+            app.open_lecture_named(&name);
+            // A lecture file that opened (not a built-in name) becomes a recent one.
+            if !crate::lecture::names().any(|n| n == name) && app.status.as_ref().is_some_and(|s| !s.error) {
+                app.remember(super::file_field::PathKind::Lecture, std::path::Path::new(&name));
+            }
+        }
         Some(Action::Close) => {
             app.lecture = None;
             app.info("lecture closed");
@@ -134,8 +140,8 @@ fn open_row(open: bool, ui: &mut Ui, action: &mut Option<Action>) {
     ui.horizontal(|ui| {
         let id = egui::Id::unique("shadelab lecture path");
         let mut path = ui.data(|d| d.get_temp::<String>(id)).unwrap_or_default();
-        ui.add(egui::TextEdit::singleline(&mut path).hint_text("lecture .ron file").desired_width(180.0));
-        if ui.button("Open lecture").on_hover_text("a lecture file (RON), from step 1").clicked() {
+        let chosen = super::file_field::path_field_ui(ui, "lecture", &mut path, super::file_field::PathKind::Lecture);
+        if ui.button("Open lecture").on_hover_text("a lecture file (RON), from step 1").clicked() | chosen.is_some() {
             *action = Some(Action::Open(path.trim().to_owned()));
         }
         ui.data_mut(|d| d.insert_temp(id, path));

@@ -8,6 +8,8 @@ pub mod controls;
 mod exporting;
 mod falsecolour;
 mod falsereference;
+mod file_dialog;
+pub mod file_field;
 pub mod flip;
 mod formulas;
 pub mod inspector;
@@ -100,6 +102,8 @@ pub struct ShadelabApp {
     pub file_field: String,
     pub save_field: String,
     pub texture_field: String,
+    /// Recent files and folders per kind (the path fields' dialogs find them in egui's memory).
+    pub recent: file_field::RecentHandle,
     screenshot_result: Arc<Mutex<Option<Status>>>,
     reveal_panels: bool,
     /// `SHADELAB_STATUS_FILE`: where the smoke test reads the viewport's place and renders.
@@ -134,6 +138,7 @@ impl ShadelabApp {
         app.ui_scale = saved.ui_scale.clamp(0.5, 3.0);
         app.export = saved.export;
         app.gamma_on_encode = saved.gamma_on_encode;
+        file_field::replace(&app.recent, saved.recent);
         if status.is_some() {
             app.status = status;
         }
@@ -141,33 +146,6 @@ impl ShadelabApp {
         app.persist = true;
         app.last_saved = Some((app.saved(), std::time::Instant::now()));
         app
-    }
-
-    /// The settings to keep for the next start.
-    fn saved(&self) -> Saved {
-        Saved {
-            params: self.params.clone(),
-            preset: self.preset.clone(),
-            ui_scale: self.ui_scale,
-            export: self.export.clone(),
-            gamma_on_encode: self.gamma_on_encode,
-        }
-    }
-
-    /// Saves changed settings at most every 30 s, so a crash loses little; only on frames
-    /// that happen anyway (an idle window never wakes up for it).
-    fn autosave(&mut self) {
-        if !self.persist || self.last_saved.as_ref().is_some_and(|(_, t)| t.elapsed().as_secs() < 30) {
-            return;
-        }
-        let saved = self.saved();
-        if self.last_saved.as_ref().is_some_and(|(s, _)| *s == saved) {
-            return;
-        }
-        if let Err(e) = settings::save(&saved) {
-            self.error(format!("settings not saved: {e}"));
-        }
-        self.last_saved = Some((saved, std::time::Instant::now()));
     }
 
     /// The app with the given settings and no persistence (tests).
@@ -217,6 +195,7 @@ impl ShadelabApp {
             file_field: String::new(),
             save_field: String::new(),
             texture_field: String::new(),
+            recent: file_field::install(&cc.egui_ctx),
             screenshot_result: Arc::default(),
             reveal_panels: false,
             status_file: std::env::var_os("SHADELAB_STATUS_FILE").map(|p| (PathBuf::from(p), String::new())),
@@ -310,6 +289,7 @@ impl ShadelabApp {
             Ok(p) => {
                 self.params = p;
                 self.preset = None;
+                self.remember(file_field::PathKind::Params, path);
                 self.info(format!("loaded {}", path.display()));
             }
             Err(e) => self.error(format!("not loaded, settings kept: {e}")),
@@ -322,7 +302,10 @@ impl ShadelabApp {
         let path = export::unused_path(&path);
         let text = format!("// Saved by shadelab.\n{}\n", self.params.to_ron());
         match crate::files::write_bytes(&path, text.as_bytes()) {
-            Ok(()) => self.info(format!("saved {}", path.display())),
+            Ok(()) => {
+                self.remember(file_field::PathKind::Params, &path);
+                self.info(format!("saved {}", path.display()));
+            }
             Err(e) => self.error(format!("not saved: {e}")),
         }
     }
@@ -334,6 +317,7 @@ impl ShadelabApp {
                 // Absolute, so a params file saved elsewhere still finds it.
                 let path = std::path::absolute(path).unwrap_or_else(|_| path.to_owned());
                 self.params.texture.source = Some(TextureSource::File(path.clone()));
+                self.remember(file_field::PathKind::Texture, &path);
                 self.info(format!(
                     "texture {} ({}×{}, converted to 8-bit RGBA; treated as {})",
                     path.display(),

@@ -7,7 +7,8 @@ use std::path::PathBuf;
 
 use serde::{Deserialize, Serialize};
 
-use super::ExportSettings;
+use super::file_field::Recent;
+use super::{ExportSettings, ShadelabApp};
 use crate::Params;
 use crate::files;
 use crate::scene::Encode;
@@ -21,6 +22,8 @@ pub struct Saved {
     pub ui_scale: f32,
     pub export: ExportSettings,
     pub gamma_on_encode: Encode,
+    /// Recent files and folders per kind (absent in files written before they were kept).
+    pub recent: Recent,
 }
 
 impl Default for Saved {
@@ -31,6 +34,7 @@ impl Default for Saved {
             ui_scale: 1.0,
             export: ExportSettings::default(),
             gamma_on_encode: Encode::Pow,
+            recent: Recent::default(),
         }
     }
 }
@@ -48,10 +52,15 @@ pub fn path() -> Option<PathBuf> {
 /// is unreadable or invalid (the app then starts with the default scene and says why).
 pub fn load() -> Result<Option<Saved>, String> {
     let Some(path) = path() else { return Ok(None) };
+    load_from(&path)
+}
+
+/// [`load`] from the settings file at `path`.
+pub fn load_from(path: &std::path::Path) -> Result<Option<Saved>, String> {
     if !path.exists() {
         return Ok(None);
     }
-    let text = files::read_text(&path, files::Kind::Params).map_err(|e| e.to_string())?;
+    let text = files::read_text(path, files::Kind::Params).map_err(|e| e.to_string())?;
     let saved: Saved = ron::from_str(&text).map_err(|e| format!("{}: {e}", path.display()))?;
     saved.params.validate().map_err(|e| format!("{}: {e}", path.display()))?;
     Ok(Some(saved))
@@ -60,10 +69,45 @@ pub fn load() -> Result<Option<Saved>, String> {
 /// Writes the settings atomically, creating the folder on first use.
 pub fn save(saved: &Saved) -> Result<PathBuf, String> {
     let path = path().ok_or("neither XDG_DATA_HOME nor HOME is set")?;
+    save_to(&path, saved)?;
+    Ok(path)
+}
+
+/// [`save`] to the settings file at `path`.
+pub fn save_to(path: &std::path::Path, saved: &Saved) -> Result<(), String> {
     if let Some(dir) = path.parent() {
         std::fs::create_dir_all(dir).map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
     }
     let text = ron::ser::to_string_pretty(saved, ron::ser::PrettyConfig::new()).map_err(|e| e.to_string())?;
-    files::write_bytes(&path, text.as_bytes()).map_err(|e| e.to_string())?;
-    Ok(path)
+    files::write_bytes(path, text.as_bytes()).map_err(|e| e.to_string())
+}
+
+impl ShadelabApp {
+    /// The settings to keep for the next start.
+    pub(super) fn saved(&self) -> Saved {
+        Saved {
+            params: self.params.clone(),
+            preset: self.preset.clone(),
+            ui_scale: self.ui_scale,
+            export: self.export.clone(),
+            gamma_on_encode: self.gamma_on_encode,
+            recent: super::file_field::snapshot(&self.recent),
+        }
+    }
+
+    /// Saves changed settings at most every 30 s, so a crash loses little; only on frames
+    /// that happen anyway (an idle window never wakes up for it).
+    pub(super) fn autosave(&mut self) {
+        if !self.persist || self.last_saved.as_ref().is_some_and(|(_, t)| t.elapsed().as_secs() < 30) {
+            return;
+        }
+        let saved = self.saved();
+        if self.last_saved.as_ref().is_some_and(|(s, _)| *s == saved) {
+            return;
+        }
+        if let Err(e) = save(&saved) {
+            self.error(format!("settings not saved: {e}"));
+        }
+        self.last_saved = Some((saved, std::time::Instant::now()));
+    }
 }

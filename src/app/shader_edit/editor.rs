@@ -201,8 +201,9 @@ impl ShadelabApp {
         let mut action = None;
         egui::Window::new("Shaders").open(&mut open).default_size([640.0, 520.0]).show(ctx, |ui| {
             ui.horizontal(|ui| {
-                let label = ui.label("Folder");
-                ui.text_edit_singleline(&mut self.shader.dir_field).labelled_by(label.id);
+                ui.label("Folder");
+                let kind = crate::app::file_field::PathKind::ShaderFolder;
+                crate::app::file_field::path_field_ui(ui, "shader folder", &mut self.shader.dir_field, kind);
                 if ui.button("Edit shaders…").clicked() {
                     action = Some(Action::EditIn);
                 }
