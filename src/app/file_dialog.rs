@@ -2,6 +2,8 @@
 //! with no desktop portal): a folder's listing filtered by the field's kind, Places and
 //! Recent beside it, open / save / folder modes, keys (arrows, Enter, Backspace, Esc).
 //!
+//! Plain text only: egui's default fonts here have no emoji glyphs (folders end in `/`).
+//!
 //! Our own rather than `egui_file` 0.29 (the one dialog crate on egui 0.37): it lists a folder
 //! synchronously inside the frame with a stat per entry, so a large folder stalls the window
 //! and a hung network mount freezes it; it prints rename/new-folder errors to stdout; and it
@@ -59,6 +61,8 @@ struct Dialog {
     cancelled: bool,
     /// The keyboard moved the selection: scroll it into view.
     scroll_to_selected: bool,
+    /// The pass that last drew it (its field may be hidden: a collapsed section).
+    shown_pass: u64,
 }
 
 type Slot = Arc<Mutex<Option<Dialog>>>;
@@ -95,6 +99,7 @@ pub fn open(ctx: &egui::Context, owner: egui::Id, kind: PathKind, field: &str, r
         chosen: None,
         cancelled: false,
         scroll_to_selected: false,
+        shown_pass: ctx.cumulative_pass_nr(),
     };
     dialog.go(ctx, start, recent);
     if let Ok(mut s) = slot(ctx).lock() {
@@ -102,11 +107,24 @@ pub fn open(ctx: &egui::Context, owner: egui::Id, kind: PathKind, field: &str, r
     }
 }
 
+/// Whether a dialog was drawn in the last pass or this one: the app's shortcuts are off then
+/// (Esc closes the dialog, B or Space must not change the scene behind it).
+pub fn is_open(ctx: &egui::Context) -> bool {
+    let pass = ctx.cumulative_pass_nr();
+    slot(ctx).lock().is_ok_and(|s| s.as_ref().is_some_and(|d| d.shown_pass + 1 >= pass))
+}
+
 /// Draws the dialog if it belongs to `owner`; returns the chosen path once (then it closes).
 pub fn show(ctx: &egui::Context, owner: egui::Id) -> Option<PathBuf> {
     let slot = slot(ctx);
     let mut guard = slot.lock().ok()?;
     let dialog = guard.as_mut().filter(|d| d.owner == owner)?;
+    dialog.shown_pass = ctx.cumulative_pass_nr();
+    // Before the window's widgets: the focused text box would take the key.
+    if ctx.input_mut(|i| i.consume_key(egui::Modifiers::NONE, Key::Escape)) {
+        *guard = None;
+        return None;
+    }
     dialog.poll(ctx);
     let mut open = true;
     let area = ctx.content_rect();
@@ -123,7 +141,7 @@ pub fn show(ctx: &egui::Context, owner: egui::Id) -> Option<PathBuf> {
         .show(ctx, |ui| dialog.ui(ui));
     dialog.keys(ctx);
     let chosen = dialog.chosen.take();
-    if chosen.is_some() || !open || dialog.cancelled || ctx.input(|i| i.key_pressed(Key::Escape)) {
+    if chosen.is_some() || !open || dialog.cancelled {
         *guard = None;
     }
     chosen
@@ -282,11 +300,11 @@ impl Dialog {
 
     fn location_ui(&mut self, ui: &mut Ui) {
         ui.horizontal(|ui| {
-            let up = ui.add_enabled(self.dir.parent().is_some(), egui::Button::new("⬆"));
+            let up = ui.add_enabled(self.dir.parent().is_some(), egui::Button::new("Up"));
             if up.on_hover_text("Parent folder (Alt+↑)").clicked() {
                 self.go_up(ui.ctx());
             }
-            if ui.button("⟲").on_hover_text("List the folder again").clicked() {
+            if ui.button("Refresh").on_hover_text("List the folder again").clicked() {
                 let (dir, recent) = (self.dir.clone(), self.recent.clone());
                 self.go(ui.ctx(), dir, recent);
             }
@@ -319,14 +337,14 @@ impl Dialog {
         let mut go = None;
         ui.label(RichText::new("Places").strong());
         if let Some(home) = std::env::var_os("HOME")
-            && ui.selectable_label(false, "🏠 Home").clicked()
+            && ui.selectable_label(false, "Home").clicked()
         {
             go = Some(PathBuf::from(home));
         }
-        if ui.selectable_label(false, "📂 Working folder").on_hover_text("Where shadelab was started").clicked() {
+        if ui.selectable_label(false, "Working folder").on_hover_text("Where shadelab was started").clicked() {
             go = Some(PathBuf::from("."));
         }
-        if ui.selectable_label(false, "🖴 /").clicked() {
+        if ui.selectable_label(false, "/ (root)").clicked() {
             go = Some(PathBuf::from("/"));
         }
         ui.add_space(6.0);
@@ -336,7 +354,7 @@ impl Dialog {
         }
         for path in &self.recent {
             let name = path.file_name().map_or_else(|| path.display().to_string(), |n| n.to_string_lossy().into());
-            let text = egui::RichText::new(format!("🕘 {name}"));
+            let text = egui::RichText::new(name);
             if ui
                 .add(egui::Button::selectable(false, text).truncate())
                 .on_hover_text(path.display().to_string())
@@ -380,7 +398,7 @@ impl Dialog {
             |ui, rows| {
                 for row in rows {
                     let e = &entries[self.visible[row]];
-                    let text = if e.dir { format!("🗀 {}", e.name) } else { format!("🗋 {}", e.name) };
+                    let text = if e.dir { format!("{}/", e.name) } else { e.name.clone() };
                     let r = ui.add(egui::Button::selectable(self.selected == Some(row), text).truncate());
                     if self.selected == Some(row) && self.scroll_to_selected {
                         r.scroll_to_me(None);

@@ -12,8 +12,9 @@ use super::{ShadelabApp, file_dialog};
 
 /// Recent entries kept per kind.
 pub const MAX_RECENT: usize = 8;
-/// Width of a path field's text box (the side panel is 340 px wide).
-const FIELD_WIDTH: f32 = 180.0;
+/// Width of a path field's text box: with "…" and a Load button it fits the side panel at its
+/// narrowest (30 % of a 1024 px window).
+const FIELD_WIDTH: f32 = 150.0;
 
 /// What a path field holds: which files the dialog lists, whether it opens, saves or picks a
 /// folder, and which recent list it shares.

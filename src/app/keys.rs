@@ -47,7 +47,7 @@ impl ShadelabApp {
     pub(super) fn handle_keys(&mut self, ctx: &egui::Context) {
         // Shortcuts only when no widget has keyboard focus: Space must not also press a
         // focused button or type into a field.
-        let focused = ctx.memory(|m| m.focused().is_some());
+        let focused = ctx.memory(|m| m.focused().is_some()) || super::file_dialog::is_open(ctx);
         self.lecture_keys(ctx, focused);
         if focused {
             return;
