@@ -282,20 +282,15 @@ impl Dialog {
         }
     }
 
+    /// Panels inside the window, so the list takes what is left and the window keeps the
+    /// size it is given (a list sized from the window's height would grow it every frame).
     fn ui(&mut self, ui: &mut Ui) {
-        self.location_ui(ui);
-        ui.separator();
-        let list_height = (ui.available_height() - 70.0).max(120.0);
-        ui.horizontal_top(|ui| {
-            ui.vertical(|ui| {
-                ui.set_width(170.0);
-                self.places_ui(ui);
-            });
-            ui.separator();
-            ui.vertical(|ui| self.list_ui(ui, list_height));
+        egui::Panel::top("shadelab dialog location").show(ui, |ui| self.location_ui(ui));
+        egui::Panel::bottom("shadelab dialog buttons").show(ui, |ui| self.bottom_ui(ui));
+        egui::Panel::left("shadelab dialog places").resizable(false).exact_size(170.0).show(ui, |ui| {
+            self.places_ui(ui);
         });
-        ui.separator();
-        self.bottom_ui(ui);
+        egui::CentralPanel::default().show(ui, |ui| self.list_ui(ui));
     }
 
     fn location_ui(&mut self, ui: &mut Ui) {
@@ -370,7 +365,7 @@ impl Dialog {
         }
     }
 
-    fn list_ui(&mut self, ui: &mut Ui, height: f32) {
+    fn list_ui(&mut self, ui: &mut Ui) {
         let ctx = ui.ctx().clone();
         let entries = match &self.listing {
             Listing::Loading(_) => {
@@ -391,7 +386,7 @@ impl Dialog {
         }
         let (mut select, mut activate) = (None, None);
         let row_height = ui.text_style_height(&egui::TextStyle::Button) + ui.spacing().item_spacing.y;
-        egui::ScrollArea::vertical().max_height(height).auto_shrink([false, true]).show_rows(
+        egui::ScrollArea::vertical().auto_shrink([false, false]).show_rows(
             ui,
             row_height,
             self.visible.len(),
