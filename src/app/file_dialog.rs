@@ -11,30 +11,15 @@
 //! recent paths still exist) and the frame only draws what came back. The dialog never reads
 //! a file: the caller opens the chosen path through `files::read`, as for a typed one.
 
-use std::path::{Component, Path, PathBuf};
+use std::path::{Path, PathBuf};
 use std::sync::{Arc, Mutex, mpsc};
 
 use egui::{Align2, Key, RichText, Ui};
 
 use super::file_field::{Mode, PathKind, with_recent};
+use listing::{Entry, Listed, MAX_ENTRIES, absolute, parent};
 
-/// Entries listed at most (a folder of a million files must not take the memory or the frame).
-pub const MAX_ENTRIES: usize = 20_000;
-
-/// One entry of a folder: only folders and regular files are listed.
-#[derive(Debug, Clone)]
-struct Entry {
-    name: String,
-    dir: bool,
-}
-
-/// What the worker thread found.
-struct Listed {
-    /// The folder's entries (folders first, then by name), and whether some were left out.
-    entries: Result<(Vec<Entry>, bool), String>,
-    /// The recent paths that no longer exist.
-    missing: Vec<PathBuf>,
-}
+mod listing;
 
 enum Listing {
     Loading(mpsc::Receiver<Listed>),
@@ -147,71 +132,13 @@ pub fn show(ctx: &egui::Context, owner: egui::Id) -> Option<PathBuf> {
     chosen
 }
 
-/// The folder of `p` ("." for a bare name).
-fn parent(p: &Path) -> PathBuf {
-    match p.parent() {
-        Some(d) if !d.as_os_str().is_empty() => d.to_owned(),
-        _ => PathBuf::from("."),
-    }
-}
-
-/// `p` made absolute with `.` and `..` resolved by name (no file system access: a hung mount
-/// must not stall the frame).
-fn absolute(p: &Path) -> PathBuf {
-    let p = std::path::absolute(p).unwrap_or_else(|_| p.to_owned());
-    let mut out = PathBuf::new();
-    for c in p.components() {
-        match c {
-            Component::CurDir => {}
-            Component::ParentDir => {
-                out.pop();
-            }
-            c => out.push(c),
-        }
-    }
-    out
-}
-
-/// Lists `dir` (on the worker thread).
-fn list(dir: &Path) -> Result<(Vec<Entry>, bool), String> {
-    let read = std::fs::read_dir(dir).map_err(|e| format!("{} cannot be listed: {e}", dir.display()))?;
-    let (mut entries, mut truncated) = (Vec::new(), false);
-    for entry in read.flatten() {
-        if entries.len() == MAX_ENTRIES {
-            truncated = true;
-            break;
-        }
-        // The entry's type needs no stat on Linux; a link is followed to see what it names.
-        let dir = match entry.file_type() {
-            Ok(t) if t.is_symlink() => match std::fs::metadata(entry.path()) {
-                Ok(m) if m.is_dir() || m.is_file() => m.is_dir(),
-                _ => continue,
-            },
-            Ok(t) if t.is_dir() || t.is_file() => t.is_dir(),
-            _ => continue,
-        };
-        entries.push(Entry { name: entry.file_name().to_string_lossy().into_owned(), dir });
-    }
-    entries.sort_by(|a, b| b.dir.cmp(&a.dir).then_with(|| a.name.to_lowercase().cmp(&b.name.to_lowercase())));
-    Ok((entries, truncated))
-}
-
 impl Dialog {
     /// Goes to `dir`: a worker lists it and checks the recent paths; the frame goes on.
     fn go(&mut self, ctx: &egui::Context, dir: PathBuf, recent: Vec<PathBuf>) {
         let dir = absolute(&dir);
-        let (tx, rx) = mpsc::channel();
-        let (job_dir, ctx) = (dir.clone(), ctx.clone());
-        let spawned = std::thread::Builder::new().name("shadelab folder listing".into()).spawn(move || {
-            let entries = list(&job_dir);
-            let missing = recent.into_iter().filter(|p| !p.exists()).collect();
-            // The UI may be gone (dialog closed): nothing to tell then.
-            let _ = tx.send(Listed { entries, missing });
-            ctx.request_repaint();
-        });
-        self.listing = match spawned {
-            Ok(_) => Listing::Loading(rx),
-            Err(e) => Listing::Failed(format!("the folder cannot be listed: {e}")),
+        self.listing = match listing::spawn(ctx, dir.clone(), recent) {
+            Ok(rx) => Listing::Loading(rx),
+            Err(e) => Listing::Failed(e),
         };
         self.location = dir.display().to_string();
         self.dir = dir;
@@ -329,7 +256,7 @@ impl Dialog {
     }
 
     fn places_ui(&mut self, ui: &mut Ui) {
-        let mut go = None;
+        let (mut go, mut pick) = (None, None);
         ui.label(RichText::new("Places").strong());
         if let Some(home) = std::env::var_os("HOME")
             && ui.selectable_label(false, "Home").clicked()
@@ -355,8 +282,17 @@ impl Dialog {
                 .on_hover_text(path.display().to_string())
                 .clicked()
             {
-                // A recent entry is chosen at once: that is what it is there for.
-                self.chosen = Some(path.clone());
+                // A recent entry is chosen at once, except in "Save as", where it names the
+                // folder and the file (a click must not write a file).
+                pick = Some(path.clone());
+            }
+        }
+        if let Some(path) = pick {
+            if self.kind.mode() == Mode::Save {
+                self.name = path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
+                go = Some(parent(&path));
+            } else {
+                self.chosen = Some(path);
             }
         }
         if let Some(dir) = go {

@@ -1,7 +1,8 @@
 //! The in-window file dialogs (src/app/file_dialog.rs) driven through egui_kittest: the
 //! texture field's dialog filters, navigates and loads; the export folder's picks a folder;
 //! recent files survive a save and load of the settings, missing ones are pruned; a bad file
-//! chosen gets the typed path's message and changes nothing.
+//! chosen gets the typed path's message and changes nothing; "Save as" writes into the folder a
+//! recent entry names, never over a file.
 #![allow(clippy::unwrap_used, clippy::expect_used)] // Tests: a panic is the failure report.
 
 use std::path::{Path, PathBuf};
@@ -42,6 +43,7 @@ fn open_dialog(h: &mut H, browse: &str, start: &Path) {
     match browse {
         "Browse: texture" => h.state_mut().texture_field = start,
         "Browse: export folder" => h.state_mut().export.folder = start,
+        "Browse: save params" => h.state_mut().save_field = start,
         _ => unreachable!(),
     }
     h.run();
@@ -180,4 +182,33 @@ fn a_bad_file_chosen_in_the_dialog_gets_the_typed_paths_message_and_changes_noth
     h.get_by_label("Load texture").click_accesskit();
     h.run();
     assert_eq!(h.state().status.as_ref(), Some(&status));
+}
+
+#[test]
+fn save_as_in_the_dialog_writes_beside_a_recent_file_that_a_click_only_names() {
+    let tmp = tempfile::tempdir().unwrap();
+    let (start, other) = (tmp.path().join("start"), tmp.path().join("other"));
+    std::fs::create_dir(&start).unwrap();
+    std::fs::create_dir(&other).unwrap();
+    let prev = other.join("prev.ron");
+    std::fs::write(&prev, "// an earlier save").unwrap();
+    let mut h = harness(Params::default());
+    let mut recent = Recent::default();
+    recent.push(PathKind::Params, &prev);
+    file_field::replace(&h.state().recent, recent);
+    open_dialog(&mut h, "Browse: save params", &start);
+    wait_until(&mut h, "the listing of start/", |h| h.query_by_label_contains("no folders or").is_some());
+    // A recent entry in "Save as" goes to its folder and takes its name; it writes nothing.
+    h.get_by_label("prev.ron").click_accesskit();
+    wait_until(&mut h, "the listing of other/", |h| h.query_all_by_label("prev.ron").count() == 2);
+    assert!(dialog_open(&h, "Save params as"), "a click on a recent entry saved at once");
+    assert_eq!(std::fs::read_dir(&other).unwrap().count(), 1, "a click on a recent entry wrote a file");
+    h.get_by_label("Save").click_accesskit();
+    h.run();
+    assert!(!dialog_open(&h, "Save params as"));
+    // Never over the existing file: `-2` beside it, with the current settings.
+    let written = other.join("prev-2.ron");
+    assert_eq!(std::fs::read_to_string(&prev).unwrap(), "// an earlier save");
+    assert!(shadelab::export::load_params_file(&written).unwrap() == h.state().params);
+    assert_eq!(file_field::snapshot(&h.state().recent).params[0], written);
 }
