@@ -16,9 +16,21 @@ use shadelab::app::file_field::{self, PathKind, Recent};
 use shadelab::app::settings::{self, Saved};
 use shadelab::scene::TextureSource;
 
-use crate::app::harness;
+use crate::app::kittest_renderer;
 
 type H = Harness<'static, ShadelabApp>;
+
+/// The app at 1280×800. A dialog's first frames (window sizing, focus, the worker's answer)
+/// take a few more steps to settle than kittest's default 4.
+fn harness(params: Params) -> H {
+    let mut h = Harness::builder()
+        .with_size(egui::vec2(1280.0, 800.0))
+        .with_max_steps(40)
+        .renderer(kittest_renderer())
+        .build_eframe(move |cc| ShadelabApp::with_params(cc, params));
+    h.run();
+    h
+}
 
 /// Steps frames until `found` holds: the dialog lists a folder on a worker thread.
 fn wait_until(h: &mut H, what: &str, found: impl Fn(&H) -> bool) {
@@ -48,7 +60,10 @@ fn open_dialog(h: &mut H, browse: &str, start: &Path) {
     }
     h.run();
     h.get_by_label(browse).click_accesskit();
-    h.run();
+    let steps = h.run();
+    println!("{browse}: the dialog settled in {steps} frames");
+    // The dialog settles: no frame asks for the next one at once (an idle window stays idle).
+    assert!(steps < 20, "{steps} frames to settle after opening the dialog");
 }
 
 fn dialog_open(h: &H, title: &str) -> bool {
