@@ -1,6 +1,6 @@
 //! shadelab's file dialog, drawn inside the egui window (so it works under a bare X server
 //! with no desktop portal): a folder's listing filtered by the field's kind, Places and
-//! Recent beside it, open / save / folder modes, keys (arrows, Enter, Backspace, Esc).
+//! Recent beside it, open / save / folder modes, keys (↑/↓, Enter, Alt+↑, Esc).
 //!
 //! Plain text only: egui's default fonts here have no emoji glyphs (folders end in `/`).
 //!

@@ -227,3 +227,18 @@ fn save_as_in_the_dialog_writes_beside_a_recent_file_that_a_click_only_names() {
     assert!(shadelab::export::load_params_file(&written).unwrap() == h.state().params);
     assert_eq!(file_field::snapshot(&h.state().recent).params[0], written);
 }
+
+#[test]
+fn a_folder_that_cannot_be_listed_is_said_so_in_the_dialog_and_up_leaves_it() {
+    let tmp = tempfile::tempdir().unwrap();
+    png(&tmp.path().join("here.png"));
+    let mut h = harness(Params::default());
+    open_dialog(&mut h, "Browse: texture", &tmp.path().join("missing"));
+    wait_until(&mut h, "the listing's error", |h| h.query_by_label_contains("cannot be listed").is_some());
+    let said = "missing cannot be listed: No such file or directory";
+    assert!(h.query_by_label_contains(said).is_some(), "the dialog does not say why it shows nothing");
+    assert!(dialog_open(&h, "Open texture"), "a folder that cannot be listed closed the dialog");
+    h.get_by_label("Up").click_accesskit();
+    wait_until(&mut h, "here.png in the parent", |h| h.query_by_label("here.png").is_some());
+    assert!(h.state().status.as_ref().is_none_or(|s| !s.error), "{:?}", h.state().status);
+}
