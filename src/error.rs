@@ -50,6 +50,8 @@ pub enum ParamsError {
     BadPng { path: PathBuf, reason: String },
     #[error("the params in {path} use a texture that cannot be loaded: {error}", path = .path.display())]
     MissingTexture { path: PathBuf, error: crate::files::FileError },
+    #[error("the params in {path} use a model that cannot be loaded: {error}", path = .path.display())]
+    MissingModel { path: PathBuf, error: crate::files::FileError },
     #[error(transparent)]
     File(#[from] crate::files::FileError),
     #[error("{path}: {error}")]
@@ -74,7 +76,8 @@ impl ParamsError {
             | Self::InFile { .. }
             | Self::PngWithoutParams { .. }
             | Self::BadPng { .. }
-            | Self::MissingTexture { .. }) => e,
+            | Self::MissingTexture { .. }
+            | Self::MissingModel { .. }) => e,
             e => Self::InFile { path: path.to_owned(), error: Box::new(e) },
         }
     }
@@ -127,6 +130,8 @@ pub enum RenderError {
     ProbeUnsupported,
     #[error(transparent)]
     Texture(#[from] TextureError),
+    #[error(transparent)]
+    Model(#[from] crate::model::ModelError),
     #[error(transparent)]
     Compare(#[from] crate::compare::CompareError),
     #[error(transparent)]

@@ -15,6 +15,8 @@ use std::sync::atomic::{AtomicU64, Ordering};
 pub const PARAMS_LIMIT: u64 = 1 << 20;
 /// Texture image files (PNG or JPEG) before decoding.
 pub const TEXTURE_LIMIT: u64 = 256 << 20;
+/// Model files (OBJ, glTF, GLB) and each of a glTF's external buffers.
+pub const MODEL_LIMIT: u64 = 64 << 20;
 
 /// What kind of file a read is for: its limit and its name in messages.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -32,7 +34,8 @@ impl Kind {
     pub fn limit(self) -> u64 {
         match self {
             Kind::Params | Kind::Shader | Kind::Lecture => PARAMS_LIMIT,
-            Kind::Png | Kind::Texture | Kind::Model => TEXTURE_LIMIT,
+            Kind::Png | Kind::Texture => TEXTURE_LIMIT,
+            Kind::Model => MODEL_LIMIT,
         }
     }
 

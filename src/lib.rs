@@ -15,6 +15,7 @@ pub mod gpu;
 pub mod inspect;
 pub mod lecture;
 pub mod mesh;
+pub mod model;
 pub mod presets;
 pub mod reference;
 pub mod scene;

@@ -22,7 +22,8 @@ pub struct Mesh {
 }
 
 impl Mesh {
-    /// The mesh of the scene's object at its tessellation setting.
+    /// The mesh of the scene's built-in object at its tessellation setting (empty for a
+    /// model).
     pub fn for_scene(geometry: &SceneGeometry) -> Self {
         let mut mesh = Mesh::default();
         match geometry.object {
@@ -33,6 +34,8 @@ impl Mesh {
                 }
             }
             Object::Floor => mesh.add_floor(geometry.floor_subdivisions),
+            // A model's mesh is its own: `model::for_object` loads it.
+            Object::TorusKnot | Object::Model(_) => {}
         }
         mesh
     }

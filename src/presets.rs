@@ -27,6 +27,8 @@ pub const PRESETS: &[(&str, &str)] = &[
     ("srgb-specular-map-srgb", include_str!("../assets/presets/srgb-specular-map-srgb.ron")),
     ("attenuation-klq", include_str!("../assets/presets/attenuation-klq.ron")),
     ("spheres-rim", include_str!("../assets/presets/spheres-rim.ron")),
+    ("rim-model", include_str!("../assets/presets/rim-model.ron")),
+    ("cel-model", include_str!("../assets/presets/cel-model.ron")),
 ];
 
 /// The lecture's multi-image figures: views named as presets, each with an optional patch
@@ -39,6 +41,8 @@ pub const COMPARE_PRESETS: &[(&str, &str)] = &[
     ("compare-gamma-attenuation", include_str!("../assets/presets/compare-gamma-attenuation.ron")),
     ("compare-srgb-texture", include_str!("../assets/presets/compare-srgb-texture.ron")),
     ("compare-specular-map", include_str!("../assets/presets/compare-specular-map.ron")),
+    ("compare-rim-model", include_str!("../assets/presets/compare-rim-model.ron")),
+    ("compare-cel-model", include_str!("../assets/presets/compare-cel-model.ron")),
 ];
 
 /// The single-view preset names, in lecture order (what the window's preset menu lists).
@@ -211,6 +215,14 @@ mod tests {
         );
         let rim_off = Params { rim: crate::scene::Rim { enabled: false, ..load("rim").rim }, ..load("rim") };
         assert_eq!(views("compare-rim"), (Layout::SideBySide, vec![rim_off, load("rim")]));
+        let knot_rim_off =
+            Params { rim: crate::scene::Rim { enabled: false, ..load("rim-model").rim }, ..load("rim-model") };
+        assert_eq!(views("compare-rim-model"), (Layout::SideBySide, vec![knot_rim_off, load("rim-model")]));
+        let five = Params { cel: crate::scene::Cel { bands: 5, ..load("cel-model").cel }, ..load("cel-model") };
+        assert_eq!(views("compare-cel-model"), (Layout::SideBySide, vec![load("cel-model"), five]));
+        for name in ["rim-model", "cel-model"] {
+            assert_eq!(load(name).scene.object, crate::scene::Object::TorusKnot, "{name}");
+        }
         let cutoff = load("phong-cutoff");
         let blinn = Params {
             specular: crate::scene::Specular {

@@ -118,6 +118,8 @@ fn object(p: &Params) -> Option<String> {
             Object::Sphere => "sphere",
             Object::Floor => "floor",
             Object::Spheres => "3 spheres",
+            Object::TorusKnot => "torus knot",
+            Object::Model(_) => "model",
         }
         .into(),
     )

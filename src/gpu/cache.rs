@@ -33,14 +33,21 @@ pub(super) struct GpuMesh {
 }
 
 #[derive(Debug, Clone, PartialEq, Eq, Hash)]
-pub(super) struct MeshKey(Object, u32);
+pub(super) enum MeshKey {
+    Shape(Object, u32),
+    /// A model file's version: loaded again when the file changes.
+    Model(crate::model::Stamp),
+    TorusKnot,
+}
 
 impl MeshKey {
-    fn of(g: &SceneGeometry) -> Self {
-        match g.object {
-            Object::Floor => Self(g.object, g.floor_subdivisions),
-            _ => Self(g.object, g.sphere_segments),
-        }
+    fn of(g: &SceneGeometry) -> Result<Self, RenderError> {
+        Ok(match &g.object {
+            Object::Floor => Self::Shape(Object::Floor, g.floor_subdivisions),
+            Object::TorusKnot => Self::TorusKnot,
+            Object::Model(path) => Self::Model(crate::model::Stamp::of(path)?),
+            o => Self::Shape(o.clone(), g.sphere_segments),
+        })
     }
 }
 
@@ -281,13 +288,23 @@ impl Renderer {
         self.caches.pipelines.contains(&PipelineKey { term, ..key })
     }
 
-    pub(super) fn ensure_mesh(&mut self, geometry: &SceneGeometry) -> GpuMesh {
+    /// The scene's mesh, uploaded on first use; a model is read from its file (through
+    /// `model::load`'s cache, which the window fills on a worker before it switches).
+    pub(super) fn ensure_mesh(&mut self, geometry: &SceneGeometry) -> Result<GpuMesh, RenderError> {
         use wgpu::util::DeviceExt;
-        let key = MeshKey::of(geometry);
+        let key = MeshKey::of(geometry)?;
         if let Some(mesh) = self.caches.meshes.get(&key) {
-            return mesh.clone();
+            return Ok(mesh.clone());
         }
-        let mesh = Mesh::for_scene(geometry);
+        let model = crate::model::for_object(&geometry.object)?;
+        let built;
+        let mesh: &Mesh = match &model {
+            Some(m) => m,
+            None => {
+                built = Mesh::for_scene(geometry);
+                &built
+            }
+        };
         let buffer = |label, contents: &[u8], usage| {
             self.device.create_buffer_init(&wgpu::util::BufferInitDescriptor { label: Some(label), contents, usage })
         };
@@ -296,7 +313,7 @@ impl Renderer {
         let bytes = vertices.size() + indices.size();
         let gpu = GpuMesh { vertices, indices, count: mesh.indices.len() as u32 };
         self.caches.meshes.insert(key, gpu.clone(), bytes);
-        gpu
+        Ok(gpu)
     }
 
     /// The scene's texture and its id, uploaded on first use.

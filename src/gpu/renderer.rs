@@ -193,7 +193,7 @@ impl Renderer {
             return Err(RenderError::Probe { x, y, width: target.width, height: target.height });
         }
         let features = Features::of(params);
-        let mesh = self.ensure_mesh(&params.scene);
+        let mesh = self.ensure_mesh(&params.scene)?;
         let texture = if features.texture { self.ensure_texture(params)? } else { None };
         let (texture_id, texture_view) = texture.unwrap_or((WHITE_TEXTURE, self.white.clone()));
         let map = if features.specular_map { self.ensure_specular_map(params)? } else { None };

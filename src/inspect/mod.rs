@@ -29,6 +29,8 @@ pub type Vec3 = [f64; 3];
 pub enum SurfaceKind {
     Sphere,
     Floor,
+    /// A model's triangles (the shipped knot or a file).
+    Model,
     Background,
 }
 
@@ -139,6 +141,7 @@ pub fn inspect_with(rays: &ExactRays, gpu: &GpuProbe) -> Result<Inspection, Rend
         match params.scene.object {
             Object::Sphere | Object::Spheres => SurfaceKind::Sphere,
             Object::Floor => SurfaceKind::Floor,
+            Object::TorusKnot | Object::Model(_) => SurfaceKind::Model,
         }
     } else {
         SurfaceKind::Background

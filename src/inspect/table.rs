@@ -140,6 +140,7 @@ pub fn heading(i: &Inspection) -> String {
     let surface = match i.surface {
         SurfaceKind::Sphere => "sphere",
         SurfaceKind::Floor => "floor",
+        SurfaceKind::Model => "model",
         SurfaceKind::Background => "background",
     };
     format!("pixel ({}, {}) of {}×{}: {surface}", i.pixel[0], i.pixel[1], i.size[0], i.size[1])

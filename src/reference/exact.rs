@@ -16,6 +16,8 @@ use crate::shading::{Surface, decode_texture};
 pub enum Shape {
     Sphere,
     Floor,
+    /// A model's triangle (its normal interpolated from the vertices').
+    Model,
 }
 
 /// What the exact ray through a pixel centre meets.
@@ -23,7 +25,8 @@ pub enum Shape {
 pub struct ExactHit {
     pub shape: Shape,
     pub position: DVec3,
-    /// The exact unit normal of the shape.
+    /// The exact unit normal of the shape (a model's: its vertex normals interpolated at
+    /// the hit, then normalised).
     pub normal: DVec3,
     pub uv: [f64; 2],
     /// The filtered texel before the shader's decode (after the texture format's) and the
@@ -47,7 +50,7 @@ impl ExactHit {
 /// Casts exact rays through pixel centres of one `width × height` image of `params`. It owns
 /// a copy of the params and keeps the loaded texture, so a window may keep one per view and
 /// cast a few rays per frame: [`ExactRays::update`] reloads the texture only when the
-/// texture's params change.
+/// texture's params (or the model) change.
 #[derive(Debug, Clone)]
 pub struct ExactRays {
     params: Params,
@@ -56,6 +59,7 @@ pub struct ExactRays {
     rays: super::Rays,
     texture: Option<Arc<MipTexture>>,
     specular_map: Option<Arc<MipTexture>>,
+    model: Option<Arc<super::bvh::Bvh>>,
 }
 
 impl ExactRays {
@@ -63,8 +67,8 @@ impl ExactRays {
         crate::gpu::check_size(width, height)?;
         params.validate()?;
         let caster = Caster::new(params, width, height)?;
-        let (rays, texture, specular_map) = (caster.rays, caster.texture, caster.specular_map);
-        Ok(Self { params: params.clone(), width, height, rays, texture, specular_map })
+        let (rays, texture, specular_map, model) = (caster.rays, caster.texture, caster.specular_map, caster.model);
+        Ok(Self { params: params.clone(), width, height, rays, texture, specular_map, model })
     }
 
     /// Follows new params or a new size, keeping the texture where its params are unchanged.
@@ -72,7 +76,10 @@ impl ExactRays {
         if *params == self.params && (width, height) == (self.width, self.height) {
             return Ok(());
         }
-        if params.texture != self.params.texture || params.specular_map != self.params.specular_map {
+        if params.texture != self.params.texture
+            || params.specular_map != self.params.specular_map
+            || params.scene.object != self.params.scene.object
+        {
             *self = Self::new(params, width, height)?;
             return Ok(());
         }
@@ -104,6 +111,7 @@ impl ExactRays {
             rays: self.rays.clone(),
             texture: self.texture.clone(),
             specular_map: self.specular_map.clone(),
+            model: self.model.clone(),
         };
         let (px, py) = (f64::from(x) + 0.5, f64::from(y) + 0.5);
         // Bounded and at a one-pixel footprint, as `render`'s centre sample.
@@ -115,6 +123,7 @@ impl ExactRays {
         let shape = match p.scene.object {
             Object::Sphere | Object::Spheres => Shape::Sphere,
             Object::Floor => Shape::Floor,
+            Object::TorusKnot | Object::Model(_) => Shape::Model,
         };
         let base = texel_decoded.unwrap_or(DVec3::from(p.base_color));
         Ok(Some(ExactHit { shape, position, normal, uv, texel_raw, texel_decoded, base, specular_map }))

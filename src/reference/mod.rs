@@ -9,6 +9,7 @@
 //! (`shading.rs`, checked on their own by the stability harness and hand-computed pixels),
 //! the scene's constants and the image loader are shared with the GPU path.
 
+pub mod bvh;
 pub mod camera;
 pub mod exact;
 pub mod shapes;
@@ -43,6 +44,11 @@ pub struct ReferenceImage {
     /// Which piece of the image each pixel centre belongs to: object, cel band, Phong's
     /// cut-off side. A change between neighbours marks a discontinuity.
     pub region: Vec<u32>,
+    /// The view depth of each pixel centre's hit (infinite on the background): a model
+    /// occluding itself has silhouettes inside one object, found as depth steps.
+    pub depth: Vec<f64>,
+    /// Depth per pixel width at unit depth (`2 tan(fov_y / 2) / height`).
+    pub footprint: f64,
 }
 
 impl ReferenceImage {
@@ -57,10 +63,10 @@ impl ReferenceImage {
 
     /// Pixels whose centre lies within `radius` pixels of a boundary between two regions for
     /// which `differ(a, b)` holds; the boundary runs midway between neighbouring centres.
-    fn edge_mask(&self, radius: u32, differ: impl Fn(u32, u32) -> bool) -> Vec<bool> {
+    fn edge_mask(&self, radius: u32, differ: impl Fn(usize, usize) -> bool) -> Vec<bool> {
         let (w, h) = (i64::from(self.width), i64::from(self.height));
         let r = i64::from(radius);
-        let at = |x: i64, y: i64| self.region[(y * w + x) as usize];
+        let at = |x: i64, y: i64| (y * w + x) as usize;
         let mut edge = vec![false; self.region.len()];
         let mut mark = |x0: i64, x1: i64, y0: i64, y1: i64| {
             for yy in y0.max(0)..=y1.min(h - 1) {
@@ -88,18 +94,37 @@ impl ReferenceImage {
     /// Pixels within `radius` pixels of a silhouette (object against background or another
     /// object), where the tessellated mesh and the exact shape legitimately disagree.
     pub fn silhouette_mask(&self, radius: u32) -> Vec<bool> {
-        self.edge_mask(radius, |a, b| a / REGION_OBJECT != b / REGION_OBJECT)
+        self.edge_mask(radius, |a, b| {
+            let (ra, rb) = (self.region[a], self.region[b]);
+            ra / REGION_OBJECT != rb / REGION_OBJECT || (ra / REGION_OBJECT == MODEL_ID && self.depth_step(a, b))
+        })
+    }
+
+    /// Whether neighbouring centres `a` and `b` see depths more than [`DEPTH_STEP`] pixel
+    /// footprints apart: one surface in front of another (or one seen at over 84° from
+    /// face-on, next to its contour anyway).
+    fn depth_step(&self, a: usize, b: usize) -> bool {
+        let (da, db) = (self.depth[a], self.depth[b]);
+        (da - db).abs() > DEPTH_STEP * self.footprint * da.min(db)
     }
 
     /// Pixels within `radius` pixels of a discontinuity inside one object (cel band edges,
     /// Phong's cut-off): there a pixel is right if it lands on either side.
     pub fn internal_edge_mask(&self, radius: u32) -> Vec<bool> {
-        self.edge_mask(radius, |a, b| a / REGION_OBJECT == b / REGION_OBJECT && a != b)
+        self.edge_mask(radius, |a, b| {
+            let (a, b) = (self.region[a], self.region[b]);
+            a / REGION_OBJECT == b / REGION_OBJECT && a != b
+        })
     }
 }
 
 /// Region ids are `object · REGION_OBJECT + sub-region`.
 pub const REGION_OBJECT: u32 = 1024;
+/// The object id of a model (the spheres of the row are 1 to 3, the floor 1).
+pub const MODEL_ID: u32 = 4;
+/// Depth steps between neighbouring pixel centres larger than this many pixel footprints
+/// are silhouettes of a model in front of itself (tan 84° ≈ 9.5).
+pub const DEPTH_STEP: f64 = 10.0;
 
 struct Hit {
     t: f64,
@@ -117,10 +142,12 @@ struct Caster<'a> {
     texture: Option<std::sync::Arc<MipTexture>>,
     /// The specular map, its mips averaged in the space its format samples (decoded for sRGB).
     specular_map: Option<std::sync::Arc<MipTexture>>,
+    /// A model's triangles (the same as the GPU's, from `model::for_object`).
+    model: Option<std::sync::Arc<bvh::Bvh>>,
 }
 
 impl<'a> Caster<'a> {
-    fn new(params: &'a Params, width: u32, height: u32) -> Result<Self, crate::error::TextureError> {
+    fn new(params: &'a Params, width: u32, height: u32) -> Result<Self, crate::error::RenderError> {
         let texture = match &params.texture.source {
             Some(source) => {
                 let t = &params.texture;
@@ -136,7 +163,8 @@ impl<'a> Caster<'a> {
             None => None,
         };
         let specular_map = specular_map(params)?;
-        Ok(Self { params, rays: Rays::new(&params.camera, width, height), texture, specular_map })
+        let model = crate::model::for_object(&params.scene.object)?.map(|m| std::sync::Arc::new(bvh::Bvh::new(&m)));
+        Ok(Self { params, rays: Rays::new(&params.camera, width, height), texture, specular_map, model })
     }
 
     /// The nearest hit between the near and far planes through image point (px, py); with
@@ -151,7 +179,16 @@ impl<'a> Caster<'a> {
                 best = Some(Hit { t, position: origin + t * dir, normal, uv, id });
             }
         };
+        if let Some(model) = &self.model {
+            let hit = model.cast(origin, dir, visible)?;
+            let (normal, uv) = model.attributes(&hit);
+            // Normalised as the fragment shader normalises the interpolated normal.
+            consider(hit.t, shading::safe_normalize(normal), uv, MODEL_ID);
+            return best;
+        }
         match self.params.scene.object {
+            // A model without its triangles cannot be (`new` loads them).
+            Object::TorusKnot | Object::Model(_) => {}
             Object::Sphere | Object::Spheres => {
                 let spheres: Vec<(DVec3, f64)> = if self.params.scene.object == Object::Sphere {
                     vec![(DVec3::ZERO, 1.0)]
@@ -186,7 +223,7 @@ impl<'a> Caster<'a> {
     /// neighbouring fragments), the larger of the two as in isotropic filtering.
     fn lod(&self, tex: &MipTexture, px: f64, py: f64, uv: [f64; 2], scale: f64) -> f64 {
         let (w, h) = tex.size();
-        let wraps = self.params.scene.object != Object::Floor;
+        let wraps = matches!(self.params.scene.object, Object::Sphere | Object::Spheres);
         let d = |ox: f64, oy: f64| -> f64 {
             let Some(hit) = self.cast(px + ox, py + oy, false) else { return 0.0 };
             let du = hit.uv[0] - uv[0];
@@ -217,7 +254,7 @@ impl<'a> Caster<'a> {
 
     /// The stored value (0..1, in the target's encoding before quantisation) and the region
     /// of one sample; `scale` is the sample's footprint in pixels.
-    fn sample(&self, px: f64, py: f64, scale: f64) -> (DVec3, u32) {
+    fn sample(&self, px: f64, py: f64, scale: f64) -> (DVec3, u32, f64) {
         let p = self.params;
         let Some(hit) = self.cast(px, py, true) else {
             let bg = f64::from(BACKGROUND_CODE) / 255.0;
@@ -225,7 +262,7 @@ impl<'a> Caster<'a> {
                 TargetFormat::Unorm => bg,
                 TargetFormat::Srgb => srgb_to_linear(bg),
             };
-            return (DVec3::splat(bg), 0);
+            return (DVec3::splat(bg), 0, f64::INFINITY);
         };
         let base = match self.texel(&hit, px, py, scale) {
             Some(raw) => decode_texture(raw, p.texture.decode, p.texture.gamma),
@@ -236,7 +273,7 @@ impl<'a> Caster<'a> {
         let linear = shading::shade_terms_mapped(p, &surface, map).linear;
         let color = encode_output(linear, p.output.encode, p.output.gamma);
         let stored = color.clamp(DVec3::ZERO, DVec3::ONE);
-        (stored, hit.id * REGION_OBJECT + self.sub_region(&hit))
+        (stored, hit.id * REGION_OBJECT + self.sub_region(&hit), self.rays.depth(hit.position))
     }
 
     /// Cel band and Phong cut-off side at a hit: the discontinuities inside one object.
@@ -287,9 +324,9 @@ pub fn render(
         Sampling::Supersampled(n) => n.max(1),
     };
     let encode_target = params.output.target == TargetFormat::Srgb;
-    let pixel = |x: u32, y: u32| -> ([f64; 3], u32) {
+    let pixel = |x: u32, y: u32| -> ([f64; 3], u32, f64) {
         let (px, py) = (f64::from(x) + 0.5, f64::from(y) + 0.5);
-        let (centre, region) = caster.sample(px, py, 1.0);
+        let (centre, region, depth) = caster.sample(px, py, 1.0);
         let value = if n == 1 {
             centre
         } else {
@@ -306,25 +343,27 @@ pub fn render(
             sum / f64::from(n * n)
         };
         let code = |c: f64| if encode_target { linear_to_srgb(c) } else { c } * 255.0;
-        ([code(value.x), code(value.y), code(value.z)], region)
+        ([code(value.x), code(value.y), code(value.z)], region, depth)
     };
     let mut values = vec![[0.0; 3]; (width * height) as usize];
     let mut region = vec![0u32; (width * height) as usize];
+    let mut depth = vec![0.0; (width * height) as usize];
     let threads = std::thread::available_parallelism().map_or(1, |n| n.get()).min(16);
     let rows_per = (height as usize).div_ceil(threads).max(1);
     std::thread::scope(|scope| {
-        for (chunk, (vals, regs)) in
-            values.chunks_mut(rows_per * width as usize).zip(region.chunks_mut(rows_per * width as usize)).enumerate()
-        {
+        let rows = rows_per * width as usize;
+        let chunks = values.chunks_mut(rows).zip(region.chunks_mut(rows)).zip(depth.chunks_mut(rows));
+        for (chunk, ((vals, regs), depths)) in chunks.enumerate() {
             let pixel = &pixel;
             scope.spawn(move || {
                 let y0 = chunk * rows_per;
-                for (i, (v, r)) in vals.iter_mut().zip(regs.iter_mut()).enumerate() {
+                for (i, ((v, r), d)) in vals.iter_mut().zip(regs.iter_mut()).zip(depths.iter_mut()).enumerate() {
                     let (x, y) = ((i % width as usize) as u32, (y0 + i / width as usize) as u32);
-                    (*v, *r) = pixel(x, y);
+                    (*v, *r, *d) = pixel(x, y);
                 }
             });
         }
     });
-    Ok(ReferenceImage { width, height, values, region })
+    let footprint = 2.0 * (params.camera.fov_y.to_radians() / 2.0).tan() / f64::from(height);
+    Ok(ReferenceImage { width, height, values, region, depth, footprint })
 }

@@ -11,10 +11,12 @@ use serde::{Deserialize, Serialize};
 use crate::error::ParamsError;
 
 mod ints;
+mod object;
 mod patch;
 mod validate;
 mod warnings;
 
+pub use object::Object;
 pub use patch::{Patch, patch};
 pub use validate::{
     BANDS_RANGE, COLOR_RANGE, GAMMA_RANGE, POSITION_LIMIT, RIM_POWER_RANGE, SEGMENTS_RANGE, SHININESS_RANGE,
@@ -268,17 +270,6 @@ impl Default for Light {
     }
 }
 
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize, Default)]
-pub enum Object {
-    /// Unit sphere at the origin.
-    #[default]
-    Sphere,
-    /// LearnOpenGL's floor: a quad at y = −0.5, ±10 in x and z.
-    Floor,
-    /// A row of three spheres of radius 0.5, for rim and cel shading.
-    Spheres,
-}
-
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct SceneGeometry {
@@ -459,6 +450,7 @@ impl Params {
     /// Makes a relative texture path relative to the folder of `file` (the params file or
     /// PNG it came from), and checks that the texture can be opened, naming it if not.
     pub fn resolve_paths(&mut self, file: &Path) -> Result<(), ParamsError> {
+        self.scene.object.resolve_path(file)?;
         for source in [&mut self.texture.source, &mut self.specular_map.source] {
             let Some(TextureSource::File(texture)) = source else { continue };
             if texture.is_relative() {

@@ -1,0 +1,234 @@
+//! Models: OBJ, glTF and GLB files read through [`crate::files`], checked, given normals
+//! where they have none, and scaled into the unit sphere at the origin. Normalising (rather
+//! than moving the camera to fit) keeps every preset's lights, floor height and camera
+//! meaningful for any model: a model sits where the unit sphere sits.
+//!
+//! The result is a [`Mesh`] in the GPU's vertex format; the f64 reference ray-casts the very
+//! same (f32) triangles through a BVH (`reference::bvh`).
+
+mod gltf;
+pub mod knot;
+mod normals;
+mod obj;
+
+use std::path::{Path, PathBuf};
+use std::sync::{Arc, Mutex};
+
+use crate::files::{self, FileError, Kind};
+use crate::mesh::{Mesh, Vertex};
+use crate::scene::Object;
+
+pub use knot::{KNOT_RING_SEGMENTS, KNOT_TUBE_SEGMENTS, torus_knot, torus_knot_obj};
+pub use normals::angle_weighted_normals;
+
+/// Largest model file read (OBJ, glTF, GLB, and each external `.bin` buffer).
+pub const MODEL_FILE_LIMIT: u64 = files::MODEL_LIMIT;
+/// Most triangles a model may have (2 M: 64 MB of vertices at most, drawn in well under a
+/// second even on the software rasteriser).
+pub const MAX_TRIANGLES: usize = 2_000_000;
+/// The shipped knot, built into the binary like `assets/wood.png`.
+pub const TORUS_KNOT_OBJ: &str = include_str!("../../assets/models/torus-knot.obj");
+/// Its path in the repository (for messages).
+pub const TORUS_KNOT_PATH: &str = "assets/models/torus-knot.obj";
+
+/// A model that cannot be used: each names the file and what is allowed.
+#[derive(Debug, thiserror::Error)]
+pub enum ModelError {
+    #[error(transparent)]
+    File(#[from] FileError),
+    #[error("model {path}: unknown format; models are .obj, .gltf or .glb files", path = .path.display())]
+    Format { path: PathBuf },
+    #[error("model {path} is not a readable {format} file: {reason}", path = .path.display())]
+    Parse { path: PathBuf, format: &'static str, reason: String },
+    #[error("model {path} has no triangles; a model needs at least one", path = .path.display())]
+    NoTriangles { path: PathBuf },
+    #[error(
+        "model {path} has {count} triangles; a model has at most {max}", path = .path.display(), max = MAX_TRIANGLES
+    )]
+    TooManyTriangles { path: PathBuf, count: usize },
+    #[error("model {path}: {what} {index} is not a finite number", path = .path.display())]
+    NotFinite { path: PathBuf, what: &'static str, index: usize },
+    #[error(
+        "model {path}: index {index} points past the {count} vertices of its mesh", path = .path.display()
+    )]
+    IndexOutOfRange { path: PathBuf, index: u64, count: usize },
+    #[error("model {path}: all its vertices are at one point; a model needs an extent", path = .path.display())]
+    Degenerate { path: PathBuf },
+}
+
+/// One mesh of a file before it is merged: normals and UVs empty where the file has none.
+#[derive(Debug, Default)]
+struct Part {
+    positions: Vec<[f32; 3]>,
+    normals: Vec<[f32; 3]>,
+    uvs: Vec<[f32; 2]>,
+    indices: Vec<u32>,
+}
+
+/// The mesh of `object` if it is a model (`None` for the built-in shapes), loaded once per
+/// file version (see [`load`]).
+pub fn for_object(object: &Object) -> Result<Option<Arc<Mesh>>, ModelError> {
+    match object {
+        Object::TorusKnot => shipped_knot().map(Some),
+        Object::Model(path) => load(path).map(Some),
+        _ => Ok(None),
+    }
+}
+
+/// Which version of a file a loaded model is: its path, modification time and size.
+#[derive(Debug, Clone, PartialEq, Eq, Hash)]
+pub struct Stamp {
+    pub path: PathBuf,
+    pub modified: Option<std::time::SystemTime>,
+    pub len: u64,
+}
+
+impl Stamp {
+    /// The stamp of `path` now (a `stat`, no read).
+    pub fn of(path: &Path) -> Result<Self, ModelError> {
+        let meta = std::fs::metadata(path).map_err(|error| FileError::Read {
+            kind: Kind::Model,
+            path: path.to_owned(),
+            error,
+        })?;
+        Ok(Self { path: path.to_owned(), modified: meta.modified().ok(), len: meta.len() })
+    }
+}
+
+/// Models kept in memory: a window switching between two models loads neither again.
+const CACHE_ENTRIES: usize = 2;
+type Cache = Mutex<Vec<(Stamp, Arc<Mesh>)>>;
+static CACHE: Cache = Mutex::new(Vec::new());
+static KNOT: std::sync::OnceLock<Arc<Mesh>> = std::sync::OnceLock::new();
+
+/// Loads the model at `path`, or returns the copy loaded before if the file's modification
+/// time and size are unchanged (the GPU's mesh cache keys on the same [`Stamp`]).
+pub fn load(path: &Path) -> Result<Arc<Mesh>, ModelError> {
+    let stamp = Stamp::of(path)?;
+    // A poisoned lock only means another load panicked; the list itself stays valid.
+    let cached = CACHE.lock().unwrap_or_else(|e| e.into_inner()).iter().find(|(s, _)| *s == stamp).map(|e| e.1.clone());
+    if let Some(mesh) = cached {
+        return Ok(mesh);
+    }
+    let bytes = files::read(path, Kind::Model)?;
+    let mesh = Arc::new(from_bytes(&bytes, path)?);
+    let mut cache = CACHE.lock().unwrap_or_else(|e| e.into_inner());
+    cache.retain(|(s, _)| s.path != stamp.path);
+    cache.insert(0, (stamp, mesh.clone()));
+    cache.truncate(CACHE_ENTRIES);
+    Ok(mesh)
+}
+
+/// The shipped knot, parsed once.
+pub fn shipped_knot() -> Result<Arc<Mesh>, ModelError> {
+    if let Some(mesh) = KNOT.get() {
+        return Ok(mesh.clone());
+    }
+    let mesh = Arc::new(obj::parse(TORUS_KNOT_OBJ.as_bytes(), Path::new(TORUS_KNOT_PATH))?);
+    Ok(KNOT.get_or_init(|| mesh).clone())
+}
+
+/// Whether `path` names a model file by its extension (what a dropped file is taken for).
+pub fn is_model_path(path: &Path) -> bool {
+    format_of(path).is_some()
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Format {
+    Obj,
+    Gltf,
+}
+
+fn format_of(path: &Path) -> Option<Format> {
+    let ext = path.extension()?.to_str()?.to_ascii_lowercase();
+    match ext.as_str() {
+        "obj" => Some(Format::Obj),
+        "gltf" | "glb" => Some(Format::Gltf),
+        _ => None,
+    }
+}
+
+/// Parses a model file's bytes; `path` gives the format (its extension), names the file in
+/// errors and is where a glTF's external buffers are looked up.
+pub fn from_bytes(bytes: &[u8], path: &Path) -> Result<Mesh, ModelError> {
+    match format_of(path) {
+        Some(Format::Obj) => obj::parse(bytes, path),
+        Some(Format::Gltf) => gltf::parse(bytes, path),
+        None => Err(ModelError::Format { path: path.to_owned() }),
+    }
+}
+
+/// Checks the parts, gives normals to those without, merges them and scales the result into
+/// the unit sphere.
+fn assemble(parts: Vec<Part>, path: &Path) -> Result<Mesh, ModelError> {
+    let count: usize = parts.iter().map(|p| p.indices.len() / 3).sum();
+    if count == 0 {
+        return Err(ModelError::NoTriangles { path: path.to_owned() });
+    }
+    if count > MAX_TRIANGLES {
+        return Err(ModelError::TooManyTriangles { path: path.to_owned(), count });
+    }
+    let mut mesh = Mesh::default();
+    for part in parts {
+        check(&part, path)?;
+        let normals = if part.normals.len() == part.positions.len() {
+            part.normals
+        } else {
+            angle_weighted_normals(&part.positions, &part.indices)
+        };
+        let first = mesh.vertices.len() as u32;
+        for (i, (position, normal)) in part.positions.iter().zip(&normals).enumerate() {
+            let uv = part.uvs.get(i).copied().unwrap_or([0.0; 2]);
+            mesh.vertices.push(Vertex { position: *position, normal: *normal, uv });
+        }
+        // Only whole triangles: a trailing partial one (a malformed index list) is dropped.
+        let whole = part.indices.len() / 3 * 3;
+        mesh.indices.extend(part.indices[..whole].iter().map(|i| first + i));
+    }
+    normalise(&mut mesh, path)?;
+    Ok(mesh)
+}
+
+/// Finite positions, normals and UVs; every index within the part.
+fn check(part: &Part, path: &Path) -> Result<(), ModelError> {
+    let bad = |what, index| ModelError::NotFinite { path: path.to_owned(), what, index };
+    if let Some(i) = part.positions.iter().position(|p| !p.iter().all(|x| x.is_finite())) {
+        return Err(bad("vertex position", i));
+    }
+    if let Some(i) = part.normals.iter().position(|p| !p.iter().all(|x| x.is_finite())) {
+        return Err(bad("vertex normal", i));
+    }
+    if let Some(i) = part.uvs.iter().position(|p| !p.iter().all(|x| x.is_finite())) {
+        return Err(bad("texture coordinate", i));
+    }
+    let count = part.positions.len();
+    if let Some(&index) = part.indices.iter().find(|&&i| i as usize >= count) {
+        return Err(ModelError::IndexOutOfRange { path: path.to_owned(), index: u64::from(index), count });
+    }
+    Ok(())
+}
+
+/// Moves the bounds' centre to the origin and scales the farthest vertex onto the unit
+/// sphere (uniform scale: the normals stay as they are).
+fn normalise(mesh: &mut Mesh, path: &Path) -> Result<(), ModelError> {
+    let (mut lo, mut hi) = ([f64::INFINITY; 3], [f64::NEG_INFINITY; 3]);
+    for v in &mesh.vertices {
+        for k in 0..3 {
+            lo[k] = lo[k].min(f64::from(v.position[k]));
+            hi[k] = hi[k].max(f64::from(v.position[k]));
+        }
+    }
+    let centre: [f64; 3] = std::array::from_fn(|k| 0.5 * (lo[k] + hi[k]));
+    let distance = |p: [f32; 3]| (0..3).map(|k| (f64::from(p[k]) - centre[k]).powi(2)).sum::<f64>().sqrt();
+    let radius = mesh.vertices.iter().map(|v| distance(v.position)).fold(0.0, f64::max);
+    if !(radius > 0.0 && radius.is_finite()) {
+        return Err(ModelError::Degenerate { path: path.to_owned() });
+    }
+    for v in &mut mesh.vertices {
+        v.position = std::array::from_fn(|k| ((f64::from(v.position[k]) - centre[k]) / radius) as f32);
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests;
