@@ -26,6 +26,10 @@ struct Cli {
     /// Open the window with this params file (RON, or a PNG exported by shadelab).
     #[arg(long, value_name = "FILE")]
     params: Option<PathBuf>,
+    /// Open the window with this model (OBJ, glTF, GLB) as the object, on top of --preset or
+    /// --params.
+    #[arg(long, value_name = "FILE")]
+    model: Option<PathBuf>,
     /// Compile the lecture's shaders from DIR: each of lecture.wgsl, render.wgsl and
     /// composite.wgsl found there replaces the built-in one (the window watches DIR).
     #[arg(long, global = true, value_name = "DIR")]
@@ -48,6 +52,10 @@ enum Command {
         /// A params file (RON), or a PNG exported by shadelab (its embedded params).
         #[arg(long, value_name = "FILE")]
         params: Option<PathBuf>,
+        /// A model file (OBJ, glTF, GLB) as the object, on top of --preset or --params (of
+        /// every view of a figure).
+        #[arg(long, value_name = "FILE")]
+        model: Option<PathBuf>,
         /// Image size as WIDTHxHEIGHT, e.g. 1920x1080.
         #[arg(long, default_value = "800x600", value_parser = parse_size)]
         size: (u32, u32),
@@ -218,7 +226,7 @@ fn run() -> Result<()> {
                 Some(path) if cli.preset.is_none() => export::read_png_compare(path)?,
                 _ => None,
             };
-            let start = match (cli.preset, cli.params) {
+            let mut start = match (cli.preset, cli.params) {
                 // A compare preset opens its views (the window sets them up from the name).
                 (Some(name), _) => match presets::load_any(&name)? {
                     Preset::Single(p) => Some((*p, Some(name))),
@@ -227,6 +235,11 @@ fn run() -> Result<()> {
                 (None, Some(path)) => Some((export::load_params_file(&path)?, None)),
                 (None, None) => None,
             };
+            if cli.model.is_some() {
+                // On the default scene when no preset or params are named.
+                let (params, _) = start.get_or_insert_with(|| (Params::default(), None));
+                cli::model::apply(params, cli.model.as_deref())?;
+            }
             shadelab::app::run_window(start, figure, cli.shader_dir)
         }
         Some(Command::Presets { describe }) => {
@@ -242,6 +255,7 @@ fn run() -> Result<()> {
         Some(Command::Render {
             preset,
             params,
+            model,
             size,
             out,
             reference,
@@ -257,7 +271,8 @@ fn run() -> Result<()> {
                 return cli::lecture::render(&lecture, name, size, &out, labels, &shaders);
             }
             let figure = FigureArgs { compare, layout, divider, difference, labels };
-            render(preset, params, size, &out, reference.then(|| samples.unwrap_or(1)), figure, &shaders)
+            let start = Start { preset, params, model };
+            render(start, size, &out, reference.then(|| samples.unwrap_or(1)), figure, &shaders)
         }
         Some(Command::Bench { quick, csv, plot, size, rounds, frames, no_specialisation }) => {
             bench(BenchArgs { quick, csv, plot, size, rounds, frames, no_specialisation })
@@ -268,10 +283,16 @@ fn run() -> Result<()> {
     }
 }
 
-/// `shadelab render`; `reference` is the rays per pixel side when the CPU reference renders.
-fn render(
+/// What `render` starts from: --preset or --params, and --model on top.
+struct Start {
     preset: Option<String>,
     params: Option<PathBuf>,
+    model: Option<PathBuf>,
+}
+
+/// `shadelab render`; `reference` is the rays per pixel side when the CPU reference renders.
+fn render(
+    Start { preset, params, model }: Start,
     (w, h): (u32, u32),
     out: &std::path::Path,
     reference: Option<u32>,
@@ -284,7 +305,7 @@ fn render(
     }
     shadelab::files::check_output(out).map_err(|e| anyhow::anyhow!("--out: {e}"))?;
     gpu::check_size(w, h).map_err(|e| anyhow::anyhow!("--size: {e}"))?;
-    let start = match (preset, params) {
+    let mut start = match (preset, params) {
         (Some(name), _) => presets::load_any(&name)?,
         (None, Some(path)) => match export::read_png_compare(&path)? {
             // A figure PNG re-renders its whole figure unless views are named here.
@@ -293,6 +314,14 @@ fn render(
         },
         (None, None) => Preset::Single(Box::default()),
     };
+    match &mut start {
+        Preset::Single(p) => cli::model::apply(p, model.as_deref())?,
+        Preset::Compare(c) => {
+            for view in &mut c.views {
+                cli::model::apply(view, model.as_deref())?;
+            }
+        }
+    }
     let comparison = match start {
         Preset::Single(p) if figure.compare.is_empty() => {
             if let Some(option) = figure.figure_only() {

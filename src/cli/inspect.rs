@@ -17,6 +17,9 @@ pub struct InspectArgs {
     /// A params file (RON), or a PNG exported by shadelab (its embedded params).
     #[arg(long, value_name = "FILE")]
     params: Option<PathBuf>,
+    /// A model file (OBJ, glTF, GLB) as the scene's object, on top of --preset or --params.
+    #[arg(long, value_name = "FILE")]
+    model: Option<PathBuf>,
     /// Image size as WIDTHxHEIGHT, as for `render`.
     #[arg(long, default_value = "800x600", value_parser = crate::parse_size)]
     size: (u32, u32),
@@ -46,6 +49,8 @@ pub enum InspectError {
     Params(#[from] ParamsError),
     #[error(transparent)]
     Render(#[from] RenderError),
+    #[error(transparent)]
+    Model(#[from] shadelab::model::ModelError),
 }
 
 fn parse_pixel(s: &str) -> Result<[u32; 2], String> {
@@ -63,12 +68,13 @@ pub fn run(args: InspectArgs, shaders: &shadelab::gpu::ShaderSet) -> Result<(), 
     if x >= w || y >= h {
         return Err(InspectError::Outside { x, y, width: w, height: h });
     }
-    let params = match (&args.preset, &args.params) {
+    let mut params = match (&args.preset, &args.params) {
         // A compare preset is refused with its views' names.
         (Some(name), _) => presets::load(name)?,
         (None, Some(path)) => export::load_params_file(path)?,
         (None, None) => Params::default(),
     };
+    super::model::apply(&mut params, args.model.as_deref())?;
     let probe = gpu_probe(&params, (w, h), [x, y], shaders)?;
     let inspection = shadelab::inspect::inspect(&params, w, h, &probe)?;
     if args.json {

@@ -3,4 +3,5 @@
 pub mod figure;
 pub mod inspect;
 pub mod lecture;
+pub mod model;
 pub mod shaders;

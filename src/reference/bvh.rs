@@ -95,11 +95,22 @@ impl Bvh {
     /// The nearest hit along `origin + t · dir` that `accept(t)` keeps (the near and far
     /// planes).
     pub fn cast(&self, origin: DVec3, dir: DVec3, accept: impl Fn(f64) -> bool) -> Option<TriangleHit> {
+        self.cast_skipping(origin, dir, accept, None)
+    }
+
+    /// [`Bvh::cast`], skipping node `skip` (the tests' planted bug).
+    fn cast_skipping(
+        &self,
+        origin: DVec3,
+        dir: DVec3,
+        accept: impl Fn(f64) -> bool,
+        skip: Option<usize>,
+    ) -> Option<TriangleHit> {
         let inv = dir.recip();
         let mut best: Option<TriangleHit> = None;
         let mut stack = vec![0usize];
         while let Some(n) = stack.pop() {
-            let Some(node) = self.nodes.get(n) else { continue };
+            let Some(node) = self.nodes.get(n).filter(|_| skip != Some(n)) else { continue };
             let t_max = best.map_or(f64::INFINITY, |b| b.t);
             if node.bounds().entry(origin, inv, t_max).is_none() {
                 continue;
@@ -193,25 +204,35 @@ mod tests {
     #![allow(clippy::unwrap_used, clippy::expect_used)]
     use super::*;
 
-    /// Every ray's BVH hit equals the brute-force nearest hit over all triangles.
-    #[test]
-    fn the_bvh_finds_what_brute_force_finds() {
-        let mesh = crate::model::shipped_knot().unwrap();
-        let bvh = Bvh::new(&mesh);
+    /// Rays of a 40 × 40 grid whose BVH hit differs from the brute-force nearest hit over
+    /// all triangles, and how many rays hit.
+    fn mismatches(bvh: &Bvh, skip: Option<usize>) -> (usize, usize) {
         let origin = DVec3::new(0.1, 0.2, 3.0);
-        let mut hits = 0;
+        let (mut wrong, mut hits) = (0, 0);
         for j in 0..40 {
             for i in 0..40 {
                 let dir = DVec3::new(-0.4 + 0.02 * f64::from(i), -0.4 + 0.02 * f64::from(j), -1.0).normalize();
-                let got = bvh.cast(origin, dir, |_| true);
+                let got = bvh.cast_skipping(origin, dir, |_| true, skip);
                 let brute = (0..bvh.triangles.len())
                     .filter_map(|k| bvh.intersect(k, origin, dir).map(|(t, _)| (t, bvh.order[k])))
                     .min_by(|a, b| a.0.total_cmp(&b.0));
-                assert_eq!(got.map(|h| (h.t, h.triangle)), brute, "ray {i},{j}");
-                hits += usize::from(got.is_some());
+                wrong += usize::from(got.map(|h| (h.t, h.triangle)) != brute);
+                hits += usize::from(brute.is_some());
             }
         }
+        (wrong, hits)
+    }
+
+    #[test]
+    fn the_bvh_finds_what_brute_force_finds() {
+        let bvh = Bvh::new(&crate::model::shipped_knot().unwrap());
+        let (wrong, hits) = mismatches(&bvh, None);
+        assert_eq!(wrong, 0);
         assert!(hits > 400, "{hits}");
+        // Planted bug: the traversal skips one of the root's children.
+        let Node::Inner { left, .. } = bvh.nodes[0] else { panic!("the root is a leaf") };
+        let (wrong, _) = mismatches(&bvh, Some(left));
+        assert!(wrong > 100, "skipping node {left} went unnoticed: {wrong} rays differ");
     }
 
     #[test]
