@@ -101,8 +101,9 @@ impl ReferenceImage {
     }
 
     /// Whether neighbouring centres `a` and `b` see depths more than [`DEPTH_STEP`] pixel
-    /// footprints apart: one surface in front of another (or one seen at over 84° from
-    /// face-on, next to its contour anyway).
+    /// footprints apart: one surface in front of another, or a surface seen at over 72° from
+    /// face-on (next to a fold of the surface, where the rasteriser's snapped vertices and
+    /// the exact ray may pick different sheets).
     fn depth_step(&self, a: usize, b: usize) -> bool {
         let (da, db) = (self.depth[a], self.depth[b]);
         (da - db).abs() > DEPTH_STEP * self.footprint * da.min(db)
@@ -123,8 +124,9 @@ pub const REGION_OBJECT: u32 = 1024;
 /// The object id of a model (the spheres of the row are 1 to 3, the floor 1).
 pub const MODEL_ID: u32 = 4;
 /// Depth steps between neighbouring pixel centres larger than this many pixel footprints
-/// are silhouettes of a model in front of itself (tan 84° ≈ 9.5).
-pub const DEPTH_STEP: f64 = 10.0;
+/// are silhouettes of a model in front of itself (tan 72° ≈ 3). Measured on the knot: at 10
+/// one pixel at a fold of the tube's inner side (a 3.3-footprint step) differed by 2 codes.
+pub const DEPTH_STEP: f64 = 3.0;
 
 struct Hit {
     t: f64,

@@ -17,6 +17,7 @@ mod inspect;
 mod inspector_app;
 mod lecture;
 mod lecture_app;
+mod models;
 mod params;
 mod plots_app;
 mod probe;
