@@ -358,7 +358,14 @@ fn scene_ui(app: &mut ShadelabApp, ui: &mut Ui) {
                 .on_hover_text("LearnOpenGL's floor: a plane at y = −0.5, texture repeated 10×");
             ui.selectable_value(o, Object::Spheres, "row of spheres")
                 .on_hover_text("Three spheres: rim and cel shading follow every contour");
+            ui.selectable_value(o, Object::TorusKnot, "torus knot")
+                .on_hover_text("The shipped (2,3) torus knot: contours inside the silhouette too");
         });
+        if let Object::Model(path) = &p.scene.object {
+            ui.label(format!("model: {}", path.display()));
+        }
+        super::model_load::model_field_ui(app, ui);
+        let p = &mut app.params;
         ui.add(Slider::new(&mut p.scene.sphere_segments, 4..=512).logarithmic(true).text("Sphere segments"))
             .on_hover_text("UV sphere tessellation: fewer segments show facets at the silhouette");
         ui.add(Slider::new(&mut p.scene.floor_subdivisions, 1..=256).logarithmic(true).text("Floor subdivisions"))

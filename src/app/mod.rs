@@ -14,6 +14,7 @@ pub mod inspector;
 mod keys;
 pub mod lecture;
 pub mod lecture_ui;
+pub mod model_load;
 mod overlay;
 mod pace;
 pub mod plots;
@@ -100,6 +101,8 @@ pub struct ShadelabApp {
     pub file_field: String,
     pub save_field: String,
     pub texture_field: String,
+    /// The Scene section's model field and the model load in flight (`model_load`).
+    pub model: model_load::ModelLoad,
     screenshot_result: Arc<Mutex<Option<Status>>>,
     reveal_panels: bool,
     /// `SHADELAB_STATUS_FILE`: where the smoke test reads the viewport's place and renders.
@@ -217,6 +220,7 @@ impl ShadelabApp {
             file_field: String::new(),
             save_field: String::new(),
             texture_field: String::new(),
+            model: Default::default(),
             screenshot_result: Arc::default(),
             reveal_panels: false,
             status_file: std::env::var_os("SHADELAB_STATUS_FILE").map(|p| (PathBuf::from(p), String::new())),
@@ -349,7 +353,8 @@ impl ShadelabApp {
         }
     }
 
-    /// A dropped file: params (`.ron`, or a PNG shadelab exported) or a texture image.
+    /// A dropped file: params (`.ron`, or a PNG shadelab exported), a texture image or a
+    /// model (`.obj`, `.gltf`, `.glb`, loaded on a worker).
     pub fn open_dropped(&mut self, path: &Path) {
         let ext = path.extension().map(|e| e.to_string_lossy().to_ascii_lowercase()).unwrap_or_default();
         match ext.as_str() {
@@ -358,8 +363,9 @@ impl ShadelabApp {
             // A figure whose compare chunk is there but bad: refused with its message.
             "png" if self.load_figure_file(path) => {}
             "png" | "jpg" | "jpeg" => self.load_texture_file(path),
+            _ if crate::model::is_model_path(path) => self.load_model_file(path),
             _ => self.error(format!(
-                "{}: drop a params file (.ron), a PNG exported by shadelab, or a PNG/JPEG texture",
+                "{}: drop a params file (.ron), a PNG exported by shadelab, a PNG/JPEG texture or a model (.obj, .gltf, .glb)",
                 path.display()
             )),
         }
@@ -405,6 +411,7 @@ impl eframe::App for ShadelabApp {
         for path in dropped {
             self.open_dropped(&path);
         }
+        self.poll_model(&ctx);
         self.lecture_frame(&ctx);
         self.handle_keys(&ctx);
         self.poll_shaders(&ctx);

@@ -268,3 +268,49 @@ fn the_inspector_explains_a_model_pixel() {
     }
     assert!(explained >= 3, "{explained} of the pixels meet the knot");
 }
+
+/// Paints frames until the model load in flight is done (at most 500 frames).
+fn settle_model(h: &mut egui_kittest::Harness<'static, shadelab::app::ShadelabApp>) {
+    for _ in 0..500 {
+        if !h.state().model.pending() {
+            break;
+        }
+        std::thread::sleep(std::time::Duration::from_millis(10));
+        h.step();
+    }
+    assert!(!h.state().model.pending(), "the model never loaded");
+    h.run();
+}
+
+#[test]
+fn a_dropped_model_is_shown_and_a_bad_one_changes_nothing() {
+    let mut h = crate::app::harness(Params::default());
+    let before = h.render().unwrap();
+    h.state_mut().open_dropped(&knot_file());
+    settle_model(&mut h);
+    let status = h.state().status.as_ref().map(|s| (s.error, s.text.clone()));
+    assert!(status.as_ref().is_some_and(|(e, t)| !e && t.contains("7680 triangles")), "{status:?}");
+    let knot = std::path::absolute(knot_file()).unwrap();
+    assert_eq!(h.state().params.scene.object, Object::Model(knot));
+    let after = h.render().unwrap();
+    let changed = before.pixels().zip(after.pixels()).filter(|(a, b)| a != b).count();
+    assert!(changed > 20_000, "the viewport did not change: {changed} pixels");
+    // A bad model: the error is shown, the params and the picture stay as they were.
+    let dir = tempfile::tempdir().unwrap();
+    let bad = dir.path().join("bad.glb");
+    std::fs::write(&bad, b"glTF not really").unwrap();
+    let params = h.state().params.clone();
+    h.state_mut().open_dropped(&bad);
+    settle_model(&mut h);
+    let status = h.state().status.clone().unwrap();
+    assert!(
+        status.error && status.text.contains("model not loaded, scene kept") && status.text.contains("bad.glb"),
+        "{}",
+        status.text
+    );
+    assert_eq!(h.state().params, params);
+    let kept = h.render().unwrap();
+    let changed = after.pixels().zip(kept.pixels()).filter(|(a, b)| a != b).count();
+    // Only the status line changed.
+    assert!(changed < 20_000, "{changed} pixels changed");
+}
