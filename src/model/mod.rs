@@ -23,8 +23,8 @@ pub use normals::angle_weighted_normals;
 
 /// Largest model file read (OBJ, glTF, GLB, and each external `.bin` buffer).
 pub const MODEL_FILE_LIMIT: u64 = files::MODEL_LIMIT;
-/// Most triangles a model may have (2 M: 64 MB of vertices at most, drawn in well under a
-/// second even on the software rasteriser).
+/// Most triangles a model may have: 2 M, so a model's memory is bounded (at most 6 M
+/// vertices, 192 MB in the GPU's vertex format).
 pub const MAX_TRIANGLES: usize = 2_000_000;
 /// The shipped knot, built into the binary like `assets/wood.png`.
 pub const TORUS_KNOT_OBJ: &str = include_str!("../../assets/models/torus-knot.obj");
