@@ -295,6 +295,14 @@ fn a_dropped_model_is_shown_and_a_bad_one_changes_nothing() {
     let after = h.render().unwrap();
     let changed = before.pixels().zip(after.pixels()).filter(|(a, b)| a != b).count();
     assert!(changed > 20_000, "the viewport did not change: {changed} pixels");
+    // What it shows is the knot: the pixels `render` writes for the same params.
+    let [x, y, w, vh] = h.state().viewport_px.expect("viewport");
+    let shown = image::imageops::crop_imm(&after, x, y, w, vh).to_image();
+    let rendered = common::renderer(common::gpu()).render_image(&h.state().params, w, vh).unwrap();
+    let stats = shadelab::compare::code_stats(&shown, &rendered, None).unwrap();
+    assert!(stats.max_diff <= 1, "the viewport is not the knot's render: {stats}");
+    let lit = shown.pixels().filter(|p| p.0 != [26, 26, 26, 255]).count();
+    assert!(lit > 20_000, "the viewport shows {lit} pixels of the knot");
     // A bad model: the error is shown, the params and the picture stay as they were.
     let dir = tempfile::tempdir().unwrap();
     let bad = dir.path().join("bad.glb");
