@@ -12,6 +12,7 @@ use shadelab::scene::Object;
 pub fn apply(params: &mut Params, file: Option<&Path>) -> Result<(), ModelError> {
     let Some(file) = file else { return Ok(()) };
     model::load(file)?;
-    params.scene.object = Object::Model(file.to_owned());
+    // Absolute, so the params embedded in an exported PNG find it from any folder.
+    params.scene.object = Object::Model(std::path::absolute(file).unwrap_or_else(|_| file.to_owned()));
     Ok(())
 }

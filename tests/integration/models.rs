@@ -322,3 +322,42 @@ fn a_dropped_model_is_shown_and_a_bad_one_changes_nothing() {
     // Only the status line changed.
     assert!(changed < 20_000, "{changed} pixels changed");
 }
+
+fn shadelab(args: &[&str]) -> std::process::Output {
+    std::process::Command::new(env!("CARGO_BIN_EXE_shadelab"))
+        .args(args)
+        .stdin(std::process::Stdio::null())
+        .output()
+        .expect("run shadelab")
+}
+
+#[test]
+fn model_sets_the_object_of_render_and_inspect() {
+    let dir = tempfile::tempdir().unwrap();
+    let knot = knot_file();
+    let knot = knot.to_str().unwrap();
+    let out = dir.path().join("knot.png");
+    let run = shadelab(&[
+        "render",
+        "--preset",
+        "cel-5",
+        "--model",
+        knot,
+        "--size",
+        "160x120",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(run.status.success(), "{}", String::from_utf8_lossy(&run.stderr));
+    let embedded = shadelab::export::load_params_file(&out).unwrap();
+    assert_eq!(embedded.scene.object, Object::Model(knot.into()));
+    assert_eq!(embedded.cel, presets::load("cel-5").unwrap().cel);
+    let run = shadelab(&["inspect", "--model", knot, "--size", "160x120", "--pixel", "46,60", "--json"]);
+    let json: serde_json::Value = serde_json::from_slice(&run.stdout).expect("json");
+    assert_eq!(json["surface"], "model", "{json}");
+    let bad = dir.path().join("bad.obj");
+    std::fs::write(&bad, "v 0 0 0\n").unwrap();
+    let run = shadelab(&["render", "--model", bad.to_str().unwrap(), "--out", out.to_str().unwrap()]);
+    let err = String::from_utf8_lossy(&run.stderr);
+    assert!(!run.status.success() && err.contains("bad.obj has no triangles"), "{err}");
+}
