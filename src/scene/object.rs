@@ -41,3 +41,26 @@ impl Object {
             .map_err(|error| ParamsError::MissingModel { path: file.to_owned(), error })
     }
 }
+
+#[cfg(test)]
+mod tests {
+    #![allow(clippy::unwrap_used, clippy::expect_used)]
+    use super::*;
+    use crate::Params;
+
+    #[test]
+    fn a_relative_model_path_is_relative_to_the_params_file() {
+        let dir = tempfile::tempdir().unwrap();
+        let mut p = Params::default();
+        p.scene.object = Object::Model("knot.obj".into());
+        let file = dir.path().join("scene.ron");
+        std::fs::write(&file, p.to_ron()).unwrap();
+        // Missing: the message names the params file and the model.
+        let e = Params::load(&file).unwrap_err().to_string();
+        assert!(e.contains("scene.ron use a model that cannot be loaded") && e.contains("knot.obj"), "{e}");
+        std::fs::write(dir.path().join("knot.obj"), crate::model::TORUS_KNOT_OBJ).unwrap();
+        let loaded = Params::load(&file).unwrap();
+        assert_eq!(loaded.scene.object, Object::Model(dir.path().join("knot.obj")));
+        assert!(p.to_ron().contains("object: Model(\"knot.obj\")"), "{}", p.to_ron());
+    }
+}
