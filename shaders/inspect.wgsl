@@ -89,8 +89,12 @@ fn probe_code(x: vec3f) -> vec3f {
 // Early depth test: a fragment hidden behind the visible one must not write the slots.
 @fragment @early_depth_test(force)
 fn fs_probe(p: ProbeVertexOut, @builtin(front_facing) front: bool) -> @location(0) vec4f {
-    let in = image_vertex(p);
-    let t = fragment_terms(in, VertexSplit(p.ambient_light, p.rim_light));
+    return probe_fragment(image_vertex(p), VertexSplit(p.ambient_light, p.rim_light), front);
+}
+
+// The probe of one fragment (fs_probe's, and the analytic sphere's `fs_sphere_probe`).
+fn probe_fragment(in: VertexOut, split: VertexSplit, front: bool) -> vec4f {
+    let t = fragment_terms(in, split);
     let texel = sample_texel(in.uv);
     let base = material_base(in.uv);
     let map = specular_map_value(in.uv);

@@ -34,6 +34,10 @@ override NUM_LIGHTS: u32 = 8u;            // loop bound: the active lights (gene
 // Quality knobs (always specialised, part of every pipeline's key).
 override PER_VERTEX: bool = false;        // Gouraud: light at the vertices, interpolate
 override FAST_POW: bool = false;          // specular pow by the Spherical Gaussian
+// The analytic sphere's pipelines (`sphere.wgsl`): textures are sampled with its uv_gradient,
+// since the hardware's derivatives of its uv jump to the smallest mip level across its seam.
+override ANALYTIC_SPHERE: bool = false;
+var<private> uv_gradient: vec4f; // d(uv)/dx, d(uv)/dy
 // Debug output into a float target, for the render sweep (`gpu::DebugOutput`): 0 the image;
 // 1 the linear colour before the output encode; 2 the raw inputs of the terms before any
 // guard (sum of n.l, sum of the specular cosine, n.v, sum of attenuation), where a NaN that
@@ -366,6 +370,9 @@ fn textured() -> bool {
 // The filtered texel: a hardware sRGB decode (texture format) has already happened per
 // texel; the shader decode applies after filtering, as the lecture's pow(texture(...), 2.2).
 fn sample_texel(uv: vec2f) -> vec3f {
+    if ANALYTIC_SPHERE {
+        return textureSampleGrad(material_texture, material_sampler, uv, uv_gradient.xy, uv_gradient.zw).rgb;
+    }
     return textureSample(material_texture, material_sampler, uv).rgb;
 }
 
@@ -428,6 +435,9 @@ fn tinted_specular(specular: vec3f, base: vec3f) -> vec3f {
 fn specular_map_value(uv: vec2f) -> f32 {
     if USE_SPECULAR_MAP {
         if flag(FLAG_SPECULAR_MAP) {
+            if ANALYTIC_SPHERE {
+                return textureSampleGrad(specular_map, material_sampler, uv, uv_gradient.xy, uv_gradient.zw).r;
+            }
             return textureSample(specular_map, material_sampler, uv).r;
         }
     }

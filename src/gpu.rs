@@ -22,6 +22,7 @@ mod readback;
 mod renderer;
 mod shader_source;
 mod specialise;
+mod sphere;
 mod targets;
 mod timing;
 mod uniforms;
@@ -34,8 +35,8 @@ pub(crate) use readback::MapRead;
 pub use readback::{ProbeReadback, Readback, TermReadback, map_read};
 pub use renderer::Renderer;
 pub use shader_source::{
-    COMPOSITE_FILE, Composed, INSPECT_FILE, LECTURE_FILE, RENDER_FILE, SHADER_FILES, ShaderError, ShaderFile,
-    ShaderSet, builtin_text, copy_builtin_to, declared_overrides, has_entry_point,
+    COMPOSITE_FILE, Composed, INSPECT_FILE, LECTURE_FILE, RENDER_FILE, SHADER_FILES, SPHERE_FILE, ShaderError,
+    ShaderFile, ShaderSet, builtin_text, copy_builtin_to, declared_overrides, has_entry_point,
 };
 pub use specialise::{DebugOutput, Features, PipelineMode, TermOutput};
 pub use targets::{DEPTH_FORMAT, FLOAT_FORMAT, MAX_PIXELS, RenderTarget, check_size, color_format, rgba8_texture_view};
@@ -54,9 +55,11 @@ pub const COMPOSITE_WGSL: &str = include_str!("../shaders/composite.wgsl");
 pub const RENDER_WGSL: &str = include_str!("../shaders/render.wgsl");
 /// The pixel inspector's and false colour's entry points, composed after `render.wgsl`.
 pub const INSPECT_WGSL: &str = include_str!("../shaders/inspect.wgsl");
-/// The render shader as compiled: `lecture.wgsl`, `render.wgsl`, then `inspect.wgsl`.
+/// The analytic sphere's entry points, composed after `inspect.wgsl`.
+pub const SPHERE_WGSL: &str = include_str!("../shaders/sphere.wgsl");
+/// The render shader as compiled: `lecture.wgsl`, `render.wgsl`, `inspect.wgsl`, then `sphere.wgsl`.
 pub fn render_shader_source() -> String {
-    format!("{LECTURE_WGSL}\n{RENDER_WGSL}\n{INSPECT_WGSL}")
+    format!("{LECTURE_WGSL}\n{RENDER_WGSL}\n{INSPECT_WGSL}\n{SPHERE_WGSL}")
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -71,6 +74,8 @@ struct PipelineKey {
     /// The probe variant (`fs_probe`, PROBE = true) of the same specialisation.
     probe: bool,
     term: TermOutput,
+    /// The analytic sphere's pipelines (`shaders/sphere.wgsl`), never a flat one.
+    analytic: bool,
 }
 
 impl PipelineKey {
@@ -86,6 +91,10 @@ impl PipelineKey {
         if self.probe {
             constants.push(("PROBE", 1.0));
             constants.push(("TARGET_SRGB", if self.format.is_srgb() { 1.0 } else { 0.0 }));
+        }
+        if self.analytic {
+            constants.push(("ANALYTIC_SPHERE", 1.0));
+            constants.push(("SPHERE_SAMPLES", f64::from(self.samples)));
         }
         constants
     }
@@ -112,13 +121,23 @@ fn create_pipeline(
     let layout = if key.probe { &layouts.probe } else { &layouts.main };
     let term = key.term != TermOutput::Off;
     let entry_point = match (key.probe, term, key.flat) {
+        _ if key.analytic => sphere::fragment_entry(term, key.probe),
         (true, _, _) => "fs_probe",
         (false, true, _) => "fs_term",
         (false, false, true) => "fs_flat",
         (false, false, false) => "fs_main",
     };
     // The probe and false colour read the per-vertex split too: their own vertex output.
-    let vertex_entry = if key.probe || term { "vs_probe" } else { "vs_main" };
+    let vertex_entry = match () {
+        _ if key.analytic => sphere::VERTEX_ENTRY,
+        _ if key.probe || term => "vs_probe",
+        _ => "vs_main",
+    };
+    let mesh_buffer = wgpu::VertexBufferLayout {
+        array_stride: std::mem::size_of::<Vertex>() as u64,
+        step_mode: wgpu::VertexStepMode::Vertex,
+        attributes: &wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3, 2 => Float32x2],
+    };
     let options = wgpu::PipelineCompilationOptions { constants: &constants, ..Default::default() };
     device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
         label: Some(if key.probe { "shadelab probe" } else { "shadelab scene" }),
@@ -127,11 +146,7 @@ fn create_pipeline(
             module,
             entry_point: Some(vertex_entry),
             compilation_options: options.clone(),
-            buffers: &[Some(wgpu::VertexBufferLayout {
-                array_stride: std::mem::size_of::<Vertex>() as u64,
-                step_mode: wgpu::VertexStepMode::Vertex,
-                attributes: &wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3, 2 => Float32x2],
-            })],
+            buffers: &[Some(if key.analytic { sphere::INSTANCE_LAYOUT } else { mesh_buffer })],
         },
         primitive: wgpu::PrimitiveState {
             topology: wgpu::PrimitiveTopology::TriangleList,

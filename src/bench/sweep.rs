@@ -6,7 +6,7 @@ use crate::error::RenderError;
 use crate::gpu::{PipelineMode, RenderTarget, Renderer, color_format};
 use crate::presets;
 use crate::reference::{self, ReferenceImage, Sampling};
-use crate::scene::{DEFAULT_QUALITY, Encode, Filtering, Lighting, Params, TargetFormat, TextureSource};
+use crate::scene::{DEFAULT_QUALITY, Encode, Filtering, Lighting, Params, SphereDraw, TargetFormat, TextureSource};
 
 use super::pareto::{Round, measure_and_judge};
 use super::timing::time_frames;
@@ -41,7 +41,7 @@ pub fn configs(quick: bool) -> Result<Vec<Config>, RenderError> {
         let keep = [
             "sphere-tess32",
             "sphere-default",
-            "sphere-msaa4",
+            "sphere-analytic-msaa4",
             "sphere-pervertex-tess128",
             "sphere-fastpow",
             "sphere-encode-pow22",
@@ -63,13 +63,15 @@ fn config(name: &str, group: &'static str, params: Params) -> Config {
     }
 }
 
-/// Tessellation, MSAA, per-vertex lighting, fast pow and the output encodings on the sphere.
+/// Tessellation (the mesh), the analytic sphere (the default), MSAA, per-vertex lighting, fast
+/// pow and the output encodings on the sphere.
 fn sphere_configs() -> Vec<Config> {
     let s = sphere_base();
+    let mesh = with(&s, |p| p.quality.sphere = SphereDraw::Mesh);
     let c = |name: &str, params: Params| config(name, "sphere", params);
-    let tess = |n: u32| with(&s, |p| p.scene.sphere_segments = n);
+    let tess = |n: u32| with(&mesh, |p| p.scene.sphere_segments = n);
     let per_vertex = |n: u32| {
-        with(&s, |p| {
+        with(&mesh, |p| {
             p.quality.lighting = Lighting::PerVertex;
             p.scene.sphere_segments = n;
         })
@@ -79,12 +81,15 @@ fn sphere_configs() -> Vec<Config> {
         c("sphere-tess32", tess(32)),
         c("sphere-tess64", tess(64)),
         c("sphere-tess96", tess(96)),
-        c("sphere-default", s.clone()),
+        c("sphere-tess128", tess(128)),
         c("sphere-tess256", tess(256)),
-        c("sphere-msaa4", with(&s, |p| p.quality.msaa = 4)),
+        // The analytic sphere (`sphere-analytic`): the default.
+        c("sphere-default", s.clone()),
+        c("sphere-analytic-msaa4", with(&s, |p| p.quality.msaa = 4)),
+        c("sphere-msaa4", with(&mesh, |p| p.quality.msaa = 4)),
         c(
             "sphere-msaa4-tess256",
-            with(&s, |p| {
+            with(&mesh, |p| {
                 p.quality.msaa = 4;
                 p.scene.sphere_segments = 256;
             }),

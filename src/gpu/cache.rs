@@ -126,6 +126,8 @@ pub(super) struct Caches {
     pub(super) pipelines: Lru<PipelineKey, wgpu::RenderPipeline>,
     pub(super) meshes: Lru<MeshKey, GpuMesh>,
     pub(super) textures: Lru<TextureKey, (u64, wgpu::TextureView)>,
+    /// The analytic spheres' instance buffers (a few bytes), per object.
+    pub(super) spheres: Vec<(Object, wgpu::Buffer, u32)>,
     /// The id the next uploaded texture gets (bind groups are keyed by it).
     next_texture: u64,
 }
@@ -136,6 +138,7 @@ impl Caches {
             pipelines: Lru::new(PIPELINE_LIMIT, u64::MAX),
             meshes: Lru::new(MESH_LIMIT.0, MESH_LIMIT.1),
             textures: Lru::new(TEXTURE_LIMIT.0, TEXTURE_LIMIT.1),
+            spheres: Vec::new(),
             next_texture: WHITE_TEXTURE + 1,
         }
     }
@@ -182,6 +185,7 @@ impl Renderer {
             probe,
             // The probe draws over a false-colour pass probe the image's terms.
             term: if probe { super::TermOutput::Off } else { self.term_output },
+            analytic: self.analytic,
         }
     }
 
@@ -278,7 +282,9 @@ impl Renderer {
     ) -> bool {
         self.collect_compiled();
         let key = self.pipeline_key(params, Features::of(params), format, samples, false);
-        self.caches.pipelines.contains(&PipelineKey { term, ..key })
+        // The camera is not known here: the analytic pipeline wherever the params want it.
+        let analytic = self.sphere_supported && super::sphere::wanted(params);
+        self.caches.pipelines.contains(&PipelineKey { term, analytic, ..key })
     }
 
     pub(super) fn ensure_mesh(&mut self, geometry: &SceneGeometry) -> GpuMesh {

@@ -47,6 +47,10 @@ pub struct Renderer {
     bind_groups_made: u64,
     /// The device has early depth tests, which the probe shader needs.
     probe_supported: bool,
+    /// The shaders have the analytic sphere's entry points (`sphere.wgsl`).
+    pub(super) sphere_supported: bool,
+    /// The view being encoded draws the analytic sphere (`sphere::analytic_instances`).
+    pub(super) analytic: bool,
 }
 
 /// The probe shader's attribute, removed where the device lacks the feature.
@@ -98,6 +102,8 @@ impl Renderer {
         let parsed = composed.validate(capabilities)?;
         // A user's render.wgsl without the probe: the scene draws, the inspector says why not.
         let probe_supported = probe_supported && super::has_entry_point(&parsed, "fs_probe");
+        let sphere_supported =
+            ["vs_sphere", "fs_sphere", "fs_sphere_term"].iter().all(|e| super::has_entry_point(&parsed, e));
         let overrides = std::sync::Arc::new(super::declared_overrides(&parsed));
         let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
         let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
@@ -140,6 +146,8 @@ impl Renderer {
             device: device.clone(),
             queue: queue.clone(),
             probe_supported,
+            sphere_supported,
+            analytic: false,
             module,
             bind_group_layout,
             probe_group_layout,
@@ -193,7 +201,8 @@ impl Renderer {
             return Err(RenderError::Probe { x, y, width: target.width, height: target.height });
         }
         let features = Features::of(params);
-        let mesh = self.ensure_mesh(&params.scene);
+        let instances = self.analytic_instances(view);
+        let mesh = if instances.is_none() { Some(self.ensure_mesh(&params.scene)) } else { None };
         let texture = if features.texture { self.ensure_texture(params)? } else { None };
         let (texture_id, texture_view) = texture.unwrap_or((WHITE_TEXTURE, self.white.clone()));
         let map = if features.specular_map { self.ensure_specular_map(params)? } else { None };
@@ -210,7 +219,7 @@ impl Renderer {
             let reason = "false colour is written into a float target".into();
             return Err(RenderError::Size { width: target.width, height: target.height, reason });
         }
-        self.term_output = view.term;
+        (self.term_output, self.analytic) = (view.term, instances.is_some());
         let (pipeline, specialised) = self.pipeline(params, target.format, target.samples, false);
         self.term_output = TermOutput::Off;
         self.last_specialised = specialised;
@@ -226,12 +235,19 @@ impl Renderer {
             encoder.clear_buffer(&buffers.buffer, 0, None);
             Some((pipeline, buffers.bind_group.clone(), buffers.buffer.clone()))
         };
+        self.analytic = false;
         let mut pass = begin_pass(encoder, target, view.timestamps.clone());
         pass.set_pipeline(&pipeline);
         pass.set_bind_group(0, &bind_group, &[]);
-        pass.set_vertex_buffer(0, mesh.vertices.slice(..));
-        pass.set_index_buffer(mesh.indices.slice(..), wgpu::IndexFormat::Uint32);
-        pass.draw_indexed(0..mesh.count, 0, 0..1);
+        if let Some((buffer, n)) = &instances {
+            pass.set_vertex_buffer(0, buffer.slice(..));
+            pass.draw(0..super::sphere::QUAD_VERTICES, 0..*n);
+        }
+        if let Some(mesh) = &mesh {
+            pass.set_vertex_buffer(0, mesh.vertices.slice(..));
+            pass.set_index_buffer(mesh.indices.slice(..), wgpu::IndexFormat::Uint32);
+            pass.draw_indexed(0..mesh.count, 0, 0..1);
+        }
         if let Some((pipeline, group, _)) = &probe {
             pass.set_pipeline(pipeline);
             let stride = stride(&self.device);
@@ -240,7 +256,11 @@ impl Renderer {
                 // a view can ask for (5 probes: 5120 bytes).
                 pass.set_bind_group(1, group, &[(stride * i as u64) as u32]);
                 pass.set_scissor_rect(p[0], p[1], 1, 1);
-                pass.draw_indexed(0..mesh.count, 0, 0..1);
+                if let Some(mesh) = &mesh {
+                    pass.draw_indexed(0..mesh.count, 0, 0..1);
+                } else if let Some(k) = super::sphere::visible_sphere(view, *p) {
+                    pass.draw(0..super::sphere::QUAD_VERTICES, k..k + 1);
+                }
             }
         }
         drop(pass);

@@ -7,11 +7,13 @@ use std::path::{Path, PathBuf};
 use crate::files::{FileError, Kind};
 
 /// The files a shader folder may hold, in the order they are composed.
-pub const SHADER_FILES: [&str; 4] = [LECTURE_FILE, RENDER_FILE, INSPECT_FILE, COMPOSITE_FILE];
+pub const SHADER_FILES: [&str; 5] = [LECTURE_FILE, RENDER_FILE, INSPECT_FILE, SPHERE_FILE, COMPOSITE_FILE];
 pub const LECTURE_FILE: &str = "lecture.wgsl";
 pub const RENDER_FILE: &str = "render.wgsl";
 /// The inspector's and false colour's entry points (composed after `render.wgsl`).
 pub const INSPECT_FILE: &str = "inspect.wgsl";
+/// The analytic sphere's entry points (composed after `inspect.wgsl`).
+pub const SPHERE_FILE: &str = "sphere.wgsl";
 pub const COMPOSITE_FILE: &str = "composite.wgsl";
 
 /// One shader file's text and where it came from.
@@ -35,6 +37,7 @@ pub fn builtin_text(name: &str) -> &'static str {
         LECTURE_FILE => super::LECTURE_WGSL,
         RENDER_FILE => super::RENDER_WGSL,
         INSPECT_FILE => super::INSPECT_WGSL,
+        SPHERE_FILE => super::SPHERE_WGSL,
         COMPOSITE_FILE => super::COMPOSITE_WGSL,
         _ => "",
     }
@@ -46,6 +49,7 @@ pub struct ShaderSet {
     pub lecture: ShaderFile,
     pub render: ShaderFile,
     pub inspect: ShaderFile,
+    pub sphere: ShaderFile,
     pub composite: ShaderFile,
 }
 
@@ -61,6 +65,7 @@ impl ShaderSet {
             lecture: ShaderFile::builtin(LECTURE_FILE),
             render: ShaderFile::builtin(RENDER_FILE),
             inspect: ShaderFile::builtin(INSPECT_FILE),
+            sphere: ShaderFile::builtin(SPHERE_FILE),
             composite: ShaderFile::builtin(COMPOSITE_FILE),
         }
     }
@@ -82,21 +87,23 @@ impl ShaderSet {
             lecture: read(LECTURE_FILE)?,
             render: read(RENDER_FILE)?,
             inspect: read(INSPECT_FILE)?,
+            sphere: read(SPHERE_FILE)?,
             composite: read(COMPOSITE_FILE)?,
         })
     }
 
     /// Whether every file is the built-in one.
     pub fn is_builtin(&self) -> bool {
-        [&self.lecture, &self.render, &self.inspect, &self.composite].iter().all(|f| f.path.is_none())
+        [&self.lecture, &self.render, &self.inspect, &self.sphere, &self.composite].iter().all(|f| f.path.is_none())
     }
 
-    /// The scene's shader: `lecture.wgsl`, `render.wgsl`, then `inspect.wgsl`.
+    /// The scene's shader: `lecture.wgsl`, `render.wgsl`, `inspect.wgsl`, then `sphere.wgsl`.
     pub fn render_source(&self) -> Composed {
         Composed::new(&[
             (self.lecture.name, &self.lecture.text),
             (self.render.name, &self.render.text),
             (self.inspect.name, &self.inspect.text),
+            (self.sphere.name, &self.sphere.text),
         ])
     }
 

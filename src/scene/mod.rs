@@ -12,10 +12,12 @@ use crate::error::ParamsError;
 
 mod ints;
 mod patch;
+mod quality;
 mod validate;
 mod warnings;
 
 pub use patch::{Patch, patch};
+pub use quality::SphereDraw;
 pub use validate::{
     BANDS_RANGE, COLOR_RANGE, GAMMA_RANGE, POSITION_LIMIT, RIM_POWER_RANGE, SEGMENTS_RANGE, SHININESS_RANGE,
     STRENGTH_RANGE, SUBDIVISIONS_RANGE,
@@ -370,12 +372,20 @@ pub struct Quality {
     pub filtering: Filtering,
     /// Specular `pow` by the Spherical Gaussian `exp(−n(1 − x))`.
     pub fast_pow: bool,
+    /// Mesh or ray-cast spheres (absent in older params files: the default).
+    pub sphere: SphereDraw,
 }
 
 /// The default quality, fixed before any benchmark ran: per-fragment lighting, no MSAA (so
-/// the viewport shows exactly the reference-checked pixels), trilinear mips, exact pow.
-pub const DEFAULT_QUALITY: Quality =
-    Quality { msaa: 1, lighting: Lighting::PerFragment, filtering: Filtering::Trilinear, fast_pow: false };
+/// the viewport shows exactly the reference-checked pixels), trilinear mips, exact pow; the
+/// analytic sphere since it was on the front (`sphere-default` in BENCHMARKS.md).
+pub const DEFAULT_QUALITY: Quality = Quality {
+    msaa: 1,
+    lighting: Lighting::PerFragment,
+    filtering: Filtering::Trilinear,
+    fast_pow: false,
+    sphere: SphereDraw::Analytic,
+};
 
 impl Default for Quality {
     fn default() -> Self {

@@ -17,12 +17,15 @@ const SIZE: (u32, u32) = (320, 240);
 /// about 45 %, beyond the 38–39 % margins measured under load.
 const BUSY_ITERATIONS: u32 = 400;
 
-/// `shaders/render.wgsl` with a busy loop in the fragment shader that changes no pixel.
+/// The scene shaders with a busy loop in the fragment shaders (the mesh's `fs_main` and the
+/// analytic sphere's `fs_sphere`, which the default draws) that changes no pixel.
 fn slow_shader() -> String {
-    let source = render_shader_source();
-    let line = "let base = material_base(in.uv);";
-    assert!(source.contains(line), "the planted line is gone from render.wgsl");
-    let planted = source.replace(line, "let base = material_base(in.uv) + busy(in.clip.xy);");
+    let mut planted = render_shader_source();
+    for line in ["let base = material_base(in.uv);", "let base = material_base(s.vertex.uv);"] {
+        assert!(planted.contains(line), "the planted line '{line}' is gone from the shaders");
+        let slow = line.replace(");", ") + busy(in.clip.xy);");
+        planted = planted.replacen(line, &slow, 1);
+    }
     planted
         + &format!(
             "
@@ -66,7 +69,7 @@ fn a_planted_slow_default_is_reported_off_the_front() {
     let ms = |name: &str| sweep.rows.iter().find(|r| r.config.name == name).unwrap().frame_ms;
     eprintln!("{}\nplanted ÷ honest default: {:.2}", sweep.table(), ms("sphere-default") / ms("sphere-honest-default"));
     let default = |rows: &[bench::Row]| rows.iter().find(|r| r.config.name == "sphere-default").unwrap().clone();
-    let msaa = sweep.rows.iter().find(|r| r.config.name == "sphere-msaa4").unwrap();
+    let msaa = sweep.rows.iter().find(|r| r.config.name == "sphere-analytic-msaa4").unwrap();
     // The plant changes time only: the default's error is the honest one, which MSAA 4 beats.
     assert!(msaa.mean_code_err < default(&sweep.rows).mean_code_err - bench::ERROR_EPSILON);
     match sweep.verdict() {

@@ -19,7 +19,7 @@ use shadelab::compare::{CodeStats, flip_mean, reference_stats, write_failure_ima
 use shadelab::gpu::Renderer;
 use shadelab::reference::texture::MipTexture;
 use shadelab::reference::{self, Sampling};
-use shadelab::scene::{SpecularModel, TextureFormat, TextureSource};
+use shadelab::scene::{Object, Quality, SpecularModel, SphereDraw, TextureFormat, TextureSource};
 use shadelab::{Params, presets};
 
 const W: u32 = 640;
@@ -83,10 +83,17 @@ fn every_preset_matches_the_centre_sampled_reference() {
     println!("adapter: {}", ctx.describe());
     for name in presets::names() {
         let p = with_solid_texture(&presets::load(name).expect("preset"));
-        let (stats, ok) = strict(&mut renderer, name, &p, &p);
-        println!("{name:20} {stats}");
-        if !ok {
-            failures.push(name);
+        // Sphere presets draw the analytic sphere by default; the mesh meets the bar too.
+        let mesh = (p.scene.object != Object::Floor)
+            .then(|| Params { quality: Quality { sphere: SphereDraw::Mesh, ..p.quality }, ..p.clone() });
+        for (label, p) in
+            std::iter::once((name.to_owned(), p.clone())).chain(mesh.map(|m| (format!("{name} (mesh)"), m)))
+        {
+            let (stats, ok) = strict(&mut renderer, &label, &p, &p);
+            println!("{label:20} {stats}");
+            if !ok {
+                failures.push(label);
+            }
         }
     }
     assert!(failures.is_empty(), "presets outside the bar: {failures:?}");
@@ -222,6 +229,7 @@ fn default_tessellation_meets_the_bar_and_half_of_it_does_not() {
     for (segments, should_pass) in [(default / 2, false), (default, true)] {
         let mut p = presets::load("rim").expect("preset");
         p.scene.sphere_segments = segments;
+        p.quality.sphere = SphereDraw::Mesh;
         let (stats, ok) = strict(&mut renderer, &format!("tessellation-{segments}"), &p, &p);
         println!("{segments:4} segments: {stats}");
         assert_eq!(ok, should_pass, "{segments} segments: {stats}");
@@ -256,17 +264,24 @@ fn every_output_mode_matches_the_reference() {
 /// The vertex shader's clip position, where a wrong projection would show.
 const CLIP_LINE: &str = "out.clip = globals.clip_from_world * vec4f(in.position, 1.0);";
 
+/// The analytic sphere's quad (`vs_sphere`), where the same bug would show.
+const SPHERE_CLIP_LINE: &str = "out.clip = globals.clip_from_world * vec4f(world, 1.0);";
+
 #[test]
 fn the_strict_comparison_catches_a_wrong_aspect_or_field_of_view() {
     let ctx = common::gpu();
-    let p = Params::default();
-    for (name, scale) in
-        [("planted-aspect", "out.clip.x *= 1.02;"), ("planted-fov", "out.clip.x *= 1.02;\n    out.clip.y *= 1.02;")]
-    {
-        let mut r = planted(ctx, CLIP_LINE, &format!("{CLIP_LINE}\n    {scale}"));
-        let (stats, ok) = strict(&mut r, name, &p, &p);
-        println!("{name:20} {stats}");
-        assert!(!ok, "{name} passed: {stats}");
+    let analytic = Params::default();
+    let mesh = Params { quality: Quality { sphere: SphereDraw::Mesh, ..analytic.quality }, ..analytic.clone() };
+    for (p, line) in [(&mesh, CLIP_LINE), (&analytic, SPHERE_CLIP_LINE)] {
+        for (name, scale) in
+            [("planted-aspect", "out.clip.x *= 1.02;"), ("planted-fov", "out.clip.x *= 1.02;\n    out.clip.y *= 1.02;")]
+        {
+            let mut r = planted(ctx, line, &format!("{line}\n    {scale}"));
+            let name = format!("{name}-{:?}", p.quality.sphere);
+            let (stats, ok) = strict(&mut r, &name, p, p);
+            println!("{name:20} {stats}");
+            assert!(!ok, "{name} passed: {stats}");
+        }
     }
 }
 

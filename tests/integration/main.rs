@@ -25,6 +25,7 @@ mod robustness;
 mod shader_app;
 mod shaders;
 mod specialisation;
+mod sphere;
 mod stability;
 mod tiling;
 mod views;

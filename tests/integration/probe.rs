@@ -8,7 +8,7 @@ use crate::common;
 
 use shadelab::gpu::{GpuProbe, Renderer, TermOutput, View, render_shader_source};
 use shadelab::presets;
-use shadelab::scene::{Encode, Lighting, Params, TargetFormat};
+use shadelab::scene::{Encode, Lighting, Params, SphereDraw, TargetFormat};
 
 const SIZE: (u32, u32) = (96, 72);
 
@@ -21,6 +21,13 @@ fn srgb_target(name: &str) -> Params {
     let mut p = preset(name);
     p.output.target = TargetFormat::Srgb;
     p.output.encode = Encode::None;
+    p
+}
+
+/// The tessellated sphere (the default is the analytic one).
+fn mesh(name: &str) -> Params {
+    let mut p = preset(name);
+    p.quality.sphere = SphereDraw::Mesh;
     p
 }
 
@@ -48,6 +55,8 @@ fn cases() -> Vec<(&'static str, Params)> {
         ("cel-3", preset("cel-3")),
         ("rim", preset("rim")),
         ("spheres-rim", preset("spheres-rim")),
+        ("cel-3, mesh", mesh("cel-3")),
+        ("spheres-rim, mesh", mesh("spheres-rim")),
         ("phong-8, per vertex", per_vertex("phong-8")),
     ]
 }
@@ -261,10 +270,12 @@ fn planted_probe_bugs_are_caught() {
         ("@fragment @early_depth_test(force)", "@fragment", "cel-3"),
         ("return floor(c * 255.0 + 0.5);", "return floor(c * 255.0);", "phong-8"),
     ] {
+        // The early depth test is the mesh probe's (the analytic sphere's draws one sphere).
+        let params = if case == "cel-3" { mesh(case) } else { preset(case) };
         let planted = render_shader_source().replacen(from, to, 1);
         assert_ne!(planted, render_shader_source(), "planted text {from:?} not found");
         let mut broken = Renderer::with_shader_source(&ctx.device, &ctx.queue, &planted).unwrap();
-        let e = codes_match(&mut broken, case, &preset(case)).expect_err(from);
+        let e = codes_match(&mut broken, case, &params).expect_err(from);
         println!("planted {from:?} → {to:?} caught: {}", e.chars().take(160).collect::<String>());
     }
 }
@@ -355,7 +366,9 @@ fn the_window_shows_a_term_in_heat_colours_with_its_range_and_idles() {
     use egui_kittest::kittest::Queryable;
     let ctx = common::gpu();
     let mut renderer = common::renderer(ctx);
-    let params = preset("default");
+    // The mesh: its silhouette differs from the reference in enough pixels to check the
+    // error's heat colours (the analytic sphere's differs in one).
+    let params = mesh("default");
     let mut h = crate::app::harness(params.clone());
     crate::app::settle(&mut h);
     // The selector is in the top bar; choosing through the combo box's entry.

@@ -106,8 +106,16 @@ fn extremes(base: &Params) -> Vec<(String, Params)> {
         p.scene.floor_subdivisions = SUBDIVISIONS_RANGE.0;
     });
     push("per-vertex, fast pow, MSAA", &|p| {
-        p.quality =
-            Quality { msaa: 4, lighting: Lighting::PerVertex, filtering: Filtering::Anisotropic, fast_pow: true };
+        p.quality = Quality {
+            msaa: 4,
+            lighting: Lighting::PerVertex,
+            filtering: Filtering::Anisotropic,
+            fast_pow: true,
+            ..p.quality
+        };
+    });
+    push("analytic sphere, MSAA", &|p| {
+        p.quality = Quality { msaa: 4, sphere: SphereDraw::Analytic, ..p.quality };
     });
     out
 }

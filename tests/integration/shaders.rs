@@ -1,7 +1,7 @@
 //! Every `shaders/*.wgsl` parses and validates with naga (no GPU needed). Files other than
 //! `lecture.wgsl` are validated as the renderer composes them: after `lecture.wgsl` (and
 //! `difference.wgsl` and `falsecolour.wgsl` after `composite.wgsl` too, as the window
-//! composes them, and `inspect.wgsl` after `render.wgsl`).
+//! composes them, `inspect.wgsl` after `render.wgsl`, and `sphere.wgsl` after both).
 #![allow(clippy::unwrap_used, clippy::expect_used)] // Tests: a panic is the failure report.
 
 use std::path::Path;
@@ -36,6 +36,11 @@ fn every_shader_parses_and_validates() {
                 "inspect.wgsl" => {
                     let render = std::fs::read_to_string(dir.join("render.wgsl")).expect("render.wgsl");
                     format!("{lecture}\n{render}\n{text}")
+                }
+                // The analytic sphere calls the render shader's and the inspector's functions.
+                "sphere.wgsl" => {
+                    let read = |f: &str| std::fs::read_to_string(dir.join(f)).expect(f);
+                    format!("{lecture}\n{}\n{}\n{text}", read("render.wgsl"), read("inspect.wgsl"))
                 }
                 _ => format!("{lecture}\n{text}"),
             };
