@@ -12,9 +12,10 @@ use shadelab::gpu::{Renderer, render_shader_source};
 const SIZE: (u32, u32) = (320, 240);
 
 /// Iterations of the planted busy loop per fragment: 5.7–6.0× the honest default's time at
-/// 320×240 on llvmpipe (measured on the loaded 2-core machine). MSAA 4 costs 3.2× the honest
-/// default here, so a merely tripled default would not be beaten; at 6× MSAA 4 beats it by
-/// about 45 %, beyond the 38–39 % margins measured under load.
+/// 320×240 on llvmpipe with the mesh default (measured on the loaded 2-core machine), 4.6×
+/// with the analytic sphere's (14.8 → 68.5 ms). The analytic MSAA 4 costs 1.4× the honest
+/// default there (20.2 ms), so it beats the slow default by 3.4×, far beyond the 38–39 %
+/// margins measured under load.
 const BUSY_ITERATIONS: u32 = 400;
 
 /// The scene shaders with a busy loop in the fragment shaders (the mesh's `fs_main` and the
