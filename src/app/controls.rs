@@ -372,6 +372,14 @@ fn scene_ui(app: &mut ShadelabApp, ui: &mut Ui) {
             ui.selectable_value(&mut q.msaa, 1, "MSAA 1").on_hover_text("One sample per pixel");
             ui.selectable_value(&mut q.msaa, 4, "MSAA 4").on_hover_text("Four samples per pixel: smoother silhouettes");
         });
+        ui.horizontal(|ui| {
+            use crate::scene::SphereDraw;
+            let s = &mut p.quality.sphere;
+            ui.selectable_value(s, SphereDraw::Analytic, "analytic sphere")
+                .on_hover_text("Ray-cast per fragment: exact silhouette, normals and depth (per vertex uses the mesh)");
+            ui.selectable_value(s, SphereDraw::Mesh, "sphere mesh")
+                .on_hover_text("The UV sphere of 'Sphere segments': per vertex against per fragment on one mesh");
+        });
         color_edit(ui, "base colour (linear)", &mut p.base_color, "The material colour where there is no texture")
             .mark(ui, "base_color");
         let c = &mut p.camera;

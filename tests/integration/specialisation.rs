@@ -88,7 +88,8 @@ impl<'m> Reach<'m> {
     }
 }
 
-/// Calls reachable from both entry points after specialising for `params`.
+/// Calls reachable from the entry points (the mesh's and the analytic sphere's) after
+/// specialising for `params`.
 fn reachable(params: &Params) -> (BTreeSet<String>, bool) {
     reachable_in(&render_shader_source(), params)
 }
@@ -116,7 +117,17 @@ fn reach(source: &str, params: &Params) -> (BTreeSet<String>, bool, BTreeSet<Str
     let mut calls = BTreeSet::new();
     let mut samples = false;
     let mut images = BTreeSet::new();
-    for (stage, entry) in [(naga::ShaderStage::Vertex, "vs_main"), (naga::ShaderStage::Fragment, "fs_main")] {
+    // The mesh's entry points and the analytic sphere's, which call the same terms.
+    let entries = [
+        (naga::ShaderStage::Vertex, "vs_main"),
+        (naga::ShaderStage::Fragment, "fs_main"),
+        (naga::ShaderStage::Vertex, "vs_sphere"),
+        (naga::ShaderStage::Fragment, "fs_sphere"),
+    ];
+    for (stage, entry) in entries {
+        if !shadelab::gpu::has_entry_point(&module, entry) {
+            continue; // an edited shader without the analytic sphere
+        }
         let (m, _) =
             naga::back::pipeline_constants::process_overrides(&module, &info, Some((stage, entry)), &constants)
                 .expect("overrides");
