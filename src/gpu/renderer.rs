@@ -239,15 +239,7 @@ impl Renderer {
         let mut pass = begin_pass(encoder, target, view.timestamps.clone());
         pass.set_pipeline(&pipeline);
         pass.set_bind_group(0, &bind_group, &[]);
-        if let Some((buffer, n)) = &instances {
-            pass.set_vertex_buffer(0, buffer.slice(..));
-            pass.draw(0..super::sphere::QUAD_VERTICES, 0..*n);
-        }
-        if let Some(mesh) = &mesh {
-            pass.set_vertex_buffer(0, mesh.vertices.slice(..));
-            pass.set_index_buffer(mesh.indices.slice(..), wgpu::IndexFormat::Uint32);
-            pass.draw_indexed(0..mesh.count, 0, 0..1);
-        }
+        super::sphere::draw_geometry(&mut pass, instances.as_ref(), mesh.as_ref(), None);
         if let Some((pipeline, group, _)) = &probe {
             pass.set_pipeline(pipeline);
             let stride = stride(&self.device);
@@ -256,11 +248,9 @@ impl Renderer {
                 // a view can ask for (5 probes: 5120 bytes).
                 pass.set_bind_group(1, group, &[(stride * i as u64) as u32]);
                 pass.set_scissor_rect(p[0], p[1], 1, 1);
-                if let Some(mesh) = &mesh {
-                    pass.draw_indexed(0..mesh.count, 0, 0..1);
-                } else if let Some(k) = super::sphere::visible_sphere(view, *p) {
-                    pass.draw(0..super::sphere::QUAD_VERTICES, k..k + 1);
-                }
+                // The analytic sphere's probe: only the sphere in front at the pixel.
+                let only = instances.as_ref().map(|_| super::sphere::visible_sphere(view, *p));
+                super::sphere::draw_geometry(&mut pass, instances.as_ref(), mesh.as_ref(), only);
             }
         }
         drop(pass);
