@@ -133,6 +133,8 @@ pub(super) struct Caches {
     pub(super) pipelines: Lru<PipelineKey, wgpu::RenderPipeline>,
     pub(super) meshes: Lru<MeshKey, GpuMesh>,
     pub(super) textures: Lru<TextureKey, (u64, wgpu::TextureView)>,
+    /// The analytic spheres' instance buffers (a few bytes), per object.
+    pub(super) spheres: Vec<(Object, wgpu::Buffer, u32)>,
     /// The id the next uploaded texture gets (bind groups are keyed by it).
     next_texture: u64,
 }
@@ -143,6 +145,7 @@ impl Caches {
             pipelines: Lru::new(PIPELINE_LIMIT, u64::MAX),
             meshes: Lru::new(MESH_LIMIT.0, MESH_LIMIT.1),
             textures: Lru::new(TEXTURE_LIMIT.0, TEXTURE_LIMIT.1),
+            spheres: Vec::new(),
             next_texture: WHITE_TEXTURE + 1,
         }
     }
@@ -189,6 +192,7 @@ impl Renderer {
             probe,
             // The probe draws over a false-colour pass probe the image's terms.
             term: if probe { super::TermOutput::Off } else { self.term_output },
+            analytic: self.analytic,
         }
     }
 
@@ -285,7 +289,9 @@ impl Renderer {
     ) -> bool {
         self.collect_compiled();
         let key = self.pipeline_key(params, Features::of(params), format, samples, false);
-        self.caches.pipelines.contains(&PipelineKey { term, ..key })
+        // The camera is not known here: the analytic pipeline wherever the params want it.
+        let analytic = self.sphere_supported && super::sphere::wanted(params);
+        self.caches.pipelines.contains(&PipelineKey { term, analytic, ..key })
     }
 
     /// The scene's mesh, uploaded on first use; a model is read from its file (through
