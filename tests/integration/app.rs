@@ -15,7 +15,11 @@ use shadelab::scene::{AttenuationMode, Encode, SpecularModel, TextureFormat};
 use shadelab::{Params, presets};
 
 pub(crate) fn harness(params: Params) -> Harness<'static, ShadelabApp> {
+    // Polling a worker (a shader compile, a model load) asks for a few more frames; under load
+    // "Edit shaders…" took 5-6 steps to settle, past kittest's default of 4 (it failed twice
+    // that way). The bound stays: an app that never settles still fails.
     let mut h = Harness::builder()
+        .with_max_steps(24)
         .with_size(egui::vec2(1280.0, 800.0))
         .renderer(kittest_renderer())
         .build_eframe(move |cc| ShadelabApp::with_params(cc, params));
