@@ -9,6 +9,9 @@ struct Composite {
 }
 
 @group(0) @binding(0) var<uniform> composite: Composite;
+// Whether egui's surface encodes on write, as a pipeline constant: a branch on the uniform's
+// `surface_srgb` makes llvmpipe run both sides (three pows) for every viewport pixel.
+override SURFACE_SRGB: bool = false;
 @group(0) @binding(1) var image: texture_2d<f32>;
 
 @vertex
@@ -23,7 +26,7 @@ fn fs_composite(@builtin(position) position: vec4f) -> @location(0) vec4f {
     let size = vec2i(textureDimensions(image));
     let p = vec2i(floor((position.xy - composite.origin) / composite.scale));
     let c = textureLoad(image, clamp(p, vec2i(0), size - vec2i(1)), 0);
-    if composite.surface_srgb > 0.5 {
+    if SURFACE_SRGB {
         // Hand an sRGB surface linear values so that what it stores are our codes.
         return vec4f(srgb_to_linear(c.r), srgb_to_linear(c.g), srgb_to_linear(c.b), 1.0);
     }

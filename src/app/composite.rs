@@ -9,6 +9,9 @@ use crate::figure::DifferenceSpace;
 use crate::gpu::{COMPOSITE_WGSL, LECTURE_WGSL};
 use crate::scene::{Encode, Output, TargetFormat};
 
+/// The pipeline constant composite.wgsl declares for the surface's encoding.
+const SURFACE_CONSTANT: &str = "override SURFACE_SRGB";
+
 pub(super) const DIFFERENCE_WGSL: &str = include_str!("../../shaders/difference.wgsl");
 
 #[repr(C)]
@@ -47,11 +50,15 @@ pub(super) fn uniform_buffer(device: &wgpu::Device, size: usize) -> wgpu::Buffer
 
 fn pipeline(
     device: &wgpu::Device,
-    module: &wgpu::ShaderModule,
+    (module, has_surface_constant): (&wgpu::ShaderModule, bool),
     layout: &wgpu::BindGroupLayout,
     entry: &str,
     format: wgpu::TextureFormat,
 ) -> wgpu::RenderPipeline {
+    // A user's composite.wgsl from before the constant has no override to set (wgpu refuses
+    // an unknown one): it keeps its uniform branch.
+    let srgb = [("SURFACE_SRGB", f64::from(u8::from(format.is_srgb())))];
+    let constants: &[(&str, f64)] = if has_surface_constant { &srgb } else { &[] };
     let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
         label: Some("shadelab composite"),
         bind_group_layouts: &[Some(layout)],
@@ -72,7 +79,7 @@ fn pipeline(
         fragment: Some(wgpu::FragmentState {
             module,
             entry_point: Some(entry),
-            compilation_options: Default::default(),
+            compilation_options: wgpu::PipelineCompilationOptions { constants, ..Default::default() },
             targets: &[Some(wgpu::ColorTargetState { format, blend: None, write_mask: wgpu::ColorWrites::ALL })],
         }),
         multiview_mask: None,
@@ -102,8 +109,9 @@ impl Pipelines {
             label: Some("composite.wgsl"),
             source: wgpu::ShaderSource::Wgsl(source.into()),
         });
-        let composite = pipeline(device, &module, &self.layout, "fs_composite", format);
-        let difference = pipeline(device, &module, &self.difference_layout, "fs_difference", format);
+        let module = (&module, source.contains(SURFACE_CONSTANT));
+        let composite = pipeline(device, module, &self.layout, "fs_composite", format);
+        let difference = pipeline(device, module, &self.difference_layout, "fs_difference", format);
         if let Some(e) = pollster::block_on(scope.pop()) {
             return Err(crate::error::chain(&e));
         }
@@ -133,11 +141,12 @@ impl Pipelines {
             entries: &[uniform(0), texture(1), texture(2), uniform(3), texture(4)],
         });
         let false_colour_layout = super::falsecolour::layout(device);
+        let module = (&module, true);
         Self {
-            false_colour: pipeline(device, &module, &false_colour_layout, "fs_false_colour", format),
+            false_colour: pipeline(device, module, &false_colour_layout, "fs_false_colour", format),
             false_colour_layout,
-            composite: pipeline(device, &module, &layout, "fs_composite", format),
-            difference: pipeline(device, &module, &difference_layout, "fs_difference", format),
+            composite: pipeline(device, module, &layout, "fs_composite", format),
+            difference: pipeline(device, module, &difference_layout, "fs_difference", format),
             layout,
             difference_layout,
             difference_uniform: uniform_buffer(device, std::mem::size_of::<DifferenceUniform>()),
