@@ -185,6 +185,7 @@ impl<R> Mark for egui::InnerResponse<R> {
 }
 
 fn mark_rect(ui: &Ui, rect: Rect, path: &str) {
+    super::bars::watch_widget(ui, rect, path);
     let list: Option<std::sync::Arc<Vec<String>>> = ui.data(|d| d.get_temp(highlight_id()));
     if !list.is_some_and(|l| l.iter().any(|h| related(h, path))) {
         return;

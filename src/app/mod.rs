@@ -16,6 +16,7 @@ pub mod lecture;
 pub mod lecture_ui;
 mod overlay;
 mod pace;
+mod panels;
 pub mod plots;
 pub mod probing;
 pub mod settings;
@@ -43,7 +44,11 @@ use viewport::{SharedReport, ViewportResources};
 
 /// A frame slower than this while dragging makes the viewport render at reduced resolution.
 pub const SLOW_FRAME_MS: f64 = 30.0;
-/// Sphere segments of the ¼-resolution preview while dragging on a slow GPU.
+/// The lowest preview resolution while dragging: ½ (a ¼ preview was too coarse to judge a
+/// highlight by; the window's panels, not the viewport, were most of a slow frame).
+pub const MAX_DRAG_SCALE: u32 = 2;
+/// Sphere segments of the lowest-resolution preview while dragging on a slow GPU: at ½
+/// resolution 48 segments stray from the true silhouette by under 0.4 pixel.
 pub const PREVIEW_SPHERE_SEGMENTS: u32 = 48;
 /// Window size at start.
 pub const WINDOW_SIZE: [f32; 2] = [1280.0, 800.0];
@@ -104,6 +109,10 @@ pub struct ShadelabApp {
     reveal_panels: bool,
     /// `SHADELAB_STATUS_FILE`: where the smoke test reads the viewport's place and renders.
     status_file: Option<(PathBuf, String)>,
+    /// `SHADELAB_STATUS_WIDGET`: the control whose rectangle the status file gives.
+    status_widget: Option<String>,
+    /// When the status file was last written (it is written at most every 250 ms).
+    status_written: std::time::Instant,
     frames: u64,
     /// Intervals between painted frames, for the status file.
     pace: pace::FramePace,
@@ -113,6 +122,8 @@ pub struct ShadelabApp {
     last_saved: Option<(Saved, std::time::Instant)>,
     /// Live shader editing: the shader folder, its watcher, the last load's error, the editor.
     pub shader: shader_edit::ShaderEdit,
+    /// The window clears to the panels' colour, so they skip their fill (`window::panel_frame`).
+    pub panels_by_clear: bool,
 }
 
 impl ShadelabApp {
@@ -220,11 +231,14 @@ impl ShadelabApp {
             screenshot_result: Arc::default(),
             reveal_panels: false,
             status_file: std::env::var_os("SHADELAB_STATUS_FILE").map(|p| (PathBuf::from(p), String::new())),
+            status_widget: std::env::var("SHADELAB_STATUS_WIDGET").ok(),
+            status_written: std::time::Instant::now(),
             frames: 0,
             pace: pace::FramePace::default(),
             persist: false,
             last_saved: None,
             shader: shader_edit::ShaderEdit::default(),
+            panels_by_clear: false,
         }
     }
 
@@ -369,28 +383,6 @@ impl ShadelabApp {
     pub fn warnings(&self) -> Vec<&'static str> {
         self.params.warnings()
     }
-
-    /// The frames the window asks for after this one: none while idle.
-    fn request_frames(&mut self, ctx: &egui::Context) {
-        let pending = self.take_probes();
-        if self.scale > 1 || self.compiling() || self.term_pending() || self.reference_pending {
-            // Come back for the full-resolution render once the drag has stopped, or to swap
-            // in the specialised shader once its worker thread is done.
-            ctx.request_repaint_after(std::time::Duration::from_millis(100));
-        } else if self.timing_pending() && self.viewport_px.is_some() && self.timing_frames < TIMING_FRAMES {
-            // The last render's time is read back without waiting: one or two more frames
-            // (which render nothing) collect it for the status line. Only while the viewport
-            // is drawn (its callback collects it), and a few frames at most.
-            self.timing_frames += 1;
-            ctx.request_repaint_after(std::time::Duration::from_millis(30));
-        } else if pending && self.viewport_px.is_some() {
-            // The inspector's probes come back a frame or two after their render.
-            ctx.request_repaint_after(std::time::Duration::from_millis(16));
-        }
-        if self.viewport_renders() != self.timing_renders {
-            (self.timing_renders, self.timing_frames) = (self.viewport_renders(), 0);
-        }
-    }
 }
 
 impl eframe::App for ShadelabApp {
@@ -413,44 +405,7 @@ impl eframe::App for ShadelabApp {
             let in_panel = ctx.input(|i| i.pointer.hover_pos()).is_some_and(|p| p.x < 380.0);
             self.reveal_panels = near_edge || (self.reveal_panels && in_panel);
         }
-        // At a large UI scale the side panels would leave no viewport: each keeps to its share
-        // of the window (at 1280×800 and scale 1 both keep their default widths).
-        let window_width = ctx.content_rect().width();
-        if !self.presentation {
-            egui::Panel::top("top").show(ui, |ui| {
-                self.top_bar_ui(ui);
-                falsecolour::selector_ui(&mut self.false_colour, ui);
-            });
-            egui::Panel::bottom("status").show(ui, |ui| self.status_ui(ui));
-            egui::Panel::left("controls").resizable(true).default_size(340.0).max_size(window_width * 0.3).show(
-                ui,
-                |ui| {
-                    egui::ScrollArea::vertical().show(ui, |ui| controls::controls_ui(self, ui));
-                },
-            );
-        }
-        let (views, labels) = (self.all_views(), self.chip_texts());
-        let shown = plots::Plots { views: &views, labels: &labels, probes: &self.plot_probes };
-        let marked_plot = self.lecture_plot();
-        if !self.presentation {
-            egui::Panel::right("plots").resizable(true).default_size(300.0).max_size(window_width * 0.28).show(
-                ui,
-                |ui| {
-                    let (height, bottom) = (ui.available_height(), ui.max_rect().bottom());
-                    let end = egui::ScrollArea::vertical().show(ui, |ui| plots::plots_ui(&shown, ui, height)).inner;
-                    self.plots_fit = end <= bottom + 0.5;
-                    lecture_ui::mark_plot(ui, marked_plot);
-                },
-            );
-        } else if let Some(kind) = self.big_plot {
-            // A third of the window beside the viewport (which shrinks: one re-render), its
-            // text as large as the UI scale makes it, and at least 1.6 times the normal size.
-            let (width, zoom) = ((ctx.content_rect().width() / 3.0).round(), (1.6 / self.ui_scale).max(1.0));
-            egui::Panel::right("big plot").exact_size(width).resizable(false).show(ui, |ui| {
-                plots::big_plot_ui(&shown, kind, ui, zoom);
-            });
-        }
-        egui::CentralPanel::default().frame(egui::Frame::NONE).show(ui, |ui| self.viewport_ui(ui));
+        self.panels_ui(ui);
         if self.presentation && self.reveal_panels {
             // Over the viewport, so revealing the controls neither moves nor re-renders it.
             let height = (ctx.content_rect().height() - 20.0).max(0.0); // < 0 makes egui panic
@@ -473,9 +428,13 @@ impl eframe::App for ShadelabApp {
         self.inspector_window(&ctx);
         self.export_window_ui(&ctx);
         self.shader_window(&ctx);
-        self.write_status_file();
+        self.write_status_file(&ctx);
         self.autosave();
         self.request_frames(&ctx);
+    }
+
+    fn clear_color(&self, visuals: &egui::Visuals) -> [f32; 4] {
+        self.clear_color_for(visuals)
     }
 
     fn on_exit(&mut self) {

@@ -45,6 +45,30 @@ impl FramePace {
     }
 }
 
+impl super::ShadelabApp {
+    /// The frames the window asks for after this one: none while idle.
+    pub(super) fn request_frames(&mut self, ctx: &egui::Context) {
+        let pending = self.take_probes();
+        if self.scale > 1 || self.compiling() || self.term_pending() || self.reference_pending {
+            // Come back for the full-resolution render once the drag has stopped, or to swap
+            // in the specialised shader once its worker thread is done.
+            ctx.request_repaint_after(std::time::Duration::from_millis(100));
+        } else if self.timing_pending() && self.viewport_px.is_some() && self.timing_frames < super::TIMING_FRAMES {
+            // The last render's time is read back without waiting: one or two more frames
+            // (which render nothing) collect it for the status line. Only while the viewport
+            // is drawn (its callback collects it), and a few frames at most.
+            self.timing_frames += 1;
+            ctx.request_repaint_after(std::time::Duration::from_millis(30));
+        } else if pending && self.viewport_px.is_some() {
+            // The inspector's probes come back a frame or two after their render.
+            ctx.request_repaint_after(std::time::Duration::from_millis(16));
+        }
+        if self.viewport_renders() != self.timing_renders {
+            (self.timing_renders, self.timing_frames) = (self.viewport_renders(), 0);
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use std::time::Duration;

@@ -34,7 +34,7 @@ impl ShadelabApp {
         // input, so the time since the last one is what the user feels.
         let frame_ms = f64::from(ui.input(|i| i.unstable_dt)) * 1e3;
         if dragging {
-            if (last > SLOW_FRAME_MS || frame_ms > SLOW_FRAME_MS) && self.scale < 4 {
+            if (last > SLOW_FRAME_MS || frame_ms > SLOW_FRAME_MS) && self.scale < MAX_DRAG_SCALE {
                 self.scale *= 2;
             } else if last < SLOW_FRAME_MS / 8.0 && frame_ms < SLOW_FRAME_MS / 2.0 && self.scale > 1 {
                 self.scale /= 2;
@@ -162,10 +162,10 @@ impl ShadelabApp {
             .into_iter()
             .map(|(v, render)| {
                 let mut params = self.view(v);
-                if scale >= 4 {
+                if scale >= MAX_DRAG_SCALE {
                     // At the lowest preview resolution the rasteriser's triangle setup
-                    // dominates: a coarser sphere looks the same at ¼ resolution, and the
-                    // full one returns on release.
+                    // dominates: a coarser sphere looks the same there, and the full one
+                    // returns on release.
                     params.scene.sphere_segments = params.scene.sphere_segments.min(PREVIEW_SPHERE_SEGMENTS);
                 }
                 let size = [render[0].div_ceil(scale), render[1].div_ceil(scale)];

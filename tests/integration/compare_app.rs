@@ -232,7 +232,7 @@ fn every_view_drops_resolution_together_while_dragging() {
     h.hover_at(c);
     h.drag_at(c);
     h.run();
-    h.state_mut().scale = 4;
+    h.state_mut().scale = shadelab::app::MAX_DRAG_SCALE;
     for step in 1..4 {
         h.hover_at(c + egui::vec2(10.0 * step as f32, 0.0));
         h.step();

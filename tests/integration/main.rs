@@ -11,6 +11,7 @@ mod app;
 mod bench;
 mod cli;
 mod compare_app;
+mod egui_cost;
 mod figure;
 mod gpu_vs_reference;
 mod inspect;
