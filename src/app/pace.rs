@@ -1,5 +1,6 @@
 //! The window's own pace: the intervals between the last 300 painted frames, reported as
-//! `frame_ms_p50` and `frame_ms_p95` in the status file (the speed goals are set in these).
+//! `frame_ms_p50` and `frame_ms_p95` in the status file (the speed goals are set in these),
+//! and the frames the window asks for after this one.
 
 use std::collections::VecDeque;
 use std::time::Instant;
