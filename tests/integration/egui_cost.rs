@@ -299,10 +299,6 @@ fn panels_drawn_by_the_clear_colour_are_pixel_identical() {
     let (filled, cleared, filled_again) = (frame(false), frame(true), frame(false));
     assert_eq!(filled, filled_again, "the frame changed by itself: nothing to compare");
     assert_eq!(filled.dimensions(), cleared.dimensions());
-    if let Some(d) = std::env::var_os("EGUI_COST_DUMP") {
-        filled.save(std::path::Path::new(&d).join("filled.png")).unwrap();
-        cleared.save(std::path::Path::new(&d).join("cleared.png")).unwrap();
-    }
     let differ = filled.pixels().zip(cleared.pixels()).filter(|(a, b)| a != b).count();
     assert_eq!(differ, 0, "{differ} pixels differ");
 }
