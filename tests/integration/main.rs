@@ -12,6 +12,7 @@ mod bench;
 mod cli;
 mod compare_app;
 mod dialogs;
+mod egui_cost;
 mod figure;
 mod gpu_vs_reference;
 mod inspect;
