@@ -2,7 +2,7 @@
 
 use std::path::PathBuf;
 
-use anyhow::{Context, Result, bail};
+use anyhow::{Result, bail};
 use clap::{Parser, Subcommand};
 use shadelab::figure;
 use shadelab::presets::Preset;
@@ -85,36 +85,22 @@ enum Command {
     Inspect(cli::inspect::InspectArgs),
     /// Open the window at a step of a lecture (guided steps), or list its steps.
     Lecture(cli::lecture::LectureArgs),
-    /// Benchmark run time against error (a Pareto sweep of the quality knobs) and what
-    /// specialising the shader buys. Exit status 1 if the default quality is off the Pareto
-    /// front or misses the accuracy bar; 2 if the timings stay too noisy to judge (a noise
-    /// margin over 10 % after 3× the rounds): run it again on a quieter machine.
-    Bench {
-        /// A reduced sweep (9 configurations, fewer frames) that runs in under a minute.
-        #[arg(long)]
-        quick: bool,
-        /// Write one CSV row per configuration to FILE (checked before the sweep).
-        #[arg(long, value_name = "FILE")]
-        csv: Option<PathBuf>,
-        /// Write the Pareto plot (time against error) to FILE.png (checked before the sweep).
-        #[arg(long, value_name = "FILE.png")]
-        plot: Option<PathBuf>,
-        /// Size of the sweep's images, WIDTHxHEIGHT: each is one render target, so at most the
-        /// GPU's largest texture per side (16384 on lavapipe) and 4096×4096 pixels in all.
-        #[arg(long, default_value = "640x480", value_parser = parse_size)]
-        size: (u32, u32),
-        /// Timing rounds (configurations interleaved in each), 2 to 100 (the noise margin is
-        /// the spread between rounds); default 5, or 3 with --quick. Up to 3× as many are
-        /// measured while the latest ones are too noisy to judge.
-        #[arg(long, value_parser = clap::value_parser!(u64).range(2..=100))]
-        rounds: Option<u64>,
-        /// Frames per configuration and round, 1 to 1000; default 15, or 8 with --quick.
-        #[arg(long, value_parser = clap::value_parser!(u64).range(1..=1000))]
-        frames: Option<u64>,
-        /// Skip the specialisation measurement (run by default without --quick).
-        #[arg(long)]
-        no_specialisation: bool,
-    },
+    /// Benchmark run time against error (a Pareto sweep of the quality knobs), or one preset
+    /// back to back (--preset: headless or in a window, one line of fps and ms/frame).
+    ///
+    /// The sweep also measures what specialising the shader buys. Exit status 1 if the default
+    /// quality is off the Pareto front or misses the accuracy bar; 2 if the timings stay too
+    /// noisy to judge (a noise margin over 10 % after 3× the rounds): run it again on a
+    /// quieter machine.
+    ///
+    /// With --preset NAME: no sweep and no gate. The preset is rendered back to back, headless
+    /// into a target or with --window in a window of exactly --size showing only the viewport
+    /// (vsync off), through the same render path; after 2 s of warm-up (longer until the
+    /// specialised pipeline draws) the interval between successive frames is measured for
+    /// --seconds, and one line is printed: `preset NAME WxH window|headless wait|no-wait: F
+    /// fps, M ms/frame (median), spread S %`, where F is frames ÷ measured time, M the median
+    /// interval and S = (p90 − p10) ÷ median of the intervals.
+    Bench(cli::bench::BenchArgs),
     /// Run every function of shaders/lecture.wgsl over many inputs on the GPU against its
     /// f64 twin and print max errors, NaN/∞ counts and failures per function.
     Stability {
@@ -259,9 +245,7 @@ fn run() -> Result<()> {
             let figure = FigureArgs { compare, layout, divider, difference, labels };
             render(preset, params, size, &out, reference.then(|| samples.unwrap_or(1)), figure, &shaders)
         }
-        Some(Command::Bench { quick, csv, plot, size, rounds, frames, no_specialisation }) => {
-            bench(BenchArgs { quick, csv, plot, size, rounds, frames, no_specialisation })
-        }
+        Some(Command::Bench(args)) => cli::bench::run(args),
         Some(Command::Stability { inputs }) => stability(inputs, &shaders),
         Some(Command::Inspect(args)) => Ok(cli::inspect::run(args, &shaders)?),
         Some(Command::Lecture(args)) => cli::lecture::run(args, cli.shader_dir),
@@ -339,70 +323,6 @@ fn render_one(
         eprintln!("shadelab: warning: {w}");
     }
     println!("{}", out.display());
-    Ok(())
-}
-
-struct BenchArgs {
-    quick: bool,
-    csv: Option<PathBuf>,
-    plot: Option<PathBuf>,
-    size: (u32, u32),
-    rounds: Option<u64>,
-    frames: Option<u64>,
-    no_specialisation: bool,
-}
-
-/// `shadelab bench`: exits 2 when the machine is too noisy to judge.
-fn bench(args: BenchArgs) -> Result<()> {
-    use shadelab::bench::{self, Verdict};
-    let BenchArgs { quick, csv, plot, size: (w, h), rounds, frames, no_specialisation } = args;
-    // Every check before any work: the sweep takes 10 s or more.
-    if let Some(p) = &plot
-        && p.extension().is_none_or(|e| !e.eq_ignore_ascii_case("png"))
-    {
-        bail!("--plot {} must name a .png file", p.display());
-    }
-    for (option, path) in [("--csv", &csv), ("--plot", &plot)] {
-        if let Some(p) = path {
-            shadelab::files::check_output(p).context(option)?;
-        }
-    }
-    gpu::check_size(w, h).context("--size")?;
-    let started = std::time::Instant::now();
-    let ctx = gpu::GpuContext::headless()?;
-    bench::check_size(&ctx.device, w, h).context("--size")?;
-    let mut renderer = gpu::Renderer::new(&ctx.device, &ctx.queue)?;
-    println!("adapter: {}", ctx.describe());
-    println!("machine: {}", bench::machine());
-    println!("timing: {}", bench::Clock::of(&ctx.device).describe());
-    let rounds = rounds.unwrap_or(if quick { 3 } else { 5 }) as usize;
-    let frames = frames.unwrap_or(if quick { 8 } else { 15 }) as usize;
-    let sweep = bench::sweep(&mut renderer, quick, w, h, rounds, frames)?;
-    println!("\n{}", sweep.table());
-    if let Some(path) = csv {
-        sweep.write_csv(&path).context("--csv")?;
-        println!("wrote {}", path.display());
-    }
-    if let Some(path) = plot {
-        sweep.plot_png(&path).context("--plot")?;
-        println!("wrote {}", path.display());
-    }
-    if !quick && !no_specialisation {
-        let spec = bench::specialisation(&mut renderer, 1280, 720, rounds, frames)?;
-        println!("\n{}", spec.table());
-    }
-    println!("bench took {:.1} s", started.elapsed().as_secs_f64());
-    match sweep.verdict() {
-        Verdict::Pass => println!("{}", Verdict::Pass),
-        v @ Verdict::Fail(_) => bail!("{v}"),
-        v @ Verdict::TooNoisy { .. } => {
-            // Status 2, not 1: the machine, not shadelab, failed (scripts/test reruns once).
-            eprintln!("shadelab: {v}");
-            drop(renderer);
-            drop(ctx);
-            std::process::exit(2);
-        }
-    }
     Ok(())
 }
 

@@ -6,13 +6,17 @@
 //! - [`pareto`]: the noise margin, the front and the verdict, pure functions of the timings;
 //! - [`report`]: the table, the CSV and the plot;
 //! - [`timing`]: one configuration's render passes, timed;
-//! - [`specialisation`]: what specialising the shader buys.
+//! - [`specialisation`]: what specialising the shader buys;
+//! - [`preset`] and [`window`]: one preset back to back, headless or in its own window
+//!   (`bench --preset`), measured as a sample program's frame loop.
 
 mod pareto;
+mod preset;
 mod report;
 mod specialisation;
 mod sweep;
 mod timing;
+mod window;
 
 use std::path::Path;
 
@@ -26,9 +30,11 @@ pub use pareto::{
     MAX_NOISE_MARGIN, MAX_ROUNDS_FACTOR, MIN_NOISE_MARGIN, Round, Timing, Verdict, judge, mark_pareto,
     measure_and_judge, noise_margin, window_timings,
 };
+pub use preset::{FrameClock, FrameStats, MAX_IN_FLIGHT, PresetBench, PresetBenchError, WARM_UP};
 pub use specialisation::{Specialisation, full_scene, specialisation};
 pub use sweep::{Renderers, configs, floor_base, sphere_base, sweep, sweep_configs};
 pub use timing::{Clock, time_frames};
+pub use window::surface_format;
 
 /// Rays per pixel side of the reference the errors are measured against.
 pub const REFERENCE_SUPERSAMPLES: u32 = 4;

@@ -81,6 +81,17 @@ impl RenderTarget {
 }
 
 impl RenderTarget {
+    /// Draws into `color` from now on (a window's surface texture, each frame), keeping the
+    /// depth and multisampled buffers. `color` has this target's size, and this target's
+    /// format and its non-sRGB twin are among its view formats.
+    pub fn set_color(&mut self, color: wgpu::Texture) {
+        let view =
+            |format| color.create_view(&wgpu::TextureViewDescriptor { format: Some(format), ..Default::default() });
+        self.color_view = view(self.format);
+        self.codes_view = view(self.format.remove_srgb_suffix());
+        self.color = color;
+    }
+
     /// Copies the stored 8-bit codes back, waiting for the GPU (tests, and views read after
     /// the fact; the window never calls it).
     pub fn read(&self, device: &wgpu::Device, queue: &wgpu::Queue) -> Result<image::RgbaImage, RenderError> {

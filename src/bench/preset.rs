@@ -1,0 +1,215 @@
+//! `shadelab bench --preset NAME`: one preset rendered back to back, measured the way a
+//! sample program's window loop is (the interval between successive frames), headless into a
+//! target or in a window ([`super::window`]). No sweep, no Pareto gate: one line of output.
+
+use std::collections::VecDeque;
+use std::time::{Duration, Instant};
+
+use crate::error::{ParamsError, RenderError};
+use crate::gpu::{RenderTarget, Renderer, View, color_format};
+use crate::scene::Params;
+
+/// Warm-up before any frame is counted (the texture upload, the first frames' pipeline).
+pub const WARM_UP: Duration = Duration::from_secs(2);
+/// The longest the warm-up waits for the specialised pipeline (compiled on a worker thread)
+/// before it measures the general one and says so.
+pub const SPECIALISE_WAIT: Duration = Duration::from_secs(30);
+/// Frames in flight at most without `wait`: the queue cannot grow without bound.
+pub const MAX_IN_FLIGHT: usize = 2;
+
+/// What to measure.
+#[derive(Debug, Clone)]
+pub struct PresetBench {
+    pub name: String,
+    pub params: Params,
+    pub width: u32,
+    pub height: u32,
+    /// In a window of exactly this size (presenting with vsync off), or headless.
+    pub window: bool,
+    /// Wait for each frame's completion before the next one is recorded.
+    pub wait: bool,
+    /// How long frames are counted after the warm-up.
+    pub seconds: f64,
+}
+
+/// Why the preset bench could not run.
+#[derive(Debug, thiserror::Error)]
+pub enum PresetBenchError {
+    #[error(transparent)]
+    Params(#[from] ParamsError),
+    #[error(transparent)]
+    Render(#[from] RenderError),
+    #[error("cannot open the benchmark window: {0}")]
+    Window(String),
+    #[error("no frame was measured in {0} s")]
+    NoFrames(f64),
+}
+
+/// The measurement: per-frame intervals after the warm-up.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FrameStats {
+    pub frames: usize,
+    /// Frames per second over the measured time (frames ÷ the sum of their intervals).
+    pub fps: f64,
+    /// Median per-frame interval, milliseconds.
+    pub median_ms: f64,
+    /// (p90 − p10) ÷ median of the per-frame intervals, in percent.
+    pub spread_pct: f64,
+    /// The specialised pipeline drew every measured frame.
+    pub specialised: bool,
+}
+
+impl FrameStats {
+    /// Statistics of per-frame intervals in milliseconds; `None` without a finite one.
+    pub fn of(intervals_ms: &[f64], specialised: bool) -> Option<Self> {
+        let mut v: Vec<f64> = intervals_ms.iter().copied().filter(|x| x.is_finite() && *x >= 0.0).collect();
+        if v.is_empty() {
+            return None;
+        }
+        v.sort_by(f64::total_cmp);
+        let median_ms = super::median(&v);
+        // Nearest-rank percentiles of the sorted intervals.
+        let at = |q: f64| v[((v.len() - 1) as f64 * q).round() as usize];
+        let total: f64 = v.iter().sum();
+        let spread_pct = if median_ms > 0.0 { 100.0 * (at(0.9) - at(0.1)) / median_ms } else { 0.0 };
+        let fps = if total > 0.0 { 1e3 * v.len() as f64 / total } else { f64::INFINITY };
+        Some(Self { frames: v.len(), fps, median_ms, spread_pct, specialised })
+    }
+}
+
+impl PresetBench {
+    /// The one line `bench --preset` prints.
+    pub fn line(&self, stats: &FrameStats) -> String {
+        format!(
+            "preset {} {}x{} {} {}: {:.1} fps, {:.3} ms/frame (median), spread {:.1} %",
+            self.name,
+            self.width,
+            self.height,
+            if self.window { "window" } else { "headless" },
+            if self.wait { "wait" } else { "no-wait" },
+            stats.fps,
+            stats.median_ms,
+            stats.spread_pct,
+        )
+    }
+
+    /// Runs the bench in the mode asked for.
+    pub fn run(&self) -> Result<FrameStats, PresetBenchError> {
+        self.params.validate()?;
+        crate::gpu::check_size(self.width, self.height)?;
+        let ctx = crate::gpu::GpuContext::headless()?;
+        super::check_size(&ctx.device, self.width, self.height)?;
+        let mut renderer = Renderer::new(&ctx.device, &ctx.queue)?;
+        if self.window { super::window::run(self, &ctx, &mut renderer) } else { self.headless(&mut renderer) }
+    }
+
+    /// Renders into one target through `Renderer::encode_view`, no readback.
+    fn headless(&self, renderer: &mut Renderer) -> Result<FrameStats, PresetBenchError> {
+        let device = renderer.device().clone();
+        let queue = renderer.queue().clone();
+        let format = color_format(self.params.output.target);
+        let target = RenderTarget::with_samples(&device, self.width, self.height, format, self.params.quality.msaa);
+        let mut slot = renderer.view_slot();
+        let mut clock = FrameClock::new(self.seconds);
+        let mut in_flight = VecDeque::with_capacity(MAX_IN_FLIGHT + 1);
+        loop {
+            let mut encoder = device.create_command_encoder(&Default::default());
+            let encoded = renderer.encode_view(&mut encoder, &View::new(&self.params, &target), &mut slot)?;
+            let index = queue.submit([encoder.finish()]);
+            in_flight.push_back(index);
+            // With wait: this frame's completion; without: only the one beyond the limit.
+            while in_flight.len() > if self.wait { 0 } else { MAX_IN_FLIGHT } {
+                let Some(oldest) = in_flight.pop_front() else { break };
+                device
+                    .poll(wgpu::PollType::Wait { submission_index: Some(oldest), timeout: None })
+                    .map_err(RenderError::from)?;
+            }
+            if clock.tick(encoded.specialised) {
+                break;
+            }
+        }
+        for index in in_flight {
+            device
+                .poll(wgpu::PollType::Wait { submission_index: Some(index), timeout: None })
+                .map_err(RenderError::from)?;
+        }
+        clock.stats().ok_or(PresetBenchError::NoFrames(self.seconds))
+    }
+}
+
+/// Frame intervals after a warm-up: at least [`WARM_UP`] and, up to [`SPECIALISE_WAIT`],
+/// until the specialised pipeline draws (the general one would be measured otherwise).
+#[derive(Debug)]
+pub struct FrameClock {
+    start: Instant,
+    /// When counting began and the last frame's end.
+    counting: Option<(Instant, Instant)>,
+    seconds: f64,
+    intervals: Vec<f64>,
+    specialised: bool,
+}
+
+impl FrameClock {
+    pub fn new(seconds: f64) -> Self {
+        Self { start: Instant::now(), counting: None, seconds, intervals: Vec::new(), specialised: true }
+    }
+
+    /// One frame ended now, drawn by the specialised pipeline or not; true once done.
+    pub fn tick(&mut self, specialised: bool) -> bool {
+        let now = Instant::now();
+        let Some((began, last)) = self.counting else {
+            let warm = now - self.start >= WARM_UP;
+            if warm && (specialised || now - self.start >= SPECIALISE_WAIT) {
+                self.counting = Some((now, now));
+            }
+            return false;
+        };
+        self.intervals.push((now - last).as_secs_f64() * 1e3);
+        self.specialised &= specialised;
+        self.counting = Some((began, now));
+        (now - began).as_secs_f64() >= self.seconds
+    }
+
+    pub fn stats(&self) -> Option<FrameStats> {
+        FrameStats::of(&self.intervals, self.specialised)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    #![allow(clippy::unwrap_used)]
+    use super::*;
+
+    #[test]
+    fn stats_of_known_intervals() {
+        // 1..=11 ms: median 6, p10 2, p90 10 → spread 8/6; 11 frames in 66 ms.
+        let v: Vec<f64> = (1..=11).map(f64::from).collect();
+        let s = FrameStats::of(&v, true).unwrap();
+        assert_eq!(s.frames, 11);
+        assert_eq!(s.median_ms, 6.0);
+        assert!((s.spread_pct - 100.0 * 8.0 / 6.0).abs() < 1e-9, "{s:?}");
+        assert!((s.fps - 1e3 * 11.0 / 66.0).abs() < 1e-9, "{s:?}");
+        assert_eq!(FrameStats::of(&[f64::NAN], true), None);
+        assert_eq!(FrameStats::of(&[], true), None);
+    }
+
+    #[test]
+    fn the_line_has_the_documented_format() {
+        let bench = PresetBench {
+            name: "phong-8".into(),
+            params: Params::default(),
+            width: 800,
+            height: 600,
+            window: false,
+            wait: true,
+            seconds: 1.0,
+        };
+        let stats = FrameStats { frames: 3, fps: 250.04, median_ms: 4.0, spread_pct: 12.34, specialised: true };
+        assert_eq!(
+            bench.line(&stats),
+            "preset phong-8 800x600 headless wait: 250.0 fps, 4.000 ms/frame (median), spread 12.3 %"
+        );
+        let window = PresetBench { window: true, wait: false, ..bench };
+        assert!(window.line(&stats).starts_with("preset phong-8 800x600 window no-wait: "));
+    }
+}
