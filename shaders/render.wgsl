@@ -31,6 +31,12 @@ override TEXTURE_DECODE: u32 = GENERAL;   // DECODE_*, or GENERAL
 override USE_SPECULAR_MAP: bool = true;   // spec · map(uv).r (general: a 1×1 white map)
 override OUTPUT_ENCODE: u32 = GENERAL;    // ENCODE_*, or GENERAL
 override NUM_LIGHTS: u32 = 8u;            // loop bound: the active lights (general: all 8)
+// Set by every specialised pipeline: its constants say what the uniform flags and light count
+// say (`gpu::uniforms::globals` writes both from one `Features`), so those checks are left
+// out. llvmpipe runs both sides of a branch under a mask even when its condition is uniform,
+// and does not unroll a light loop that can break on a uniform: without them the loop unrolls
+// to constant light indices (−33 % CPU per frame on phong-8, BENCHMARKS.md).
+override SPECIALISED: bool = false;
 // Quality knobs (always specialised, part of every pipeline's key).
 override PER_VERTEX: bool = false;        // Gouraud: light at the vertices, interpolate
 override FAST_POW: bool = false;          // specular pow by the Spherical Gaussian
@@ -110,7 +116,7 @@ struct Globals {
 @group(0) @binding(3) var specular_map: texture_2d<f32>;
 
 fn flag(bit: u32) -> bool {
-    return (globals.flags & bit) != 0u;
+    return SPECIALISED || (globals.flags & bit) != 0u;
 }
 
 struct VertexIn {
@@ -280,7 +286,7 @@ fn light_point(world: vec3f, normal: vec3f) -> Terms {
     }
     if lit {
         for (var i = 0u; i < NUM_LIGHTS; i++) {
-            if i >= globals.light_count {
+            if !SPECIALISED && i >= globals.light_count {
                 break;
             }
             let t = light_terms(i, world, n, v);

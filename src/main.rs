@@ -245,7 +245,7 @@ fn run() -> Result<()> {
             let figure = FigureArgs { compare, layout, divider, difference, labels };
             render(preset, params, size, &out, reference.then(|| samples.unwrap_or(1)), figure, &shaders)
         }
-        Some(Command::Bench(args)) => cli::bench::run(args),
+        Some(Command::Bench(args)) => cli::bench::run(args, &shaders),
         Some(Command::Stability { inputs }) => stability(inputs, &shaders),
         Some(Command::Inspect(args)) => Ok(cli::inspect::run(args, &shaders)?),
         Some(Command::Lecture(args)) => cli::lecture::run(args, cli.shader_dir),

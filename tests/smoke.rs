@@ -260,3 +260,33 @@ fn real_window_watches_the_shader_folder() {
     shadelab::files::write_bytes(&shaders.join("lecture.wgsl"), lecture.as_bytes()).unwrap();
     wait_for(|| shader_line().as_deref() == Some("shader ok"), 30, "the fixed shader");
 }
+
+/// `bench --preset NAME --window` opens its own window under Xvfb and measures in it.
+#[test]
+fn bench_preset_measures_in_its_own_window() {
+    let _one = ONE_WINDOW.lock().unwrap_or_else(std::sync::PoisonError::into_inner);
+    let (_xvfb, display) = start_xvfb();
+    let mut bench = Killed(
+        Command::new(env!("CARGO_BIN_EXE_shadelab"))
+            .args(["bench", "--preset", "phong-8", "--window", "--seconds", "1"])
+            .env("DISPLAY", &display)
+            .env_remove("WAYLAND_DISPLAY")
+            .stdout(Stdio::piped())
+            .stderr(Stdio::piped())
+            .spawn()
+            .unwrap(),
+    );
+    // 2 s of warm-up and 1 s measured; a loaded machine's shader compile may add many more.
+    wait_for(|| matches!(bench.0.try_wait(), Ok(Some(_))), 120, "bench --window to finish");
+    // The pipes hold its few lines: it never blocked writing them.
+    let read = |pipe: Option<Box<dyn std::io::Read>>| {
+        let mut text = String::new();
+        pipe.unwrap().read_to_string(&mut text).unwrap();
+        text
+    };
+    use std::io::Read;
+    let text = read(bench.0.stdout.take().map(|p| Box::new(p) as Box<dyn std::io::Read>));
+    let e = read(bench.0.stderr.take().map(|p| Box::new(p) as Box<dyn std::io::Read>));
+    assert!(bench.0.wait().unwrap().success(), "{e}");
+    assert!(text.starts_with("preset phong-8 800x600 window wait: ") && text.ends_with(" %\n"), "{text}");
+}

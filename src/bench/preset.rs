@@ -57,6 +57,10 @@ pub struct FrameStats {
     pub spread_pct: f64,
     /// The specialised pipeline drew every measured frame.
     pub specialised: bool,
+    /// The process's CPU time (all threads: llvmpipe's rasteriser threads too) per measured
+    /// frame, milliseconds, where `/proc/self/stat` has it: steadier than wall time on a
+    /// loaded machine, so shader variants are compared by it.
+    pub cpu_ms: Option<f64>,
 }
 
 impl FrameStats {
@@ -73,7 +77,7 @@ impl FrameStats {
         let total: f64 = v.iter().sum();
         let spread_pct = if median_ms > 0.0 { 100.0 * (at(0.9) - at(0.1)) / median_ms } else { 0.0 };
         let fps = if total > 0.0 { 1e3 * v.len() as f64 / total } else { f64::INFINITY };
-        Some(Self { frames: v.len(), fps, median_ms, spread_pct, specialised })
+        Some(Self { frames: v.len(), fps, median_ms, spread_pct, specialised, cpu_ms: None })
     }
 }
 
@@ -93,13 +97,13 @@ impl PresetBench {
         )
     }
 
-    /// Runs the bench in the mode asked for.
-    pub fn run(&self) -> Result<FrameStats, PresetBenchError> {
+    /// Runs the bench in the mode asked for, with these shaders (`--shader-dir`).
+    pub fn run(&self, shaders: &crate::gpu::ShaderSet) -> Result<FrameStats, PresetBenchError> {
         self.params.validate()?;
         crate::gpu::check_size(self.width, self.height)?;
         let ctx = crate::gpu::GpuContext::headless()?;
         super::check_size(&ctx.device, self.width, self.height)?;
-        let mut renderer = Renderer::new(&ctx.device, &ctx.queue)?;
+        let mut renderer = Renderer::with_shaders(&ctx.device, &ctx.queue, shaders)?;
         if self.window { super::window::run(self, &ctx, &mut renderer) } else { self.headless(&mut renderer) }
     }
 
@@ -144,6 +148,8 @@ pub struct FrameClock {
     start: Instant,
     /// When counting began and the last frame's end.
     counting: Option<(Instant, Instant)>,
+    /// The process's CPU time when counting began, and at the last frame.
+    cpu: Option<(f64, f64)>,
     seconds: f64,
     intervals: Vec<f64>,
     specialised: bool,
@@ -151,7 +157,7 @@ pub struct FrameClock {
 
 impl FrameClock {
     pub fn new(seconds: f64) -> Self {
-        Self { start: Instant::now(), counting: None, seconds, intervals: Vec::new(), specialised: true }
+        Self { start: Instant::now(), counting: None, cpu: None, seconds, intervals: Vec::new(), specialised: true }
     }
 
     /// One frame ended now, drawn by the specialised pipeline or not; true once done.
@@ -161,18 +167,38 @@ impl FrameClock {
             let warm = now - self.start >= WARM_UP;
             if warm && (specialised || now - self.start >= SPECIALISE_WAIT) {
                 self.counting = Some((now, now));
+                self.cpu = cpu_seconds().map(|c| (c, c));
             }
             return false;
         };
         self.intervals.push((now - last).as_secs_f64() * 1e3);
         self.specialised &= specialised;
         self.counting = Some((began, now));
-        (now - began).as_secs_f64() >= self.seconds
+        if (now - began).as_secs_f64() >= self.seconds {
+            self.cpu = self.cpu.and_then(|(start, _)| cpu_seconds().map(|c| (start, c)));
+            return true;
+        }
+        false
     }
 
     pub fn stats(&self) -> Option<FrameStats> {
-        FrameStats::of(&self.intervals, self.specialised)
+        let cpu_ms = self.cpu.map(|(a, b)| 1e3 * (b - a) / self.intervals.len().max(1) as f64);
+        FrameStats::of(&self.intervals, self.specialised).map(|s| FrameStats { cpu_ms, ..s })
     }
+}
+
+/// This process's user + system CPU time in seconds, all threads (`/proc/self/stat`, Linux).
+fn cpu_seconds() -> Option<f64> {
+    let bytes =
+        crate::files::read_limited(std::path::Path::new("/proc/self/stat"), crate::files::Kind::Params, 4096).ok()?;
+    let text = String::from_utf8_lossy(&bytes);
+    // Fields after the command name (which may hold spaces, so split after its ')'):
+    // utime and stime are the 12th and 13th, in clock ticks (USER_HZ, 100 on Linux).
+    let rest = text.rsplit_once(')')?.1;
+    let mut fields = rest.split_whitespace().skip(11);
+    let utime: f64 = fields.next()?.parse().ok()?;
+    let stime: f64 = fields.next()?.parse().ok()?;
+    Some((utime + stime) / 100.0)
 }
 
 #[cfg(test)]
@@ -204,7 +230,8 @@ mod tests {
             wait: true,
             seconds: 1.0,
         };
-        let stats = FrameStats { frames: 3, fps: 250.04, median_ms: 4.0, spread_pct: 12.34, specialised: true };
+        let stats =
+            FrameStats { frames: 3, fps: 250.04, median_ms: 4.0, spread_pct: 12.34, specialised: true, cpu_ms: None };
         assert_eq!(
             bench.line(&stats),
             "preset phong-8 800x600 headless wait: 250.0 fps, 4.000 ms/frame (median), spread 12.3 %"

@@ -56,15 +56,16 @@ fn parse_seconds(s: &str) -> Result<f64, String> {
 }
 
 /// `shadelab bench`: exits 2 when the sweep's machine is too noisy to judge.
-pub fn run(args: BenchArgs) -> Result<()> {
+/// The sweep always measures the built-in shaders; `--preset` the ones of `--shader-dir`.
+pub fn run(args: BenchArgs, shaders: &gpu::ShaderSet) -> Result<()> {
     match args.preset.clone() {
-        Some(name) => preset(&args, name),
+        Some(name) => preset(&args, name, shaders),
         None => sweep(args),
     }
 }
 
 /// `bench --preset NAME`: one line on stdout.
-fn preset(args: &BenchArgs, name: String) -> Result<()> {
+fn preset(args: &BenchArgs, name: String, shaders: &gpu::ShaderSet) -> Result<()> {
     let single = presets::names().collect::<Vec<_>>().join(", ");
     if presets::compare_names().any(|n| n == name) {
         bail!("--preset {name} is a figure of several views: bench one of its views instead ({single})");
@@ -85,11 +86,15 @@ fn preset(args: &BenchArgs, name: String) -> Result<()> {
         wait: !args.no_wait,
         seconds: args.seconds.unwrap_or(10.0),
     };
-    let stats = bench.run()?;
+    let stats = bench.run(shaders)?;
     if !stats.specialised {
         eprintln!("shadelab: warning: the specialised pipeline was not ready in time; the general one was measured");
     }
     println!("{}", bench.line(&stats));
+    if let Some(cpu) = stats.cpu_ms {
+        // On stderr: stdout is the one documented line.
+        eprintln!("cpu: {cpu:.2} ms/frame (this process, all threads, llvmpipe's included)");
+    }
     Ok(())
 }
 

@@ -107,6 +107,9 @@ impl Features {
             ("NUM_LIGHTS", f64::from(self.lights)),
             ("PER_VERTEX", b(quality.lighting == Lighting::PerVertex)),
             ("FAST_POW", b(quality.fast_pow)),
+            // The uniforms' flags and light count equal these constants (`uniforms::globals`)
+            // in every pipeline but the general one, which alone must read them.
+            ("SPECIALISED", b(*self != Self::general())),
         ]
     }
 }

@@ -85,3 +85,107 @@ fn a_planted_slow_default_is_reported_off_the_front() {
         Verdict::Pass => panic!("the slow default passed:\n{}", sweep.table()),
     }
 }
+
+// ---- `bench --preset NAME`: the flags, and the one line it prints ----
+
+/// Runs the binary, killed after `limit` (a hang fails the test instead of blocking it).
+fn shadelab(args: &[&str], limit: std::time::Duration) -> std::process::Output {
+    use std::process::{Command, Stdio};
+    let mut child = Command::new(env!("CARGO_BIN_EXE_shadelab"))
+        .args(args)
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("the shadelab binary");
+    let start = std::time::Instant::now();
+    while child.try_wait().unwrap().is_none() {
+        if start.elapsed() > limit {
+            let _ = child.kill();
+            panic!("shadelab {args:?} did not finish in {limit:?}");
+        }
+        std::thread::sleep(std::time::Duration::from_millis(20));
+    }
+    child.wait_with_output().unwrap()
+}
+
+fn refused(args: &[&str], expect: &[&str]) {
+    let r = shadelab(args, std::time::Duration::from_secs(60));
+    let e = String::from_utf8_lossy(&r.stderr);
+    assert_eq!(r.status.code(), Some(1), "{args:?}: {e}");
+    for must in expect {
+        assert!(e.contains(must), "{args:?}: {must:?} missing from: {e}");
+    }
+    assert!(r.stdout.is_empty(), "{args:?} printed: {}", String::from_utf8_lossy(&r.stdout));
+}
+
+#[test]
+fn bench_preset_refuses_sweep_flags_and_bad_values_naming_what_is_allowed() {
+    for flag in [&["--quick"][..], &["--csv", "x.csv"], &["--plot", "x.png"], &["--rounds", "3"], &["--frames", "3"]]
+        .into_iter()
+        .chain([&["--no-specialisation"][..]])
+    {
+        let args = [&["bench", "--preset", "phong-8"][..], flag].concat();
+        refused(&args, &["cannot be used with", flag[0]]);
+    }
+    for flag in [&["--window"][..], &["--no-wait"], &["--seconds", "1"]] {
+        refused(&[&["bench"][..], flag].concat(), &["--preset <NAME>", "required"]);
+    }
+    refused(&["bench", "--preset", "nope"], &["unknown preset 'nope'", "phong-8", "gamma-on-quadratic", "blinn-32"]);
+    refused(&["bench", "--preset", "compare-rim"], &["several views", "rim"]);
+    for bad in ["0", "-1", "nan", "4000", "x"] {
+        let arg = format!("--seconds={bad}");
+        refused(&["bench", "--preset", "phong-8", &arg], &["--seconds", "over 0 up to 3600"]);
+    }
+    refused(&["bench", "--preset", "phong-8", "--size", "0x10"], &["--size", "WIDTHxHEIGHT"]);
+    refused(&["bench", "--preset", "phong-8", "--size", "5000x5000"], &["--size", "4096×4096"]);
+}
+
+/// The line's fields, split on spaces: `preset NAME WxH window|headless wait|no-wait: F fps,
+/// M ms/frame (median), spread S %`.
+fn parse_line(line: &str) -> (String, String, String, String, f64, f64, f64) {
+    let w: Vec<&str> = line.split(' ').collect();
+    assert_eq!(w.len(), 13, "{line}");
+    assert_eq!(
+        (w[0], w[6], w[8], w[9], w[10], w[12]),
+        ("preset", "fps,", "ms/frame", "(median),", "spread", "%"),
+        "{line}"
+    );
+    let mode = w[4].strip_suffix(':').unwrap_or_else(|| panic!("no ':' after the mode: {line}"));
+    let number = |s: &str| s.parse::<f64>().unwrap_or_else(|_| panic!("{s:?} is not a number: {line}"));
+    (w[1].into(), w[2].into(), w[3].into(), mode.into(), number(w[5]), number(w[7]), number(w[11]))
+}
+
+#[test]
+fn bench_preset_headless_prints_one_line_in_the_documented_format() {
+    for (extra, mode) in [(&[][..], "wait"), (&["--no-wait"][..], "no-wait")] {
+        let args = [&["bench", "--preset", "blinn-32", "--size", "160x120", "--seconds", "0.3"][..], extra].concat();
+        let r = shadelab(&args, std::time::Duration::from_secs(120));
+        let out = String::from_utf8_lossy(&r.stdout);
+        assert!(r.status.success(), "{args:?}: {}", String::from_utf8_lossy(&r.stderr));
+        let lines: Vec<&str> = out.lines().collect();
+        assert_eq!(lines.len(), 1, "{out}");
+        let (name, size, kind, wait, fps, ms, spread) = parse_line(lines[0]);
+        assert_eq!(
+            (name.as_str(), size.as_str(), kind.as_str(), wait.as_str()),
+            ("blinn-32", "160x120", "headless", mode)
+        );
+        for v in [fps, ms] {
+            assert!(v.is_finite() && v > 0.0, "{out}");
+        }
+        assert!(spread.is_finite() && spread >= 0.0, "{out}");
+    }
+}
+
+#[test]
+fn the_line_parser_rejects_a_changed_format() {
+    // The parser above is what binds the format: a reordered or renamed field fails it.
+    let good = "preset phong-8 800x600 window wait: 250.0 fps, 4.000 ms/frame (median), spread 12.3 %";
+    assert_eq!(parse_line(good).3, "wait");
+    for bad in [
+        "preset phong-8 800x600 window wait: 250.0 fps, 4.000 ms/frame (mean), spread 12.3 %",
+        "preset phong-8 800x600 window wait 250.0 fps, 4.000 ms/frame (median), spread 12.3 %",
+        "preset phong-8 800x600 window wait: 250.0 fps 4.000 ms/frame (median) spread 12.3 %",
+    ] {
+        assert!(std::panic::catch_unwind(|| parse_line(bad)).is_err(), "accepted: {bad}");
+    }
+}
