@@ -25,7 +25,7 @@ fn analytic(p: &Params) -> Params {
 fn sphere_presets() -> Vec<(&'static str, Params)> {
     presets::names()
         .map(|n| (n, presets::load(n).expect("preset")))
-        .filter(|(_, p)| p.scene.object != Object::Floor)
+        .filter(|(_, p)| matches!(p.scene.object, Object::Sphere | Object::Spheres))
         .collect()
 }
 
