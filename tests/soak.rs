@@ -652,7 +652,9 @@ impl Soak {
             assert_eq!(files, files_before + 1, "no new file in the export folder; {at}");
             if let Some(path) = returned.flatten() {
                 let embedded = shadelab::export::read_png_params(&path).unwrap();
-                assert_eq!(embedded, app.params, "the PNG's params differ; {at}");
+                // A comparison's PNG (or its first file, "each view") carries view A, which is
+                // not the edited view when B, C or D is selected.
+                assert_eq!(embedded, app.view(0), "the PNG's params differ; status {status:?}; {at}");
             }
             self.exports += 1;
         } else {

@@ -251,8 +251,10 @@ fn specular_map_ui(m: &mut crate::scene::SpecularMap, ui: &mut Ui) {
         let chosen = path_field_ui(ui, "specular map", &mut field, PathKind::SpecularMap);
         if ui.button("Load map").clicked() | chosen.is_some() {
             let path = PathBuf::from(field.trim());
-            match crate::files::check_readable(&path, crate::files::Kind::Texture) {
-                Ok(()) => {
+            // Decoded now, as a texture is: a file that is no image must not become the map
+            // (the renderer would then fail every frame; the soak test found it via the dialog).
+            match crate::texture::load_file(&path) {
+                Ok(_) => {
                     super::file_field::with_recent(ui.ctx(), |r| r.push(PathKind::SpecularMap, &path));
                     (m.source, error) = (Some(TextureSource::File(path)), String::new());
                 }

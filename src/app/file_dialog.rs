@@ -223,7 +223,7 @@ impl Dialog {
     fn location_ui(&mut self, ui: &mut Ui) {
         ui.horizontal(|ui| {
             let up = ui.add_enabled(self.dir.parent().is_some(), egui::Button::new("Up"));
-            if up.on_hover_text("Parent folder (Alt+↑)").clicked() {
+            if up.on_hover_text("Parent folder (Alt+Up)").clicked() {
                 self.go_up(ui.ctx());
             }
             if ui.button("Refresh").on_hover_text("List the folder again").clicked() {
