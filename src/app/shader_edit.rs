@@ -212,17 +212,29 @@ impl ShadelabApp {
     /// "Edit shaders…": copies the built-in files into the folder in the path field, makes it
     /// the shader folder and opens `lecture.wgsl` in the editor.
     pub fn edit_shaders_in(&mut self, dir: PathBuf) {
+        // An empty field would mean the working folder: the copies would land wherever the
+        // app was started.
+        if dir.as_os_str().is_empty() {
+            self.error("no shader folder: type or pick a folder for the shader copies");
+            return;
+        }
         if let Err(e) = std::fs::create_dir_all(&dir) {
             self.error(format!("cannot create {}: {e}", dir.display()));
             return;
         }
-        if let Err(e) = crate::gpu::copy_builtin_to(&dir) {
-            self.error(e.to_string());
-            return;
-        }
-        self.set_shader_dir(dir);
+        let kept = match crate::gpu::copy_builtin_to(&dir) {
+            Ok(kept) => kept,
+            Err(e) => {
+                self.error(e.to_string());
+                return;
+            }
+        };
+        self.set_shader_dir(dir.clone());
         self.open_in_editor(LECTURE_FILE);
         self.shader.show = true;
+        if kept > 0 {
+            self.info(format!("{kept} shader files already in {} were kept as they are", dir.display()));
+        }
     }
 }
 

@@ -114,11 +114,20 @@ impl ShaderSet {
 }
 
 /// Writes the built-in files into `dir` (atomically, each), for a user to edit.
-pub fn copy_builtin_to(dir: &Path) -> Result<(), FileError> {
+///
+/// A file already in `dir` is kept (a user's edits are never replaced); returns how many
+/// files were kept.
+pub fn copy_builtin_to(dir: &Path) -> Result<usize, FileError> {
+    let mut kept = 0;
     for name in SHADER_FILES {
-        crate::files::write_bytes(&dir.join(name), builtin_text(name).as_bytes())?;
+        let path = dir.join(name);
+        if std::fs::symlink_metadata(&path).is_ok() {
+            kept += 1;
+            continue;
+        }
+        crate::files::write_bytes(&path, builtin_text(name).as_bytes())?;
     }
-    Ok(())
+    Ok(kept)
 }
 
 /// A shader error at a place in a user's file: `FILE:LINE:COL: message`.

@@ -120,6 +120,30 @@ fn edit_shaders_copies_the_built_in_files_and_opens_the_lecture() {
     assert_eq!(h.state().shader.status_line(), "shader ok");
 }
 
+/// "Edit shaders…" never replaces a user's file, and an empty folder field copies nothing
+/// (it would mean the working folder).
+#[test]
+fn edit_shaders_keeps_a_users_files_and_refuses_an_empty_folder() {
+    let dir = tempfile::tempdir().unwrap();
+    let mine = "// my edited lecture\n".to_owned() + LECTURE_WGSL;
+    std::fs::write(dir.path().join("lecture.wgsl"), &mine).unwrap();
+    let mut h = harness(Params::default());
+    h.get_by_label("Shaders…").click();
+    h.run();
+    h.state_mut().shader.dir_field = "  ".into();
+    h.get_by_label("Edit shaders…").click();
+    h.run();
+    assert_eq!(h.state().shader.dir, None, "an empty field set no folder");
+    assert!(h.state().status.as_ref().is_some_and(|s| s.error), "an empty field is an error");
+    h.state_mut().shader.dir_field = dir.path().display().to_string();
+    h.get_by_label("Edit shaders…").click();
+    h.run();
+    assert_eq!(std::fs::read_to_string(dir.path().join("lecture.wgsl")).unwrap(), mine, "the user's file is kept");
+    let render = std::fs::read_to_string(dir.path().join("render.wgsl")).unwrap();
+    assert_eq!(render, shadelab::gpu::builtin_text("render.wgsl"), "a missing file is copied");
+    wait_for_load(&mut h, 1);
+}
+
 /// A user's render.wgsl without the probe entry point: the scene still draws, and the
 /// inspector's GPU column says it is unavailable.
 #[test]
