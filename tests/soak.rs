@@ -252,6 +252,9 @@ impl Soak {
             // Installed before the app creates its GPU resources, so nothing escapes it.
             rs.device.on_uncaptured_error(Arc::new(move |e| sink.lock().unwrap().push(e.to_string())));
             *state.lock().unwrap() = Some(rs);
+            // The file dialog lists real folders (Home, /): a file name may hold a character
+            // no font has, which the app draws as a box; kittest's default would panic.
+            cc.egui_ctx.set_missing_glyph_policy(egui::text::MissingGlyphPolicy::Tofu);
             ShadelabApp::with_params(cc, Params::default())
         });
         let render_state = slot.lock().unwrap().take().expect("render state");
