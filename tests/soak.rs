@@ -254,7 +254,7 @@ impl Soak {
             *state.lock().unwrap() = Some(rs);
             // The file dialog lists real folders (Home, /): a file name may hold a character
             // no font has, which the app draws as a box; kittest's default would panic.
-            cc.egui_ctx.set_missing_glyph_policy(egui::text::MissingGlyphPolicy::Tofu);
+            cc.egui_ctx.set_missing_glyph_policy(egui::MissingGlyphPolicy::Tofu);
             ShadelabApp::with_params(cc, Params::default())
         });
         let render_state = slot.lock().unwrap().take().expect("render state");
