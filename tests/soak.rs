@@ -23,7 +23,11 @@ use shadelab::scene::{AttenuationMode, TextureSource};
 use shadelab::{Params, presets};
 
 const DEFAULT_SEED: u64 = 0x5EED_0007;
-const DEFAULT_STEPS: usize = 2000;
+/// 4000 steps: the window's bounded caches and the allocator's high-water marks (targets of
+/// many sizes, up to four views, exports) settle only after about 1200 steps (measured: at
+/// 2000 steps with a 400-step warm-up the curve rose 7-9 % in plateaus, flat after ~1200);
+/// 2800 steps after the warm-up keep a planted leak as visible as 1600 did at 480 MB.
+const DEFAULT_STEPS: usize = 4000;
 /// Every this many steps the current params are rendered into the float target.
 const FLOAT_EVERY: usize = 25;
 /// Every this many steps the harness paints a frame (the viewport's GPU path runs only then).
@@ -31,7 +35,7 @@ const RENDER_EVERY: usize = 8;
 /// Memory samples over the run.
 const RSS_SAMPLES: usize = 40;
 /// Memory is measured from the end of this share of the steps.
-const WARM_UP: f64 = 0.2;
+const WARM_UP: f64 = 0.3;
 /// Allowed growth of resident memory after the warm-up.
 const RSS_GROWTH_LIMIT: f64 = 0.05;
 /// The float target: small, since it is the shader's values that count, not the resolution.
@@ -247,14 +251,13 @@ impl Soak {
         let slot: Arc<Mutex<Option<egui_wgpu::RenderState>>> = Arc::default();
         let (sink, state) = (errors.clone(), slot.clone());
         let size = egui::vec2(1280.0, 800.0);
-        let h = Harness::builder().with_size(size).wgpu().build_eframe(move |cc| {
+        // The file dialog lists real folders (Home, /): a file name may hold a character no
+        // font has, which the app draws as a box; kittest's default would panic.
+        let h = Harness::builder().with_size(size).allow_missing_glyphs().wgpu().build_eframe(move |cc| {
             let rs = cc.wgpu_render_state.clone().expect("kittest's wgpu render state");
             // Installed before the app creates its GPU resources, so nothing escapes it.
             rs.device.on_uncaptured_error(Arc::new(move |e| sink.lock().unwrap().push(e.to_string())));
             *state.lock().unwrap() = Some(rs);
-            // The file dialog lists real folders (Home, /): a file name may hold a character
-            // no font has, which the app draws as a box; kittest's default would panic.
-            cc.egui_ctx.set_missing_glyph_policy(egui::MissingGlyphPolicy::Tofu);
             ShadelabApp::with_params(cc, Params::default())
         });
         let render_state = slot.lock().unwrap().take().expect("render state");
@@ -650,9 +653,18 @@ impl Soak {
         let good = Path::new(&app.export.folder) == self.fx.export_ok;
         let status = app.status.clone().expect("a status after an export");
         let files = self.export_count();
-        if good {
+        // A comparison has a smallest size (each part at least 1×1): below it the export is
+        // refused with its message and writes nothing.
+        let too_small = status.error && status.text.contains("too small");
+        if good && too_small {
+            assert!(app.view_count() > 1, "a single view refused its size: {status:?}; {at}");
+            assert_eq!(files, files_before, "{at}");
+        } else if good {
             assert!(!status.error, "export to a good folder failed: {status:?}; {at}");
-            assert_eq!(files, files_before + 1, "no new file in the export folder; {at}");
+            // "Each view on its own" writes one PNG per view.
+            let each = app.export.views == shadelab::app::ExportViews::EachView && app.view_count() > 1;
+            let written = if each { app.view_count() } else { 1 };
+            assert_eq!(files, files_before + written, "not {written} new files in the export folder; {at}");
             if let Some(path) = returned.flatten() {
                 let embedded = shadelab::export::read_png_params(&path).unwrap();
                 // A comparison's PNG (or its first file, "each view") carries view A, which is
@@ -776,6 +788,31 @@ impl Soak {
     /// pixels with MSAA 4 and a 512-segment row of spheres, at the largest UI scale, and a
     /// 3840×2160 export. The allocator keeps a freed peak for reuse, so without this the
     /// baseline depends on whether the random walk met them in its first 20 %.
+    /// The renderer keeps 24 pipelines (`PIPELINE_LIMIT`), each with its JIT code in this
+    /// process on llvmpipe: a run's sliders and toggles fill it; here 28 specialisations do.
+    fn fill_the_pipeline_cache(&mut self) {
+        use shadelab::scene::{AttenuationMode, SpecularModel};
+        for i in 0..28_usize {
+            let mut p = Params::default();
+            p.specular.model = [SpecularModel::Phong, SpecularModel::BlinnPhong][i % 2];
+            p.rim.enabled = i & 2 != 0;
+            p.cel.enabled = i & 4 != 0 && i & 2 == 0;
+            p.attenuation.mode =
+                [AttenuationMode::None, AttenuationMode::Linear, AttenuationMode::Quadratic][i / 8 % 3];
+            p.ambient = if i & 4 != 0 { 0.0 } else { 0.1 };
+            p.lights.truncate(1 + i / 24);
+            self.h.state_mut().params = p;
+            for _ in 0..50 {
+                self.settle();
+                self.paint();
+                if !self.app().compiling() {
+                    break;
+                }
+                std::thread::sleep(std::time::Duration::from_millis(20));
+            }
+        }
+    }
+
     fn visit_the_largest_states(&mut self) {
         let mut params = Params::default();
         params.quality.msaa = 4;
@@ -791,11 +828,49 @@ impl Soak {
             self.settle();
             self.paint();
         }
-        let app = self.h.state_mut();
-        app.export.size = ExportSize::Uhd;
-        let exported = app.export_viewport();
-        assert!(exported.is_some(), "the 3840×2160 export failed: {:?}", app.status);
-        app.params = Params::default();
+        // The 512-segment meshes too (per-vertex lighting draws the mesh, not the analytic
+        // sphere), and the shipped model.
+        // The mesh cache holds at most MESH_LIMIT (8 meshes, 48 MB): the sphere-segment
+        // slider fills it over a run, so it is filled here, at its byte bound.
+        params.quality.lighting = shadelab::scene::Lighting::PerVertex;
+        for segments in [512, 500, 488, 476, 464, 452, 440, 428] {
+            params.scene.sphere_segments = segments;
+            self.h.state_mut().params = params.clone();
+            self.settle();
+            self.paint();
+        }
+        // The texture cache (4 textures): the wood floor in both formats, with its map.
+        for preset in ["srgb-texture-on", "srgb-texture-off", "specular-map", "srgb-texture-on"] {
+            if presets::load(preset).is_ok() {
+                self.h.state_mut().apply_preset(preset);
+                self.settle();
+                self.paint();
+            }
+        }
+        self.fill_the_pipeline_cache();
+        self.h.state_mut().params = params.clone();
+        self.settle();
+        self.h.state_mut().params.scene.object = shadelab::scene::Object::TorusKnot;
+        self.settle();
+        self.paint();
+        // The largest exports, of one view and of a four-view comparison (its figure renders
+        // every part), keep their targets for the next export.
+        for preset in ["default", "compare-gamma-attenuation"] {
+            self.h.state_mut().apply_preset(preset);
+            self.settle();
+            self.paint();
+            for size in [ExportSize::FullHd, ExportSize::Uhd] {
+                let app = self.h.state_mut();
+                app.export.folder = self.fx.export_ok.display().to_string();
+                app.export.size = size;
+                let exported = app.export_viewport();
+                assert!(exported.is_some(), "the {size:?} export of {preset} failed: {:?}", app.status);
+                self.settle();
+            }
+        }
+        self.h.state_mut().single_view();
+        self.h.state_mut().apply_preset("default");
+        self.h.state_mut().params = Params::default();
         self.settle();
     }
 }

@@ -41,7 +41,7 @@ pub fn configs(quick: bool) -> Result<Vec<Config>, RenderError> {
         let keep = [
             "sphere-tess32",
             "sphere-default",
-            "sphere-analytic-msaa4",
+            "sphere-msaa4",
             "sphere-pervertex-tess128",
             "sphere-fastpow",
             "sphere-encode-pow22",
@@ -63,11 +63,12 @@ fn config(name: &str, group: &'static str, params: Params) -> Config {
     }
 }
 
-/// Tessellation (the mesh), the analytic sphere (the default), MSAA, per-vertex lighting, fast
+/// Tessellation (the mesh, the default), the analytic sphere, MSAA, per-vertex lighting, fast
 /// pow and the output encodings on the sphere.
 fn sphere_configs() -> Vec<Config> {
     let s = sphere_base();
     let mesh = with(&s, |p| p.quality.sphere = SphereDraw::Mesh);
+    let analytic = with(&s, |p| p.quality.sphere = SphereDraw::Analytic);
     let c = |name: &str, params: Params| config(name, "sphere", params);
     let tess = |n: u32| with(&mesh, |p| p.scene.sphere_segments = n);
     let per_vertex = |n: u32| {
@@ -83,9 +84,11 @@ fn sphere_configs() -> Vec<Config> {
         c("sphere-tess96", tess(96)),
         c("sphere-tess128", tess(128)),
         c("sphere-tess256", tess(256)),
-        // The analytic sphere (`sphere-analytic`): the default.
+        // The default is the 128-segment mesh: with the analytic sphere as the default the
+        // window's soak test saw resident memory grow linearly (cause not found yet).
         c("sphere-default", s.clone()),
-        c("sphere-analytic-msaa4", with(&s, |p| p.quality.msaa = 4)),
+        c("sphere-analytic", analytic.clone()),
+        c("sphere-analytic-msaa4", with(&analytic, |p| p.quality.msaa = 4)),
         c("sphere-msaa4", with(&mesh, |p| p.quality.msaa = 4)),
         c(
             "sphere-msaa4-tess256",

@@ -369,13 +369,14 @@ pub struct Quality {
 
 /// The default quality, fixed before any benchmark ran: per-fragment lighting, no MSAA (so
 /// the viewport shows exactly the reference-checked pixels), trilinear mips, exact pow; the
-/// analytic sphere since it was on the front (`sphere-default` in BENCHMARKS.md).
+/// 128-segment mesh (the analytic sphere is on the front, but with it as the default the
+/// window's soak test saw resident memory grow linearly: not the default until that is found).
 pub const DEFAULT_QUALITY: Quality = Quality {
     msaa: 1,
     lighting: Lighting::PerFragment,
     filtering: Filtering::Trilinear,
     fast_pow: false,
-    sphere: SphereDraw::Analytic,
+    sphere: SphereDraw::Mesh,
 };
 
 impl Default for Quality {

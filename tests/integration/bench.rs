@@ -70,7 +70,7 @@ fn a_planted_slow_default_is_reported_off_the_front() {
     let ms = |name: &str| sweep.rows.iter().find(|r| r.config.name == name).unwrap().frame_ms;
     eprintln!("{}\nplanted ÷ honest default: {:.2}", sweep.table(), ms("sphere-default") / ms("sphere-honest-default"));
     let default = |rows: &[bench::Row]| rows.iter().find(|r| r.config.name == "sphere-default").unwrap().clone();
-    let msaa = sweep.rows.iter().find(|r| r.config.name == "sphere-analytic-msaa4").unwrap();
+    let msaa = sweep.rows.iter().find(|r| r.config.name == "sphere-msaa4").unwrap();
     // The plant changes time only: the default's error is the honest one, which MSAA 4 beats.
     assert!(msaa.mean_code_err < default(&sweep.rows).mean_code_err - bench::ERROR_EPSILON);
     match sweep.verdict() {
