@@ -12,14 +12,14 @@ use shadelab::gpu::{Renderer, render_shader_source};
 const SIZE: (u32, u32) = (320, 240);
 
 /// Iterations of the planted busy loop per fragment: 5.7–6.0× the honest default's time at
-/// 320×240 on llvmpipe with the mesh default (measured on the loaded 2-core machine), 4.6×
-/// with the analytic sphere's (14.8 → 68.5 ms). The analytic MSAA 4 costs 1.4× the honest
-/// default there (20.2 ms), so it beats the slow default by 3.4×, far beyond the 38–39 %
-/// margins measured under load.
+/// 320×240 on llvmpipe with the mesh default (measured on the loaded 2-core machine; 4.6× with
+/// the analytic sphere's). The mesh at MSAA 4 costs about 2.7× the honest default (`bench
+/// --quick`: 37.5 vs 13.9 ms), so it beats the slow default by about 2×, far beyond the
+/// 38–39 % margins measured under load.
 const BUSY_ITERATIONS: u32 = 400;
 
 /// The scene shaders with a busy loop in the fragment shaders (the mesh's `fs_main` and the
-/// analytic sphere's `fs_sphere`, which the default draws) that changes no pixel.
+/// analytic sphere's `fs_sphere`) that changes no pixel.
 fn slow_shader() -> String {
     let mut planted = render_shader_source();
     for line in ["let base = material_base(in.uv);", "let base = material_base(s.vertex.uv);"] {
