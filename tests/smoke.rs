@@ -119,6 +119,18 @@ fn start_xvfb() -> (Killed, String) {
     (xvfb, display)
 }
 
+/// shadelab on the Xvfb `display` with a fresh profile in `tmp` (no settings from an earlier
+/// run) and its status file at `status_file`.
+fn in_window(display: &str, tmp: &Path, status_file: &Path) -> Command {
+    let mut c = Command::new(env!("CARGO_BIN_EXE_shadelab"));
+    c.env("DISPLAY", display)
+        .env_remove("WAYLAND_DISPLAY")
+        .env("XDG_DATA_HOME", tmp.join("data"))
+        .env("XDG_CONFIG_HOME", tmp.join("config"))
+        .env("SHADELAB_STATUS_FILE", status_file);
+    c
+}
+
 #[test]
 fn real_window_starts_shows_the_default_scene_and_idles() {
     let _one = ONE_WINDOW.lock().unwrap_or_else(std::sync::PoisonError::into_inner);
@@ -130,17 +142,7 @@ fn real_window_starts_shows_the_default_scene_and_idles() {
     let log_file = std::fs::File::create(&app_log).unwrap();
     let started = Instant::now();
     let mut app = Killed(
-        Command::new(env!("CARGO_BIN_EXE_shadelab"))
-            .env("DISPLAY", &display)
-            .env_remove("WAYLAND_DISPLAY")
-            // A fresh profile: no settings from an earlier run.
-            .env("XDG_DATA_HOME", tmp.join("data"))
-            .env("XDG_CONFIG_HOME", tmp.join("config"))
-            .env("SHADELAB_STATUS_FILE", &status_file)
-            .stdout(Stdio::null())
-            .stderr(log_file)
-            .spawn()
-            .expect("shadelab"),
+        in_window(&display, tmp, &status_file).stdout(Stdio::null()).stderr(log_file).spawn().expect("shadelab"),
     );
     let app_alive = |app: &mut Killed| {
         if let Ok(Some(exit)) = app.0.try_wait() {
@@ -235,13 +237,8 @@ fn real_window_watches_the_shader_folder() {
     let (_xvfb, display) = start_xvfb();
     let status_file = tmp.join("status.txt");
     let _app = Killed(
-        Command::new(env!("CARGO_BIN_EXE_shadelab"))
+        in_window(&display, tmp, &status_file)
             .args(["--shader-dir", shaders.to_str().unwrap()])
-            .env("DISPLAY", &display)
-            .env_remove("WAYLAND_DISPLAY")
-            .env("XDG_DATA_HOME", tmp.join("data"))
-            .env("XDG_CONFIG_HOME", tmp.join("config"))
-            .env("SHADELAB_STATUS_FILE", &status_file)
             .stdout(Stdio::null())
             .stderr(Stdio::null())
             .spawn()
