@@ -258,14 +258,21 @@ fn real_window_watches_the_shader_folder() {
     wait_for(|| shader_line().as_deref() == Some("shader ok"), 30, "the fixed shader");
 }
 
-/// `bench --preset NAME --window` opens its own window under Xvfb and measures in it.
+/// `bench --preset NAME --window` opens its own window under Xvfb, measures in it, and the
+/// window shows the preset as a headless render does, through either present path.
 #[test]
 fn bench_preset_measures_in_its_own_window() {
+    for present in ["software", "surface"] {
+        bench_window(present);
+    }
+}
+
+fn bench_window(present: &str) {
     let _one = ONE_WINDOW.lock().unwrap_or_else(std::sync::PoisonError::into_inner);
     let (_xvfb, display) = start_xvfb();
     let mut bench = Killed(
         Command::new(env!("CARGO_BIN_EXE_shadelab"))
-            .args(["bench", "--preset", "phong-8", "--window", "--seconds", "1"])
+            .args(["bench", "--preset", "phong-8", "--window", "--present", present, "--seconds", "4"])
             .env("DISPLAY", &display)
             .env_remove("WAYLAND_DISPLAY")
             .stdout(Stdio::piped())
@@ -273,7 +280,38 @@ fn bench_preset_measures_in_its_own_window() {
             .spawn()
             .unwrap(),
     );
-    // 2 s of warm-up and 1 s measured; a loaded machine's shader compile may add many more.
+    let search = || {
+        let out = Command::new("xdotool")
+            .args(["search", "--name", "shadelab bench"])
+            .env("DISPLAY", &display)
+            .output()
+            .expect("xdotool (scripts/test installs it)");
+        String::from_utf8_lossy(&out.stdout).lines().next().map(str::to_owned)
+    };
+    wait_for(|| search().is_some(), 60, "the bench window");
+    // Past the warm-up's first frames (the texture upload, the specialised pipeline); the
+    // measurement goes on for 4 s after the 2 s warm-up.
+    std::thread::sleep(Duration::from_millis(2500));
+    let tmp = tempfile::tempdir().unwrap();
+    let shot = tmp.path().join("bench.png");
+    let window = search().expect("the bench window");
+    let ok = Command::new("import")
+        .args(["-window", &window, shot.to_str().unwrap()])
+        .env("DISPLAY", &display)
+        .status()
+        .expect("import (imagemagick; scripts/test installs it)");
+    assert!(ok.success() && matches!(bench.0.try_wait(), Ok(None)), "the screenshot is of the running bench");
+    let shown = image::open(&shot).unwrap().to_rgba8();
+    let params = shadelab::presets::load("phong-8").unwrap();
+    let rendered = shadelab::gpu::render_headless(&params, 800, 600).unwrap();
+    let stats = shadelab::compare::code_stats(&shown, &rendered, None).expect("an 800x600 window");
+    println!("bench window ({present}) vs headless render: {stats}");
+    if stats.max_diff > 1 {
+        let name = format!("smoke-bench-{present}");
+        shadelab::compare::write_failure_images(&common::output_dir(), &name, &shown, &rendered);
+    }
+    assert!(stats.max_diff <= 1, "{present}: {stats}");
+    // 2 s of warm-up and 4 s measured; a loaded machine's shader compile may add many more.
     wait_for(|| matches!(bench.0.try_wait(), Ok(Some(_))), 120, "bench --window to finish");
     // The pipes hold its few lines: it never blocked writing them.
     let read = |pipe: Option<Box<dyn std::io::Read>>| {
@@ -286,4 +324,5 @@ fn bench_preset_measures_in_its_own_window() {
     let e = read(bench.0.stderr.take().map(|p| Box::new(p) as Box<dyn std::io::Read>));
     assert!(bench.0.wait().unwrap().success(), "{e}");
     assert!(text.starts_with("preset phong-8 800x600 window wait: ") && text.ends_with(" %\n"), "{text}");
+    assert!(e.contains(&format!("present: {present}")), "{e}");
 }

@@ -8,11 +8,13 @@
 //! - [`timing`]: one configuration's render passes, timed;
 //! - [`specialisation`]: what specialising the shader buys;
 //! - [`preset`] and [`window`]: one preset back to back, headless or in its own window
-//!   (`bench --preset`), measured as a sample program's frame loop.
+//!   (`bench --preset`), measured as a sample program's frame loop; [`soft_present`]: that
+//!   window's present by the CPU on a software rasteriser.
 
 mod pareto;
 mod preset;
 mod report;
+mod soft_present;
 mod specialisation;
 mod sweep;
 mod timing;
@@ -30,7 +32,7 @@ pub use pareto::{
     MAX_NOISE_MARGIN, MAX_ROUNDS_FACTOR, MIN_NOISE_MARGIN, Round, Timing, Verdict, judge, mark_pareto,
     measure_and_judge, noise_margin, window_timings,
 };
-pub use preset::{FrameClock, FrameStats, MAX_IN_FLIGHT, PresetBench, PresetBenchError, WARM_UP};
+pub use preset::{FrameClock, FrameStats, MAX_IN_FLIGHT, Present, PresetBench, PresetBenchError, WARM_UP};
 pub use specialisation::{Specialisation, full_scene, specialisation};
 pub use sweep::{Renderers, configs, floor_base, sphere_base, sweep, sweep_configs};
 pub use timing::{Clock, time_frames};

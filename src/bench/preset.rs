@@ -28,8 +28,41 @@ pub struct PresetBench {
     pub window: bool,
     /// Wait for each frame's completion before the next one is recorded.
     pub wait: bool,
+    /// How the window's frames reach the screen.
+    pub present: Present,
     /// How long frames are counted after the warm-up.
     pub seconds: f64,
+}
+
+/// How `bench --preset --window` puts its frames into the window.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Present {
+    /// Software where the adapter is a CPU (llvmpipe), the surface otherwise.
+    Auto,
+    /// The wgpu surface (`AutoNoVsync`): rendered straight into the swapchain's image.
+    Surface,
+    /// Rendered offscreen, copied back and put into the window by the CPU (softbuffer:
+    /// MIT-SHM on X11), as GL's software rasteriser presents (`bench::soft_present`).
+    Software,
+}
+
+impl Present {
+    /// The path taken on an adapter of this type (never `Auto`).
+    pub fn resolve(self, device_type: wgpu::DeviceType) -> Self {
+        match self {
+            Self::Auto if device_type == wgpu::DeviceType::Cpu => Self::Software,
+            Self::Auto => Self::Surface,
+            other => other,
+        }
+    }
+
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Auto => "auto",
+            Self::Surface => "surface",
+            Self::Software => "software",
+        }
+    }
 }
 
 /// Why the preset bench could not run.
@@ -61,6 +94,8 @@ pub struct FrameStats {
     /// frame, milliseconds, where `/proc/self/stat` has it: steadier than wall time on a
     /// loaded machine, so shader variants are compared by it.
     pub cpu_ms: Option<f64>,
+    /// How a window's frames reached it (`None` headless).
+    pub present: Option<Present>,
 }
 
 impl FrameStats {
@@ -77,7 +112,7 @@ impl FrameStats {
         let total: f64 = v.iter().sum();
         let spread_pct = if median_ms > 0.0 { 100.0 * (at(0.9) - at(0.1)) / median_ms } else { 0.0 };
         let fps = if total > 0.0 { 1e3 * v.len() as f64 / total } else { f64::INFINITY };
-        Some(Self { frames: v.len(), fps, median_ms, spread_pct, specialised, cpu_ms: None })
+        Some(Self { frames: v.len(), fps, median_ms, spread_pct, specialised, cpu_ms: None, present: None })
     }
 }
 
@@ -228,10 +263,18 @@ mod tests {
             height: 600,
             window: false,
             wait: true,
+            present: Present::Auto,
             seconds: 1.0,
         };
-        let stats =
-            FrameStats { frames: 3, fps: 250.04, median_ms: 4.0, spread_pct: 12.34, specialised: true, cpu_ms: None };
+        let stats = FrameStats {
+            frames: 3,
+            fps: 250.04,
+            median_ms: 4.0,
+            spread_pct: 12.34,
+            specialised: true,
+            cpu_ms: None,
+            present: None,
+        };
         assert_eq!(
             bench.line(&stats),
             "preset phong-8 800x600 headless wait: 250.0 fps, 4.000 ms/frame (median), spread 12.3 %"

@@ -1,8 +1,9 @@
 //! `bench --preset NAME --window`: a window of exactly the asked size showing only the
 //! viewport, repainting as fast as it can with vsync off (`PresentMode::AutoNoVsync`), its
 //! own loop as a sample program has (winit directly: no egui in the frame). Each frame is
-//! rendered through `Renderer::encode_view` straight into the surface texture: the surface
-//! offers an 8-bit RGBA/BGRA format, so no intermediate target and blit are needed.
+//! rendered through `Renderer::encode_view` straight into the surface texture (the surface
+//! offers an 8-bit RGBA/BGRA format, so no intermediate target and blit are needed), or, on
+//! a software rasteriser, presented by the CPU ([`super::soft_present`]).
 
 use std::sync::Arc;
 
@@ -12,7 +13,8 @@ use winit::event::WindowEvent;
 use winit::event_loop::{ActiveEventLoop, ControlFlow, EventLoop};
 use winit::window::{Window, WindowId};
 
-use super::preset::{FrameClock, FrameStats, PresetBench, PresetBenchError};
+use super::preset::{FrameClock, FrameStats, Present, PresetBench, PresetBenchError};
+use super::soft_present::SoftPresenter;
 use crate::error::RenderError;
 use crate::gpu::{GpuContext, RenderTarget, Renderer, View, color_format};
 
@@ -24,7 +26,11 @@ pub fn run(bench: &PresetBench, ctx: &GpuContext, renderer: &mut Renderer) -> Re
     event_loop.run_app(&mut app).map_err(|e| PresetBenchError::Window(e.to_string()))?;
     match app.outcome {
         Some(Err(e)) => Err(e),
-        _ => app.clock.stats().ok_or(PresetBenchError::NoFrames(bench.seconds)),
+        _ => {
+            let present = bench.present.resolve(ctx.adapter.get_info().device_type);
+            let stats = app.clock.stats().ok_or(PresetBenchError::NoFrames(bench.seconds))?;
+            Ok(FrameStats { present: Some(present), ..stats })
+        }
     }
 }
 
@@ -38,7 +44,12 @@ struct App<'a> {
     outcome: Option<Result<(), PresetBenchError>>,
 }
 
-struct WindowState {
+enum WindowState {
+    Surface(SurfaceState),
+    Software(SoftPresenter),
+}
+
+struct SurfaceState {
     // The surface borrows the window through the Arc; declared first so it drops first.
     surface: wgpu::Surface<'static>,
     window: Arc<Window>,
@@ -68,6 +79,9 @@ impl App<'_> {
                 size.width, size.height
             )));
         }
+        if self.bench.present.resolve(self.ctx.adapter.get_info().device_type) == Present::Software {
+            return Ok(WindowState::Software(SoftPresenter::new(self.renderer, window, &self.bench.params)?));
+        }
         let surface =
             self.ctx.instance.create_surface(window.clone()).map_err(|e| PresetBenchError::Window(e.to_string()))?;
         let caps = surface.get_capabilities(&self.ctx.adapter);
@@ -88,13 +102,20 @@ impl App<'_> {
         };
         surface.configure(&self.ctx.device, &config);
         let target = RenderTarget::with_samples(&self.ctx.device, w, h, view_format, self.bench.params.quality.msaa);
-        Ok(WindowState { surface, window, target, slot: self.renderer.view_slot(), last: None })
+        Ok(WindowState::Surface(SurfaceState { surface, window, target, slot: self.renderer.view_slot(), last: None }))
     }
 
     /// One frame: acquire, render through the one render path, submit, present; true once
     /// the measurement is done.
     fn frame(&mut self) -> Result<bool, PresetBenchError> {
-        let Some(state) = self.state.as_mut() else { return Ok(false) };
+        let state = match self.state.as_mut() {
+            None => return Ok(false),
+            Some(WindowState::Software(soft)) => {
+                let shown = soft.frame(self.renderer, &self.bench.params, self.bench.wait)?;
+                return Ok(shown.is_some_and(|specialised| self.clock.tick(specialised)));
+            }
+            Some(WindowState::Surface(state)) => state,
+        };
         let texture = match state.surface.get_current_texture() {
             wgpu::CurrentSurfaceTexture::Success(t) | wgpu::CurrentSurfaceTexture::Suboptimal(t) => t,
             // Not drawn this time: nothing to count; the next iteration tries again.
@@ -153,11 +174,13 @@ impl ApplicationHandler for App<'_> {
     }
 
     fn exiting(&mut self, _event_loop: &ActiveEventLoop) {
-        if let Some(state) = self.state.take()
-            && let Some(index) = state.last
-        {
-            // Everything submitted finishes before the surface goes.
-            let _ = self.ctx.device.poll(wgpu::PollType::Wait { submission_index: Some(index), timeout: None });
+        // Everything submitted finishes before the surface goes.
+        match self.state.take() {
+            Some(WindowState::Surface(SurfaceState { last: Some(index), .. })) => {
+                let _ = self.ctx.device.poll(wgpu::PollType::Wait { submission_index: Some(index), timeout: None });
+            }
+            Some(WindowState::Software(mut soft)) => soft.finish(&self.ctx.device),
+            _ => {}
         }
     }
 }

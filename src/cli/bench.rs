@@ -39,6 +39,11 @@ pub struct BenchArgs {
     /// With --preset: in a window of exactly --size, presenting with vsync off.
     #[arg(long, requires = "preset")]
     window: bool,
+    /// With --window: how frames reach the window. `surface`: wgpu's swapchain, vsync off;
+    /// `software`: rendered offscreen and put into the window by the CPU (shared memory), as
+    /// GL's software rasteriser does; `auto` (default): software on a CPU adapter (llvmpipe).
+    #[arg(long, requires = "window", value_enum, default_value_t = PresentArg::Auto)]
+    present: PresentArg,
     /// With --preset: do not wait for each frame to finish (at most 2 frames in flight).
     #[arg(long, requires = "preset")]
     no_wait: bool,
@@ -46,6 +51,13 @@ pub struct BenchArgs {
     /// (default 10).
     #[arg(long, requires = "preset", value_parser = parse_seconds)]
     seconds: Option<f64>,
+}
+
+#[derive(Debug, Clone, Copy, clap::ValueEnum)]
+enum PresentArg {
+    Auto,
+    Surface,
+    Software,
 }
 
 fn parse_seconds(s: &str) -> Result<f64, String> {
@@ -84,6 +96,11 @@ fn preset(args: &BenchArgs, name: String, shaders: &gpu::ShaderSet) -> Result<()
         height,
         window: args.window,
         wait: !args.no_wait,
+        present: match args.present {
+            PresentArg::Auto => bench::Present::Auto,
+            PresentArg::Surface => bench::Present::Surface,
+            PresentArg::Software => bench::Present::Software,
+        },
         seconds: args.seconds.unwrap_or(10.0),
     };
     let stats = bench.run(shaders)?;
@@ -91,6 +108,9 @@ fn preset(args: &BenchArgs, name: String, shaders: &gpu::ShaderSet) -> Result<()
         eprintln!("shadelab: warning: the specialised pipeline was not ready in time; the general one was measured");
     }
     println!("{}", bench.line(&stats));
+    if let Some(present) = stats.present {
+        eprintln!("present: {}", present.name());
+    }
     if let Some(cpu) = stats.cpu_ms {
         // On stderr: stdout is the one documented line.
         eprintln!("cpu: {cpu:.2} ms/frame (this process, all threads, llvmpipe's included)");
