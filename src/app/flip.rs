@@ -131,7 +131,8 @@ impl ViewportResources {
         let Some(g) = request else { return };
         let flip = &self.pipelines.flip;
         let busy = flip.pending.as_ref().is_some_and(|p| p.generation == g) || flip.computing == Some(g);
-        if busy || flip.status(g) != FlipStatus::Pending {
+        // Not final yet (a render this frame started a compile): asked for again next frame.
+        if busy || flip.status(g) != FlipStatus::Pending || !self.views_final(2) {
             return;
         }
         self.flip_record(device, encoder, g);

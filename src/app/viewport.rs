@@ -216,16 +216,33 @@ impl ViewportResources {
     /// Whether a job's target does not hold it yet (or its specialised shader just arrived:
     /// the same image is drawn again with it).
     fn needs_render(&mut self, job: &Job) -> bool {
-        let params = &job.params;
         let state = &self.views[job.slot];
         let unchanged = state.last.as_ref() == Some(job);
+        let missing = state.target.is_none();
+        !unchanged || missing || self.upgrade_ready(job, self.views[job.slot].last_specialised)
+    }
+
+    /// Whether `job`, drawn with the general shader (`specialised` false), has its
+    /// specialised one ready: it is drawn again with it.
+    fn upgrade_ready(&mut self, job: &Job, specialised: bool) -> bool {
+        let params = &job.params;
         let (format, samples) = match job.term {
             TermOutput::Off => (color_format(params.output.target), params.quality.msaa),
             _ => (FLOAT_FORMAT, 1),
         };
-        let upgrade =
-            !state.last_specialised && self.renderer.specialised_term_ready(params, format, samples, job.term);
-        !unchanged || state.target.is_none() || upgrade
+        !specialised && self.renderer.specialised_term_ready(params, format, samples, job.term)
+    }
+
+    /// Whether the first `n` views hold their final images (after this frame's renders): no
+    /// specialised shader compiling, none ready that a view was not drawn with yet. A copy
+    /// taken before would compare the general shader's image with the specialised one's.
+    pub(super) fn views_final(&mut self, n: usize) -> bool {
+        if self.renderer.compiling() {
+            return false;
+        }
+        let drawn: Vec<(Job, bool)> =
+            self.views.iter().take(n).filter_map(|v| v.last.clone().map(|j| (j, v.last_specialised))).collect();
+        drawn.len() == n && !drawn.iter().any(|(job, specialised)| self.upgrade_ready(job, *specialised))
     }
 
     /// A target of the job's size, format and samples (a new one only when they change).
