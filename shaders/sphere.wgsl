@@ -26,6 +26,13 @@ struct SphereVertexOut {
     @location(0) @interpolate(linear) ray: vec3f,
     // Centre and radius.
     @location(1) @interpolate(flat) sphere: vec4f,
+    // Rows z and w of clip_from_world, for the fragment's depth. Not read from the uniform in
+    // the fragment shader: there, lavapipe (Mesa 22.3.6) leaks about 1.1 MB at every draw of
+    // the general pipeline (allocations on its queue thread never freed, by heaptrack; it
+    // re-inlines that pipeline's uniforms into a new shader per draw), which made the window's
+    // resident memory grow without bound while the general shader stood in.
+    @location(2) @interpolate(flat) depth_z: vec4f,
+    @location(3) @interpolate(flat) depth_w: vec4f,
 }
 
 // The corners of the quad's two triangles, counter-clockwise.
@@ -54,6 +61,9 @@ fn vs_sphere(@builtin(vertex_index) index: u32, @location(0) sphere: vec4f) -> S
     out.clip = globals.clip_from_world * vec4f(world, 1.0);
     out.ray = (world - globals.eye) / out.clip.w;
     out.sphere = sphere;
+    let m = globals.clip_from_world;
+    out.depth_z = vec4f(m[0].z, m[1].z, m[2].z, m[3].z);
+    out.depth_w = vec4f(m[0].w, m[1].w, m[2].w, m[3].w);
     return out;
 }
 
@@ -125,8 +135,8 @@ fn sphere_surface(in: SphereVertexOut) -> SphereSurface {
         }
     }
     let world = in.sphere.xyz + centre.relative;
-    let clip = globals.clip_from_world * vec4f(world, 1.0);
-    s.depth = clip.z / clip.w;
+    let p = vec4f(world, 1.0);
+    s.depth = dot(in.depth_z, p) / dot(in.depth_w, p);
     s.vertex.clip = in.clip;
     s.vertex.world = world;
     s.vertex.normal = n;

@@ -901,10 +901,52 @@ fn planted_bugs_are_caught(soak: &mut Soak) {
     assert!(check_finite(&mut soak.checker, &params).is_ok(), "the float check fails on the real shader");
     assert!(check_finite(&mut broken, &params).is_err(), "the float check missed 1/0 in attenuation");
 
+    general_sphere_draws_keep_memory(soak);
+
     let mb = 1_000_000;
     let curve = |after: u64| [(0, 100 * mb), (10, 200 * mb), (20, 150 * mb), (50, after * mb), (99, 150 * mb)];
     assert!(check_growth(&curve(209), 20).is_ok(), "the memory check fails at 4.5 % growth");
     assert!(check_growth(&curve(210), 20).is_err(), "the memory check misses 5 % growth");
+}
+
+/// Resident memory `renderer`'s general pipeline adds over 24 draws of the default (analytic)
+/// sphere, after a first draw that compiles it.
+fn general_sphere_growth(mut renderer: Renderer) -> u64 {
+    renderer.mode = PipelineMode::General;
+    let params = Params::default();
+    assert_eq!(params.quality.sphere, shadelab::scene::SphereDraw::Analytic);
+    renderer.render_image(&params, 64, 48).unwrap();
+    let before = rss_bytes();
+    for _ in 0..24 {
+        renderer.render_image(&params, 64, 48).unwrap();
+    }
+    rss_bytes().saturating_sub(before)
+}
+
+/// The analytic sphere's general pipeline (the window's stand-in while a specialisation
+/// compiles, and the float check's) keeps resident memory flat: with the clip matrix read in
+/// the fragment shader for the depth, lavapipe (Mesa 22.3.6) leaked about 1.1 MB a draw, and
+/// this soak's memory grew 12.9 % (measured: 46 MB over these 40 draws planted, 0 fixed).
+fn general_sphere_draws_keep_memory(soak: &Soak) {
+    const LIMIT: u64 = 8_000_000;
+    let rs = &soak.render_state;
+    let fixed = general_sphere_growth(Renderer::new(&rs.device, &rs.queue).unwrap());
+    assert!(fixed < LIMIT, "24 general draws of the analytic sphere grew resident memory {fixed} bytes");
+    let good = shadelab::gpu::builtin_text("sphere.wgsl");
+    let line = "s.depth = dot(in.depth_z, p) / dot(in.depth_w, p);";
+    let planted = good.replace(line, "let clip = globals.clip_from_world * p;\n    s.depth = clip.z / clip.w;");
+    assert_ne!(planted, good, "the planted line is no longer in sphere.wgsl: {line}");
+    let dir = tempfile::tempdir().unwrap();
+    shadelab::gpu::copy_builtin_to(dir.path()).unwrap();
+    std::fs::write(dir.path().join("sphere.wgsl"), planted).unwrap();
+    let set = shadelab::gpu::ShaderSet::from_dir(dir.path()).unwrap();
+    let leaky = general_sphere_growth(Renderer::with_shaders(&rs.device, &rs.queue, &set).unwrap());
+    println!(
+        "soak: 24 general analytic draws grow memory {:.1} MB, {:.1} MB planted",
+        fixed as f64 / 1e6,
+        leaky as f64 / 1e6
+    );
+    assert!(leaky >= LIMIT, "the memory check missed the planted per-draw leak ({leaky} bytes)");
 }
 
 #[test]
