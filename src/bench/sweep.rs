@@ -39,12 +39,15 @@ pub fn configs(quick: bool) -> Result<Vec<Config>, RenderError> {
     all.extend(floor_configs()?);
     if quick {
         let keep = [
+            // The analytic default between its neighbours: the mesh it replaced (faster at 32
+            // segments, slower at 128, both less accurate) and itself at MSAA 4 (slower, more
+            // accurate).
             "sphere-tess32",
+            "sphere-tess128",
             "sphere-default",
-            "sphere-msaa4",
+            "sphere-analytic-msaa4",
             "sphere-pervertex-tess128",
             "sphere-fastpow",
-            "sphere-encode-pow22",
             "floor-default",
             "floor-nomips",
             "floor-pervertex-sub16",
@@ -63,7 +66,7 @@ fn config(name: &str, group: &'static str, params: Params) -> Config {
     }
 }
 
-/// Tessellation (the mesh, the default), the analytic sphere, MSAA, per-vertex lighting, fast
+/// Tessellation of the mesh, the analytic sphere (the default), MSAA, per-vertex lighting, fast
 /// pow and the output encodings on the sphere.
 fn sphere_configs() -> Vec<Config> {
     let s = sphere_base();
@@ -84,10 +87,9 @@ fn sphere_configs() -> Vec<Config> {
         c("sphere-tess96", tess(96)),
         c("sphere-tess128", tess(128)),
         c("sphere-tess256", tess(256)),
-        // The default is the 128-segment mesh: with the analytic sphere as the default the
-        // window's soak test saw resident memory grow linearly (cause not found yet).
+        // The default is the analytic sphere (no `sphere-analytic` twin: an identical row
+        // would tie with it and could push it off the front by noise alone).
         c("sphere-default", s.clone()),
-        c("sphere-analytic", analytic.clone()),
         c("sphere-analytic-msaa4", with(&analytic, |p| p.quality.msaa = 4)),
         c("sphere-msaa4", with(&mesh, |p| p.quality.msaa = 4)),
         c(

@@ -368,15 +368,15 @@ pub struct Quality {
 }
 
 /// The default quality, fixed before any benchmark ran: per-fragment lighting, no MSAA (so
-/// the viewport shows exactly the reference-checked pixels), trilinear mips, exact pow; the
-/// 128-segment mesh (the analytic sphere is on the front, but with it as the default the
-/// window's soak test saw resident memory grow linearly: not the default until that is found).
+/// the viewport shows exactly the reference-checked pixels), trilinear mips, exact pow; since
+/// issue 11 the analytic sphere (on the Pareto front: faster and more accurate than the
+/// 128-segment mesh; per-vertex lighting still draws the mesh).
 pub const DEFAULT_QUALITY: Quality = Quality {
     msaa: 1,
     lighting: Lighting::PerFragment,
     filtering: Filtering::Trilinear,
     fast_pow: false,
-    sphere: SphereDraw::Mesh,
+    sphere: SphereDraw::Analytic,
 };
 
 impl Default for Quality {

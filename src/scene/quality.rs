@@ -6,10 +6,11 @@ use serde::{Deserialize, Serialize};
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize, Default)]
 pub enum SphereDraw {
     /// The tessellated UV sphere (`scene.sphere_segments`).
-    #[default]
     Mesh,
     /// Ray-cast per fragment over a quad bounding the perspective silhouette (`shaders/sphere.wgsl`):
-    /// exact silhouette, normal and depth. Per-vertex lighting, the pixel probe and a camera
-    /// inside or at the near plane of a sphere's bounding quad fall back to the mesh.
+    /// exact silhouette, normal and depth. Per-vertex lighting and a camera at or inside a
+    /// sphere (or a near or far plane cutting one) fall back to the mesh. The default
+    /// (`DEFAULT_QUALITY`): faster and more accurate than the 128-segment mesh.
+    #[default]
     Analytic,
 }

@@ -13,9 +13,9 @@ const SIZE: (u32, u32) = (320, 240);
 
 /// Iterations of the planted busy loop per fragment: 5.7–6.0× the honest default's time at
 /// 320×240 on llvmpipe with the mesh default (measured on the loaded 2-core machine; 4.6× with
-/// the analytic sphere's). The mesh at MSAA 4 costs about 2.7× the honest default (`bench
-/// --quick`: 37.5 vs 13.9 ms), so it beats the slow default by about 2×, far beyond the
-/// 38–39 % margins measured under load.
+/// the analytic sphere's, the default since issue 11). The analytic sphere at MSAA 4 costs
+/// about 1.7× the honest default (`bench`: 46.3 vs 27.2 ms), so it beats the slow default by
+/// about 2.7×, far beyond the 38–39 % margins measured under load.
 const BUSY_ITERATIONS: u32 = 400;
 
 /// The scene shaders with a busy loop in the fragment shaders (the mesh's `fs_main` and the
@@ -70,7 +70,7 @@ fn a_planted_slow_default_is_reported_off_the_front() {
     let ms = |name: &str| sweep.rows.iter().find(|r| r.config.name == name).unwrap().frame_ms;
     eprintln!("{}\nplanted ÷ honest default: {:.2}", sweep.table(), ms("sphere-default") / ms("sphere-honest-default"));
     let default = |rows: &[bench::Row]| rows.iter().find(|r| r.config.name == "sphere-default").unwrap().clone();
-    let msaa = sweep.rows.iter().find(|r| r.config.name == "sphere-msaa4").unwrap();
+    let msaa = sweep.rows.iter().find(|r| r.config.name == "sphere-analytic-msaa4").unwrap();
     // The plant changes time only: the default's error is the honest one, which MSAA 4 beats.
     assert!(msaa.mean_code_err < default(&sweep.rows).mean_code_err - bench::ERROR_EPSILON);
     match sweep.verdict() {
