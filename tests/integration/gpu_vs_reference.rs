@@ -270,8 +270,9 @@ const SPHERE_CLIP_LINE: &str = "out.clip = globals.clip_from_world * vec4f(world
 #[test]
 fn the_strict_comparison_catches_a_wrong_aspect_or_field_of_view() {
     let ctx = common::gpu();
-    let mesh = Params::default();
-    let analytic = Params { quality: Quality { sphere: SphereDraw::Analytic, ..mesh.quality }, ..mesh.clone() };
+    let analytic = Params::default();
+    assert_eq!(analytic.quality.sphere, SphereDraw::Analytic, "the default sphere");
+    let mesh = Params { quality: Quality { sphere: SphereDraw::Mesh, ..analytic.quality }, ..analytic.clone() };
     for (p, line) in [(&mesh, CLIP_LINE), (&analytic, SPHERE_CLIP_LINE)] {
         for (name, scale) in
             [("planted-aspect", "out.clip.x *= 1.02;"), ("planted-fov", "out.clip.x *= 1.02;\n    out.clip.y *= 1.02;")]

@@ -98,7 +98,13 @@ fn the_strict_comparison_catches_planted_sphere_bugs() {
             "let n = (in.sphere.xyz + centre.relative) / in.sphere.w;",
         ),
         // Depth not divided by w: beyond the far plane, every fragment fails the depth test.
-        ("default", "s.depth = clip.z / clip.w;", "s.depth = clip.z;"),
+        ("default", "s.depth = dot(in.depth_z, p) / dot(in.depth_w, p);", "s.depth = dot(in.depth_z, p);"),
+        // The depth's rows swapped: depth w / z, beyond the far plane everywhere.
+        (
+            "default",
+            "out.depth_z = vec4f(m[0].z, m[1].z, m[2].z, m[3].z);",
+            "out.depth_z = vec4f(m[0].w, m[1].w, m[2].w, m[3].w);",
+        ),
         // The quad at the centre's distance with the silhouette circle's radius: smaller than
         // the tangent cone there, so it clips the silhouette.
         ("default", "let along = d - r * r / d;", "let along = d;"),
