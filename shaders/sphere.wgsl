@@ -28,8 +28,8 @@ struct SphereVertexOut {
     @location(1) @interpolate(flat) sphere: vec4f,
     // Rows z and w of clip_from_world, for the fragment's depth. Not read from the uniform in
     // the fragment shader: there, lavapipe (Mesa 22.3.6) leaks about 1.1 MB at every draw of
-    // the general pipeline (allocations on its queue thread never freed, by heaptrack; it
-    // re-inlines that pipeline's uniforms into a new shader per draw), which made the window's
+    // the general pipeline (allocations on its queue thread never freed, by heaptrack; most
+    // likely its draw-time inlining of uniforms into a new shader), which made the window's
     // resident memory grow without bound while the general shader stood in.
     @location(2) @interpolate(flat) depth_z: vec4f,
     @location(3) @interpolate(flat) depth_w: vec4f,
