@@ -901,6 +901,8 @@ fn planted_bugs_are_caught(soak: &mut Soak) {
     assert!(check_finite(&mut soak.checker, &params).is_ok(), "the float check fails on the real shader");
     assert!(check_finite(&mut broken, &params).is_err(), "the float check missed 1/0 in attenuation");
 
+    // Before the walk, while the heap has few freed pages a leak could reuse unseen; its planted
+    // half leaks about 25 MB for good, which lifts the 5 % limit by about 1.2 MB.
     general_sphere_draws_keep_memory(soak);
 
     let mb = 1_000_000;
@@ -926,7 +928,7 @@ fn general_sphere_growth(mut renderer: Renderer) -> u64 {
 /// The analytic sphere's general pipeline (the window's stand-in while a specialisation
 /// compiles, and the float check's) keeps resident memory flat: with the clip matrix read in
 /// the fragment shader for the depth, lavapipe (Mesa 22.3.6) leaked about 1.1 MB a draw, and
-/// this soak's memory grew 12.9 % (measured: 46 MB over these 40 draws planted, 0 fixed).
+/// this soak's memory grew 12.9 % (measured: 21–25 MB over these 24 draws planted, 0.1 MB fixed).
 fn general_sphere_draws_keep_memory(soak: &Soak) {
     const LIMIT: u64 = 8_000_000;
     let rs = &soak.render_state;
