@@ -455,19 +455,28 @@ fn mapped_specular(specular: vec3f, base: vec3f, map: f32) -> vec3f {
     return tinted_specular(specular, base) * map;
 }
 
-@fragment
-fn fs_main(in: VertexOut) -> @location(0) vec4f {
+// The image's value of a fragment lit by `lighting` at `uv`: material, map, sum, encode
+// (`fs_main` and the analytic sphere's `fs_sphere`).
+fn fragment_color(lighting: Terms, uv: vec2f) -> vec4f {
     if DEBUG_OUTPUT == 2u {
-        return light_point(in.world, in.normal).raw;
+        return lighting.raw;
     }
-    let lighting = fragment_terms(in, VertexSplit());
-    let base = material_base(in.uv);
-    let map = specular_map_value(in.uv);
+    let base = material_base(uv);
+    let map = specular_map_value(uv);
     let color = lighting.surface * base + mapped_specular(lighting.specular, base, map) + lighting.added;
     if DEBUG_OUTPUT == 1u {
         return vec4f(color, 1.0);
     }
     return vec4f(encode_output(color), 1.0);
+}
+
+@fragment
+fn fs_main(in: VertexOut) -> @location(0) vec4f {
+    if DEBUG_OUTPUT == 2u {
+        // Lit per fragment even under per-vertex lighting: the raw inputs are per fragment.
+        return light_point(in.world, in.normal).raw;
+    }
+    return fragment_color(fragment_terms(in, VertexSplit()), in.uv);
 }
 
 // The floor no shader can beat: the same geometry in one flat colour (`shadelab bench`).

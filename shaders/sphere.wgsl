@@ -155,19 +155,7 @@ struct SphereFragment {
 @fragment
 fn fs_sphere(in: SphereVertexOut) -> SphereFragment {
     let s = sphere_surface(in);
-    var out: SphereFragment;
-    let lighting = fragment_terms(s.vertex, VertexSplit());
-    let base = material_base(s.vertex.uv);
-    let map = specular_map_value(s.vertex.uv);
-    let color = lighting.surface * base + mapped_specular(lighting.specular, base, map) + lighting.added;
-    out.color = vec4f(encode_output(color), 1.0);
-    if DEBUG_OUTPUT == 1u {
-        out.color = vec4f(color, 1.0);
-    } else if DEBUG_OUTPUT == 2u {
-        out.color = lighting.raw;
-    }
-    out.depth = s.depth;
-    out.mask = s.mask;
+    let out = SphereFragment(fragment_color(fragment_terms(s.vertex, VertexSplit()), s.vertex.uv), s.depth, s.mask);
     // Last: a discard before the texture samples would make their control flow non-uniform.
     if s.mask == 0u {
         discard;
@@ -179,10 +167,7 @@ fn fs_sphere(in: SphereVertexOut) -> SphereFragment {
 @fragment
 fn fs_sphere_term(in: SphereVertexOut) -> SphereFragment {
     let s = sphere_surface(in);
-    var out: SphereFragment;
-    out.color = vec4f(term_value(s.vertex, VertexSplit()), 1.0, 0.0, 1.0);
-    out.depth = s.depth;
-    out.mask = s.mask;
+    let out = SphereFragment(vec4f(term_value(s.vertex, VertexSplit()), 1.0, 0.0, 1.0), s.depth, s.mask);
     if s.mask == 0u {
         discard;
     }
@@ -196,13 +181,10 @@ fn fs_sphere_term(in: SphereVertexOut) -> SphereFragment {
 @fragment
 fn fs_sphere_probe(in: SphereVertexOut) -> SphereFragment {
     let s = sphere_surface(in);
-    var out: SphereFragment;
     // Called on every path (its texture samples need uniform control flow), undone on a miss.
-    out.color = probe_fragment(s.vertex, VertexSplit(), true);
+    let color = probe_fragment(s.vertex, VertexSplit(), true);
     if (s.mask & 1u) == 0u {
         probe_out[PROBE_HEADER] = vec4f(0.0);
     }
-    out.depth = s.depth;
-    out.mask = s.mask;
-    return out;
+    return SphereFragment(color, s.depth, s.mask);
 }

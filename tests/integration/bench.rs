@@ -18,15 +18,13 @@ const SIZE: (u32, u32) = (320, 240);
 /// about 2.7×, far beyond the 38–39 % margins measured under load.
 const BUSY_ITERATIONS: u32 = 400;
 
-/// The scene shaders with a busy loop in the fragment shaders (the mesh's `fs_main` and the
-/// analytic sphere's `fs_sphere`) that changes no pixel.
+/// The scene shaders with a busy loop in the fragment colour that the mesh's `fs_main` and
+/// the analytic sphere's `fs_sphere` share (`fragment_color`), changing no pixel.
 fn slow_shader() -> String {
     let mut planted = render_shader_source();
-    for line in ["let base = material_base(in.uv);", "let base = material_base(s.vertex.uv);"] {
-        assert!(planted.contains(line), "the planted line '{line}' is gone from the shaders");
-        let slow = line.replace(");", ") + busy(in.clip.xy);");
-        planted = planted.replacen(line, &slow, 1);
-    }
+    let line = "let base = material_base(uv);";
+    assert!(planted.contains(line), "the planted line '{line}' is gone from the shaders");
+    planted = planted.replacen(line, "let base = material_base(uv) + busy(uv);", 1);
     planted
         + &format!(
             "

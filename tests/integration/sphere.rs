@@ -152,7 +152,8 @@ fn msaa4_coverage_comes_from_the_ray_test_per_sample() {
     let mesh =
         Params { quality: shadelab::scene::Quality { sphere: SphereDraw::Mesh, ..base.quality }, ..base.clone() };
     let (mesh_band, mesh_all) = silhouette_errors(&mut r, &msaa(&mesh, 4), &reference);
-    let mut planted = planted("out.mask = s.mask;", "out.mask = select(0u, 15u, s.mask != 0u);");
+    // fs_sphere's output (the first sphere fragment in the source).
+    let mut planted = planted("s.depth, s.mask);", "s.depth, select(0u, 15u, s.mask != 0u));");
     let (ones_band, ones_all) = silhouette_errors(&mut planted, &msaa(&base, 4), &reference);
     println!("silhouette band mean / image mean, codes: analytic MSAA 1 {one_band:.3} / {one_all:.4}");
     println!("  analytic MSAA 4 {four_band:.3} / {four_all:.4}; mesh MSAA 4 {mesh_band:.3} / {mesh_all:.4}");
