@@ -2,6 +2,43 @@
 // after `render.wgsl`, whose accumulation of terms (`Terms`, `light_point`) they read, with
 // the same override constants, so they see exactly what `fs_main` computes.
 
+// VertexOut and, for per-vertex lighting, the ambient part of surface_light and the rim part
+// of added_light: the probe's and false colour's vertex output (`vs_probe`), so that the image
+// pipelines carry no varyings they do not read.
+struct ProbeVertexOut {
+    @builtin(position) @invariant clip: vec4f,
+    @location(0) world: vec3f,
+    @location(1) normal: vec3f,
+    @location(2) uv: vec2f,
+    @location(3) surface_light: vec3f,
+    @location(4) specular_light: vec3f,
+    @location(5) added_light: vec3f,
+    @location(6) to_eye: vec3f,
+    @location(7) to_light0: vec3f,
+    @location(8) to_light1: vec3f,
+    @location(9) to_light2: vec3f,
+    @location(10) to_light3: vec3f,
+    @location(11) ambient_light: vec3f,
+    @location(12) rim_light: vec3f,
+}
+
+@vertex
+fn vs_probe(in: VertexIn) -> ProbeVertexOut {
+    var split: VertexSplit;
+    let v = vertex(in, &split);
+    return ProbeVertexOut(
+        v.clip, v.world, v.normal, v.uv, v.surface_light, v.specular_light, v.added_light,
+        v.to_eye, v.to_light0, v.to_light1, v.to_light2, v.to_light3, split.ambient, split.rim,
+    );
+}
+
+fn image_vertex(p: ProbeVertexOut) -> VertexOut {
+    return VertexOut(
+        p.clip, p.world, p.normal, p.uv, p.surface_light, p.specular_light, p.added_light,
+        p.to_eye, p.to_light0, p.to_light1, p.to_light2, p.to_light3,
+    );
+}
+
 // One probe's fixed slots in the storage buffer (`src/gpu/probe_layout.rs` is the Rust side,
 // checked against these by `tests/integration/shaders.rs`). Slot HEADER: hit, front facing,
 // n.v, lights written; slots with a term's colour carry 1 in w where the scene has the term.
@@ -22,10 +59,11 @@ const PROBE_LINEAR: u32 = 13u;
 const PROBE_ENCODED: u32 = 14u;
 const PROBE_CODE: u32 = 15u;
 const PROBE_SPECULAR_MAP: u32 = 16u; // the map's value (x), has a map (w)
-const PROBE_LIGHTS: u32 = 17u;      // then PROBE_LIGHT_SLOTS per light:
-const PROBE_LIGHT_SLOTS: u32 = 4u;  // l + distance; n.l, specular cosine, k, has specular;
-                                    // diffuse; specular
-const PROBE_SLOTS: u32 = 49u;
+const PROBE_TO_EYE: u32 = 17u;      // the interpolated vector to the eye (`with_vectors`)
+const PROBE_LIGHTS: u32 = 18u;      // then PROBE_LIGHT_SLOTS per light:
+const PROBE_LIGHT_SLOTS: u32 = 5u;  // l + distance; n.l, specular cosine, k, has specular;
+                                    // diffuse; specular; the vector to the light
+const PROBE_SLOTS: u32 = 58u;
 
 fn largest(c: vec3f) -> f32 {
     return max(c.x, max(c.y, c.z));
@@ -42,7 +80,7 @@ fn fragment_lights() -> u32 {
 fn first_light(in: VertexOut) -> LightTerms {
     var t: LightTerms;
     if fragment_lights() > 0u {
-        t = light_terms(0u, in.world, safe_normalize(in.normal), safe_normalize(globals.eye - in.world));
+        t = light_terms(0u, to_light(in, 0u), safe_normalize(in.normal), safe_normalize(in.to_eye));
     }
     return t;
 }
@@ -58,7 +96,7 @@ fn term_value(in: VertexOut, split: VertexSplit) -> f32 {
         case 3u: { return largest(t.rim); }
         case 4u: { return first_light(in).attenuation; }
         case 5u: { return first_light(in).n_dot_l; }
-        default: { return dot(safe_normalize(in.normal), safe_normalize(globals.eye - in.world)); }
+        default: { return dot(safe_normalize(in.normal), safe_normalize(in.to_eye)); }
     }
 }
 
@@ -101,7 +139,7 @@ fn probe_fragment(in: VertexOut, split: VertexSplit, front: bool) -> vec4f {
     let tinted = mapped_specular(vec3f(1.0), base, map);
     let color = t.surface * base + mapped_specular(t.specular, base, map) + t.added;
     let n = safe_normalize(in.normal);
-    let v = safe_normalize(globals.eye - in.world);
+    let v = safe_normalize(in.to_eye);
     let model = specular_model();
     let cel = USE_CEL && flag(FLAG_CEL);
     let lit = !cel;
@@ -111,6 +149,7 @@ fn probe_fragment(in: VertexOut, split: VertexSplit, front: bool) -> vec4f {
     probe_out[PROBE_NORMAL_INTERPOLATED] = vec4f(in.normal, 0.0);
     probe_out[PROBE_NORMAL] = vec4f(n, 0.0);
     probe_out[PROBE_VIEW] = vec4f(v, 0.0);
+    probe_out[PROBE_TO_EYE] = vec4f(in.to_eye, 0.0);
     probe_out[PROBE_UV] = vec4f(in.uv, select(0.0, 1.0, textured()), select(0.0, 1.0, cel));
     probe_out[PROBE_TEXEL_RAW] = vec4f(texel, 0.0);
     probe_out[PROBE_TEXEL_DECODED] = vec4f(decode_texel(texel), 0.0);
@@ -125,13 +164,15 @@ fn probe_fragment(in: VertexOut, split: VertexSplit, front: bool) -> vec4f {
     probe_out[PROBE_ENCODED] = vec4f(encoded, 0.0);
     probe_out[PROBE_CODE] = vec4f(probe_code(encoded), 0.0);
     for (var i = 0u; i < lights; i++) {
-        let lt = light_terms(i, in.world, n, v);
+        let to = to_light(in, i);
+        let lt = light_terms(i, to, n, v);
         let s = PROBE_LIGHTS + i * PROBE_LIGHT_SLOTS;
         probe_out[s] = vec4f(lt.l, lt.distance);
         let has_specular = select(0.0, 1.0, model != SPECULAR_OFF);
         probe_out[s + 1u] = vec4f(lt.n_dot_l, lt.specular_cosine, lt.attenuation, has_specular);
         probe_out[s + 2u] = vec4f(light_diffuse(i, lt) * base, 0.0);
         probe_out[s + 3u] = vec4f(light_specular(i, lt) * tinted, 0.0);
+        probe_out[s + 4u] = vec4f(to, 0.0);
     }
     return vec4f(color, 1.0);
 }

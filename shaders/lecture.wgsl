@@ -23,10 +23,11 @@ fn safe_pow3(c: vec3f, y: f32) -> vec3f {
     return vec3f(safe_pow(c.x, y), safe_pow(c.y, y), safe_pow(c.z, y));
 }
 
-// normalize(0) is undefined in WGSL; a zero vector makes every term that uses it 0.
+// normalize(0) is undefined in WGSL; a zero vector makes every term that uses it 0. The
+// select picks the scalar factor, not the vector: one select instead of three per call.
 fn safe_normalize(v: vec3f) -> vec3f {
     let len2 = dot(v, v);
-    return select(vec3f(0.0), v * inverseSqrt(max(len2, MIN_POSITIVE)), len2 > NORMALIZE_EPS2);
+    return v * select(0.0, inverseSqrt(len2), len2 > NORMALIZE_EPS2);
 }
 
 fn lambert_diffuse(n: vec3f, l: vec3f) -> f32 {

@@ -31,6 +31,9 @@ override TEXTURE_DECODE: u32 = GENERAL;   // DECODE_*, or GENERAL
 override USE_SPECULAR_MAP: bool = true;   // spec · map(uv).r (general: a 1×1 white map)
 override OUTPUT_ENCODE: u32 = GENERAL;    // ENCODE_*, or GENERAL
 override NUM_LIGHTS: u32 = 8u;            // loop bound: the active lights (general: all 8)
+// Off where every active light's factor is exactly 1 (a product by 1 changes no bit).
+override USE_DIFFUSE_FACTORS: bool = true;
+override USE_SPECULAR_SCALES: bool = true;
 // Set by every specialised pipeline: its constants say what the uniform flags and light count
 // say (`gpu::uniforms::globals` writes both from one `Features`), so those checks are left
 // out. llvmpipe runs both sides of a branch under a mask even when its condition is uniform,
@@ -81,9 +84,9 @@ struct Light {
     color: vec3f,
     diffuse: f32,
     specular: f32,
+    ambient_scale: f32,  // Globals.ambient · ambient, multiplied on the CPU in f32
+    specular_scale: f32, // Globals.specular_strength · specular, likewise
     _pad0: f32,
-    _pad1: f32,
-    _pad2: f32,
 }
 
 struct Globals {
@@ -139,21 +142,12 @@ struct VertexOut {
     @location(3) surface_light: vec3f,
     @location(4) specular_light: vec3f,
     @location(5) added_light: vec3f,
-}
-
-// VertexOut and, for per-vertex lighting, the ambient part of surface_light and the rim part
-// of added_light: the probe's and false colour's vertex output (`vs_probe`), so that the image
-// pipelines carry no varyings they do not read.
-struct ProbeVertexOut {
-    @builtin(position) @invariant clip: vec4f,
-    @location(0) world: vec3f,
-    @location(1) normal: vec3f,
-    @location(2) uv: vec2f,
-    @location(3) surface_light: vec3f,
-    @location(4) specular_light: vec3f,
-    @location(5) added_light: vec3f,
-    @location(6) ambient_light: vec3f,
-    @location(7) rim_light: vec3f,
+    // From the point to the eye and to lights 1-4 (`with_vectors`).
+    @location(6) to_eye: vec3f,
+    @location(7) to_light0: vec3f,
+    @location(8) to_light1: vec3f,
+    @location(9) to_light2: vec3f,
+    @location(10) to_light3: vec3f,
 }
 
 // The parts of per-vertex lighting only the probe and false colour read.
@@ -216,14 +210,38 @@ fn specular_model() -> u32 {
     return select(SPECULAR_MODEL, globals.specular_model, SPECULAR_MODEL == GENERAL);
 }
 
+// The vectors from a point to the eye and to lights 1-4, set where a VertexOut is made: each
+// is affine in the point, so the vertex shader's interpolate to the fragment's own (within
+// rounding), and the fragment shader reads three uniforms fewer per vector, each a gather on
+// lavapipe (~25 instructions per 8 fragments, BENCHMARKS.md). Lights 5-8: `to_light`.
+fn with_vectors(v: VertexOut) -> VertexOut {
+    var out = v;
+    out.to_eye = globals.eye - v.world;
+    out.to_light0 = globals.lights[0].position - v.world;
+    out.to_light1 = globals.lights[1].position - v.world;
+    out.to_light2 = globals.lights[2].position - v.world;
+    out.to_light3 = globals.lights[3].position - v.world;
+    return out;
+}
+
+// From the point to light i.
+fn to_light(in: VertexOut, i: u32) -> vec3f {
+    switch i {
+        case 0u: { return in.to_light0; }
+        case 1u: { return in.to_light1; }
+        case 2u: { return in.to_light2; }
+        case 3u: { return in.to_light3; }
+        default: { return globals.lights[i].position - in.world; }
+    }
+}
+
 // `normal` is the normalised n (named as light_point's parameter, which the robustness
-// tests' planted lines use).
-fn light_terms(i: u32, world: vec3f, normal: vec3f, v: vec3f) -> LightTerms {
+// tests' planted lines use); `to_light` the vector from the point to light i.
+fn light_terms(i: u32, to_light: vec3f, normal: vec3f, v: vec3f) -> LightTerms {
     let n = normal;
     let model = specular_model();
     let mode = select(ATTENUATION_MODE, globals.attenuation_mode, ATTENUATION_MODE == GENERAL);
     let light = globals.lights[i];
-    let to_light = light.position - world;
     var t: LightTerms;
     let l = safe_normalize(to_light);
     t.l = l;
@@ -234,12 +252,15 @@ fn light_terms(i: u32, world: vec3f, normal: vec3f, v: vec3f) -> LightTerms {
     }
     if USE_AMBIENT {
         if flag(FLAG_AMBIENT) {
-            t.ambient = globals.ambient * light.ambient;
+            t.ambient = light.ambient_scale;
         }
     }
     if USE_DIFFUSE {
         if flag(FLAG_DIFFUSE) {
-            t.diffuse = light.diffuse * lambert_diffuse(n, t.l);
+            t.diffuse = lambert_diffuse(n, t.l);
+            if USE_DIFFUSE_FACTORS {
+                t.diffuse = light.diffuse * t.diffuse;
+            }
         }
     }
     if USE_PHONG {
@@ -267,12 +288,17 @@ fn light_diffuse(i: u32, t: LightTerms) -> vec3f {
 
 fn light_specular(i: u32, t: LightTerms) -> vec3f {
     let light = globals.lights[i];
-    return t.attenuation * light.color * (globals.specular_strength * light.specular * t.specular);
+    var specular = t.specular;
+    if USE_SPECULAR_SCALES {
+        specular = light.specular_scale * specular;
+    }
+    return t.attenuation * light.color * specular;
 }
 
-fn light_point(world: vec3f, normal: vec3f) -> Terms {
-    let n = safe_normalize(normal);
-    let v = safe_normalize(globals.eye - world);
+// The lighting at the point of `in` (its normal and vectors).
+fn light_point(in: VertexOut) -> Terms {
+    let n = safe_normalize(in.normal);
+    let v = safe_normalize(in.to_eye);
     var out: Terms;
     if DEBUG_OUTPUT == 2u {
         out.raw.z = dot(n, v);
@@ -293,7 +319,7 @@ fn light_point(world: vec3f, normal: vec3f) -> Terms {
             if !SPECIALISED && i >= globals.light_count {
                 break;
             }
-            let t = light_terms(i, world, n, v);
+            let t = light_terms(i, to_light(in, i), n, v);
             let k = t.attenuation;
             let color = globals.lights[i].color;
             var surface = t.ambient;
@@ -337,8 +363,9 @@ fn vertex(in: VertexIn, split: ptr<function, VertexSplit>) -> VertexOut {
     out.surface_light = vec3f(0.0);
     out.specular_light = vec3f(0.0);
     out.added_light = vec3f(0.0);
+    out = with_vectors(out);
     if PER_VERTEX {
-        let lighting = light_point(in.position, in.normal);
+        let lighting = light_point(out);
         out.surface_light = lighting.surface;
         out.specular_light = lighting.specular;
         out.added_light = lighting.added;
@@ -354,19 +381,6 @@ fn vertex(in: VertexIn, split: ptr<function, VertexSplit>) -> VertexOut {
 fn vs_main(in: VertexIn) -> VertexOut {
     var split: VertexSplit;
     return vertex(in, &split);
-}
-
-@vertex
-fn vs_probe(in: VertexIn) -> ProbeVertexOut {
-    var split: VertexSplit;
-    let v = vertex(in, &split);
-    return ProbeVertexOut(
-        v.clip, v.world, v.normal, v.uv, v.surface_light, v.specular_light, v.added_light, split.ambient, split.rim,
-    );
-}
-
-fn image_vertex(p: ProbeVertexOut) -> VertexOut {
-    return VertexOut(p.clip, p.world, p.normal, p.uv, p.surface_light, p.specular_light, p.added_light);
 }
 
 fn textured() -> bool {
@@ -425,7 +439,7 @@ fn fragment_terms(in: VertexOut, split: VertexSplit) -> Terms {
         }
         return t;
     }
-    return light_point(in.world, in.normal);
+    return light_point(in);
 }
 
 fn tinted_specular(specular: vec3f, base: vec3f) -> vec3f {
@@ -474,7 +488,7 @@ fn fragment_color(lighting: Terms, uv: vec2f) -> vec4f {
 fn fs_main(in: VertexOut) -> @location(0) vec4f {
     if DEBUG_OUTPUT == 2u {
         // Lit per fragment even under per-vertex lighting: the raw inputs are per fragment.
-        return light_point(in.world, in.normal).raw;
+        return light_point(in).raw;
     }
     return fragment_color(fragment_terms(in, VertexSplit()), in.uv);
 }

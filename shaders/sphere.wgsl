@@ -141,6 +141,7 @@ fn sphere_surface(in: SphereVertexOut) -> SphereSurface {
     s.vertex.world = world;
     s.vertex.normal = n;
     s.vertex.uv = uv;
+    s.vertex = with_vectors(s.vertex);
     return s;
 }
 

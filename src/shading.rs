@@ -168,6 +168,24 @@ pub struct Surface {
     pub base: DVec3,
 }
 
+/// The vectors from a surface point to the eye and to each light, where the terms start.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Vectors {
+    pub to_eye: DVec3,
+    /// One per light of the params, in order.
+    pub to_lights: Vec<DVec3>,
+}
+
+impl Vectors {
+    /// The exact vectors from `position`.
+    pub fn at(params: &Params, position: DVec3) -> Self {
+        Self {
+            to_eye: params.eye() - position,
+            to_lights: params.lights.iter().map(|l| DVec3::from(l.position) - position).collect(),
+        }
+    }
+}
+
 /// One light's part of [`Terms`].
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct LightTerms {
@@ -225,8 +243,14 @@ pub fn shade_terms(params: &Params, s: &Surface) -> Terms {
 /// [`shade_terms`] with the specular term scaled by a specular map's value at the point
 /// (`spec · map(uv)`, LearnOpenGL's specular maps; 1 without a map).
 pub fn shade_terms_mapped(params: &Params, s: &Surface, specular_map: f64) -> Terms {
+    shade_terms_from(params, s, &Vectors::at(params, s.position), specular_map)
+}
+
+/// [`shade_terms_mapped`] from given vectors to the eye and the lights (the GPU's
+/// interpolated ones, for the pixel inspector's f64 column at the GPU's inputs).
+pub fn shade_terms_from(params: &Params, s: &Surface, vectors: &Vectors, specular_map: f64) -> Terms {
     let n = safe_normalize(s.normal);
-    let v = safe_normalize(params.eye() - s.position);
+    let v = safe_normalize(vectors.to_eye);
     let mut t = Terms {
         n,
         v,
@@ -245,7 +269,7 @@ pub fn shade_terms_mapped(params: &Params, s: &Surface, specular_map: f64) -> Te
         let cel = cel_shading(n, v, DVec3::from(params.cel.color), bands);
         (t.cel, t.cel_band, t.linear) = (Some(cel), Some(cel_band(n, v, bands)), cel);
     } else {
-        light_terms(params, s, specular_map, &mut t);
+        light_terms(params, s, &vectors.to_lights, specular_map, &mut t);
     }
     if params.rim.enabled {
         let rim = params.rim.strength * rim_lighting(n, v, DVec3::from(params.rim.color), params.rim.power);
@@ -256,15 +280,14 @@ pub fn shade_terms_mapped(params: &Params, s: &Surface, specular_map: f64) -> Te
 }
 
 /// The lights' part of [`shade_terms`]: per light and the totals.
-fn light_terms(params: &Params, s: &Surface, specular_map: f64, t: &mut Terms) {
+fn light_terms(params: &Params, s: &Surface, to_lights: &[DVec3], specular_map: f64, t: &mut Terms) {
     let (n, v) = (t.n, t.v);
     let spec = &params.specular;
     let att = &params.attenuation;
     let has_ambient = params.ambient > 0.0 && params.lights.iter().any(|l| l.ambient > 0.0);
     let has_specular = spec.model != SpecularModel::Off;
     let (mut ambient_sum, mut diffuse_sum, mut specular_sum) = (DVec3::ZERO, DVec3::ZERO, DVec3::ZERO);
-    for light in &params.lights {
-        let to_light = DVec3::from(light.position) - s.position;
+    for (light, &to_light) in params.lights.iter().zip(to_lights) {
         let d = to_light.length();
         let l = safe_normalize(to_light);
         let c = DVec3::from(light.color);

@@ -19,6 +19,9 @@ pub struct ProbeLight {
     /// intensity, attenuation and the material colour), linear light.
     pub diffuse: [f32; 3],
     pub specular: [f32; 3],
+    /// The vector from the point to the light the terms start from: interpolated from the
+    /// vertices for lights 1-4 (`with_vectors` in `render.wgsl`), position to light beyond.
+    pub to_light: [f32; 3],
 }
 
 /// A probed pixel. Terms the scene does not have are `None`.
@@ -38,6 +41,8 @@ pub struct GpuProbe {
     pub normal_interpolated: [f32; 3],
     pub normal: [f32; 3],
     pub view: [f32; 3],
+    /// The interpolated vector from the point to the eye, of which `view` is the unit one.
+    pub to_eye: [f32; 3],
     /// `dot(n, v)` before any clamp.
     pub n_dot_v: f32,
     pub uv: [f32; 2],

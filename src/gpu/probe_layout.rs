@@ -22,9 +22,11 @@ pub const ENCODED: u32 = 14;
 pub const CODE: u32 = 15;
 /// The specular map's value (x), and 1 in w where the scene has a map.
 pub const SPECULAR_MAP: u32 = 16;
-pub const LIGHTS: u32 = 17;
-pub const LIGHT_SLOTS: u32 = 4;
-pub const SLOTS: u32 = 49;
+/// The interpolated vector from the point to the eye.
+pub const TO_EYE: u32 = 17;
+pub const LIGHTS: u32 = 18;
+pub const LIGHT_SLOTS: u32 = 5;
+pub const SLOTS: u32 = 58;
 /// Bytes of one probe's slots.
 pub const PROBE_BYTES: u64 = SLOTS as u64 * 16;
 
@@ -47,6 +49,7 @@ pub const PROBE_LAYOUT: &[(&str, u32)] = &[
     ("PROBE_ENCODED", ENCODED),
     ("PROBE_CODE", CODE),
     ("PROBE_SPECULAR_MAP", SPECULAR_MAP),
+    ("PROBE_TO_EYE", TO_EYE),
     ("PROBE_LIGHTS", LIGHTS),
     ("PROBE_LIGHT_SLOTS", LIGHT_SLOTS),
     ("PROBE_SLOTS", SLOTS),
@@ -86,6 +89,7 @@ impl Slots<'_> {
             attenuation,
             diffuse: self.v3(s + 2),
             specular: self.v3(s + 3),
+            to_light: self.v3(s + 4),
         }
     }
 }
@@ -110,6 +114,7 @@ pub(super) fn decode(bytes: &[u8], pixel: [u32; 2], sample: Option<u32>) -> GpuP
         normal_interpolated: s.v3(NORMAL_INTERPOLATED),
         normal: s.v3(NORMAL),
         view: s.v3(VIEW),
+        to_eye: s.v3(TO_EYE),
         n_dot_v,
         uv: [u, v],
         texel_raw: textured.then(|| s.v3(TEXEL_RAW)),

@@ -20,6 +20,10 @@ pub struct Features {
     pub specular_map: bool,
     pub output_encode: u32,
     pub lights: u32,
+    /// Some light's diffuse factor is not exactly 1 (else the multiply is compiled out).
+    pub diffuse_factors: bool,
+    /// Some light's specular scale (strength · factor) is not exactly 1.
+    pub specular_scales: bool,
 }
 
 impl Features {
@@ -36,6 +40,12 @@ impl Features {
         let diffuse = lit && params.diffuse;
         let tinted = specular_model != SpecularCode::Off as u32 && params.specular.tinted;
         let texture = params.texture.source.is_some() && (ambient || diffuse || tinted);
+        // The factors of the lights the loop runs over, as the uniforms carry them (f32):
+        // a product by exactly 1 is the identity, so leaving it out changes no bit.
+        let active = &params.lights[..params.lights.len().min(MAX_LIGHTS)];
+        let diffuse_factors = diffuse && active.iter().any(|l| l.diffuse as f32 != 1.0);
+        let specular_scales = specular_model != SpecularCode::Off as u32
+            && active.iter().any(|l| super::uniforms::specular_scale(params, l) != 1.0);
         Self {
             specular_model,
             diffuse,
@@ -68,6 +78,8 @@ impl Features {
             } else {
                 0
             },
+            diffuse_factors,
+            specular_scales,
         }
     }
 
@@ -86,6 +98,8 @@ impl Features {
             specular_map: true,
             output_encode: GENERAL,
             lights: MAX_LIGHTS as u32,
+            diffuse_factors: true,
+            specular_scales: true,
         }
     }
 
@@ -105,6 +119,8 @@ impl Features {
             ("USE_SPECULAR_MAP", b(self.specular_map)),
             ("OUTPUT_ENCODE", f64::from(self.output_encode)),
             ("NUM_LIGHTS", f64::from(self.lights)),
+            ("USE_DIFFUSE_FACTORS", b(self.diffuse_factors)),
+            ("USE_SPECULAR_SCALES", b(self.specular_scales)),
             ("PER_VERTEX", b(quality.lighting == Lighting::PerVertex)),
             ("FAST_POW", b(quality.fast_pow)),
             // The uniforms' flags and light count equal these constants (`uniforms::globals`)

@@ -93,9 +93,12 @@ pub struct GpuLight {
     pub color: [f32; 3],
     pub diffuse: f32,
     pub specular: f32,
+    /// `Globals::ambient · ambient` and `Globals::specular_strength · specular`, multiplied
+    /// here in f32 (the product the shader took per fragment, bit for bit): each uniform the
+    /// shader reads costs lavapipe a gather, ~25 instructions per 8 fragments (BENCHMARKS.md).
+    pub ambient_scale: f32,
+    pub specular_scale: f32,
     pub _pad0: f32,
-    pub _pad1: f32,
-    pub _pad2: f32,
 }
 
 /// The scene's uniforms (`Globals` in `render.wgsl`): a `vec3f` then a scalar fill one
@@ -146,7 +149,7 @@ pub const GLOBALS_LAYOUT: &[(&str, usize)] = layout!(Globals:
 
 /// Field names and byte offsets of [`GpuLight`], in order.
 pub const LIGHT_LAYOUT: &[(&str, usize)] =
-    layout!(GpuLight: position, ambient, color, diffuse, specular, _pad0, _pad1, _pad2);
+    layout!(GpuLight: position, ambient, color, diffuse, specular, ambient_scale, specular_scale, _pad0);
 
 fn v3(v: [f64; 3]) -> [f32; 3] {
     [v[0] as f32, v[1] as f32, v[2] as f32]
@@ -217,6 +220,8 @@ pub(super) fn globals(params: &Params, camera: &Camera, clip: DMat4) -> Globals 
             color: v3(l.color),
             diffuse: l.diffuse as f32,
             specular: l.specular as f32,
+            ambient_scale: params.ambient as f32 * l.ambient as f32,
+            specular_scale: specular_scale(params, l),
             ..GpuLight::zeroed()
         };
     }
@@ -245,4 +250,10 @@ pub(super) fn globals(params: &Params, camera: &Camera, clip: DMat4) -> Globals 
         lights,
         ..Globals::zeroed()
     }
+}
+
+/// A light's specular factor times the scene's specular strength, in f32 as the shader
+/// multiplies them (`Features` compiles the product out where it is exactly 1 for every light).
+pub(super) fn specular_scale(params: &Params, light: &crate::scene::Light) -> f32 {
+    params.specular.strength as f32 * light.specular as f32
 }

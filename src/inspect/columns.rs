@@ -7,7 +7,7 @@ use super::{BACKGROUND, Column, ColumnLight, InputLight, Inputs, Vec3, encode_an
 use crate::gpu::GpuProbe;
 use crate::reference::exact::ExactHit;
 use crate::scene::{Params, SpecularModel};
-use crate::shading::{self, Surface, decode_texture};
+use crate::shading::{self, Surface, Vectors, decode_texture};
 
 fn v3(a: [f32; 3]) -> Vec3 {
     a.map(f64::from)
@@ -94,24 +94,51 @@ pub(super) fn from_probe(params: &Params, g: &GpuProbe) -> (Option<Inputs>, Colu
 }
 
 /// The f64 formula at the GPU's interpolated position, normal (before its normalisation),
-/// UV and raw texel: the f32 inputs taken exactly, everything after them in f64.
+/// vectors to the eye and the lights, UV and raw texel: the f32 inputs taken exactly,
+/// everything after them in f64. A light the probe has no values for (cel, per-vertex
+/// lighting) starts from the position, as the shader would.
 pub(super) fn at_gpu_inputs(params: &Params, g: &GpuProbe) -> Column {
     let t = &params.texture;
     let texel = g.texel_raw.map(|raw| (dv(raw), decode_texture(dv(raw), t.decode, t.gamma)));
     let base = texel.map_or(DVec3::from(params.base_color), |(_, decoded)| decoded);
     let surface = Surface { position: dv(g.position), normal: dv(g.normal_interpolated), base };
-    from_terms(params, &surface, g.uv.map(f64::from), texel, g.specular_map.map(f64::from))
+    let exact = Vectors::at(params, surface.position);
+    let vectors = Vectors {
+        to_eye: dv(g.to_eye),
+        to_lights: exact
+            .to_lights
+            .iter()
+            .enumerate()
+            .map(|(i, &e)| g.lights.get(i).map_or(e, |l| dv(l.to_light)))
+            .collect(),
+    };
+    from_terms(params, &surface, &vectors, g.uv.map(f64::from), texel, g.specular_map.map(f64::from))
 }
 
 /// The f64 reference along the exact ray.
 pub(super) fn exact(params: &Params, hit: &ExactHit) -> Column {
-    from_terms(params, &hit.surface(), hit.uv, hit.texel_raw.zip(hit.texel_decoded), hit.specular_map)
+    let s = hit.surface();
+    from_terms(
+        params,
+        &s,
+        &Vectors::at(params, s.position),
+        hit.uv,
+        hit.texel_raw.zip(hit.texel_decoded),
+        hit.specular_map,
+    )
 }
 
 /// A column from [`shading::shade_terms_mapped`]; `texel` is the raw and the decoded texel,
 /// `map` the specular map's value.
-fn from_terms(params: &Params, s: &Surface, uv: [f64; 2], texel: Option<(DVec3, DVec3)>, map: Option<f64>) -> Column {
-    let t = shading::shade_terms_mapped(params, s, map.unwrap_or(1.0));
+fn from_terms(
+    params: &Params,
+    s: &Surface,
+    vectors: &Vectors,
+    uv: [f64; 2],
+    texel: Option<(DVec3, DVec3)>,
+    map: Option<f64>,
+) -> Column {
+    let t = shading::shade_terms_from(params, s, vectors, map.unwrap_or(1.0));
     let model = params.specular.model;
     let inputs = Inputs {
         position: s.position.to_array(),

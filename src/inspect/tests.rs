@@ -32,6 +32,7 @@ fn synthetic(params: &Params, w: u32, h: u32, x: u32, y: u32) -> GpuProbe {
         normal_interpolated: f(hit.normal),
         normal: f(t.n),
         view: f(t.v),
+        to_eye: f(params.eye() - hit.position),
         n_dot_v: t.n_dot_v as f32,
         uv: hit.uv.map(|u| u as f32),
         texel_raw: hit.texel_raw.map(f),
@@ -46,7 +47,8 @@ fn synthetic(params: &Params, w: u32, h: u32, x: u32, y: u32) -> GpuProbe {
         lights: t
             .lights
             .iter()
-            .map(|l| ProbeLight {
+            .zip(&params.lights)
+            .map(|(l, light)| ProbeLight {
                 l: f(l.l),
                 distance: l.distance as f32,
                 n_dot_l: l.n_dot_l as f32,
@@ -54,6 +56,7 @@ fn synthetic(params: &Params, w: u32, h: u32, x: u32, y: u32) -> GpuProbe {
                 attenuation: l.attenuation as f32,
                 diffuse: f(l.diffuse),
                 specular: f(l.specular),
+                to_light: f(DVec3::from(light.position) - hit.position),
             })
             .collect(),
         linear: f(t.linear),

@@ -202,6 +202,7 @@ fn synthetic(n_dot_l: f32) -> Inspection {
         attenuation: 1.0,
         diffuse: [0.0; 3],
         specular: [0.2; 3],
+        to_light: [0.0, 0.0, 2.0],
     };
     let probe = GpuProbe {
         pixel: [80, 60],
@@ -211,6 +212,7 @@ fn synthetic(n_dot_l: f32) -> Inspection {
         normal_interpolated: [0.0, 0.0, 1.0],
         normal: [0.0, 0.0, 1.0],
         view: [0.0, 0.0, 1.0],
+        to_eye: [0.0, 0.0, 2.0],
         n_dot_v: 1.0,
         uv: [0.0, 0.5],
         ambient: Some([0.1, 0.05, 0.031]),

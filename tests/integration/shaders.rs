@@ -142,10 +142,10 @@ fn the_shader_interface_matches_the_rust_side() {
         ("    shininess: f32,\n    base_color: vec3f,", "    base_color: vec3f,\n    shininess: f32,"),
         ("const FLAG_CEL: u32 = 16u;", "const FLAG_CEL: u32 = 64u;"),
         ("const ENCODE_SRGB: u32 = 2u;", "const ENCODE_SRGB: u32 = 2u;\nconst ENCODE_PQ: u32 = 3u;"),
-        ("    _pad2: f32,\n}", "    _pad2: f32,\n    extra: f32,\n}"),
+        ("    _pad0: f32,\n}", "    _pad0: f32,\n    extra: f32,\n}"),
         ("const PROBE_RIM: u32 = 11u;", "const PROBE_RIM: u32 = 12u;"),
         ("const PROBE_CODE: u32 = 15u;", "const PROBE_CODE: u32 = 15u;\nconst PROBE_FLAGS: u32 = 47u;"),
-        ("const PROBE_SLOTS: u32 = 49u;", "const PROBE_SLOTS: u32 = 48u;"),
+        ("const PROBE_SLOTS: u32 = 58u;", "const PROBE_SLOTS: u32 = 57u;"),
         ("const PROBE_SPECULAR_MAP: u32 = 16u;", "const PROBE_SPECULAR_MAP: u32 = 17u;"),
         ("const FLAG_SPECULAR_MAP: u32 = 64u;", "const FLAG_SPECULAR_MAP: u32 = 128u;"),
     ] {
