@@ -3,7 +3,7 @@
 
 use std::time::Duration;
 
-use super::{QUICK, run_with, shadelab, stderr, text, tmpdir};
+use super::{QUICK, refused_outputs, run_with, shadelab, stderr, text, tmpdir};
 
 /// The sweep never started: "adapter:" is printed once the GPU is open, before any work.
 fn bench_refused(args: &[&str], expect: &[&str]) {
@@ -47,18 +47,11 @@ fn bench_counts_out_of_range_are_refused_naming_the_option_and_its_range() {
 #[test]
 fn bench_output_paths_are_checked_before_the_sweep() {
     let dir = tmpdir();
-    let file = dir.path().join("a-file.txt");
-    std::fs::write(&file, "x").unwrap();
-    let folder = dir.path().join("folder.csv");
-    std::fs::create_dir(&folder).unwrap();
-    let missing = dir.path().join("missing").join("x.csv");
-    let under_file = file.join("x.csv");
+    let outputs = refused_outputs(dir.path(), "csv");
     for option in ["--csv", "--plot"] {
-        for (path, reason) in
-            [(&missing, "does not exist"), (&under_file, "is a file, not a folder"), (&folder, "it is a folder")]
-        {
+        for (path, reason) in &outputs {
             let path = if option == "--plot" { path.with_extension("png") } else { path.clone() };
-            if option == "--plot" && reason == "it is a folder" {
+            if option == "--plot" && *reason == "it is a folder" {
                 std::fs::create_dir_all(&path).unwrap();
             }
             // A full sweep at this size would take many minutes: refused at once instead.

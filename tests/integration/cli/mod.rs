@@ -2,7 +2,7 @@
 //! `lecture` in their modules.
 #![allow(clippy::unwrap_used, clippy::expect_used)] // Tests: a panic is the failure report.
 
-use std::path::Path;
+use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
 
@@ -257,18 +257,24 @@ fn sizes_at_the_limits_work_or_are_refused_before_any_allocation() {
     assert_eq!(image::open(&out).unwrap().to_rgba8().dimensions(), (20000, 10));
 }
 
+/// An output path of each kind the commands refuse, with the reason they give: in a missing
+/// folder, under a file, and an existing folder (`folder.EXT`, made here).
+fn refused_outputs(dir: &Path, ext: &str) -> [(PathBuf, &'static str); 3] {
+    let file = dir.join("a-file.txt");
+    std::fs::write(&file, "x").unwrap();
+    let folder = dir.join(format!("folder.{ext}"));
+    std::fs::create_dir(&folder).unwrap();
+    [
+        (dir.join("missing").join(format!("x.{ext}")), "does not exist"),
+        (file.join(format!("x.{ext}")), "is a file, not a folder"),
+        (folder, "it is a folder"),
+    ]
+}
+
 #[test]
 fn bad_outputs_are_refused_before_the_render() {
     let dir = tmpdir();
-    let file = dir.path().join("a-file.txt");
-    std::fs::write(&file, "x").unwrap();
-    let folder = dir.path().join("folder.png");
-    std::fs::create_dir(&folder).unwrap();
-    let missing = dir.path().join("missing").join("x.png");
-    let under_file = file.join("x.png");
-    for (out, reason) in
-        [(&missing, "does not exist"), (&under_file, "is a file, not a folder"), (&folder, "it is a folder")]
-    {
+    for (out, reason) in &refused_outputs(dir.path(), "png") {
         // A render this large takes far longer than the limit: reaching it fails the test.
         let r = run_with(&["render", "--size", "16384x16384", "--out", text(out)], &[], QUICK);
         let e = stderr(&r);
