@@ -64,8 +64,12 @@ fn rim_lighting(n: vec3f, v: vec3f, rim_color: vec3f, rim_power: f32) -> vec3f {
 // L_cel = C * ceil(num * max(<n,v>, 0)) / num, with <n,v> also capped at 1 so an ulp
 // overshoot cannot produce band num + 1.
 fn cel_shading(n: vec3f, v: vec3f, cel_color: vec3f, bands: f32) -> vec3f {
-    let res = clamp(dot(n, v), 0.0, 1.0);
-    return cel_color * (ceil(res * bands) / bands);
+    return cel_color * (cel_band(n, v, bands) / bands);
+}
+
+// The cel term's band index ceil(num * clamp(<n,v>, 0, 1)), 0..num.
+fn cel_band(n: vec3f, v: vec3f, bands: f32) -> f32 {
+    return ceil(clamp(dot(n, v), 0.0, 1.0) * bands);
 }
 
 // Falloff at distance d; d is at least 1 cm so 1/d and 1/d^2 stay finite.

@@ -310,7 +310,7 @@ fn light_point(in: VertexOut) -> Terms {
             lit = false;
             if KEEP_TERMS {
                 // The band cel_shading quantises n.v to.
-                out.cel_band = ceil(clamp(dot(n, v), 0.0, 1.0) * globals.cel_bands);
+                out.cel_band = cel_band(n, v, globals.cel_bands);
             }
         }
     }

@@ -189,7 +189,7 @@ pub fn write_failure_images(dir: &Path, name: &str, actual: &RgbaImage, referenc
         ("difference", difference_image(actual, reference)),
     ] {
         let path = dir.join(format!("{name}-{suffix}.png"));
-        if crate::export::write_png(&path, &img, None).is_ok() {
+        if crate::png_file::write_png(&path, &img, &[]).is_ok() {
             out.push(path.display().to_string());
         }
     }

@@ -5,13 +5,12 @@ use std::path::{Path, PathBuf};
 
 use image::RgbaImage;
 
-use crate::error::{ExportError, FigureError, ParamsError};
-use crate::figure::Comparison;
+use crate::figure::{Comparison, FigureError};
 use crate::files;
-use crate::scene::Params;
-
-/// The iTXt keyword that carries the params (RON) in exported PNGs.
-pub const PARAMS_KEYWORD: &str = "shadelab-params";
+use crate::png_file;
+pub use crate::png_file::ExportError;
+pub use crate::scene::PARAMS_KEYWORD;
+use crate::scene::{Params, ParamsError};
 /// The iTXt keyword that carries a whole comparison (RON, [`Comparison`]) in figure PNGs;
 /// their `shadelab-params` chunk holds view A, so any reader of params still gets a scene.
 pub const COMPARE_KEYWORD: &str = "shadelab-compare";
@@ -33,39 +32,14 @@ fn write_png_chunks(
     params: Option<&Params>,
     comparison: Option<&Comparison>,
 ) -> Result<(), ExportError> {
-    let mut encode_error = None;
-    let result = files::write_atomic(path, |out| {
-        let to_io = |e: png::EncodingError| match e {
-            png::EncodingError::IoError(e) => e,
-            e => std::io::Error::other(e.to_string()),
-        };
-        let mut encoder = png::Encoder::new(out, image.width(), image.height());
-        encoder.set_color(png::ColorType::Rgba);
-        encoder.set_depth(png::BitDepth::Eight);
-        // fdeflate's PNG-tuned mode: the default (miniz) took 60 % of a 3840×2160 export's
-        // whole time; this is ~3× faster overall for files ~1.6× larger (3.0 MB, not 1.9 MB,
-        // for the floor), still lossless. flate2 level 1 was no faster and larger still.
-        encoder.set_compression(png::Compression::Fast);
-        if let Some(p) = params {
-            encoder.add_itxt_chunk(PARAMS_KEYWORD.to_owned(), p.to_ron()).map_err(to_io)?;
-        }
-        if let Some(c) = comparison {
-            encoder.add_itxt_chunk(COMPARE_KEYWORD.to_owned(), c.to_ron()).map_err(to_io)?;
-        }
-        let mut writer = encoder.write_header().map_err(to_io)?;
-        writer.write_image_data(image.as_raw()).map_err(|e| match e {
-            png::EncodingError::IoError(e) => e,
-            e => {
-                encode_error = Some(e.to_string());
-                std::io::Error::other("PNG encoding failed")
-            }
-        })?;
-        writer.finish().map_err(to_io)
-    });
-    match (result, encode_error) {
-        (Err(_), Some(reason)) => Err(ExportError::Encode { path: path.to_owned(), reason }),
-        (r, _) => r.map_err(ExportError::from),
+    let mut texts = Vec::new();
+    if let Some(p) = params {
+        texts.push((PARAMS_KEYWORD, p.to_ron()));
     }
+    if let Some(c) = comparison {
+        texts.push((COMPARE_KEYWORD, c.to_ron()));
+    }
+    png_file::write_png(path, image, &texts)
 }
 
 /// Reads the params embedded in a PNG written by [`write_png`] (the file through the capped

@@ -30,8 +30,9 @@ struct Cli {
     /// --params.
     #[arg(long, value_name = "FILE")]
     model: Option<PathBuf>,
-    /// Compile the lecture's shaders from DIR: each of lecture.wgsl, render.wgsl and
-    /// composite.wgsl found there replaces the built-in one (the window watches DIR).
+    /// Compile the lecture's shaders from DIR: each of lecture.wgsl, render.wgsl,
+    /// inspect.wgsl, sphere.wgsl and composite.wgsl found there replaces the built-in one
+    /// (the window watches DIR).
     #[arg(long, global = true, value_name = "DIR")]
     shader_dir: Option<PathBuf>,
 }
@@ -57,7 +58,7 @@ enum Command {
         #[arg(long, value_name = "FILE")]
         model: Option<PathBuf>,
         /// Image size as WIDTHxHEIGHT, e.g. 1920x1080.
-        #[arg(long, default_value = "800x600", value_parser = parse_size)]
+        #[arg(long, default_value = "800x600", value_parser = cli::args::parse_size)]
         size: (u32, u32),
         /// Output PNG path (overwritten if it exists). The params are embedded in it.
         #[arg(long, value_name = "FILE.png", default_value = "render.png")]
@@ -116,17 +117,6 @@ enum Command {
         #[arg(long, default_value_t = 1 << 20, value_parser = clap::value_parser!(u32).range(1..=4_194_240))]
         inputs: u32,
     },
-}
-
-fn parse_size(s: &str) -> Result<(u32, u32), String> {
-    let err = || format!("'{s}' is not a size: use WIDTHxHEIGHT with whole numbers from 1 to 65535, e.g. 800x600");
-    let (w, h) = s.split_once(['x', 'X', '×']).ok_or_else(err)?;
-    let w: u32 = w.trim().parse().map_err(|_| err())?;
-    let h: u32 = h.trim().parse().map_err(|_| err())?;
-    if !(1..=65535).contains(&w) || !(1..=65535).contains(&h) {
-        return Err(err());
-    }
-    Ok((w, h))
 }
 
 fn main() {
@@ -288,7 +278,7 @@ fn render(
         bail!("--out {} must name a .png file", out.display());
     }
     shadelab::files::check_output(out).map_err(|e| anyhow::anyhow!("--out: {e}"))?;
-    gpu::check_size(w, h).map_err(|e| anyhow::anyhow!("--size: {e}"))?;
+    shadelab::scene::check_size(w, h).map_err(|e| anyhow::anyhow!("--size: {e}"))?;
     let mut start = match (preset, params) {
         (Some(name), _) => presets::load_any(&name)?,
         (None, Some(path)) => match export::read_png_compare(&path)? {

@@ -3,8 +3,10 @@
 
 use serde::Deserialize;
 
-use crate::error::{FigureError, ParamsError};
+use crate::figure::FigureError;
+
 use crate::figure::{Comparison, DifferenceSpace, Layout};
+use crate::scene::ParamsError;
 use crate::scene::{Params, Patch};
 
 /// Preset names (stable: used from the command line) and their files, in lecture order.

@@ -1,14 +1,24 @@
 //! Textures: the project's own wood, loading user images, mip chains, and the bilinear /
 //! trilinear filtering that the reference uses to mirror the GPU sampler.
 
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
 use glam::DVec3;
 use image::RgbaImage;
 
-use crate::error::TextureError;
+use crate::files::FileError;
 use crate::scene::{Decode, TextureFormat, TextureSource};
 use crate::shading::{linear_to_srgb, srgb_to_linear};
+
+#[derive(Debug, thiserror::Error)]
+pub enum TextureError {
+    #[error(transparent)]
+    File(#[from] FileError),
+    #[error("texture {path} is not a readable PNG or JPEG image: {reason}")]
+    Decode { path: PathBuf, reason: String },
+    #[error("texture {path} is {width}×{height}; allowed sizes are 1 to {max} pixels per side")]
+    Size { path: PathBuf, width: u32, height: u32, max: u32 },
+}
 
 /// Side of the generated wood texture.
 pub const WOOD_SIZE: u32 = 512;

@@ -13,8 +13,8 @@ use std::sync::{Arc, Mutex, PoisonError};
 
 use winit::window::Window;
 
-use super::preset::PresetBenchError;
-use crate::error::RenderError;
+use super::error::PresetBenchError;
+use crate::gpu::RenderError;
 use crate::gpu::{RenderTarget, Renderer, View, ViewSlot};
 use crate::scene::Params;
 

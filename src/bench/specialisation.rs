@@ -3,7 +3,7 @@
 
 use std::fmt::Write as _;
 
-use crate::error::RenderError;
+use crate::gpu::RenderError;
 use crate::gpu::{PipelineMode, RenderTarget, Renderer, color_format};
 use crate::presets;
 use crate::scene::{AttenuationMode, Encode, Params, SpecularModel, TargetFormat};
@@ -99,10 +99,6 @@ pub fn specialisation(
 }
 
 impl Specialisation {
-    pub fn everything_off_over_flat(&self) -> f64 {
-        self.rows.iter().find(|(n, _)| n == "everything off").map_or(f64::NAN, |(_, ms)| ms / self.flat_ms)
-    }
-
     pub fn table(&self) -> String {
         let mut s = format!(
             "Specialisation, render pass only, {}×{} (lecture floor, 4 lights, everything on):\n\n| variant | ms (median) | ÷ flat |\n|---|---:|---:|\n",

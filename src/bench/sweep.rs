@@ -1,8 +1,9 @@
 //! The sweep: its configurations, their errors against the f64 reference, and interleaved
 //! timing rounds until the verdict is decided (see [`super::pareto`]).
 
+use super::error::BenchError;
 use crate::compare::{flip_mean, reference_stats};
-use crate::error::RenderError;
+use crate::gpu::RenderError;
 use crate::gpu::{PipelineMode, RenderTarget, Renderer, color_format};
 use crate::presets;
 use crate::reference::{self, ReferenceImage, Sampling};
@@ -156,7 +157,7 @@ pub fn sweep(
     height: u32,
     rounds: usize,
     frames: usize,
-) -> Result<Sweep, RenderError> {
+) -> Result<Sweep, BenchError> {
     sweep_configs(renderer, configs(quick)?, width, height, rounds, frames)
 }
 
@@ -169,8 +170,8 @@ pub fn sweep_configs(
     height: u32,
     rounds: usize,
     frames: usize,
-) -> Result<Sweep, RenderError> {
-    let first = configs.first().ok_or(RenderError::EmptySweep)?;
+) -> Result<Sweep, BenchError> {
+    let first = configs.first().ok_or(BenchError::EmptySweep)?;
     check_size(renderers.for_config(first).device(), width, height)?;
     let mut rows = Vec::with_capacity(configs.len());
     let mut references: Vec<(&'static str, ReferenceImage)> = Vec::new();

@@ -2,7 +2,7 @@
 
 use std::time::Instant;
 
-use crate::error::RenderError;
+use crate::gpu::RenderError;
 use crate::gpu::{PassTimer, RenderTarget, Renderer, View};
 use crate::scene::Params;
 

@@ -13,9 +13,10 @@ use winit::event::WindowEvent;
 use winit::event_loop::{ActiveEventLoop, ControlFlow, EventLoop};
 use winit::window::{Window, WindowId};
 
-use super::preset::{FrameClock, FrameStats, Present, PresetBench, PresetBenchError};
+use super::error::PresetBenchError;
+use super::preset::{FrameClock, FrameStats, Present, PresetBench};
 use super::soft_present::SoftPresenter;
-use crate::error::RenderError;
+use crate::gpu::RenderError;
 use crate::gpu::{GpuContext, RenderTarget, Renderer, View, color_format};
 
 /// Runs the window loop until the measurement is done (or the window is closed).

@@ -20,7 +20,7 @@ pub struct BenchArgs {
     /// Image size, WIDTHxHEIGHT; default 640x480 for the sweep, 800x600 with --preset. Each
     /// image is one render target, so at most the GPU's largest texture per side (16384 on
     /// lavapipe) and 4096×4096 pixels in all.
-    #[arg(long, value_parser = crate::parse_size)]
+    #[arg(long, value_parser = super::args::parse_size)]
     size: Option<(u32, u32)>,
     /// Timing rounds (configurations interleaved in each), 2 to 100 (the noise margin is
     /// the spread between rounds); default 5, or 3 with --quick. Up to 3× as many are
@@ -87,7 +87,7 @@ fn preset(args: &BenchArgs, name: String, shaders: &gpu::ShaderSet) -> Result<()
     }
     let params = presets::load(&name)?;
     let (width, height) = args.size.unwrap_or((800, 600));
-    gpu::check_size(width, height).context("--size")?;
+    shadelab::scene::check_size(width, height).context("--size")?;
     bench::check_size_within(u32::MAX, width, height).context("--size")?;
     let bench = bench::PresetBench {
         name,
@@ -133,7 +133,7 @@ fn sweep(args: BenchArgs) -> Result<()> {
             shadelab::files::check_output(p).context(option)?;
         }
     }
-    gpu::check_size(w, h).context("--size")?;
+    shadelab::scene::check_size(w, h).context("--size")?;
     let started = std::time::Instant::now();
     let ctx = gpu::GpuContext::headless()?;
     bench::check_size(&ctx.device, w, h).context("--size")?;

@@ -4,8 +4,10 @@
 
 use std::path::PathBuf;
 
-use shadelab::error::{ParamsError, RenderError};
+use shadelab::gpu::RenderError;
+
 use shadelab::gpu::GpuProbe;
+use shadelab::scene::ParamsError;
 use shadelab::{Params, export, presets};
 
 #[derive(clap::Args)]
@@ -21,7 +23,7 @@ pub struct InspectArgs {
     #[arg(long, value_name = "FILE")]
     model: Option<PathBuf>,
     /// Image size as WIDTHxHEIGHT, as for `render`.
-    #[arg(long, default_value = "800x600", value_parser = crate::parse_size)]
+    #[arg(long, default_value = "800x600", value_parser = super::args::parse_size)]
     size: (u32, u32),
     /// The pixel as X,Y: 0-based from the top-left (the ray goes through its centre,
     /// X + 0.5, Y + 0.5, as in `render`).
@@ -63,7 +65,7 @@ fn parse_pixel(s: &str) -> Result<[u32; 2], String> {
 /// `shadelab inspect`: every check before the GPU opens.
 pub fn run(args: InspectArgs, shaders: &shadelab::gpu::ShaderSet) -> Result<(), InspectError> {
     let (w, h) = args.size;
-    shadelab::gpu::check_size(w, h).map_err(InspectError::Size)?;
+    shadelab::scene::check_size(w, h).map_err(|e| InspectError::Size(e.into()))?;
     let [x, y] = args.pixel;
     if x >= w || y >= h {
         return Err(InspectError::Outside { x, y, width: w, height: h });

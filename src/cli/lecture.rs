@@ -68,7 +68,7 @@ pub fn render(
         bail!("--out {} must name a .png file", out.display());
     }
     shadelab::files::check_output(out).map_err(|e| anyhow::anyhow!("--out: {e}"))?;
-    gpu::check_size(w, h).map_err(|e| anyhow::anyhow!("--size: {e}"))?;
+    shadelab::scene::check_size(w, h).map_err(|e| anyhow::anyhow!("--size: {e}"))?;
     let lecture = lecture::load_any(name)?;
     let number = args.step.unwrap_or(1);
     let step = lecture.step(number)?;

@@ -1,5 +1,6 @@
 //! Commands of the `shadelab` binary that live outside `main.rs`.
 
+pub mod args;
 pub mod bench;
 pub mod figure;
 pub mod inspect;

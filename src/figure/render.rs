@@ -5,7 +5,8 @@ use image::{Rgba, RgbaImage};
 
 use super::draw::{chip, colour_bar, heat_color, text_px};
 use super::{Comparison, DifferenceSpace, Layout, Part, Rect, labels};
-use crate::error::{FigureError, RenderError};
+use crate::figure::FigureError;
+use crate::gpu::RenderError;
 use crate::gpu::{self, RenderTarget, Renderer, View};
 use crate::scene::{BACKGROUND_CODE, Encode, Output, Params, TargetFormat};
 use crate::shading::{gamma_decode, srgb_to_linear};

@@ -1,6 +1,6 @@
 //! Opening a GPU without a window, and saying which one it is.
 
-use crate::error::RenderError;
+use super::error::RenderError;
 
 /// A device and queue with what we know about the adapter.
 pub struct GpuContext {

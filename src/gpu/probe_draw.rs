@@ -2,10 +2,10 @@
 //! chosen by a dynamic offset per draw), and the readback of a frame's probes, started after
 //! the submit and taken when ready (the window never waits, the CLI does).
 
+use super::error::RenderError;
 use super::probe_layout::{PROBE_BYTES, decode};
 use super::readback::{MapRead, copy_region};
 use super::{GpuProbe, Tile};
-use crate::error::RenderError;
 
 /// The probe's bind group layout (group 1): the storage buffer, one probe's bytes per draw.
 pub(super) fn probe_layout(device: &wgpu::Device) -> wgpu::BindGroupLayout {

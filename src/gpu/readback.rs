@@ -6,7 +6,7 @@ use std::time::Duration;
 
 use image::RgbaImage;
 
-use crate::error::RenderError;
+use super::error::RenderError;
 
 type MapResult = Result<(), wgpu::BufferAsyncError>;
 
@@ -228,9 +228,16 @@ pub struct TermReadback {
 }
 
 impl TermReadback {
-    /// Records the copy of `target` (a [`super::FLOAT_FORMAT`] target of a false-colour view).
-    pub fn record(device: &wgpu::Device, encoder: &mut wgpu::CommandEncoder, target: &super::RenderTarget) -> Self {
-        Self { readback: Readback::record(device, encoder, &target.color, target.width, target.height, 16) }
+    /// Records the copy of a `FLOAT_FORMAT` texture (a false-colour view's target; the
+    /// target's own `TermReadback::record` passes it).
+    pub(super) fn record_texture(
+        device: &wgpu::Device,
+        encoder: &mut wgpu::CommandEncoder,
+        texture: &wgpu::Texture,
+        width: u32,
+        height: u32,
+    ) -> Self {
+        Self { readback: Readback::record(device, encoder, texture, width, height, 16) }
     }
 
     /// Starts the copy back; call after the submit of the encoder it was recorded in.

@@ -5,18 +5,19 @@
 use image::RgbaImage;
 
 use super::cache::{Caches, Compiler, WHITE_TEXTURE};
+use super::error::RenderError;
+use super::globals::globals;
+use super::pipeline::{Layouts, texture_layout_entry, uniform_layout_entry};
 use super::probe_draw::{InspectReadback, ProbeBuffers, probe_layout, stride};
 use super::readback::{ProbeReadback, Readback};
 use super::targets::clear_color;
-use super::uniforms::globals;
+use super::upload::upload_texture;
 use super::view::{BindKey, Encoded, View, ViewSlot};
 use super::{
-    Composed, DebugOutput, FLOAT_FORMAT, Features, GpuProbe, Layouts, PipelineMode, RenderTarget, ShaderSet,
-    TermOutput, Tile, check_size, clip_from_world, color_format, texture_layout_entry, uniform_layout_entry,
-    upload_texture,
+    Composed, DebugOutput, FLOAT_FORMAT, Features, GpuProbe, PipelineMode, RenderTarget, ShaderSet, TermOutput, Tile,
+    clip_from_world, color_format,
 };
-use crate::error::RenderError;
-use crate::scene::{Filtering, Params, TextureFormat};
+use crate::scene::{Filtering, Params, SizeError, TextureFormat};
 
 /// Owns every GPU resource the scene needs and records views of [`Params`].
 pub struct Renderer {
@@ -217,7 +218,7 @@ impl Renderer {
         self.bind_groups_made += u64::from(made);
         if view.term != TermOutput::Off && target.format != FLOAT_FORMAT {
             let reason = "false colour is written into a float target".into();
-            return Err(RenderError::Size { width: target.width, height: target.height, reason });
+            return Err(RenderError::Size(SizeError { width: target.width, height: target.height, reason }));
         }
         (self.term_output, self.analytic) = (view.term, instances.is_some());
         let (pipeline, specialised) = self.pipeline(params, target.format, target.samples, false);
@@ -239,7 +240,7 @@ impl Renderer {
         let mut pass = begin_pass(encoder, target, view.timestamps.clone());
         pass.set_pipeline(&pipeline);
         pass.set_bind_group(0, &bind_group, &[]);
-        super::sphere::draw_geometry(&mut pass, instances.as_ref(), mesh.as_ref(), None);
+        super::geometry::draw_geometry(&mut pass, instances.as_ref(), mesh.as_ref(), None);
         if let Some((pipeline, group, _)) = &probe {
             pass.set_pipeline(pipeline);
             let stride = stride(&self.device);
@@ -250,7 +251,7 @@ impl Renderer {
                 pass.set_scissor_rect(p[0], p[1], 1, 1);
                 // The analytic sphere's probe: only the sphere in front at the pixel.
                 let only = instances.as_ref().map(|_| super::sphere::visible_sphere(view, *p));
-                super::sphere::draw_geometry(&mut pass, instances.as_ref(), mesh.as_ref(), only);
+                super::geometry::draw_geometry(&mut pass, instances.as_ref(), mesh.as_ref(), only);
             }
         }
         drop(pass);
@@ -278,11 +279,11 @@ impl Renderer {
         height: u32,
         pixels: &[[u32; 2]],
     ) -> Result<Vec<GpuProbe>, RenderError> {
-        check_size(width, height)?;
+        crate::scene::check_size(width, height)?;
         params.validate()?;
         if width > self.max_tile || height > self.max_tile {
             let reason = format!("probes are not tiled: at most {} pixels a side", self.max_tile);
-            return Err(RenderError::Size { width, height, reason });
+            return Err(RenderError::Size(SizeError { width, height, reason }));
         }
         let format = color_format(params.output.target);
         let target = RenderTarget::with_samples(&self.device, width, height, format, params.quality.msaa);
@@ -303,7 +304,7 @@ impl Renderer {
     /// Renders `params` at `width × height` and reads the image back, in tiles when the size
     /// exceeds the device's texture limit.
     pub fn render_image(&mut self, params: &Params, width: u32, height: u32) -> Result<RgbaImage, RenderError> {
-        check_size(width, height)?;
+        crate::scene::check_size(width, height)?;
         params.validate()?;
         let format = color_format(params.output.target);
         let tile_side = self.max_tile.max(1);
@@ -342,9 +343,9 @@ impl Renderer {
         height: u32,
         output: DebugOutput,
     ) -> Result<Vec<[f32; 4]>, RenderError> {
-        check_size(width, height)?;
+        crate::scene::check_size(width, height)?;
         if width > self.max_tile || height > self.max_tile {
-            return Err(RenderError::Size { width, height, reason: "float renders are not tiled".into() });
+            return Err(RenderError::Size(SizeError { width, height, reason: "float renders are not tiled".into() }));
         }
         let target = RenderTarget::new(&self.device, width, height, FLOAT_FORMAT);
         let mut encoder = self.device.create_command_encoder(&Default::default());
@@ -367,9 +368,9 @@ impl Renderer {
         height: u32,
         term: TermOutput,
     ) -> Result<Vec<Option<f32>>, RenderError> {
-        check_size(width, height)?;
+        crate::scene::check_size(width, height)?;
         if width > self.max_tile || height > self.max_tile {
-            return Err(RenderError::Size { width, height, reason: "false colour is not tiled".into() });
+            return Err(RenderError::Size(SizeError { width, height, reason: "false colour is not tiled".into() }));
         }
         let single = Params { quality: crate::scene::Quality { msaa: 1, ..params.quality }, ..params.clone() };
         let target = RenderTarget::new(&self.device, width, height, FLOAT_FORMAT);

@@ -6,6 +6,17 @@ use std::path::{Path, PathBuf};
 
 use crate::files::{FileError, Kind};
 
+/// The lecture's formulas, composed in front of every shader that uses them.
+pub const LECTURE_WGSL: &str = include_str!("../../shaders/lecture.wgsl");
+/// The viewport's composite into egui's pass.
+pub const COMPOSITE_WGSL: &str = include_str!("../../shaders/composite.wgsl");
+/// The scene's vertex and fragment shaders.
+pub const RENDER_WGSL: &str = include_str!("../../shaders/render.wgsl");
+/// The pixel inspector's and false colour's entry points, composed after `render.wgsl`.
+pub const INSPECT_WGSL: &str = include_str!("../../shaders/inspect.wgsl");
+/// The analytic sphere's entry points, composed after `inspect.wgsl`.
+pub const SPHERE_WGSL: &str = include_str!("../../shaders/sphere.wgsl");
+
 /// The files a shader folder may hold, in the order they are composed.
 pub const SHADER_FILES: [&str; 5] = [LECTURE_FILE, RENDER_FILE, INSPECT_FILE, SPHERE_FILE, COMPOSITE_FILE];
 pub const LECTURE_FILE: &str = "lecture.wgsl";
@@ -34,11 +45,11 @@ impl ShaderFile {
 /// The built-in text of one of [`SHADER_FILES`] (empty for any other name).
 pub fn builtin_text(name: &str) -> &'static str {
     match name {
-        LECTURE_FILE => super::LECTURE_WGSL,
-        RENDER_FILE => super::RENDER_WGSL,
-        INSPECT_FILE => super::INSPECT_WGSL,
-        SPHERE_FILE => super::SPHERE_WGSL,
-        COMPOSITE_FILE => super::COMPOSITE_WGSL,
+        LECTURE_FILE => LECTURE_WGSL,
+        RENDER_FILE => RENDER_WGSL,
+        INSPECT_FILE => INSPECT_WGSL,
+        SPHERE_FILE => SPHERE_WGSL,
+        COMPOSITE_FILE => COMPOSITE_WGSL,
         _ => "",
     }
 }

@@ -123,7 +123,7 @@ impl Features {
             ("USE_SPECULAR_SCALES", b(self.specular_scales)),
             ("PER_VERTEX", b(quality.lighting == Lighting::PerVertex)),
             ("FAST_POW", b(quality.fast_pow)),
-            // The uniforms' flags and light count equal these constants (`uniforms::globals`)
+            // The uniforms' flags and light count equal these constants (`globals::globals`)
             // in every pipeline but the general one, which alone must read them.
             ("SPECIALISED", b(*self != Self::general())),
         ]

@@ -3,7 +3,7 @@
 
 use glam::DVec3;
 
-use super::{PipelineMode, Renderer, View};
+use super::view::View;
 use crate::scene::{Camera, Lighting, Object, Params, ROW_CENTRES, ROW_RADIUS, SphereDraw};
 
 pub(super) const VERTEX_ENTRY: &str = "vs_sphere";
@@ -83,60 +83,6 @@ pub fn in_front(camera: &Camera, spheres: &[[f64; 4]]) -> bool {
         let depth = -view.transform_point3(DVec3::new(s[0], s[1], s[2])).z;
         depth - s[3] > camera.near * 1.01 && depth + s[3] < camera.far * 0.99
     })
-}
-
-impl Renderer {
-    /// The instance buffer and sphere count when the analytic sphere draws `view`; `None`
-    /// where the mesh does: not wanted, a shader set without `sphere.wgsl`, the flat
-    /// benchmark pipeline, or a camera at a sphere.
-    pub(super) fn analytic_instances(&mut self, view: &View<'_>) -> Option<(wgpu::Buffer, u32)> {
-        use wgpu::util::DeviceExt;
-        let object = &view.params.scene.object;
-        let spheres = spheres(object)?;
-        let drawn = self.sphere_supported
-            && wanted(view.params)
-            && self.mode != PipelineMode::Flat
-            && in_front(view.camera, &spheres);
-        if !drawn {
-            return None;
-        }
-        if let Some((_, buffer, n)) = self.caches.spheres.iter().find(|(o, _, _)| o == object) {
-            return Some((buffer.clone(), *n));
-        }
-        let data: Vec<[f32; 4]> = spheres.iter().map(|s| s.map(|x| x as f32)).collect();
-        let buffer = self.device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-            label: Some("shadelab spheres"),
-            contents: bytemuck::cast_slice(&data),
-            usage: wgpu::BufferUsages::VERTEX,
-        });
-        let n = data.len() as u32;
-        self.caches.spheres.push((object.clone(), buffer.clone(), n));
-        Some((buffer, n))
-    }
-}
-
-/// The analytic spheres (all, or `only` one of them: `Some(None)` draws none) or the mesh.
-pub(super) fn draw_geometry(
-    pass: &mut wgpu::RenderPass<'_>,
-    instances: Option<&(wgpu::Buffer, u32)>,
-    mesh: Option<&super::cache::GpuMesh>,
-    only: Option<Option<u32>>,
-) {
-    if let Some((buffer, n)) = instances {
-        pass.set_vertex_buffer(0, buffer.slice(..));
-        let range = match only {
-            None => 0..*n,
-            Some(k) => k.map_or(0..0, |k| k..k + 1),
-        };
-        if !range.is_empty() {
-            pass.draw(0..super::sphere::QUAD_VERTICES, range);
-        }
-    }
-    if let Some(mesh) = mesh {
-        pass.set_vertex_buffer(0, mesh.vertices.slice(..));
-        pass.set_index_buffer(mesh.indices.slice(..), wgpu::IndexFormat::Uint32);
-        pass.draw_indexed(0..mesh.count, 0, 0..1);
-    }
 }
 
 #[cfg(test)]

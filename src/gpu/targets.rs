@@ -1,13 +1,12 @@
 //! Colour + depth targets, their formats, and the sizes the renderer accepts.
 
-use crate::error::RenderError;
+use super::error::RenderError;
+use super::readback::{Readback, TermReadback};
 use crate::scene::{BACKGROUND_CODE, TargetFormat};
 use crate::shading::srgb_to_linear;
 
 /// Depth buffer format of every target.
 pub const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
-/// Largest image the renderer accepts, in pixels (a 16384×16384 RGBA8 image is 1 GiB).
-pub const MAX_PIXELS: u64 = 16384 * 16384;
 
 /// A colour + depth target that a scene is rendered into (with a multisampled colour
 /// buffer resolved into `color` when `samples` > 1).
@@ -96,7 +95,7 @@ impl RenderTarget {
     /// the fact; the window never calls it).
     pub fn read(&self, device: &wgpu::Device, queue: &wgpu::Queue) -> Result<image::RgbaImage, RenderError> {
         let mut encoder = device.create_command_encoder(&Default::default());
-        let readback = super::readback::Readback::record(device, &mut encoder, &self.color, self.width, self.height, 4);
+        let readback = Readback::record(device, &mut encoder, &self.color, self.width, self.height, 4);
         queue.submit([encoder.finish()]);
         readback.read(device)
     }
@@ -113,21 +112,6 @@ pub fn color_format(target: TargetFormat) -> wgpu::TextureFormat {
 /// Float target format of [`Renderer::render_float`]: keeps NaN and ∞, which an 8-bit target
 /// would clamp away.
 pub const FLOAT_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba32Float;
-
-/// Refuses sizes that are empty or would not fit in memory, naming the limit.
-pub fn check_size(width: u32, height: u32) -> Result<(), RenderError> {
-    if width == 0 || height == 0 {
-        return Err(RenderError::Size { width, height, reason: "width and height must be at least 1".into() });
-    }
-    if u64::from(width) * u64::from(height) > MAX_PIXELS {
-        return Err(RenderError::Size {
-            width,
-            height,
-            reason: format!("at most {MAX_PIXELS} pixels (16384×16384, 1 GiB of RGBA) are allowed"),
-        });
-    }
-    Ok(())
-}
 
 /// The clear value that stores background code 26 in either target format.
 pub(super) fn clear_color(format: wgpu::TextureFormat) -> wgpu::Color {
@@ -163,4 +147,11 @@ pub fn rgba8_texture_view(
         size,
     );
     texture.create_view(&Default::default())
+}
+
+impl TermReadback {
+    /// Records the copy of `target` (a [`super::FLOAT_FORMAT`] target of a false-colour view).
+    pub fn record(device: &wgpu::Device, encoder: &mut wgpu::CommandEncoder, target: &RenderTarget) -> Self {
+        Self::record_texture(device, encoder, &target.color, target.width, target.height)
+    }
 }

@@ -6,8 +6,8 @@
 use std::sync::{Arc, Mutex, PoisonError};
 use std::time::Instant;
 
+use super::error::RenderError;
 use super::readback::{MapRead, timestamp_buffer};
-use crate::error::RenderError;
 
 /// Readbacks in flight at once: a frame records, the next maps, the one after reads.
 const RING: usize = 3;

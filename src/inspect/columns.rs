@@ -3,7 +3,8 @@
 
 use glam::DVec3;
 
-use super::{BACKGROUND, Column, ColumnLight, InputLight, Inputs, Vec3, encode_and_store, flags};
+use super::flags;
+use super::types::{BACKGROUND, Column, ColumnLight, InputLight, Inputs, Vec3, encode_and_store};
 use crate::gpu::GpuProbe;
 use crate::reference::exact::ExactHit;
 use crate::scene::{Params, SpecularModel};

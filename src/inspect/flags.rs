@@ -3,7 +3,7 @@
 
 use glam::DVec3;
 
-use super::{Column, Inputs, Tolerance, Vec3, encode_and_store};
+use super::types::{Column, Inputs, Tolerance, Vec3, encode_and_store};
 use crate::scene::{Params, SpecularModel};
 
 /// The flag of a specular term that shows from a light behind the surface: the lecture's

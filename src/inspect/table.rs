@@ -3,7 +3,7 @@
 
 use std::fmt::Write;
 
-use super::{Column, Inputs, Inspection, SurfaceKind, Vec3};
+use super::types::{Column, Inputs, Inspection, SurfaceKind, Vec3};
 use crate::scene::TextureFormat;
 use crate::shading::{linear_to_srgb, store_code};
 

@@ -4,8 +4,10 @@
 use glam::DVec3;
 
 use super::*;
-use crate::gpu::ProbeLight;
+use crate::gpu::{GpuProbe, ProbeLight};
+use crate::reference::exact::ExactRays;
 use crate::reference::{self, Sampling};
+use crate::scene::{BACKGROUND_CODE, Params};
 use crate::shading::{self, Surface};
 
 fn f(v: DVec3) -> [f32; 3] {

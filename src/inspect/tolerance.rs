@@ -3,43 +3,8 @@
 //! The difference to `f64_exact` (interpolation and tessellation) is reported, not bounded,
 //! but in codes, where `tests/integration/gpu_vs_reference.rs` bounds it.
 
-use serde::Serialize;
-
-use super::{Column, Inputs, Inspection};
-
-/// Largest differences, per kind of value (the same fields measure and bound).
-#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize)]
-pub struct Bounds {
-    /// Unit vectors n, v and l, per component.
-    pub direction: f64,
-    /// Light distance, relative.
-    pub distance: f64,
-    /// n·v, n·l and the specular cosine (n·h or r·v), before clamps.
-    pub cosine: f64,
-    /// Attenuation factor, relative.
-    pub attenuation: f64,
-    /// Every term and per-light term, linear light, per channel.
-    pub term: f64,
-    pub linear: f64,
-    /// After the output encode, per channel.
-    pub encoded: f64,
-    /// Stored 8-bit code, per channel.
-    pub code: f64,
-}
-
-/// The tolerance of the GPU-vs-f64 columns, as the JSON's `tolerance` object.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
-pub struct Tolerance {
-    /// The device whose measurements set the bounds.
-    pub device: &'static str,
-    /// GPU against `f64_at_gpu_inputs`, outside step edges within float error (cel band
-    /// edges, Phong's cut-off: there either side is right).
-    #[serde(flatten)]
-    pub at_gpu_inputs: Bounds,
-    /// GPU `code` against `f64_exact`'s, more than 2 pixels from a silhouette, and at
-    /// internal edges on either side (the GPU-vs-reference bar).
-    pub code_vs_exact: u8,
-}
+pub use super::types::{Bounds, Tolerance};
+use super::types::{Column, Inputs, Inspection};
 
 impl Tolerance {
     /// Bounded by lavapipe (llvmpipe, LLVM 15.0.6, 256 bits): the largest differences over

@@ -1,7 +1,9 @@
 //! What can be wrong with a lecture file, naming where.
 
-use crate::error::{FigureError, ParamsError};
+use crate::figure::FigureError;
+
 use crate::files::FileError;
+use crate::scene::ParamsError;
 
 #[derive(Debug, thiserror::Error)]
 pub enum LectureError {

@@ -1,7 +1,8 @@
 #![allow(clippy::unwrap_used, clippy::expect_used)] // Tests: a panic is the failure report.
 
 use super::*;
-use crate::scene::{AttenuationMode, Encode, SpecularModel, TargetFormat, TextureFormat};
+use crate::presets::Preset;
+use crate::scene::{AttenuationMode, Encode, Params, SpecularModel, TargetFormat, TextureFormat};
 
 /// The lecture the steps teach (a copy of `shared/lecture/advanced-lighting.txt`).
 const LECTURE_TEXT: &str = include_str!("../../assets/lecture/advanced-lighting.txt");

@@ -5,9 +5,9 @@ use std::sync::Arc;
 
 use glam::DVec3;
 
+use super::ReferenceError;
 use super::texture::MipTexture;
 use super::{Caster, Hit};
-use crate::error::RenderError;
 use crate::scene::{Object, Params};
 use crate::shading::{Surface, decode_texture};
 
@@ -63,8 +63,8 @@ pub struct ExactRays {
 }
 
 impl ExactRays {
-    pub fn new(params: &Params, width: u32, height: u32) -> Result<Self, RenderError> {
-        crate::gpu::check_size(width, height)?;
+    pub fn new(params: &Params, width: u32, height: u32) -> Result<Self, ReferenceError> {
+        crate::scene::check_size(width, height)?;
         params.validate()?;
         let caster = Caster::new(params, width, height)?;
         let (rays, texture, specular_map, model) = (caster.rays, caster.texture, caster.specular_map, caster.model);
@@ -72,7 +72,7 @@ impl ExactRays {
     }
 
     /// Follows new params or a new size, keeping the texture where its params are unchanged.
-    pub fn update(&mut self, params: &Params, width: u32, height: u32) -> Result<(), RenderError> {
+    pub fn update(&mut self, params: &Params, width: u32, height: u32) -> Result<(), ReferenceError> {
         if *params == self.params && (width, height) == (self.width, self.height) {
             return Ok(());
         }
@@ -83,7 +83,7 @@ impl ExactRays {
             *self = Self::new(params, width, height)?;
             return Ok(());
         }
-        crate::gpu::check_size(width, height)?;
+        crate::scene::check_size(width, height)?;
         params.validate()?;
         self.rays = super::Rays::new(&params.camera, width, height);
         (self.params, self.width, self.height) = (params.clone(), width, height);
@@ -101,9 +101,9 @@ impl ExactRays {
 
     /// The ray through the centre (x + 0.5, y + 0.5) of pixel (x, y), 0-based from the
     /// top-left: `None` where it meets nothing (the background).
-    pub fn pixel(&self, x: u32, y: u32) -> Result<Option<ExactHit>, RenderError> {
+    pub fn pixel(&self, x: u32, y: u32) -> Result<Option<ExactHit>, ReferenceError> {
         if x >= self.width || y >= self.height {
-            return Err(RenderError::Probe { x, y, width: self.width, height: self.height });
+            return Err(ReferenceError::Probe { x, y, width: self.width, height: self.height });
         }
         let p = &self.params;
         let caster = Caster {
@@ -145,7 +145,7 @@ mod tests {
         assert_eq!(hit.texel_raw, None);
         assert_eq!(hit.base, DVec3::from(p.base_color));
         assert_eq!(rays.pixel(0, 0).expect("inside"), None);
-        assert!(matches!(rays.pixel(641, 0), Err(RenderError::Probe { width: 641, .. })));
+        assert!(matches!(rays.pixel(641, 0), Err(ReferenceError::Probe { width: 641, .. })));
         // New params and size follow; the same ray then meets the sphere elsewhere.
         let mut moved = rays.clone();
         let mut q = p.clone();

@@ -11,11 +11,13 @@
 
 pub mod bvh;
 pub mod camera;
+mod error;
 pub mod exact;
 pub mod shapes;
 pub mod texture;
 
 pub use camera::Rays;
+pub use error::ReferenceError;
 
 use glam::DVec3;
 use image::RgbaImage;
@@ -149,7 +151,7 @@ struct Caster<'a> {
 }
 
 impl<'a> Caster<'a> {
-    fn new(params: &'a Params, width: u32, height: u32) -> Result<Self, crate::error::RenderError> {
+    fn new(params: &'a Params, width: u32, height: u32) -> Result<Self, ReferenceError> {
         let texture = match &params.texture.source {
             Some(source) => {
                 let t = &params.texture;
@@ -284,8 +286,7 @@ impl<'a> Caster<'a> {
         let v = shading::safe_normalize(self.rays.eye - hit.position);
         let n = hit.normal;
         if p.cel.enabled {
-            let bands = f64::from(p.cel.bands);
-            return (n.dot(v).clamp(0.0, 1.0) * bands).ceil() as u32;
+            return shading::cel_band(n, v, f64::from(p.cel.bands)) as u32;
         }
         if p.specular.model == SpecularModel::Phong {
             let mut bits = 0;
@@ -304,7 +305,7 @@ impl<'a> Caster<'a> {
 /// The reference's own chain of the params' specular map: a map is data, so a Unorm map's
 /// mips average the stored values and an sRGB one's the decoded values, as the hardware's
 /// sampler sees them.
-fn specular_map(params: &Params) -> Result<Option<std::sync::Arc<MipTexture>>, crate::error::TextureError> {
+fn specular_map(params: &Params) -> Result<Option<std::sync::Arc<MipTexture>>, crate::texture::TextureError> {
     let Some(source) = &params.specular_map.source else { return Ok(None) };
     let format = params.specular_map.format;
     let base = crate::texture::load(source)?;
@@ -312,13 +313,8 @@ fn specular_map(params: &Params) -> Result<Option<std::sync::Arc<MipTexture>>, c
 }
 
 /// Renders `params` at `width × height` on the CPU.
-pub fn render(
-    params: &Params,
-    width: u32,
-    height: u32,
-    sampling: Sampling,
-) -> Result<ReferenceImage, crate::error::RenderError> {
-    crate::gpu::check_size(width, height)?;
+pub fn render(params: &Params, width: u32, height: u32, sampling: Sampling) -> Result<ReferenceImage, ReferenceError> {
+    crate::scene::check_size(width, height)?;
     params.validate()?;
     let caster = Caster::new(params, width, height)?;
     let n = match sampling {

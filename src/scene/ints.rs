@@ -5,7 +5,7 @@
 use serde::Deserializer;
 use serde::de::{self, Visitor};
 
-use super::{BANDS_RANGE, SEGMENTS_RANGE, SUBDIVISIONS_RANGE};
+use super::ranges::{BANDS_RANGE, SEGMENTS_RANGE, SUBDIVISIONS_RANGE};
 use crate::error::compact;
 
 /// Any number the file holds, kept exactly enough to judge it against a `u32` range.

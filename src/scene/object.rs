@@ -4,7 +4,7 @@ use std::path::{Path, PathBuf};
 
 use serde::{Deserialize, Serialize};
 
-use crate::error::ParamsError;
+use super::error::ParamsError;
 
 /// Not `Copy` since a model carries its path; in a params file `object: Model("knot.obj")`.
 #[derive(Debug, Clone, PartialEq, Eq, Hash, Serialize, Deserialize, Default)]
@@ -24,11 +24,6 @@ pub enum Object {
 }
 
 impl Object {
-    /// Whether the object is a triangle mesh that the reference ray-casts as triangles.
-    pub fn is_model(&self) -> bool {
-        matches!(self, Object::TorusKnot | Object::Model(_))
-    }
-
     /// Makes a relative model path relative to the folder of `file` (the params file or PNG
     /// it came from), as texture paths are, and checks that the model can be opened.
     pub fn resolve_path(&mut self, file: &Path) -> Result<(), ParamsError> {

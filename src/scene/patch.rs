@@ -11,8 +11,8 @@ use std::collections::BTreeMap;
 
 use ron::value::RawValue;
 
-use super::Params;
-use crate::error::ParamsError;
+use super::error::ParamsError;
+use super::params::Params;
 
 /// Dotted field paths and the RON values they are set to.
 pub type Patch = BTreeMap<String, Box<RawValue>>;

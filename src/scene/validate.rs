@@ -1,8 +1,12 @@
 //! Validation of [`Params`]: every number finite and inside its range, with the field, the
 //! value and the range named on failure.
 
-use crate::error::ParamsError;
-use crate::scene::{Camera, MAX_LIGHTS, Params};
+use super::error::ParamsError;
+use super::params::{Camera, MAX_LIGHTS, Params};
+use super::ranges::{
+    BANDS_RANGE, COLOR_RANGE, GAMMA_RANGE, POSITION_LIMIT, RIM_POWER_RANGE, SEGMENTS_RANGE, SHININESS_RANGE,
+    STRENGTH_RANGE, SUBDIVISIONS_RANGE,
+};
 
 /// Allowed range of one numeric field, inclusive.
 struct Range {
@@ -14,16 +18,6 @@ struct Range {
 const fn range(field: &'static str, min: f64, max: f64) -> Range {
     Range { field, min, max }
 }
-
-pub const SHININESS_RANGE: (f64, f64) = (0.5, 4096.0);
-pub const GAMMA_RANGE: (f64, f64) = (1.0, 3.0);
-pub const BANDS_RANGE: (u32, u32) = (1, 64);
-pub const RIM_POWER_RANGE: (f64, f64) = (0.0, 32.0);
-pub const STRENGTH_RANGE: (f64, f64) = (0.0, 16.0);
-pub const COLOR_RANGE: (f64, f64) = (0.0, 64.0);
-pub const SEGMENTS_RANGE: (u32, u32) = (4, 1024);
-pub const SUBDIVISIONS_RANGE: (u32, u32) = (1, 512);
-pub const POSITION_LIMIT: f64 = 1000.0;
 
 impl Params {
     /// Checks every value: finite and inside its range, with the field named on failure.

@@ -1,7 +1,7 @@
 //! The lecture's mistakes, named when the params make them: shown in the window's status line
 //! and printed by `shadelab render`, so a figure made on purpose is still made knowingly.
 
-use crate::scene::{Decode, Encode, Params, TargetFormat, TextureFormat, TextureSource};
+use super::params::{Decode, Encode, Params, TargetFormat, TextureFormat, TextureSource};
 
 impl Params {
     /// Conversions applied twice or never.

@@ -19,7 +19,7 @@
 
 use glam::DVec3;
 
-use crate::error::RenderError;
+use crate::gpu::RenderError;
 use crate::scene::AttenuationMode;
 use crate::shading;
 

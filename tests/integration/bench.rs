@@ -13,7 +13,7 @@ const SIZE: (u32, u32) = (320, 240);
 
 /// Iterations of the planted busy loop per fragment: 5.7–6.0× the honest default's time at
 /// 320×240 on llvmpipe with the mesh default (measured on the loaded 2-core machine; 4.6× with
-/// the analytic sphere's, the default since issue 11). The analytic sphere at MSAA 4 costs
+/// the analytic sphere's, the default). The analytic sphere at MSAA 4 costs
 /// about 1.7× the honest default (`bench`: 46.3 vs 27.2 ms), so it beats the slow default by
 /// about 2.7×, far beyond the 38–39 % margins measured under load.
 const BUSY_ITERATIONS: u32 = 400;

@@ -1,4 +1,4 @@
-//! Compare figures (issue 9, section 4): each part is the view's own render, split and
+//! Compare figures: each part is the view's own render, split and
 //! difference layouts, label chips, the `shadelab-compare` chunk and the `render` options.
 #![allow(clippy::unwrap_used, clippy::expect_used)] // Tests: a panic is the failure report.
 

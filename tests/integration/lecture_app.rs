@@ -1,4 +1,4 @@
-//! The guided lecture in the window (issue 10, section 1) through egui_kittest on the
+//! The guided lecture in the window through egui_kittest on the
 //! software GPU: a step shows exactly its scene, the clicker's keys, easing, blanking, free
 //! play and "back to this step", the status file line, presentation mode and its overlay.
 #![allow(clippy::unwrap_used, clippy::expect_used)] // Tests: a panic is the failure report.

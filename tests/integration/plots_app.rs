@@ -1,4 +1,4 @@
-//! The plots in the window (issue 9, sections 1, 2 and 5): every view's curves, probes as
+//! The plots in the window: every view's curves, probes as
 //! numbered points on the curves, the big plot of presentation mode.
 #![allow(clippy::unwrap_used, clippy::expect_used)] // Tests: a panic is the failure report.
 

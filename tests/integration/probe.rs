@@ -195,7 +195,7 @@ fn a_background_pixel_is_no_hit_and_outside_pixels_are_refused() {
     assert_eq!(probes[0], GpuProbe { pixel: [0, 0], ..GpuProbe::default() });
     assert!(probes[1].hit && probes[1].front_facing, "the centre is the sphere: {:?}", probes[1]);
     let e = renderer.probe_pixels(&preset("default"), SIZE.0, SIZE.1, &[[SIZE.0, 0]]).unwrap_err();
-    assert!(matches!(e, shadelab::error::RenderError::Probe { .. }), "{e}");
+    assert!(matches!(e, shadelab::gpu::RenderError::Probe { .. }), "{e}");
 }
 
 #[test]

@@ -57,7 +57,7 @@ fn presets_lists_every_name() {
     assert!(out.status.success());
     let text = String::from_utf8_lossy(&out.stdout);
     let names: Vec<&str> = text.lines().collect();
-    // The single presets, then the compare presets (issue 9).
+    // The single presets, then the compare presets.
     assert_eq!(names, shadelab::presets::all_names().collect::<Vec<_>>());
     for must in [
         "phong-cutoff",
@@ -245,8 +245,8 @@ fn sizes_at_the_limits_work_or_are_refused_before_any_allocation() {
     let dir = tmpdir();
     let out = dir.path().join("wide.png");
     // Just inside the pixel cap is allowed; just past it is refused.
-    assert!(shadelab::gpu::check_size(16384, 16384).is_ok());
-    assert!(shadelab::gpu::check_size(16385, 16384).is_err());
+    assert!(shadelab::scene::check_size(16384, 16384).is_ok());
+    assert!(shadelab::scene::check_size(16385, 16384).is_err());
     let r = run_with(&["render", "--size", "16385x16384", "--out", text(&out)], &[], QUICK);
     let e = stderr(&r);
     assert!(!r.status.success() && e.contains("--size") && e.contains("16384×16384"), "{e}");

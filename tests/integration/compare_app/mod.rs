@@ -1,4 +1,4 @@
-//! The window's compare views (issue 9, section 1) through egui_kittest on the software GPU:
+//! The window's compare views through egui_kittest on the software GPU:
 //! each part shows exactly the pixels `shadelab render` writes for its view at its size.
 #![allow(clippy::unwrap_used, clippy::expect_used)] // Tests: a panic is the failure report.
 
