@@ -1,6 +1,7 @@
 //! Every file shadelab reads or writes goes through here.
 //!
-//! Reads: opened non-blocking (a FIFO or a device cannot hang the open), refused unless the
+//! Reads: opened non-blocking on Unix (a FIFO or a device cannot hang the open; elsewhere the
+//! path's type is checked before the open), refused unless the
 //! *opened* handle is a regular file (no check-then-open race), and capped with
 //! [`Read::take`] so a huge or endless file cannot exhaust memory. Writes: into a temporary
 //! file in the target's folder, flushed and synced, then renamed over the target, so a full
@@ -117,6 +118,16 @@ fn open_regular(path: &Path, kind: Kind) -> Result<(File, std::fs::Metadata), Fi
         // the type check below refuses it. On a regular file the flag changes nothing.
         options.custom_flags(libc::O_NONBLOCK | libc::O_NOCTTY);
     }
+    #[cfg(not(unix))]
+    {
+        // No open blocks here (Windows: a named pipe without a free instance fails at once),
+        // but opening a pipe or a device connects to it: refuse what the path names first.
+        // The opened handle's type is still checked below, so a swap in between is refused too.
+        let meta = std::fs::metadata(path).map_err(read_err)?;
+        if !meta.is_file() {
+            return Err(FileError::NotRegular { kind, path: path.to_owned(), what: file_type_name(&meta) });
+        }
+    }
     let file = options.open(path).map_err(read_err)?;
     let meta = file.metadata().map_err(read_err)?;
     if !meta.is_file() {
@@ -189,7 +200,7 @@ pub fn check_output(path: &Path) -> Result<(), FileError> {
             }
             return bad(format!("the folder {} does not exist", parent.display()));
         }
-        Err(e) if e.raw_os_error() == Some(libc::ENOTDIR) => {
+        Err(e) if e.kind() == io::ErrorKind::NotADirectory => {
             return bad("a part of the folder path is a file, not a folder".into());
         }
         Err(e) => return bad(format!("the folder {} cannot be used: {e}", parent.display())),

@@ -158,19 +158,22 @@ fn main() {
 /// Mesa's Vulkan and EGL loaders print "error: XDG_RUNTIME_DIR is invalid or not set" to
 /// stderr when it is missing (headless machines, CI, ssh): with none set, the binary runs
 /// itself again with a private one (a 0700 folder of this user's under /tmp). Re-running is
-/// the only way to set it without `unsafe` (`set_var` is unsafe in Rust 2024).
+/// the only way to set it without `unsafe` (`set_var` is unsafe in Rust 2024). Only where
+/// Mesa is the GPU driver: macOS and Windows have no such variable.
+#[cfg(all(unix, not(target_vendor = "apple")))]
 fn ensure_runtime_dir() {
     use std::os::unix::fs::{DirBuilderExt, MetadataExt, PermissionsExt};
     use std::os::unix::process::CommandExt;
+    let uid = uid();
     let usable = |p: &std::path::Path| {
-        std::fs::metadata(p).is_ok_and(|m| m.is_dir() && m.uid() == uid() && m.permissions().mode() & 0o077 == 0)
+        std::fs::metadata(p).is_ok_and(|m| m.is_dir() && m.uid() == uid && m.permissions().mode() & 0o077 == 0)
     };
     if std::env::var_os("XDG_RUNTIME_DIR").is_some_and(|d| usable(std::path::Path::new(&d)))
         || std::env::var_os("SHADELAB_RUNTIME_DIR_SET").is_some()
     {
         return;
     }
-    let dir = std::env::temp_dir().join(format!("shadelab-xdg-{}", uid()));
+    let dir = std::env::temp_dir().join(format!("shadelab-xdg-{uid}"));
     let _ = std::fs::DirBuilder::new().mode(0o700).create(&dir);
     if !usable(&dir) {
         return;
@@ -184,10 +187,32 @@ fn ensure_runtime_dir() {
         .exec();
 }
 
+#[cfg(not(all(unix, not(target_vendor = "apple"))))]
+fn ensure_runtime_dir() {}
+
+/// This process's uid without libc's getuid (unsafe to call); `u32::MAX` where it cannot be
+/// told, and then no folder counts as ours.
+#[cfg(all(unix, not(target_vendor = "apple")))]
 fn uid() -> u32 {
     use std::os::unix::fs::MetadataExt;
-    // The owner of our own /proc entry is our uid, without libc's getuid (unsafe to call).
-    std::fs::metadata("/proc/self").map(|m| m.uid()).unwrap_or(u32::MAX)
+    // Linux: the owner of our own /proc entry is our uid.
+    if cfg!(any(target_os = "linux", target_os = "android"))
+        && let Ok(m) = std::fs::metadata("/proc/self")
+    {
+        return m.uid();
+    }
+    // The BSDs (where /proc is seldom mounted): the owner of a file this process creates.
+    let probe = std::env::temp_dir().join(format!(".shadelab-uid-{}", std::process::id()));
+    let owner = std::fs::OpenOptions::new()
+        .write(true)
+        .create_new(true)
+        .open(&probe)
+        .and_then(|f| f.metadata())
+        .map(|m| m.uid());
+    if owner.is_ok() {
+        let _ = std::fs::remove_file(&probe);
+    }
+    owner.unwrap_or(u32::MAX)
 }
 
 fn run() -> Result<()> {

@@ -1,6 +1,8 @@
 //! Smoke test of the real binary in an Xvfb window: it starts, its viewport shows the
 //! default scene exactly as a headless render does, and the idle window uses no CPU.
 #![allow(clippy::unwrap_used, clippy::expect_used)] // Tests: a panic is the failure report.
+// Xvfb, X11 sockets under /tmp and CPU ticks from /proc: Linux only.
+#![cfg(target_os = "linux")]
 
 mod common;
 

@@ -9,6 +9,8 @@
 //!
 //! One test in its own binary, so the process's memory is this test's alone.
 #![allow(clippy::unwrap_used, clippy::expect_used)] // Tests: a panic is the failure report.
+// Resident memory from /proc and FIFOs made by mkfifo: Linux only.
+#![cfg(target_os = "linux")]
 
 use std::path::{Path, PathBuf};
 use std::sync::{Arc, Mutex};

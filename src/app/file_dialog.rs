@@ -258,7 +258,9 @@ impl Dialog {
     fn places_ui(&mut self, ui: &mut Ui) {
         let (mut go, mut pick) = (None, None);
         ui.label(RichText::new("Places").strong());
-        if let Some(home) = std::env::var_os("HOME")
+        // Windows has USERPROFILE where HOME is not set.
+        if let Some(home) =
+            std::env::var_os("HOME").or_else(|| std::env::var_os("USERPROFILE").filter(|_| cfg!(windows)))
             && ui.selectable_label(false, "Home").clicked()
         {
             go = Some(PathBuf::from(home));

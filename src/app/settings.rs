@@ -1,5 +1,6 @@
 //! The settings that come back on the next start, kept in shadelab's own file
-//! (`$XDG_DATA_HOME/shadelab/settings.ron`, else `~/.local/share/shadelab/settings.ron`),
+//! (`$XDG_DATA_HOME/shadelab/settings.ron`, else `~/.local/share/shadelab/settings.ron`; on
+//! Windows, where HOME is seldom set, else `%APPDATA%\shadelab\settings.ron`),
 //! read through the capped reader and written atomically. eframe's own storage rewrites its
 //! file in place, so a crash or a full disk while saving could lose every setting.
 
@@ -39,13 +40,26 @@ impl Default for Saved {
     }
 }
 
-/// Where the settings live; `None` when neither `XDG_DATA_HOME` nor `HOME` is set.
+/// Where the settings live; `None` when neither `XDG_DATA_HOME` nor `HOME` is set (nor, on
+/// Windows, `APPDATA`).
 pub fn path() -> Option<PathBuf> {
     let data = std::env::var_os("XDG_DATA_HOME")
         .filter(|d| !d.is_empty())
         .map(PathBuf::from)
-        .or_else(|| std::env::var_os("HOME").map(|h| PathBuf::from(h).join(".local/share")))?;
+        .or_else(|| std::env::var_os("HOME").map(|h| PathBuf::from(h).join(".local/share")))
+        .or_else(app_data)?;
     Some(data.join("shadelab").join("settings.ron"))
+}
+
+/// Windows' own folder for a user's application data.
+#[cfg(windows)]
+fn app_data() -> Option<PathBuf> {
+    std::env::var_os("APPDATA").filter(|d| !d.is_empty()).map(PathBuf::from)
+}
+
+#[cfg(not(windows))]
+fn app_data() -> Option<PathBuf> {
+    None
 }
 
 /// Last session's settings: `Ok(None)` on a first start, `Err` with the reason when the file

@@ -56,10 +56,15 @@ pub fn run_window_with(setup: impl FnOnce(&mut ShadelabApp) + 'static) -> anyhow
         setup(&mut app);
         app
     };
-    eframe::run_native("shadelab", options, Box::new(|cc| Ok(Box::new(build(cc))))).map_err(|e| {
-        anyhow::anyhow!(
-            "could not open the window: {e}. Without a GPU driver install the software rasteriser: \
-             `sudo apt-get install mesa-vulkan-drivers`"
-        )
-    })
+    eframe::run_native("shadelab", options, Box::new(|cc| Ok(Box::new(build(cc)))))
+        .map_err(|e| anyhow::anyhow!("could not open the window: {e}. {NO_WINDOW_HINT}"))
 }
+
+/// What to do when the window cannot open: where Mesa is the driver it has a software one.
+#[cfg(all(unix, not(target_vendor = "apple")))]
+const NO_WINDOW_HINT: &str =
+    "Without a GPU driver install the software rasteriser: `sudo apt-get install mesa-vulkan-drivers`";
+#[cfg(target_vendor = "apple")]
+const NO_WINDOW_HINT: &str = "shadelab draws with Metal: check that this Mac's GPU supports it";
+#[cfg(not(unix))]
+const NO_WINDOW_HINT: &str = "shadelab draws with DirectX 12 or Vulkan: install or update the GPU driver";

@@ -150,8 +150,11 @@ pub fn code_errors(a: &RgbaImage, b: &RgbaImage) -> (f64, u8, f64) {
 /// The CPU model and core count, for the report.
 pub fn machine() -> String {
     // Only the first "model name" line is used; the cap is generous for many-core machines.
-    let cpu = files::read_limited(Path::new("/proc/cpuinfo"), files::Kind::Params, 16 << 20)
-        .ok()
+    // Linux's /proc has it; elsewhere the CPU stays unnamed.
+    let cpuinfo = Path::new("/proc/cpuinfo");
+    let cpu = cfg!(any(target_os = "linux", target_os = "android"))
+        .then(|| files::read_limited(cpuinfo, files::Kind::Params, 16 << 20).ok())
+        .flatten()
         .and_then(|bytes| {
             let text = String::from_utf8_lossy(&bytes).into_owned();
             text.lines()

@@ -223,6 +223,7 @@ impl FrameClock {
 }
 
 /// This process's user + system CPU time in seconds, all threads (`/proc/self/stat`, Linux).
+#[cfg(any(target_os = "linux", target_os = "android"))]
 fn cpu_seconds() -> Option<f64> {
     let bytes =
         crate::files::read_limited(std::path::Path::new("/proc/self/stat"), crate::files::Kind::Params, 4096).ok()?;
@@ -234,6 +235,12 @@ fn cpu_seconds() -> Option<f64> {
     let utime: f64 = fields.next()?.parse().ok()?;
     let stime: f64 = fields.next()?.parse().ok()?;
     Some((utime + stime) / 100.0)
+}
+
+/// Elsewhere no CPU time is reported (std has no portable reading of it).
+#[cfg(not(any(target_os = "linux", target_os = "android")))]
+fn cpu_seconds() -> Option<f64> {
+    None
 }
 
 #[cfg(test)]

@@ -2,6 +2,16 @@
 
 use crate::error::RenderError;
 
+/// The backends shadelab is built with on this platform (Cargo.toml's per-target wgpu
+/// features): a search names only these in its no-adapter message.
+const PLATFORM_BACKENDS: wgpu::Backends = if cfg!(target_vendor = "apple") {
+    wgpu::Backends::METAL
+} else if cfg!(windows) {
+    wgpu::Backends::VULKAN.union(wgpu::Backends::DX12)
+} else {
+    wgpu::Backends::VULKAN.union(wgpu::Backends::GL)
+};
+
 /// A device and queue with what we know about the adapter.
 pub struct GpuContext {
     /// Kept so another user of the same device (egui-wgpu's `WgpuSetupExisting`) can be made.
@@ -13,8 +23,9 @@ pub struct GpuContext {
 }
 
 impl GpuContext {
-    /// Opens a GPU with no window: Vulkan (lavapipe on machines without a GPU), else OpenGL.
-    /// `WGPU_BACKEND` restricts the search, as in wgpu's examples.
+    /// Opens a GPU with no window, among the backends built for this platform:
+    /// Vulkan (lavapipe on machines without a GPU), else OpenGL; Metal on macOS; Vulkan, else
+    /// DirectX 12 on Windows. `WGPU_BACKEND` restricts the search, as in wgpu's examples.
     pub fn headless() -> Result<Self, RenderError> {
         let descriptor = |backends| {
             let mut desc = wgpu::InstanceDescriptor::new_without_display_handle();
@@ -23,7 +34,7 @@ impl GpuContext {
             desc.flags = wgpu::InstanceFlags::VALIDATION_INDIRECT_CALL;
             desc.with_env()
         };
-        let allowed = descriptor(wgpu::Backends::VULKAN | wgpu::Backends::GL).backends;
+        let allowed = descriptor(PLATFORM_BACKENDS).backends;
         let tried = backend_names(allowed);
         let restricted = std::env::var_os("WGPU_BACKEND").is_some();
         // One backend per instance, Vulkan first: an instance that also has GL initialises EGL

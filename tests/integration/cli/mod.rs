@@ -162,6 +162,7 @@ pub(super) fn stderr(out: &std::process::Output) -> String {
     String::from_utf8_lossy(&out.stderr).into_owned()
 }
 
+#[cfg(unix)]
 fn mkfifo(path: &Path) {
     let ok = Command::new("mkfifo").arg(path).status().expect("mkfifo (coreutils)");
     assert!(ok.success());
@@ -169,6 +170,8 @@ fn mkfifo(path: &Path) {
 
 pub(super) const QUICK: Duration = Duration::from_secs(30);
 
+// FIFOs and /dev/zero are Unix's.
+#[cfg(unix)]
 #[test]
 fn fifos_devices_and_huge_files_are_refused_never_read() {
     let dir = tmpdir();
