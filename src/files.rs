@@ -1,9 +1,9 @@
 //! Every file shadelab reads or writes goes through here.
 //!
 //! Reads: opened non-blocking on Unix (a FIFO or a device cannot hang the open; elsewhere the
-//! path's type is checked before the open), refused unless the
-//! *opened* handle is a regular file (no check-then-open race), and capped with
-//! [`Read::take`] so a huge or endless file cannot exhaust memory. Writes: into a temporary
+//! path's type is checked before the open), refused unless the *opened* handle is a regular
+//! file (no check-then-open race), and capped with [`Read::take`] so a huge or endless file
+//! cannot exhaust memory. Writes: into a temporary
 //! file in the target's folder, flushed and synced, then renamed over the target, so a full
 //! disk or a failing encoder leaves the old file intact and no partial file behind.
 
