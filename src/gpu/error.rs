@@ -8,11 +8,22 @@ use crate::reference::ReferenceError;
 use crate::scene::{ParamsError, SizeError};
 use crate::texture::TextureError;
 
+/// What to install where no adapter is found: the software rasteriser where Mesa provides
+/// one, the platform's GPU driver elsewhere.
+#[cfg(all(unix, not(target_vendor = "apple")))]
+const NO_ADAPTER_HINT: &str = "Install a driver, or the software rasteriser: \
+                               `sudo apt-get install mesa-vulkan-drivers` (Debian/Ubuntu)";
+#[cfg(target_vendor = "apple")]
+const NO_ADAPTER_HINT: &str = "Metal should always be there on macOS 10.13 or later: update macOS";
+#[cfg(windows)]
+const NO_ADAPTER_HINT: &str = "Install or update the GPU's driver (DirectX 12 or Vulkan)";
+#[cfg(not(any(unix, windows)))]
+const NO_ADAPTER_HINT: &str = "Install a GPU driver with Vulkan or OpenGL";
+
 #[derive(Debug, thiserror::Error)]
 pub enum RenderError {
     #[error(
-        "no GPU adapter found (tried {tried}{restricted}). Install a driver, or the software \
-         rasteriser: `sudo apt-get install mesa-vulkan-drivers` (Debian/Ubuntu)",
+        "no GPU adapter found (tried {tried}{restricted}). {NO_ADAPTER_HINT}",
         restricted = if *.restricted { "; WGPU_BACKEND restricted the search to these" } else { "" }
     )]
     NoAdapter { tried: String, restricted: bool },
