@@ -103,8 +103,10 @@ impl Renderer {
         let parsed = composed.validate(capabilities)?;
         // A user's render.wgsl without the probe: the scene draws, the inspector says why not.
         let probe_supported = probe_supported && super::has_entry_point(&parsed, "fs_probe");
-        let sphere_supported =
-            ["vs_sphere", "fs_sphere", "fs_sphere_term"].iter().all(|e| super::has_entry_point(&parsed, e));
+        // Not on OpenGL: naga's GLSL output assigns the u32 sample mask to `gl_SampleMask`
+        // (an int array), which llvmpipe's GL compiler rejects; the sphere mesh draws there.
+        let sphere_supported = device.adapter_info().backend != wgpu::Backend::Gl
+            && ["vs_sphere", "fs_sphere", "fs_sphere_term"].iter().all(|e| super::has_entry_point(&parsed, e));
         let overrides = std::sync::Arc::new(super::declared_overrides(&parsed));
         let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
         let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
