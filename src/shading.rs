@@ -49,7 +49,12 @@ pub fn reflect(i: DVec3, n: DVec3) -> DVec3 {
 
 /// Lambert: `max(⟨n,l⟩, 0)`.
 pub fn lambert_diffuse(n: DVec3, l: DVec3) -> f64 {
-    n.dot(l).max(0.0)
+    lambert_of(n.dot(l))
+}
+
+/// Lambert from its cosine `⟨n,l⟩` (the stability harness varies the cosine alone).
+pub fn lambert_of(n_dot_l: f64) -> f64 {
+    n_dot_l.max(0.0)
 }
 
 /// Phong's `⟨r, v⟩` with `r = reflect(−l, n)`, before the clamp (the inspector shows it).
@@ -64,7 +69,13 @@ pub fn phong_cosine(n: DVec3, l: DVec3, v: DVec3) -> f64 {
 
 /// Phong: `pow(max(⟨v, reflect(−l, n)⟩, 0), shininess)`, cut off where the angle passes 90°.
 pub fn phong_specular(n: DVec3, l: DVec3, v: DVec3, shininess: f64) -> f64 {
-    safe_pow(phong_cosine(n, l, v), shininess)
+    specular_lobe(phong_r_dot_v(n, l, v), shininess)
+}
+
+/// A specular lobe from its cosine before the clamp (Phong's `⟨r,v⟩`, Blinn-Phong's
+/// `⟨n,h⟩`): `pow(max(cosine, 0), shininess)`.
+pub fn specular_lobe(cosine: f64, shininess: f64) -> f64 {
+    safe_pow(cosine.max(0.0), shininess)
 }
 
 /// Blinn-Phong's cosine `max(⟨n, h⟩, 0)` with `h = (l + v)/|l + v|`.
@@ -80,26 +91,40 @@ pub fn blinn_phong_n_dot_h(n: DVec3, l: DVec3, v: DVec3) -> f64 {
 
 /// Blinn-Phong: `pow(max(⟨n, h⟩, 0), shininess)`.
 pub fn blinn_phong_specular(n: DVec3, l: DVec3, v: DVec3, shininess: f64) -> f64 {
-    safe_pow(blinn_phong_cosine(n, l, v), shininess)
+    specular_lobe(blinn_phong_n_dot_h(n, l, v), shininess)
 }
 
 /// The lecture's rim term `C_rim · clamp(1 − ⟨n,v⟩, 0, 1)^r`.
 /// The clamp also removes the ulp overshoot of `⟨n,v⟩` past 1 that makes `pow` NaN.
 pub fn rim_lighting(n: DVec3, v: DVec3, rim_color: DVec3, rim_power: f64) -> DVec3 {
-    let res = (1.0 - n.dot(v)).clamp(0.0, 1.0);
-    safe_pow(res, rim_power) * rim_color
+    rim_of(1.0 - n.dot(v), rim_color, rim_power)
+}
+
+/// The rim term from `1 − ⟨n,v⟩`: `C_rim · clamp(1 − ⟨n,v⟩, 0, 1)^r`.
+pub fn rim_of(one_minus_n_dot_v: f64, rim_color: DVec3, rim_power: f64) -> DVec3 {
+    safe_pow(one_minus_n_dot_v.clamp(0.0, 1.0), rim_power) * rim_color
 }
 
 /// The lecture's cel term `C · ceil(num · max(⟨n,v⟩, 0)) / num`.
 /// `⟨n,v⟩` is also capped at 1, so an ulp overshoot cannot make a band `num + 1`;
 /// `⟨n,v⟩ ≤ 0` (back faces, the terminator) gives 0.
 pub fn cel_shading(n: DVec3, v: DVec3, cel_color: DVec3, bands: f64) -> DVec3 {
-    cel_color * (cel_band(n, v, bands) / bands)
+    cel_of(n.dot(v), cel_color, bands)
+}
+
+/// The cel term from `⟨n,v⟩`: `C · band / num`.
+pub fn cel_of(n_dot_v: f64, cel_color: DVec3, bands: f64) -> DVec3 {
+    cel_color * (cel_band_of(n_dot_v, bands) / bands)
 }
 
 /// The cel term's band index `ceil(num · clamp(⟨n,v⟩, 0, 1))`, 0..=num.
 pub fn cel_band(n: DVec3, v: DVec3, bands: f64) -> f64 {
-    (n.dot(v).clamp(0.0, 1.0) * bands).ceil()
+    cel_band_of(n.dot(v), bands)
+}
+
+/// [`cel_band`] from `⟨n,v⟩`.
+pub fn cel_band_of(n_dot_v: f64, bands: f64) -> f64 {
+    (n_dot_v.clamp(0.0, 1.0) * bands).ceil()
 }
 
 /// The light's falloff at distance `d`: none, `1/d`, `1/d²`, or `1/(Kc + Kl·d + Kq·d²)`.

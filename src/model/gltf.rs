@@ -2,12 +2,16 @@
 //! chunk, base64 `data:` URIs, external files through the capped reader), never by
 //! `gltf::import`, which opens files itself. Triangle primitives of the default scene's
 //! nodes (every mesh when the file has no scene), with the nodes' transforms applied.
+//!
+//! What the node tree instances is counted and checked against the limits first
+//! (`gltf_tree`); the vertices are read only after, one instance at a time.
 
 use std::path::Path;
 
 use glam::{Mat3, Mat4, Vec3};
 
-use super::{ModelError, Part};
+use super::gltf_tree::{self, Tally};
+use super::{Builder, MAX_TRIANGLES, MAX_VERTICES, ModelError, Part};
 use crate::files::{self, Kind};
 use crate::mesh::Mesh;
 
@@ -15,48 +19,48 @@ pub(super) fn parse(bytes: &[u8], path: &Path) -> Result<Mesh, ModelError> {
     let bad = |reason: String| ModelError::Parse { path: path.to_owned(), format: "glTF", reason };
     let gltf = gltf::Gltf::from_slice(bytes).map_err(|e| bad(e.to_string()))?;
     let buffers = gltf.buffers().map(|b| buffer(&gltf, &b, path)).collect::<Result<Vec<_>, _>>()?;
-    let mut parts = Vec::new();
     let scene = gltf.default_scene().or_else(|| gltf.scenes().next());
-    match scene {
-        Some(scene) => {
-            for node in scene.nodes() {
-                visit(&node, Mat4::IDENTITY, &buffers, &mut parts, 0).map_err(bad)?;
-            }
-        }
+    let tally = match &scene {
+        Some(scene) => gltf_tree::count(&gltf, scene.nodes(), path)?,
+        None => every_mesh(&gltf, path)?,
+    };
+    if tally.triangles == 0 {
+        return Err(ModelError::NoTriangles { path: path.to_owned() });
+    }
+    let mut builder = Builder::with_capacity(path, tally.vertices, 3 * tally.triangles);
+    match &scene {
+        Some(scene) => gltf_tree::walk(scene.nodes(), true, path, &mut |node, world| match node.mesh() {
+            Some(mesh) => add_mesh(&mesh, world, &buffers, &mut builder),
+            None => Ok(()),
+        })?,
         None => {
             for mesh in gltf.meshes() {
-                add_mesh(&mesh, Mat4::IDENTITY, &buffers, &mut parts).map_err(bad)?;
+                add_mesh(&mesh, Mat4::IDENTITY, &buffers, &mut builder)?;
             }
         }
     }
-    super::assemble(parts, path)
+    builder.finish()
 }
 
-/// Node trees deeper than this are refused (a cycle is refused by gltf's validation; this
-/// bounds the recursion on a long chain).
-const MAX_DEPTH: usize = 64;
-
-fn visit(
-    node: &gltf::Node<'_>,
-    parent: Mat4,
-    buffers: &[Vec<u8>],
-    parts: &mut Vec<Part>,
-    depth: usize,
-) -> Result<(), String> {
-    if depth > MAX_DEPTH {
-        return Err(format!("its node tree is deeper than {MAX_DEPTH}"));
+/// The size of a file without a scene: each mesh once.
+fn every_mesh(gltf: &gltf::Gltf, path: &Path) -> Result<Tally, ModelError> {
+    let mut tally = Tally::default();
+    for mesh in gltf.meshes() {
+        let (triangles, vertices) = gltf_tree::mesh_size(&mesh, path)?;
+        tally.triangles = tally.triangles.saturating_add(triangles);
+        tally.vertices = tally.vertices.saturating_add(vertices);
     }
-    let world = parent * Mat4::from_cols_array_2d(&node.transform().matrix());
-    if let Some(mesh) = node.mesh() {
-        add_mesh(&mesh, world, buffers, parts)?;
+    if tally.triangles > MAX_TRIANGLES {
+        return Err(ModelError::TooManyTriangles { path: path.to_owned(), count: tally.triangles });
     }
-    for child in node.children() {
-        visit(&child, world, buffers, parts, depth + 1)?;
+    if tally.vertices > MAX_VERTICES {
+        return Err(ModelError::TooManyVertices { path: path.to_owned(), count: tally.vertices });
     }
-    Ok(())
+    Ok(tally)
 }
 
-fn add_mesh(mesh: &gltf::Mesh<'_>, world: Mat4, buffers: &[Vec<u8>], parts: &mut Vec<Part>) -> Result<(), String> {
+/// Reads `mesh`'s triangle primitives (checked by `gltf_tree::mesh_size`) into `builder`.
+fn add_mesh(mesh: &gltf::Mesh<'_>, world: Mat4, buffers: &[Vec<u8>], builder: &mut Builder) -> Result<(), ModelError> {
     let normal_matrix = Mat3::from_mat4(world).inverse().transpose();
     // A mirroring transform turns the winding; normals stay right through the inverse transpose.
     for primitive in mesh.primitives() {
@@ -75,7 +79,7 @@ fn add_mesh(mesh: &gltf::Mesh<'_>, world: Mat4, buffers: &[Vec<u8>], parts: &mut
             Some(i) => i.into_u32().collect(),
             None => (0..positions.len() as u32).collect(),
         };
-        parts.push(Part { positions, normals, uvs, indices });
+        builder.add(Part { positions, normals, uvs, indices })?;
     }
     Ok(())
 }

@@ -7,6 +7,7 @@
 //! same (f32) triangles through a BVH (`reference::bvh`).
 
 mod gltf;
+mod gltf_tree;
 pub mod knot;
 mod normals;
 mod obj;
@@ -26,6 +27,18 @@ pub const MODEL_FILE_LIMIT: u64 = files::MODEL_LIMIT;
 /// Most triangles a model may have: 2 M, so a model's memory is bounded (at most 6 M
 /// vertices, 192 MB in the GPU's vertex format).
 pub const MAX_TRIANGLES: usize = 2_000_000;
+/// Most vertices a model may have: three per triangle of [`MAX_TRIANGLES`] (a glTF mesh may
+/// list vertices no triangle uses; they cost memory all the same).
+pub const MAX_VERTICES: usize = 3 * MAX_TRIANGLES;
+/// Most node visits while walking a glTF node tree, each instance counted: a node listed as
+/// a child twice is walked twice, so a small file can name 2⁴⁰ of them. Half the triangle
+/// limit: a model reaching it would have less than two triangles per node instance, which
+/// real scenes (tens of thousands of nodes at most) are far from. The walk stops here, in
+/// milliseconds, before any vertex is read.
+pub const MAX_NODE_VISITS: usize = 1_000_000;
+/// Deepest glTF node nesting walked: real scenes nest a few dozen deep (skeletons
+/// included); the bound keeps the recursion's stack small.
+pub const MAX_NODE_DEPTH: usize = 64;
 /// The shipped knot, built into the binary like `assets/wood.png`.
 pub const TORUS_KNOT_OBJ: &str = include_str!("../../assets/models/torus-knot.obj");
 /// Its path in the repository (for messages).
@@ -46,6 +59,40 @@ pub enum ModelError {
         "model {path} has {count} triangles; a model has at most {max}", path = .path.display(), max = MAX_TRIANGLES
     )]
     TooManyTriangles { path: PathBuf, count: usize },
+    #[error(
+        "model {path} has {count} vertices; a model has at most {max}", path = .path.display(), max = MAX_VERTICES
+    )]
+    TooManyVertices { path: PathBuf, count: usize },
+    /// The node tree's walk stopped at a limit, before reading any vertex.
+    #[error(
+        "model {path}: its node tree instances more than {limit} {what} (limit {limit}), counting a node \
+         once for each time it is listed as a child",
+        path = .path.display()
+    )]
+    TooManyInstances { path: PathBuf, what: &'static str, limit: usize },
+    #[error(
+        "model {path}: its node tree nests deeper than {max}; nodes nest at most {max} deep",
+        path = .path.display(), max = MAX_NODE_DEPTH
+    )]
+    TooDeep { path: PathBuf },
+    #[error(
+        "model {path}: node {node} is its own descendant (a cycle); a node tree has none", path = .path.display()
+    )]
+    NodeCycle { path: PathBuf, node: usize },
+    #[error(
+        "model {path}: accessor {accessor} has {count} elements, which need {needed} bytes of buffer view \
+         {view}, but the view has {available}; an accessor's elements lie inside its buffer view",
+        path = .path.display()
+    )]
+    AccessorPastView { path: PathBuf, accessor: usize, count: usize, view: usize, needed: u64, available: usize },
+    #[error(
+        "model {path}: buffer view {view} ends at byte {end}, past the {available} bytes of buffer {buffer}; \
+         a buffer view lies inside its buffer",
+        path = .path.display()
+    )]
+    ViewPastBuffer { path: PathBuf, view: usize, end: u64, buffer: usize, available: usize },
+    #[error("model {path}: accessor {accessor} {reason}", path = .path.display())]
+    BadAccessor { path: PathBuf, accessor: usize, reason: String },
     #[error("model {path}: {what} {index} is not a finite number", path = .path.display())]
     NotFinite { path: PathBuf, what: &'static str, index: usize },
     #[error(
@@ -168,14 +215,41 @@ fn assemble(parts: Vec<Part>, path: &Path) -> Result<Mesh, ModelError> {
     if count > MAX_TRIANGLES {
         return Err(ModelError::TooManyTriangles { path: path.to_owned(), count });
     }
-    let mut mesh = Mesh::default();
+    let vertices: usize = parts.iter().map(|p| p.positions.len()).sum();
+    if vertices > MAX_VERTICES {
+        return Err(ModelError::TooManyVertices { path: path.to_owned(), count: vertices });
+    }
+    let mut builder = Builder::with_capacity(path, vertices, 3 * count);
     for part in parts {
-        check(&part, path)?;
+        builder.add(part)?;
+    }
+    builder.finish()
+}
+
+/// The merged mesh being built, one part at a time: each part is checked, given normals
+/// if it has none and appended, so no part outlives its turn (a glTF's instances are
+/// read one by one, not all kept).
+struct Builder<'a> {
+    path: &'a Path,
+    mesh: Mesh,
+}
+
+impl<'a> Builder<'a> {
+    /// Room for `vertices` and `indices`, the totals counted before reading (the vector
+    /// then never grows past what was counted and checked against the limits).
+    fn with_capacity(path: &'a Path, vertices: usize, indices: usize) -> Self {
+        let mesh = Mesh { vertices: Vec::with_capacity(vertices), indices: Vec::with_capacity(indices) };
+        Self { path, mesh }
+    }
+
+    fn add(&mut self, part: Part) -> Result<(), ModelError> {
+        check(&part, self.path)?;
         let normals = if part.normals.len() == part.positions.len() {
             part.normals
         } else {
             angle_weighted_normals(&part.positions, &part.indices)
         };
+        let mesh = &mut self.mesh;
         let first = mesh.vertices.len() as u32;
         for (i, (position, normal)) in part.positions.iter().zip(&normals).enumerate() {
             let uv = part.uvs.get(i).copied().unwrap_or([0.0; 2]);
@@ -184,9 +258,14 @@ fn assemble(parts: Vec<Part>, path: &Path) -> Result<Mesh, ModelError> {
         // Only whole triangles: a trailing partial one (a malformed index list) is dropped.
         let whole = part.indices.len() / 3 * 3;
         mesh.indices.extend(part.indices[..whole].iter().map(|i| first + i));
+        Ok(())
     }
-    normalise(&mut mesh, path)?;
-    Ok(mesh)
+
+    /// Scales the merged mesh into the unit sphere.
+    fn finish(mut self) -> Result<Mesh, ModelError> {
+        normalise(&mut self.mesh, self.path)?;
+        Ok(self.mesh)
+    }
 }
 
 /// Finite positions, normals and UVs; every index within the part.

@@ -53,13 +53,29 @@ fn put(x: &mut Input, o: usize, v: DVec3) {
 
 /// `count` inputs for `f`: the adversarial cases first, then random ones.
 pub fn inputs(f: Function, count: usize) -> Vec<Input> {
-    let mut rng = Rng(0x5EED_0000 + u64::from(f.index()));
-    let mut out = Vec::with_capacity(count);
-    out.extend(specials(f).into_iter().take(count));
-    while out.len() < count {
-        out.push(random(f, &mut rng));
+    stream(f).take(count).collect()
+}
+
+/// The endless sequence that [`inputs`] takes from, made as it is read (the harness
+/// streams it through in parts, so `--inputs` costs no memory).
+pub fn stream(f: Function) -> Stream {
+    Stream { f, specials: specials(f).into_iter(), rng: Rng(0x5EED_0000 + u64::from(f.index())) }
+}
+
+/// See [`stream`].
+#[derive(Debug)]
+pub struct Stream {
+    f: Function,
+    specials: std::vec::IntoIter<Input>,
+    rng: Rng,
+}
+
+impl Iterator for Stream {
+    type Item = Input;
+
+    fn next(&mut self) -> Option<Input> {
+        Some(self.specials.next().unwrap_or_else(|| random(self.f, &mut self.rng)))
     }
-    out
 }
 
 /// Shininess exponents of the adversarial cases, from the degenerate 0 to the slider's top.

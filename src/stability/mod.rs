@@ -24,7 +24,7 @@ use crate::scene::AttenuationMode;
 use crate::shading;
 
 mod inputs;
-pub use inputs::{Rng, inputs};
+pub use inputs::{Rng, Stream, inputs, stream};
 
 pub const STABILITY_WGSL: &str = include_str!("../../shaders/stability.wgsl");
 
@@ -131,28 +131,27 @@ impl Function {
         let e = f64::from(x[12]);
         match self {
             Function::LambertDiffuse => {
-                Some(ScalarCore { s: v(0).dot(v(4)), band: DOT_BAND, f: Box::new(|d: f64| [d.max(0.0), 0.0, 0.0]) })
+                let f = Box::new(|d: f64| [shading::lambert_of(d), 0.0, 0.0]);
+                Some(ScalarCore { s: v(0).dot(v(4)), band: DOT_BAND, f })
             }
             Function::PhongSpecular => {
-                let r = shading::reflect(-v(4), v(0));
-                let f = Box::new(move |d: f64| [shading::safe_pow(d.max(0.0), e), 0.0, 0.0]);
-                Some(ScalarCore { s: v(8).dot(r), band: DOT_BAND, f })
+                let f = Box::new(move |d: f64| [shading::specular_lobe(d, e), 0.0, 0.0]);
+                Some(ScalarCore { s: shading::phong_r_dot_v(v(0), v(4), v(8)), band: DOT_BAND, f })
             }
             Function::BlinnPhongSpecular => {
-                let sum = v(4) + v(8);
                 // Normalising a short l + v amplifies its rounding error by 1/|l + v|.
-                let band = DOT_BAND / sum.length().max(1e-3);
-                let f = Box::new(move |d: f64| [shading::safe_pow(d.max(0.0), e), 0.0, 0.0]);
-                Some(ScalarCore { s: v(0).dot(shading::safe_normalize(sum)), band, f })
+                let band = DOT_BAND / (v(4) + v(8)).length().max(1e-3);
+                let f = Box::new(move |d: f64| [shading::specular_lobe(d, e), 0.0, 0.0]);
+                Some(ScalarCore { s: shading::blinn_phong_n_dot_h(v(0), v(4), v(8)), band, f })
             }
             Function::RimLighting => {
                 let c = v(8);
-                let f = Box::new(move |d: f64| (shading::safe_pow(d.clamp(0.0, 1.0), e) * c).to_array());
+                let f = Box::new(move |d: f64| shading::rim_of(d, c, e).to_array());
                 Some(ScalarCore { s: 1.0 - v(0).dot(v(4)), band: DOT_BAND, f })
             }
             Function::CelShading => {
                 let c = v(8);
-                let f = Box::new(move |d: f64| (c * ((d.clamp(0.0, 1.0) * e).ceil() / e)).to_array());
+                let f = Box::new(move |d: f64| shading::cel_of(d, c, e).to_array());
                 Some(ScalarCore { s: v(0).dot(v(4)), band: DOT_BAND, f })
             }
             _ => None,
@@ -204,18 +203,38 @@ pub struct Report {
     pub first_failure: Option<(Input, [f32; 4], [f64; 3])>,
 }
 
+impl Report {
+    fn empty(function: Function) -> Self {
+        Self {
+            function,
+            inputs: 0,
+            non_finite: 0,
+            failures: 0,
+            side_checked: 0,
+            max_abs: 0.0,
+            max_rel: 0.0,
+            first_failure: None,
+        }
+    }
+
+    /// Adds the report of the inputs that follow this one's: the same report as one
+    /// [`check`] over both (counts add, maxima of maxima, the earlier first failure).
+    fn append(&mut self, next: Report) {
+        self.inputs += next.inputs;
+        self.non_finite += next.non_finite;
+        self.failures += next.failures;
+        self.side_checked += next.side_checked;
+        self.max_abs = self.max_abs.max(next.max_abs);
+        self.max_rel = self.max_rel.max(next.max_rel);
+        if self.first_failure.is_none() {
+            self.first_failure = next.first_failure;
+        }
+    }
+}
+
 /// Compares GPU outputs with the f64 twin.
 pub fn check(f: Function, inputs: &[Input], outputs: &[[f32; 4]]) -> Report {
-    let mut rep = Report {
-        function: f,
-        inputs: inputs.len(),
-        non_finite: 0,
-        failures: 0,
-        side_checked: 0,
-        max_abs: 0.0,
-        max_rel: 0.0,
-        first_failure: None,
-    };
+    let mut rep = Report { inputs: inputs.len(), ..Report::empty(f) };
     for (x, out) in inputs.iter().zip(outputs) {
         if out.iter().any(|v| !v.is_finite()) {
             rep.non_finite += 1;
@@ -282,6 +301,11 @@ pub fn run_with(
     run_source(device, queue, count, chunk_len(device), composed.source)
 }
 
+/// Most inputs generated, dispatched and checked at a time: each function's inputs are
+/// streamed through in parts this long, so memory stays the same for any `--inputs`
+/// (4 MiB of inputs and 1 MiB of outputs per part).
+pub const STREAM_CHUNK: usize = 1 << 16;
+
 /// [`run`] with at most `chunk` inputs per dispatch (the tests force small chunks).
 pub fn run_chunked(
     device: &wgpu::Device,
@@ -305,7 +329,6 @@ fn run_source(
     });
     let mut reports = Vec::new();
     for f in FUNCTIONS {
-        let data = inputs(f, count);
         let constants = [("FUNCTION", f64::from(f.index()))];
         let pipeline = device.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
             label: Some(f.name()),
@@ -315,11 +338,17 @@ fn run_source(
             compilation_options: wgpu::PipelineCompilationOptions { constants: &constants, ..Default::default() },
             cache: None,
         });
-        let mut outputs: Vec<[f32; 4]> = Vec::with_capacity(data.len());
-        for part in data.chunks(chunk.clamp(1, chunk_len(device))) {
-            outputs.extend(dispatch(device, queue, &pipeline, part)?);
+        let per = chunk.clamp(1, chunk_len(device)).min(STREAM_CHUNK);
+        let mut stream = inputs::stream(f);
+        let mut report = Report::empty(f);
+        let mut part = Vec::with_capacity(per.min(count));
+        while report.inputs < count {
+            part.clear();
+            part.extend(stream.by_ref().take(per.min(count - report.inputs)));
+            let outputs = dispatch(device, queue, &pipeline, &part)?;
+            report.append(check(f, &part, &outputs));
         }
-        reports.push(check(f, &data, &outputs));
+        reports.push(report);
     }
     Ok(reports)
 }

@@ -321,6 +321,36 @@ fn a_dropped_model_is_shown_and_a_bad_one_changes_nothing() {
     let changed = after.pixels().zip(kept.pixels()).filter(|(a, b)| a != b).count();
     // Only the status line changed.
     assert!(changed < 20_000, "{changed} pixels changed");
+    // A model past the node limit: the worker's answer is the loader's error, the scene stays.
+    let hostile = shared_tree(dir.path());
+    h.state_mut().open_dropped(&hostile);
+    settle_model(&mut h);
+    let status = h.state().status.clone().unwrap();
+    assert!(status.error && status.text.contains("scene kept") && status.text.contains(LIMIT), "{}", status.text);
+    assert_eq!(h.state().params, params);
+}
+
+/// What a refused node tree's message says.
+const LIMIT: &str = "doubled.gltf: its node tree instances more than 1000000 nodes (limit 1000000)";
+
+/// A 2 KB glTF (and its 36-byte `.bin`) whose 40 levels of nodes each list the next twice:
+/// 2⁴⁰ instances of one triangle.
+fn shared_tree(dir: &Path) -> std::path::PathBuf {
+    let bin: Vec<u8> = [0.0f32, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0, 0.0].iter().flat_map(|x| x.to_le_bytes()).collect();
+    std::fs::write(dir.join("doubled.bin"), bin).unwrap();
+    let mut nodes: Vec<String> = (1..=40).map(|i| format!(r#"{{"children":[{i},{i}]}}"#)).collect();
+    nodes.push(r#"{"mesh":0}"#.into());
+    let json = format!(
+        r#"{{"asset":{{"version":"2.0"}},"scene":0,"scenes":[{{"nodes":[0]}}],"nodes":[{}],
+"meshes":[{{"primitives":[{{"attributes":{{"POSITION":0}}}}]}}],"buffers":[{{"byteLength":36,"uri":"doubled.bin"}}],
+"bufferViews":[{{"buffer":0,"byteLength":36}}],
+"accessors":[{{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3","min":[0,0,0],"max":[1,1,0]}}]}}"#,
+        nodes.join(",")
+    );
+    let path = dir.join("doubled.gltf");
+    std::fs::write(&path, json).unwrap();
+    assert!(std::fs::metadata(&path).unwrap().len() < 2048);
+    path
 }
 
 fn shadelab(args: &[&str]) -> std::process::Output {
@@ -360,4 +390,28 @@ fn model_sets_the_object_of_render_and_inspect() {
     let run = shadelab(&["render", "--model", bad.to_str().unwrap(), "--out", out.to_str().unwrap()]);
     let err = String::from_utf8_lossy(&run.stderr);
     assert!(!run.status.success() && err.contains("bad.obj has no triangles"), "{err}");
+}
+
+#[test]
+fn render_refuses_a_model_whose_shared_nodes_pass_the_limit_quickly_and_small() {
+    let dir = tempfile::tempdir().unwrap();
+    let model = shared_tree(dir.path());
+    let out = dir.path().join("out.png");
+    // In 1 GiB of address space: the walk that ran past 60 s grew by 1 GB every 5 s.
+    let start = std::time::Instant::now();
+    let run = std::process::Command::new("sh")
+        .args(["-c", r#"ulimit -v 1048576 && exec "$0" "$@""#, env!("CARGO_BIN_EXE_shadelab"), "render", "--model"])
+        .arg(&model)
+        .arg("--out")
+        .arg(&out)
+        .stdin(std::process::Stdio::null())
+        .output()
+        .expect("run shadelab");
+    let took = start.elapsed();
+    let err = String::from_utf8_lossy(&run.stderr);
+    println!("refused in {took:?}: {err}");
+    assert!(!run.status.success() && err.contains(LIMIT), "{:?}: {err}", run.status);
+    assert!(!out.exists());
+    // A process start, then milliseconds; generous for a loaded machine.
+    assert!(took < std::time::Duration::from_secs(10), "{took:?}");
 }
