@@ -435,3 +435,32 @@ pub fn table(reports: &[Report]) -> String {
     }
     s
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn reports_appended_part_by_part_equal_one_check_over_all() {
+        for f in FUNCTIONS {
+            let data = inputs(f, 3000);
+            let mut outputs: Vec<[f32; 4]> = data
+                .iter()
+                .map(|x| {
+                    let r = f.reference(x);
+                    [r[0] as f32, r[1] as f32, r[2] as f32, 0.0]
+                })
+                .collect();
+            // Planted: a wrong result in the second part, a NaN in the third.
+            outputs[1000][0] += 0.5;
+            outputs[2000][1] = f32::NAN;
+            let whole = check(f, &data, &outputs);
+            assert!(whole.failures + whole.non_finite >= 2, "{whole:?}");
+            let mut parts = Report::empty(f);
+            for (x, out) in data.chunks(777).zip(outputs.chunks(777)) {
+                parts.append(check(f, x, out));
+            }
+            assert_eq!(format!("{parts:?}"), format!("{whole:?}"), "{}", f.name());
+        }
+    }
+}
