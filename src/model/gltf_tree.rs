@@ -2,8 +2,8 @@
 //! triangles, vertices, every instance counted) and to check each accessor that will be
 //! read, stopping at the first limit passed; only then again to read the vertices
 //! (`gltf.rs`). A node listed twice as a child is walked twice, so a file of a few KB can
-//! name 2⁴⁰ instances: the count stops at [`MAX_NODE_VISITS`] within milliseconds, before
-//! any vertex is allocated.
+//! name 2⁴⁰ instances: the count stops at [`MAX_NODE_VISITS`], allocating nothing per
+//! visit, before any vertex is read.
 
 use std::path::Path;
 

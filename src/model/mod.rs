@@ -24,8 +24,8 @@ pub use normals::angle_weighted_normals;
 
 /// Largest model file read (OBJ, glTF, GLB, and each external `.bin` buffer).
 pub const MODEL_FILE_LIMIT: u64 = files::MODEL_LIMIT;
-/// Most triangles a model may have: 2 M, so a model's memory is bounded (at most 6 M
-/// vertices, 192 MB in the GPU's vertex format).
+/// Most triangles a model may have: 2 M, so a model's memory is bounded (with
+/// [`MAX_VERTICES`], 192 MB of vertices in the GPU's vertex format).
 pub const MAX_TRIANGLES: usize = 2_000_000;
 /// Most vertices a model may have: three per triangle of [`MAX_TRIANGLES`] (a glTF mesh may
 /// list vertices no triangle uses; they cost memory all the same).
@@ -33,8 +33,8 @@ pub const MAX_VERTICES: usize = 3 * MAX_TRIANGLES;
 /// Most node visits while walking a glTF node tree, each instance counted: a node listed as
 /// a child twice is walked twice, so a small file can name 2⁴⁰ of them. Half the triangle
 /// limit: a model reaching it would have less than two triangles per node instance, which
-/// real scenes (tens of thousands of nodes at most) are far from. The walk stops here, in
-/// milliseconds, before any vertex is read.
+/// real scenes (tens of thousands of nodes at most) are far from. The walk stops here
+/// before any vertex is read (0.1–0.2 s in a debug build).
 pub const MAX_NODE_VISITS: usize = 1_000_000;
 /// Deepest glTF node nesting walked: real scenes nest a few dozen deep (skeletons
 /// included); the bound keeps the recursion's stack small.
