@@ -11,7 +11,7 @@ use std::path::Path;
 use glam::{Mat3, Mat4, Vec3};
 
 use super::gltf_tree::{self, Tally};
-use super::{Builder, MAX_TRIANGLES, MAX_VERTICES, ModelError, Part};
+use super::part::{Builder, MAX_TRIANGLES, MAX_VERTICES, ModelError, Part};
 use crate::files::{self, Kind};
 use crate::mesh::Mesh;
 

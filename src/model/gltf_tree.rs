@@ -11,7 +11,7 @@ use glam::Mat4;
 use gltf::accessor::{DataType, Dimensions};
 use gltf::mesh::{Mode, Semantic};
 
-use super::{MAX_NODE_DEPTH, MAX_NODE_VISITS, MAX_TRIANGLES, MAX_VERTICES, ModelError};
+use super::part::{MAX_NODE_DEPTH, MAX_NODE_VISITS, MAX_TRIANGLES, MAX_VERTICES, ModelError};
 
 /// What a node tree instances, every instance counted.
 #[derive(Debug, Default, Clone, Copy)]

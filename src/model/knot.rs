@@ -7,7 +7,7 @@ use std::fmt::Write;
 
 use glam::DVec3;
 
-use super::ModelError;
+use super::part::ModelError;
 use crate::mesh::Mesh;
 
 /// Rings along the shipped knot's tube.

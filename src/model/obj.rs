@@ -6,7 +6,7 @@
 
 use std::path::Path;
 
-use super::{MAX_TRIANGLES, ModelError, Part};
+use super::part::{MAX_TRIANGLES, ModelError, Part};
 use crate::mesh::Mesh;
 
 pub(super) fn parse(bytes: &[u8], path: &Path) -> Result<Mesh, ModelError> {
@@ -19,7 +19,7 @@ pub(super) fn parse(bytes: &[u8], path: &Path) -> Result<Mesh, ModelError> {
     let (models, _) = tobj::load_obj_buf(&mut std::io::Cursor::new(bytes), &options, no_materials)
         .map_err(|e| ModelError::Parse { path: path.to_owned(), format: "OBJ", reason: e.to_string() })?;
     let parts = models.into_iter().map(|m| part(m.mesh)).collect();
-    super::assemble(parts, path)
+    super::part::assemble(parts, path)
 }
 
 fn part(mesh: tobj::Mesh) -> Part {

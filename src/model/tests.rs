@@ -1,5 +1,6 @@
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 
+use super::part::{Part, assemble};
 use super::*;
 
 #[test]

@@ -292,7 +292,7 @@ impl<'a> Caster<'a> {
             let mut bits = 0;
             for (i, light) in p.lights.iter().enumerate() {
                 let l = shading::safe_normalize(DVec3::from(light.position) - hit.position);
-                if v.dot(shading::reflect(-l, n)) > 0.0 {
+                if shading::phong_r_dot_v(n, l, v) > 0.0 {
                     bits |= 1 << i;
                 }
             }

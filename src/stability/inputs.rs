@@ -3,7 +3,7 @@
 
 use glam::DVec3;
 
-use super::{Function, Input};
+use super::function::{Function, Input};
 
 /// SplitMix64: deterministic pseudo-random numbers, the same on every machine (the
 /// harness's inputs; the window's soak test picks its steps with it too).

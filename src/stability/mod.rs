@@ -23,47 +23,12 @@ use crate::gpu::RenderError;
 use crate::scene::AttenuationMode;
 use crate::shading;
 
+mod function;
 mod inputs;
+pub use function::{FUNCTIONS, Function, Input};
 pub use inputs::{Rng, Stream, inputs, stream};
 
 pub const STABILITY_WGSL: &str = include_str!("../../shaders/stability.wgsl");
-
-/// The functions under test, in `shaders/stability.wgsl`'s order.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Function {
-    SafePow,
-    SafeNormalize,
-    LambertDiffuse,
-    PhongSpecular,
-    BlinnPhongSpecular,
-    RimLighting,
-    CelShading,
-    Attenuation,
-    LinearToSrgb,
-    SrgbToLinear,
-    GammaEncode,
-    GammaDecode,
-    SphericalGaussianPow,
-}
-
-pub const FUNCTIONS: [Function; 13] = [
-    Function::SafePow,
-    Function::SafeNormalize,
-    Function::LambertDiffuse,
-    Function::PhongSpecular,
-    Function::BlinnPhongSpecular,
-    Function::RimLighting,
-    Function::CelShading,
-    Function::Attenuation,
-    Function::LinearToSrgb,
-    Function::SrgbToLinear,
-    Function::GammaEncode,
-    Function::GammaDecode,
-    Function::SphericalGaussianPow,
-];
-
-/// One input: four vec4s, as the shader's `Input`.
-pub type Input = [f32; 16];
 
 /// A result's dependence on one f32 dot-product scalar `s`: `f(s)`, accepted within ±`band`.
 struct ScalarCore {
@@ -80,28 +45,6 @@ pub const POW_LOG2_ERROR: f64 = 2.4e-7;
 pub const DOT_BAND: f64 = 2e-6;
 
 impl Function {
-    pub fn name(self) -> &'static str {
-        match self {
-            Function::SafePow => "safe_pow",
-            Function::SafeNormalize => "safe_normalize",
-            Function::LambertDiffuse => "lambert_diffuse",
-            Function::PhongSpecular => "phong_specular",
-            Function::BlinnPhongSpecular => "blinn_phong_specular",
-            Function::RimLighting => "rim_lighting",
-            Function::CelShading => "cel_shading",
-            Function::Attenuation => "attenuation",
-            Function::LinearToSrgb => "linear_to_srgb",
-            Function::SrgbToLinear => "srgb_to_linear",
-            Function::GammaEncode => "gamma_encode",
-            Function::GammaDecode => "gamma_decode",
-            Function::SphericalGaussianPow => "spherical_gaussian_pow",
-        }
-    }
-
-    fn index(self) -> u32 {
-        FUNCTIONS.iter().position(|f| *f == self).unwrap_or(0) as u32
-    }
-
     /// The f64 twin at the (f32-rounded) inputs.
     pub fn reference(self, x: &Input) -> [f64; 3] {
         let v = |o: usize| DVec3::new(f64::from(x[o]), f64::from(x[o + 1]), f64::from(x[o + 2]));
