@@ -35,8 +35,9 @@ pub(crate) use readback::MapRead;
 pub use readback::{ProbeReadback, Readback, TermReadback, map_read};
 pub use renderer::Renderer;
 pub use shader_source::{
-    COMPOSITE_FILE, Composed, INSPECT_FILE, LECTURE_FILE, RENDER_FILE, SHADER_FILES, SPHERE_FILE, ShaderError,
-    ShaderFile, ShaderSet, builtin_text, copy_builtin_to, declared_overrides, has_entry_point,
+    COMPOSITE_FILE, Composed, DIFFERENCE_FILE, FALSE_COLOUR_FILE, INSPECT_FILE, LECTURE_FILE, RENDER_FILE,
+    SHADER_FILES, SPHERE_FILE, ShaderError, ShaderFile, ShaderSet, builtin_text, copy_builtin_to, declared_overrides,
+    has_entry_point,
 };
 pub use specialise::{DebugOutput, Features, PipelineMode, TermOutput};
 pub use targets::{DEPTH_FORMAT, FLOAT_FORMAT, MAX_PIXELS, RenderTarget, check_size, color_format, rgba8_texture_view};
@@ -57,9 +58,14 @@ pub const RENDER_WGSL: &str = include_str!("../shaders/render.wgsl");
 pub const INSPECT_WGSL: &str = include_str!("../shaders/inspect.wgsl");
 /// The analytic sphere's entry points, composed after `inspect.wgsl`.
 pub const SPHERE_WGSL: &str = include_str!("../shaders/sphere.wgsl");
-/// The render shader as compiled: `lecture.wgsl`, `render.wgsl`, `inspect.wgsl`, then `sphere.wgsl`.
+/// The window's difference heat map (views A and B, or a view and its f64 reference),
+/// composed after `composite.wgsl`.
+pub const DIFFERENCE_WGSL: &str = include_str!("../shaders/difference.wgsl");
+/// The window's false colour: one term through the heat map, composed after `difference.wgsl`.
+pub const FALSE_COLOUR_WGSL: &str = include_str!("../shaders/falsecolour.wgsl");
+/// The built-in render shader as compiled ([`ShaderSet::render_source`]).
 pub fn render_shader_source() -> String {
-    format!("{LECTURE_WGSL}\n{RENDER_WGSL}\n{INSPECT_WGSL}\n{SPHERE_WGSL}")
+    ShaderSet::builtin().render_source().source
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]

@@ -7,15 +7,15 @@ use egui::{RichText, Slider, Ui};
 
 use super::ShadelabApp;
 use super::file_field::{PathKind, path_field_ui};
+use super::formulas::{
+    attenuation_formula, cel_formula, gamma_formula, lighting_formula, rim_formula, specular_formula, texture_formula,
+};
 use super::lecture_ui::Mark;
 use crate::Params;
 use crate::scene::{
     AttenuationMode, BANDS_RANGE, Decode, Encode, GAMMA_RANGE, Light, MAX_LIGHTS, Object, RANGE_TABLE, RIM_POWER_RANGE,
     SHININESS_RANGE, SpecularModel, TargetFormat, TextureFormat, TextureSource,
 };
-
-use super::formulas::*;
-pub use super::formulas::{attenuation_name, formula_summary};
 
 fn formula(ui: &mut Ui, text: String) {
     ui.label(RichText::new(text).monospace().color(ui.visuals().strong_text_color()));
@@ -41,7 +41,7 @@ pub fn controls_ui(app: &mut ShadelabApp, ui: &mut Ui) {
         super::lecture_ui::lecture_section(app, ui);
     }
     super::lecture_ui::begin_marks(&app.lecture_highlight(), ui);
-    let mark = super::compare::mark_ui;
+    let mark = super::multiview::mark_ui;
     mark(app, ui, "Specular");
     specular_ui(&mut app.params, ui);
     mark(app, ui, "Rim");
@@ -59,7 +59,7 @@ pub fn controls_ui(app: &mut ShadelabApp, ui: &mut Ui) {
     mark(app, ui, "Scene");
     scene_ui(app, ui);
     presets_ui(app, ui);
-    super::compare::compare_ui(app, ui);
+    super::multiview::compare_ui(app, ui);
     if !lecture {
         super::lecture_ui::lecture_section(app, ui);
     }
@@ -255,7 +255,7 @@ fn specular_map_ui(m: &mut crate::scene::SpecularMap, ui: &mut Ui) {
             // (the renderer would then fail every frame; the soak test found it via the dialog).
             match crate::texture::load_file(&path) {
                 Ok(_) => {
-                    super::file_field::with_recent(ui.ctx(), |r| r.push(PathKind::SpecularMap, &path));
+                    super::recent::with_recent(ui.ctx(), |r| r.push(PathKind::SpecularMap, &path));
                     (m.source, error) = (Some(TextureSource::File(path)), String::new());
                 }
                 Err(e) => error = e.to_string(),

@@ -1,9 +1,25 @@
 //! Export: the viewport rendered offscreen at slide resolutions, and window screenshots.
 
-use std::sync::atomic::Ordering;
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::{Arc, Mutex};
 
-use super::*;
+use std::path::{Path, PathBuf};
+
+use serde::{Deserialize, Serialize};
+
+use super::{ShadelabApp, Status};
+use crate::export;
 use crate::figure::{self, Comparison, DifferenceSpace, Layout};
+use crate::gpu::Renderer;
+use crate::scene::Params;
+
+/// Exports finishing off the UI thread (a ꟻLIP figure's map and PNG, a screenshot): how many
+/// are in flight, and the status line the last one left for the next frame.
+#[derive(Default)]
+pub(super) struct ExportJobs {
+    pub(super) in_flight: Arc<AtomicUsize>,
+    pub(super) done: Arc<Mutex<Option<Status>>>,
+}
 
 /// Export resolutions offered for slides.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -117,23 +133,15 @@ impl ShadelabApp {
         }
     }
 
-    /// Runs `f` with the viewport's renderer, its tiles at most [`viewport::EXPORT_TILE`]
-    /// (large exports reuse a few targets, as a single view's export does).
-    fn with_export_renderer<T>(
-        &self,
-        f: impl FnOnce(&mut crate::gpu::Renderer) -> Result<T, String>,
-    ) -> Result<T, String> {
-        let rs = self.render_state.as_ref().ok_or("no GPU renderer")?;
-        let mut guard = rs.renderer.write();
-        let res = guard
-            .callback_resources
-            .get_mut::<ViewportResources>()
-            .ok_or("the viewport's renderer did not start (see the status line)")?;
-        let max_tile = res.renderer.max_tile;
-        res.renderer.max_tile = max_tile.min(viewport::EXPORT_TILE);
-        let result = f(&mut res.renderer);
-        res.renderer.max_tile = max_tile;
-        result
+    /// Runs `f` with the viewport's renderer, its tiles capped for exports
+    /// ([`PaintResources::with_export_renderer`]).
+    fn with_export_renderer<T>(&self, f: impl FnOnce(&mut Renderer) -> Result<T, String>) -> Result<T, String> {
+        if self.paint.render_state().is_none() {
+            return Err("no GPU renderer".into());
+        }
+        self.paint
+            .with(|res| res.with_export_renderer(f))
+            .ok_or("the viewport's renderer did not start (see the status line)")?
     }
 
     /// One view at `w × h` to `NAME{suffix}.png` with its params.
@@ -160,7 +168,7 @@ impl ShadelabApp {
         let images = self.with_export_renderer(|r| figure::render_parts(c, w, h, r).map_err(|e| e.to_string()))?;
         let path = self.export_path(&format!("-{}", c.layout.name()));
         let (c, target, done, jobs) =
-            (c.clone(), path.clone(), self.screenshot_result.clone(), self.compare.exports.clone());
+            (c.clone(), path.clone(), self.export_jobs.done.clone(), self.export_jobs.in_flight.clone());
         jobs.fetch_add(1, Ordering::SeqCst);
         std::thread::spawn(move || {
             let image = figure::finish(&c, w, h, &images);
@@ -176,7 +184,7 @@ impl ShadelabApp {
 
     /// Exports finishing on worker threads (a ꟻLIP figure's map and PNG).
     pub fn exports_in_flight(&self) -> usize {
-        self.compare.exports.load(Ordering::SeqCst)
+        self.export_jobs.in_flight.load(Ordering::SeqCst)
     }
 
     /// The file the next export writes (the first of them for "each view").
@@ -204,7 +212,7 @@ impl ShadelabApp {
     pub fn export_window(&mut self, ctx: &egui::Context) {
         let path = self.export_path("-window");
         let params = self.params.clone();
-        let result = self.screenshot_result.clone();
+        let result = self.export_jobs.done.clone();
         let ctx2 = ctx.clone();
         ctx.request_screenshot(move |image| {
             let [w, h] = image.size;
@@ -260,7 +268,7 @@ impl ShadelabApp {
                     ui.radio_value(v, ExportViews::AsShown, "the comparison as shown");
                     ui.radio_value(v, ExportViews::EachView, "each view on its own");
                 });
-                if self.effective_layout() == Some(super::compare::WindowLayout::Flip) {
+                if self.effective_layout() == Some(super::multiview::WindowLayout::Flip) {
                     ui.label("Flip is exported side by side (A | B): a still image shows both views");
                 }
             }

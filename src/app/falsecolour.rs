@@ -5,7 +5,11 @@
 //! value seen for the others, read back from the last render without waiting; all views share
 //! it, so their colours compare.
 
-use crate::gpu::{RenderTarget, TermOutput, TermReadback};
+use std::sync::Arc;
+
+use super::ShadelabApp;
+use super::paint::Job;
+use crate::gpu::TermOutput;
 
 /// What the viewport shows instead of the images.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -33,87 +37,6 @@ impl FalseColour {
             Self::Term(t) => t,
             _ => TermOutput::Off,
         }
-    }
-}
-
-pub(super) const FALSE_COLOUR_WGSL: &str = include_str!("../../shaders/falsecolour.wgsl");
-
-/// The false-colour pipeline's bind group layout: composite uniform, float image, range, heat.
-pub(super) fn layout(device: &wgpu::Device) -> wgpu::BindGroupLayout {
-    let uniform = |b| crate::gpu::uniform_layout_entry(b, wgpu::ShaderStages::FRAGMENT);
-    let texture = |b| crate::gpu::texture_layout_entry(b, false);
-    device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-        label: Some("shadelab false colour"),
-        entries: &[uniform(0), texture(1), uniform(2), texture(3)],
-    })
-}
-
-/// One view's false-colour state: its range uniform and bind group (made when the target
-/// changes), the largest value seen and the readback on its way.
-pub(super) struct ViewTerm {
-    range: wgpu::Buffer,
-    pub(super) group: Option<wgpu::BindGroup>,
-    pub(super) max_seen: Option<f32>,
-    /// The copy of the last render and whether its mapping was started (after the submit).
-    readback: Option<(TermReadback, bool)>,
-}
-
-impl ViewTerm {
-    pub(super) fn new(device: &wgpu::Device) -> Self {
-        Self { range: super::composite::uniform_buffer(device, 16), group: None, max_seen: None, readback: None }
-    }
-
-    /// Records the copy of a false-colour render (replacing one still on its way).
-    pub(super) fn record(&mut self, device: &wgpu::Device, encoder: &mut wgpu::CommandEncoder, target: &RenderTarget) {
-        self.readback = Some((TermReadback::record(device, encoder, target), false));
-    }
-
-    /// Starts or collects the readback: every encoder of an earlier frame has been submitted.
-    pub(super) fn collect(&mut self) {
-        let Some((readback, started)) = &mut self.readback else { return };
-        if !*started {
-            readback.start();
-            *started = true;
-            return;
-        }
-        if let Some(result) = readback.try_take() {
-            // A failed readback keeps the last range.
-            if let Ok(max) = result {
-                self.max_seen = max;
-            }
-            self.readback = None;
-        }
-    }
-
-    pub(super) fn pending(&self) -> bool {
-        self.readback.is_some()
-    }
-
-    /// Writes the range and makes the bind group for `target` if it is not made yet.
-    pub(super) fn prepare(
-        &mut self,
-        device: &wgpu::Device,
-        queue: &wgpu::Queue,
-        (layout, heat): (&wgpu::BindGroupLayout, &wgpu::TextureView),
-        composite: &wgpu::Buffer,
-        target: &RenderTarget,
-        range: (f32, f32),
-    ) {
-        let background = f32::from(crate::scene::BACKGROUND_CODE) / 255.0;
-        queue.write_buffer(&self.range, 0, bytemuck::cast_slice(&[range.0, range.1, background, 0.0]));
-        if self.group.is_some() {
-            return;
-        }
-        self.group = Some(device.create_bind_group(&wgpu::BindGroupDescriptor {
-            label: Some("shadelab false colour"),
-            layout,
-            entries: &[
-                wgpu::BindGroupEntry { binding: 0, resource: composite.as_entire_binding() },
-                wgpu::BindGroupEntry { binding: 1, resource: wgpu::BindingResource::TextureView(&target.color_view) },
-                wgpu::BindGroupEntry { binding: 2, resource: self.range.as_entire_binding() },
-                wgpu::BindGroupEntry { binding: 3, resource: wgpu::BindingResource::TextureView(heat) },
-            ],
-        }));
     }
 }
 
@@ -168,14 +91,10 @@ pub(super) fn legend_ui(ui: &egui::Ui, viewport: egui::Rect, (title, unit): (&st
     at(bar.bottom(), range.0, egui::Align2::RIGHT_BOTTOM);
 }
 
-impl super::ShadelabApp {
+impl ShadelabApp {
     /// "Error vs f64": keeps view A's reference up to date with its job (a new one only once
     /// the view has stopped changing) and returns it when it matches what is drawn.
-    pub(super) fn error_reference(
-        &mut self,
-        ui: &egui::Ui,
-        jobs: &[super::viewport::Job],
-    ) -> Option<(std::sync::Arc<image::RgbaImage>, u64)> {
+    pub(super) fn error_reference(&mut self, ui: &egui::Ui, jobs: &[Job]) -> Option<(Arc<image::RgbaImage>, u64)> {
         self.reference_pending = false;
         if self.false_colour != FalseColour::ErrorVsF64 {
             return None;
@@ -204,7 +123,7 @@ impl super::ShadelabApp {
     }
 }
 
-impl super::ShadelabApp {
+impl ShadelabApp {
     /// "Error vs f64": the reference is being computed (the window polls for it).
     pub fn reference_pending(&self) -> bool {
         self.reference_pending

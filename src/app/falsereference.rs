@@ -9,9 +9,6 @@ use image::RgbaImage;
 
 use crate::scene::Params;
 
-/// Full scale of the error map, in codes (fixed, stated in the legend).
-pub const ERROR_FULL_SCALE: f32 = 8.0;
-
 type Key = (Params, [u32; 2]);
 
 /// The reference of the current view: on its way, or ready with its generation (the viewport
@@ -76,19 +73,5 @@ impl ReferenceWorker {
     pub fn current(&self, params: &Params, size: [u32; 2]) -> Option<(Arc<RgbaImage>, u64)> {
         let (k, image, generation) = self.ready.as_ref()?;
         (k.0 == *params && k.1 == size).then(|| (Arc::clone(image), *generation))
-    }
-}
-
-/// The uploaded reference in the viewport's resources and its difference bind group.
-pub(super) struct ReferenceTexture {
-    pub(super) generation: u64,
-    pub(super) view: wgpu::TextureView,
-    pub(super) group: Option<wgpu::BindGroup>,
-}
-
-impl ReferenceTexture {
-    pub(super) fn upload(device: &wgpu::Device, queue: &wgpu::Queue, image: &RgbaImage, generation: u64) -> Self {
-        let view = crate::gpu::rgba8_texture_view(device, queue, "shadelab f64 reference", image);
-        Self { generation, view, group: None }
     }
 }

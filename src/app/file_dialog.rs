@@ -16,7 +16,7 @@ use std::sync::{Arc, Mutex, mpsc};
 
 use egui::{Align2, Key, RichText, Ui};
 
-use super::file_field::{Mode, PathKind, with_recent};
+use super::recent::{Mode, PathKind, with_recent};
 use listing::{Entry, Listed, MAX_ENTRIES, absolute, parent};
 
 mod listing;

@@ -1,7 +1,10 @@
 //! Keyboard shortcuts: the lecture's toggles (B, Space, L), flip (F), the big plot (P), the
 //! guided lecture's steps (PageDown / PageUp, arrows, F5, ".") and the Keys window.
 
-use super::*;
+use egui::{Key, Modifiers};
+
+use super::{ShadelabApp, formulas, plots};
+use crate::scene::{AttenuationMode, Encode, SpecularModel, TextureFormat};
 
 impl ShadelabApp {
     /// B: Phong ↔ Blinn-Phong, each keeping its own exponent.
@@ -78,7 +81,7 @@ impl ShadelabApp {
         }
         if l {
             self.toggle_attenuation();
-            self.info(format!("L: attenuation {}", controls::attenuation_name(self.params.attenuation.mode)));
+            self.info(format!("L: attenuation {}", formulas::attenuation_name(self.params.attenuation.mode)));
         }
         if f {
             self.flip();

@@ -3,12 +3,22 @@
 //! step before), its numbers eased in over [`EASE_SECONDS`] so that a change is seen as it
 //! happens. Any change by the user afterwards is free play, undone by "back to this step".
 
-use super::*;
+use egui::{Key, Modifiers};
+
+use super::{ShadelabApp, plots, run_window_with};
 use crate::lecture::{Lecture, PROBE_SIZE, Plot};
 use crate::presets::Preset;
+use crate::scene::Params;
 
 /// How long numeric parameters take to move from one step's values to the next's.
 pub const EASE_SECONDS: f64 = 0.3;
+
+/// What the overlay drew in the last frame (tests): its band and body text size, in points.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct OverlayShown {
+    pub band: egui::Rect,
+    pub body_size: f32,
+}
 
 /// The lecture the window is showing.
 pub struct LectureState {
@@ -31,7 +41,7 @@ pub struct LectureState {
     /// The rendered Markdown's cache (egui_commonmark's).
     pub(super) markdown: egui_commonmark::CommonMarkCache,
     /// The presentation overlay of the last frame.
-    pub overlay: Option<super::lecture_ui::OverlayShown>,
+    pub overlay: Option<OverlayShown>,
 }
 
 /// Numeric fields on their way from one step's values to the next's.
@@ -334,12 +344,6 @@ impl ShadelabApp {
         if let Some(l) = &mut self.lecture {
             l.blank = !l.blank;
         }
-    }
-
-    /// Writes the status file to `path` from now on, as `SHADELAB_STATUS_FILE` does (tests:
-    /// the variable is read once at start, and setting it would race the other tests).
-    pub fn set_status_file(&mut self, path: PathBuf) {
-        self.status_file = Some((path, String::new()));
     }
 
     /// The status file's line: "lecture_step N/M\n" while a lecture is open.

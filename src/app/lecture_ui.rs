@@ -5,6 +5,7 @@ use egui::text::{LayoutJob, TextFormat};
 use egui::{Color32, FontId, Rect, RichText, Ui};
 
 use super::ShadelabApp;
+use super::lecture::{OverlayShown, plot_kind};
 use crate::lecture::text::{Kind, plain};
 
 /// The overlay's text and panel: white on 85 % black, so that even over a white viewport the
@@ -20,10 +21,7 @@ pub const MARK: Color32 = Color32::from_rgb(245, 190, 40);
 
 /// WCAG 2 relative luminance of an sRGB colour.
 fn luminance(c: Color32) -> f64 {
-    let lin = |v: u8| {
-        let v = f64::from(v) / 255.0;
-        if v <= 0.04045 { v / 12.92 } else { ((v + 0.055) / 1.055).powf(2.4) }
-    };
+    let lin = |v: u8| crate::shading::srgb_to_linear(f64::from(v) / 255.0);
     0.2126 * lin(c.r()) + 0.7152 * lin(c.g()) + 0.0722 * lin(c.b())
 }
 
@@ -34,13 +32,6 @@ pub fn overlay_contrast() -> f64 {
     let panel = ((1.0 - a) * 255.0).round() as u8;
     let (text, back) = (luminance(OVERLAY_TEXT), luminance(Color32::from_gray(panel)));
     (text.max(back) + 0.05) / (text.min(back) + 0.05)
-}
-
-/// What the overlay drew in the last frame (tests): its band and body text size, in points.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct OverlayShown {
-    pub band: Rect,
-    pub body_size: f32,
 }
 
 enum Action {
@@ -191,7 +182,7 @@ impl<R> Mark for egui::InnerResponse<R> {
 }
 
 fn mark_rect(ui: &Ui, rect: Rect, path: &str) {
-    super::bars::watch_widget(ui, rect, path);
+    super::status_file::watch_widget(ui, rect, path);
     let list: Option<std::sync::Arc<Vec<String>>> = ui.data(|d| d.get_temp(highlight_id()));
     if !list.is_some_and(|l| l.iter().any(|h| related(h, path))) {
         return;
@@ -219,7 +210,7 @@ pub fn mark_plot(ui: &Ui, kind: Option<super::plots::PlotKind>) {
 impl ShadelabApp {
     /// The plot to mark in the plots panel: the lecture step's.
     pub(super) fn lecture_plot(&self) -> Option<super::plots::PlotKind> {
-        self.lecture.as_ref().and_then(|l| l.current().plot).map(super::lecture::plot_kind)
+        self.lecture.as_ref().and_then(|l| l.current().plot).map(plot_kind)
     }
 
     /// The highlight list of the step shown (empty without a lecture).

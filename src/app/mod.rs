@@ -2,8 +2,6 @@
 //! keys, presets, presentation mode and export. egui lives only under `app`.
 
 mod bars;
-pub mod compare;
-mod composite;
 pub mod controls;
 mod exporting;
 mod falsecolour;
@@ -17,15 +15,18 @@ mod keys;
 pub mod lecture;
 pub mod lecture_ui;
 pub mod model_load;
+pub mod multiview;
 mod overlay;
 mod pace;
+pub mod paint;
 mod panels;
 pub mod plots;
 pub mod probing;
+mod recent;
 pub mod settings;
 pub mod shader_edit;
-mod view;
-pub mod viewport;
+mod status_file;
+mod viewport;
 mod window;
 
 pub use exporting::{ExportSettings, ExportSize, ExportViews};
@@ -35,15 +36,11 @@ pub use lecture::LectureState;
 pub use window::{run_window, run_window_with};
 
 use std::path::{Path, PathBuf};
-use std::sync::{Arc, Mutex};
 
-use egui::{Key, Modifiers};
-use serde::{Deserialize, Serialize};
-
-use crate::scene::{AttenuationMode, Encode, SpecularModel, TextureFormat, TextureSource};
-use crate::{Params, export, gpu, presets};
+use crate::scene::{Encode, TextureFormat, TextureSource};
+use crate::{Params, export, presets};
+use paint::PaintHandle;
 use settings::Saved;
-use viewport::{SharedReport, ViewportResources};
 
 /// A frame slower than this while dragging makes the viewport render at reduced resolution.
 pub const SLOW_FRAME_MS: f64 = 30.0;
@@ -65,72 +62,80 @@ pub struct Status {
     pub error: bool,
 }
 
+/// The window's state, by room: each group's type lives in the file that works on it.
 pub struct ShadelabApp {
+    // The scene and its views.
     /// The selected view's parameters (every control edits these).
     pub params: Params,
-    /// The other compare views and how they are shown.
-    pub compare: compare::Compare,
+    /// Every view (A–D), the selected one stale (`params` is live), and how they are shown.
+    pub compare: multiview::MultiView,
     /// The preset the settings started from ("Reset to preset").
     pub preset: Option<String>,
-    pub ui_scale: f32,
-    pub export: ExportSettings,
     /// The encode Space restores when it turns gamma correction back on.
     gamma_on_encode: Encode,
-    pub presentation: bool,
-    /// The plot shown large beside the viewport in presentation mode (P cycles it).
-    pub big_plot: Option<plots::PlotKind>,
+    /// The Scene section's model field and the model load in flight (`model_load`).
+    pub model: model_load::ModelLoad,
+
+    // The viewport and its painting.
+    /// egui's render state, the viewport's report and the paint resources behind them.
+    paint: PaintHandle,
+    /// Physical pixels per rendered pixel (> 1 while dragging on a slow GPU).
+    pub scale: u32,
+    /// The viewport's rectangle in physical pixels in the last frame: x, y, width, height.
+    pub viewport_px: Option<[u32; 4]>,
+    /// Frames asked for since the last render to collect its time (at most `TIMING_FRAMES`).
+    timing_frames: u32,
+    timing_renders: u64,
+
+    // The inspector: probes, false colour and the f64 reference.
+    /// The pixel inspector's probes and the GPU's answers.
+    pub probing: probing::Probing,
     /// The probes the plots mark (the pixel inspector fills them).
     pub plot_probes: Vec<plots::PlotProbe>,
     /// The term every view shows as false colour (`Off`: the images).
     pub false_colour: falsecolour::FalseColour,
     reference: falsereference::ReferenceWorker,
     reference_pending: bool,
-    pub show_keys: bool,
-    pub show_export: bool,
-    pub status: Option<Status>,
-    adapter: String,
-    report: SharedReport,
-    render_state: Option<egui_wgpu::RenderState>,
-    /// Physical pixels per rendered pixel (> 1 while dragging on a slow GPU).
-    pub scale: u32,
-    /// The viewport's rectangle in physical pixels in the last frame: x, y, width, height.
-    pub viewport_px: Option<[u32; 4]>,
+
+    // Presentation and the lecture.
+    pub presentation: bool,
+    /// The plot shown large beside the viewport in presentation mode (P cycles it).
+    pub big_plot: Option<plots::PlotKind>,
     /// Whether the last frame's plots ended inside their panel (no scrolling needed).
     pub plots_fit: bool,
-    /// The pixel inspector's probes and the GPU's answers.
-    pub probing: probing::Probing,
+    /// Presentation mode's controls, shown while the pointer is at the left edge.
+    reveal_panels: bool,
     /// The guided lecture, when one is open (`shadelab lecture`, the Lecture section).
     pub lecture: Option<LectureState>,
-    /// Frames asked for since the last render to collect its time (at most `TIMING_FRAMES`).
-    timing_frames: u32,
-    timing_renders: u64,
+
+    // Export.
+    pub export: ExportSettings,
+    pub show_export: bool,
+    /// Exports and screenshots finishing on other threads.
+    export_jobs: exporting::ExportJobs,
+
+    // Live shader editing: the shader folder, its watcher, the last load's error, the editor.
+    pub shader: shader_edit::ShaderEdit,
+
+    // Files: the path fields and the recent lists.
     /// Path fields of the Presets and texture sections.
     pub file_field: String,
     pub save_field: String,
     pub texture_field: String,
     /// Recent files and folders per kind (the path fields' dialogs find them in egui's memory).
     pub recent: file_field::RecentHandle,
-    /// The Scene section's model field and the model load in flight (`model_load`).
-    pub model: model_load::ModelLoad,
-    screenshot_result: Arc<Mutex<Option<Status>>>,
-    reveal_panels: bool,
-    /// `SHADELAB_STATUS_FILE`: where the smoke test reads the viewport's place and renders.
-    status_file: Option<(PathBuf, String)>,
-    /// `SHADELAB_STATUS_WIDGET`: the control whose rectangle the status file gives.
-    status_widget: Option<String>,
-    /// When the status file was last written (it is written at most every 250 ms).
-    status_written: std::time::Instant,
-    frames: u64,
-    /// Intervals between painted frames, for the status file.
-    pace: pace::FramePace,
-    /// Whether the settings are saved at exit (the real window; tests leave them alone).
-    persist: bool,
-    /// The settings as last saved, and when: saved again every 30 s while they change.
-    last_saved: Option<(Saved, std::time::Instant)>,
-    /// Live shader editing: the shader folder, its watcher, the last load's error, the editor.
-    pub shader: shader_edit::ShaderEdit,
+
+    // The window itself.
+    pub ui_scale: f32,
+    pub show_keys: bool,
+    pub status: Option<Status>,
     /// The window clears to the panels' colour, so they skip their fill (`window::panel_frame`).
     pub panels_by_clear: bool,
+    /// `SHADELAB_STATUS_FILE`: where the smoke test reads the viewport's place and renders.
+    status_file: status_file::StatusFile,
+    /// The settings as last saved, and when: saved again every 30 s while they change, and
+    /// at exit. `None`: never saved (tests leave the settings file alone).
+    last_saved: Option<(Saved, std::time::Instant)>,
 }
 
 impl ShadelabApp {
@@ -157,31 +162,19 @@ impl ShadelabApp {
             app.status = status;
         }
         cc.egui_ctx.set_zoom_factor(app.ui_scale);
-        app.persist = true;
         app.last_saved = Some((app.saved(), std::time::Instant::now()));
         app
     }
 
     /// The app with the given settings and no persistence (tests).
     pub fn with_params(cc: &eframe::CreationContext<'_>, params: Params) -> Self {
-        let report: SharedReport = Arc::default();
-        let mut status = None;
-        let mut adapter = "no GPU renderer".to_owned();
-        let render_state = cc.wgpu_render_state.clone();
-        if let Some(rs) = &render_state {
-            adapter = gpu::describe_adapter(&rs.adapter.get_info());
-            match ViewportResources::new(&rs.device, &rs.queue, rs.target_format, report.clone()) {
-                Ok(res) => {
-                    rs.renderer.write().callback_resources.insert(res);
-                }
-                Err(e) => {
-                    let text = format!("the 3D viewport is unavailable: {}", crate::error::chain(&e));
-                    status = Some(Status { text, error: true });
-                }
-            }
-        }
+        let (paint, error) = PaintHandle::new(cc.wgpu_render_state.clone());
+        let status = error.map(|e| Status {
+            text: format!("the 3D viewport is unavailable: {}", crate::error::chain(&e)),
+            error: true,
+        });
         Self {
-            compare: compare::Compare { views: vec![params.clone()], ..Default::default() },
+            compare: multiview::MultiView { views: vec![params.clone()], ..Default::default() },
             params,
             preset: Some("default".into()),
             ui_scale: 1.0,
@@ -196,9 +189,7 @@ impl ShadelabApp {
             show_keys: false,
             show_export: false,
             status,
-            adapter,
-            report,
-            render_state,
+            paint,
             scale: 1,
             viewport_px: None,
             plots_fit: false,
@@ -211,14 +202,9 @@ impl ShadelabApp {
             texture_field: String::new(),
             recent: file_field::install(&cc.egui_ctx),
             model: Default::default(),
-            screenshot_result: Arc::default(),
+            export_jobs: Default::default(),
             reveal_panels: false,
-            status_file: std::env::var_os("SHADELAB_STATUS_FILE").map(|p| (PathBuf::from(p), String::new())),
-            status_widget: std::env::var("SHADELAB_STATUS_WIDGET").ok(),
-            status_written: std::time::Instant::now(),
-            frames: 0,
-            pace: pace::FramePace::default(),
-            persist: false,
+            status_file: status_file::StatusFile::from_env(),
             last_saved: None,
             shader: shader_edit::ShaderEdit::default(),
             panels_by_clear: false,
@@ -227,49 +213,49 @@ impl ShadelabApp {
 
     /// Viewport renders so far (no change, no render).
     pub fn viewport_renders(&self) -> u64 {
-        self.report.lock().map(|r| r.renders).unwrap_or(0)
+        self.paint.report(|r| r.renders)
     }
 
     /// The size each view slot was asked for in the last frame, as (slot, [w, h]).
     pub fn viewport_sizes(&self) -> Vec<(usize, [u32; 2])> {
-        self.report.lock().map(|r| r.sizes.clone()).unwrap_or_default()
+        self.paint.report(|r| r.sizes.clone())
     }
 
     /// The last viewport render's time in milliseconds.
     pub fn last_render_ms(&self) -> Option<f64> {
-        self.report.lock().ok().and_then(|r| r.last_render_ms)
+        self.paint.report(|r| r.last_render_ms)
     }
 
     /// A render's GPU time has not come back yet.
     fn timing_pending(&self) -> bool {
-        self.report.lock().map(|r| r.timing_pending).unwrap_or(false)
+        self.paint.report(|r| r.timing_pending)
     }
 
     /// A false-colour readback (the range's largest value) is on its way.
     pub fn term_pending(&self) -> bool {
-        self.report.lock().map(|r| r.term_pending).unwrap_or(false)
+        self.paint.report(|r| r.term_pending)
     }
 
     /// The false-colour heat map's range (`TermOutput::range` over the largest value seen).
     pub fn false_colour_range(&self) -> (f32, f32) {
         if self.false_colour == falsecolour::FalseColour::ErrorVsF64 {
-            return (0.0, falsereference::ERROR_FULL_SCALE);
+            return (0.0, paint::ERROR_FULL_SCALE);
         }
-        self.false_colour.term().range(self.report.lock().ok().and_then(|r| r.term_max).unwrap_or(1.0))
+        self.false_colour.term().range(self.paint.report(|r| r.term_max).unwrap_or(1.0))
     }
 
     /// A specialised shader is compiling on a worker thread.
     pub fn compiling(&self) -> bool {
-        self.report.lock().map(|r| r.compiling).unwrap_or(false)
+        self.paint.report(|r| r.compiling)
     }
 
     /// Whether the last viewport render used the specialised shader.
     pub fn viewport_specialised(&self) -> bool {
-        self.report.lock().map(|r| r.specialised).unwrap_or(false)
+        self.paint.report(|r| r.specialised)
     }
 
     pub fn adapter(&self) -> &str {
-        &self.adapter
+        self.paint.adapter()
     }
 
     fn info(&mut self, text: impl Into<String>) {
@@ -375,10 +361,34 @@ impl ShadelabApp {
     }
 }
 
+impl ShadelabApp {
+    /// The frames the window asks for after this one: none while idle.
+    pub(super) fn request_frames(&mut self, ctx: &egui::Context) {
+        let pending = self.take_probes();
+        if self.scale > 1 || self.compiling() || self.term_pending() || self.reference_pending {
+            // Come back for the full-resolution render once the drag has stopped, or to swap
+            // in the specialised shader once its worker thread is done.
+            ctx.request_repaint_after(std::time::Duration::from_millis(100));
+        } else if self.timing_pending() && self.viewport_px.is_some() && self.timing_frames < TIMING_FRAMES {
+            // The last render's time is read back without waiting: one or two more frames
+            // (which render nothing) collect it for the status line. Only while the viewport
+            // is drawn (its callback collects it), and a few frames at most.
+            self.timing_frames += 1;
+            ctx.request_repaint_after(std::time::Duration::from_millis(30));
+        } else if pending && self.viewport_px.is_some() {
+            // The inspector's probes come back a frame or two after their render.
+            ctx.request_repaint_after(std::time::Duration::from_millis(16));
+        }
+        if self.viewport_renders() != self.timing_renders {
+            (self.timing_renders, self.timing_frames) = (self.viewport_renders(), 0);
+        }
+    }
+}
+
 impl eframe::App for ShadelabApp {
     fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
         let ctx = ui.ctx().clone();
-        if let Some(s) = self.screenshot_result.lock().ok().and_then(|mut r| r.take()) {
+        if let Some(s) = self.export_jobs.done.lock().ok().and_then(|mut r| r.take()) {
             self.status = Some(s);
         }
         let dropped: Vec<PathBuf> = ctx.input(|i| {
@@ -429,7 +439,7 @@ impl eframe::App for ShadelabApp {
     }
 
     fn on_exit(&mut self) {
-        if self.persist {
+        if self.last_saved.is_some() {
             // Nothing else can be told at exit: the message goes to the terminal.
             if let Err(e) = settings::save(&self.saved()) {
                 eprintln!("shadelab: the settings were not saved: {e}");

@@ -1,9 +1,9 @@
 //! What the window draws over the compare views: label chips in each view's chip colour
 //! (the selected one highlighted), the split's divider and the difference's colour bar.
 
-use super::compare::{CHIP_COLORS, ViewPart, WindowLayout};
+use super::ShadelabApp;
 use super::flip::FlipStatus;
-use super::*;
+use super::multiview::{CHIP_COLORS, ViewPart, WindowLayout};
 use crate::figure::DifferenceSpace;
 
 impl ShadelabApp {

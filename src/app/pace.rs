@@ -1,6 +1,5 @@
 //! The window's own pace: the intervals between the last 300 painted frames, reported as
-//! `frame_ms_p50` and `frame_ms_p95` in the status file (the speed goals are set in these),
-//! and the frames the window asks for after this one.
+//! `frame_ms_p50` and `frame_ms_p95` in the status file (the speed goals are set in these).
 
 use std::collections::VecDeque;
 use std::time::Instant;
@@ -43,30 +42,6 @@ impl FramePace {
         v.sort_by(f64::total_cmp);
         let rank = ((q.clamp(0.0, 1.0) * v.len() as f64).ceil() as usize).clamp(1, v.len());
         Some(v[rank - 1])
-    }
-}
-
-impl super::ShadelabApp {
-    /// The frames the window asks for after this one: none while idle.
-    pub(super) fn request_frames(&mut self, ctx: &egui::Context) {
-        let pending = self.take_probes();
-        if self.scale > 1 || self.compiling() || self.term_pending() || self.reference_pending {
-            // Come back for the full-resolution render once the drag has stopped, or to swap
-            // in the specialised shader once its worker thread is done.
-            ctx.request_repaint_after(std::time::Duration::from_millis(100));
-        } else if self.timing_pending() && self.viewport_px.is_some() && self.timing_frames < super::TIMING_FRAMES {
-            // The last render's time is read back without waiting: one or two more frames
-            // (which render nothing) collect it for the status line. Only while the viewport
-            // is drawn (its callback collects it), and a few frames at most.
-            self.timing_frames += 1;
-            ctx.request_repaint_after(std::time::Duration::from_millis(30));
-        } else if pending && self.viewport_px.is_some() {
-            // The inspector's probes come back a frame or two after their render.
-            ctx.request_repaint_after(std::time::Duration::from_millis(16));
-        }
-        if self.viewport_renders() != self.timing_renders {
-            (self.timing_renders, self.timing_frames) = (self.viewport_renders(), 0);
-        }
     }
 }
 

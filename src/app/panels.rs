@@ -3,7 +3,7 @@
 //! their colour (`panels_by_clear`), the same pixels for 0.56 M fewer fragments per
 //! 1280×800 frame, which the software rasteriser shades one by one.
 
-use super::*;
+use super::{ShadelabApp, controls, falsecolour, lecture_ui, plots};
 
 impl ShadelabApp {
     /// The panels and the viewport. Where the panels skip their fill, they are laid out in a

@@ -4,9 +4,12 @@
 //! of the views' full-resolution images; every view is probed at it (all the parts of a
 //! layout render at one size), and the GPU's answers come back a frame or two later.
 
-use super::compare::ViewPart;
-use super::*;
-use crate::gpu::GpuProbe;
+use super::ShadelabApp;
+use super::inspector::{self, Entry};
+use super::multiview::ViewPart;
+use super::paint::ProbeResult;
+use super::plots::{self, PlotProbe};
+use crate::scene::Params;
 
 /// Pinned probes at most (plus the current one).
 pub const MAX_PINS: usize = 4;
@@ -22,20 +25,12 @@ pub struct Probing {
     /// resolution while dragging), the target's size, and one probe per pixel.
     pub results: Vec<Option<ProbeResult>>,
     /// The f64 columns of the results, remade only when the results change.
-    pub entries: Vec<super::inspector::Entry>,
+    pub entries: Vec<Entry>,
     /// What `entries` were made from (the results and the views' params).
     made_from: Option<(Vec<Option<ProbeResult>>, Vec<Params>)>,
     inspector: crate::inspect::Inspector,
     /// Why the table could not be made (e.g. a texture file that vanished).
     pub error: Option<String>,
-}
-
-/// One view's probes as the GPU answered them.
-#[derive(Debug, Clone, PartialEq)]
-pub struct ProbeResult {
-    /// The size of the image the probes were taken in.
-    pub size: [u32; 2],
-    pub probes: Vec<GpuProbe>,
 }
 
 impl Probing {
@@ -98,10 +93,8 @@ impl ShadelabApp {
     /// The GPU's latest probes into `probing.results` and the inspector's tables; whether
     /// another frame is needed (more on their way, or new ones to draw).
     pub(super) fn take_probes(&mut self) -> bool {
-        let Ok(report) = self.report.lock() else { return false };
-        self.probing.results = report.probes.to_vec();
-        let pending = report.probes_pending;
-        drop(report);
+        let (results, pending) = self.paint.report(|r| (r.probes.to_vec(), r.probes_pending));
+        self.probing.results = results;
         self.plot_probes = self.plot_points();
         // New answers are drawn in the next frame.
         self.inspect_results() || pending
@@ -125,7 +118,7 @@ impl ShadelabApp {
                 Ok(mut per_view) => {
                     for (k, inspection) in per_view.pop().unwrap_or_default().into_iter().enumerate() {
                         let view = crate::figure::LETTERS.get(v).copied().unwrap_or('?');
-                        entries.push((k, super::inspector::Entry { probe: self.probing.label(k), view, inspection }));
+                        entries.push((k, Entry { probe: self.probing.label(k), view, inspection }));
                     }
                 }
                 Err(e) => error = Some(crate::error::chain(&e)),
@@ -166,7 +159,7 @@ impl ShadelabApp {
                 if let Some(e) = &self.probing.error {
                     ui.colored_label(ui.visuals().error_fg_color, e);
                 }
-                super::inspector::show(ui, &self.probing.entries);
+                inspector::show(ui, &self.probing.entries);
             });
         if !open {
             self.clear_probes();
@@ -174,7 +167,7 @@ impl ShadelabApp {
     }
 
     /// Each view's probes as points on the plots (where the pixel lies on each curve).
-    fn plot_points(&self) -> Vec<plots::PlotProbe> {
+    fn plot_points(&self) -> Vec<PlotProbe> {
         let mut points = Vec::new();
         if self.probing.pixels().is_empty() {
             return points;
@@ -189,7 +182,7 @@ impl ShadelabApp {
                     .filter_map(|l| l.specular_cosine)
                     .map(|c| plots::lobe_angle_deg(model, f64::from(c)))
                     .collect();
-                points.push(plots::PlotProbe {
+                points.push(PlotProbe {
                     label: self.probing.label(k),
                     view,
                     angle_deg,
@@ -205,9 +198,7 @@ impl ShadelabApp {
     /// Forgets every probe and the GPU's answers.
     pub fn clear_probes(&mut self) {
         self.probing.clear();
-        if let Ok(mut report) = self.report.lock() {
-            report.probes = Default::default();
-        }
+        self.paint.report(|r| r.probes = Default::default());
     }
 
     /// Probes from the pointer: click, Shift+hover, Ctrl+click. A drag is not a click, so

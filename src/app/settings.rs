@@ -7,7 +7,7 @@ use std::path::PathBuf;
 
 use serde::{Deserialize, Serialize};
 
-use super::file_field::Recent;
+use super::recent::Recent;
 use super::{ExportSettings, ShadelabApp};
 use crate::Params;
 use crate::files;
@@ -98,11 +98,12 @@ impl ShadelabApp {
     /// Saves changed settings at most every 30 s, so a crash loses little; only on frames
     /// that happen anyway (an idle window never wakes up for it).
     pub(super) fn autosave(&mut self) {
-        if !self.persist || self.last_saved.as_ref().is_some_and(|(_, t)| t.elapsed().as_secs() < 30) {
+        let Some((last, at)) = &self.last_saved else { return };
+        if at.elapsed().as_secs() < 30 {
             return;
         }
         let saved = self.saved();
-        if self.last_saved.as_ref().is_some_and(|(s, _)| *s == saved) {
+        if *last == saved {
             return;
         }
         if let Err(e) = save(&saved) {

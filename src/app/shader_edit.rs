@@ -11,13 +11,9 @@ use notify_debouncer_full::notify::{RecommendedWatcher, RecursiveMode};
 use notify_debouncer_full::{DebounceEventResult, Debouncer, RecommendedCache, new_debouncer};
 
 use super::ShadelabApp;
-use super::viewport::ViewportResources;
 use crate::gpu::{LECTURE_FILE, Renderer, SHADER_FILES, ShaderError, ShaderSet};
 
 mod editor;
-
-/// The extra, built-in file the viewport's composite is compiled with.
-pub(super) const DIFFERENCE: (&str, &str) = ("difference.wgsl", super::composite::DIFFERENCE_WGSL);
 
 /// A load that failed: its message, and its place when it has one.
 #[derive(Debug, Clone)]
@@ -124,7 +120,7 @@ impl ShadelabApp {
         if let Some(editor) = self.shader.editor.as_mut() {
             editor.follow(&set);
         }
-        let Some(rs) = self.render_state.clone() else { return };
+        let Some(rs) = self.paint.render_state().cloned() else { return };
         self.shader.requested = Some(set.clone());
         let (tx, rx) = mpsc::channel();
         let spawned = std::thread::Builder::new().name("shadelab shader load".into()).spawn(move || {
@@ -172,19 +168,11 @@ impl ShadelabApp {
     }
 
     fn swap_in(&mut self, set: &ShaderSet, renderer: Renderer) {
-        let Some(rs) = self.render_state.clone() else { return };
-        let mut guard = rs.renderer.write();
-        let Some(res) = guard.callback_resources.get_mut::<ViewportResources>() else { return };
-        let source = set.composite_source(DIFFERENCE);
-        match res.pipelines.replace_module(&rs.device, &source.source, rs.target_format) {
-            Ok(()) => {
-                res.replace_renderer(renderer);
-                self.shader.error = None;
-            }
-            Err(e) => {
-                let at = source.error_at_entry("fs_composite", e);
-                self.shader.error = Some(ShaderProblem { text: at.to_string(), at: Some(at) });
-            }
+        let Some(device) = self.paint.render_state().map(|rs| rs.device.clone()) else { return };
+        match self.paint.with(|res| res.replace_shaders(&device, set, renderer)) {
+            None => {}
+            Some(Ok(())) => self.shader.error = None,
+            Some(Err(at)) => self.shader.error = Some(ShaderProblem { text: at.to_string(), at: Some(at) }),
         }
     }
 
@@ -242,7 +230,7 @@ impl ShadelabApp {
 /// scene's renderer (naga, the module and the general pipeline in error scopes).
 fn compile(device: &wgpu::Device, queue: &wgpu::Queue, set: &ShaderSet) -> Result<Renderer, ShaderProblem> {
     let placed = |e: ShaderError| ShaderProblem { text: e.to_string(), at: Some(e) };
-    set.composite_source(DIFFERENCE).validate(naga::valid::Capabilities::all()).map_err(placed)?;
+    set.composite_source().validate(naga::valid::Capabilities::all()).map_err(placed)?;
     let mut renderer = Renderer::with_shaders(device, queue, set).map_err(|e| match e {
         crate::RenderError::ShaderAt(at) => placed(at),
         e => ShaderProblem { text: crate::error::chain(&e), at: None },

@@ -1,365 +1,225 @@
-//! The 3D viewport: the core renderer records its view into egui's own encoder in the
-//! egui_wgpu callback's `prepare` (egui submits it with its frame; nothing here waits for the
-//! GPU), and `paint` only composites it, one texel per physical pixel. The only place
-//! besides `app` that names egui_wgpu.
+//! The viewport widget: its size in physical pixels, reduced resolution while dragging,
+//! the camera's mouse controls and the presentation overlay.
 
-use std::sync::{Arc, Mutex};
+use super::multiview::WindowLayout;
+use super::paint::{Job, Paint, ViewportCallback};
+use super::{MAX_DRAG_SCALE, PREVIEW_SPHERE_SEGMENTS, SLOW_FRAME_MS, ShadelabApp, formulas};
+use crate::gpu::TermOutput;
+use crate::presets;
 
-use bytemuck::{Pod, Zeroable};
+impl ShadelabApp {
+    pub(super) fn viewport_ui(&mut self, ui: &mut egui::Ui) {
+        let ppp = ui.ctx().pixels_per_point();
+        let avail = ui.available_rect_before_wrap();
+        // Snap to physical pixels so each texel lands on exactly one pixel.
+        let snap = |v: egui::Pos2| egui::pos2((v.x * ppp).round() / ppp, (v.y * ppp).round() / ppp);
+        let rect = egui::Rect::from_min_max(snap(avail.min), snap(avail.max));
+        let response = ui.allocate_rect(rect, egui::Sense::click_and_drag());
+        let px = [
+            (rect.min.x * ppp).round() as u32,
+            (rect.min.y * ppp).round() as u32,
+            (rect.width() * ppp).round() as u32,
+            (rect.height() * ppp).round() as u32,
+        ];
+        let on_divider = self.divider_input(ui, rect, &response);
+        if !on_divider {
+            self.camera_input(ui, &response);
+            self.probe_input(ui, &response, rect);
+        }
+        if px[2] == 0 || px[3] == 0 {
+            // Minimised or squeezed to nothing: nothing to render.
+            self.viewport_px = None;
+            return;
+        }
+        self.viewport_px = Some(px);
+        let dragging = ui.ctx().dragged_id().is_some() || response.dragged();
+        let last = self.last_render_ms().unwrap_or(0.0);
+        // The whole frame counts (egui's own drawing too): while dragging, frames are paced by
+        // input, so the time since the last one is what the user feels.
+        let frame_ms = f64::from(ui.input(|i| i.unstable_dt)) * 1e3;
+        if dragging {
+            if (last > SLOW_FRAME_MS || frame_ms > SLOW_FRAME_MS) && self.scale < MAX_DRAG_SCALE {
+                self.scale *= 2;
+            } else if last < SLOW_FRAME_MS / 8.0 && frame_ms < SLOW_FRAME_MS / 2.0 && self.scale > 1 {
+                self.scale /= 2;
+            }
+        } else if self.scale != 1 {
+            // Full resolution again once the input stops.
+            self.scale = 1;
+            ui.ctx().request_repaint();
+        }
+        if self.paint.render_state().is_some() {
+            self.paint_views(ui, rect, px);
+        } else {
+            ui.painter().rect_filled(rect, 0.0, egui::Color32::from_gray(26));
+            ui.painter().text(
+                rect.center(),
+                egui::Align2::CENTER_CENTER,
+                "no GPU renderer",
+                egui::FontId::proportional(20.0),
+                egui::Color32::WHITE,
+            );
+        }
+        if self.lecture.as_ref().is_some_and(|l| l.blank) {
+            ui.painter().rect_filled(rect, 0.0, egui::Color32::BLACK);
+        } else if self.presentation && self.lecture.is_some() {
+            self.lecture_overlay(ui, rect);
+        } else if self.presentation {
+            self.presentation_overlay(ui, rect);
+        }
+    }
 
-use crate::gpu::{
-    FLOAT_FORMAT, FrameTimer, InspectReadback, RenderTarget, Renderer, TermOutput, View, ViewSlot, color_format,
-};
-use crate::scene::Params;
+    /// Orbit with left-drag, pan with right-drag, zoom with the wheel, reset on double-click.
+    pub(super) fn camera_input(&mut self, ui: &egui::Ui, response: &egui::Response) {
+        let cam = &mut self.params.camera;
+        if response.double_clicked() {
+            let preset = self.preset.as_deref().and_then(|n| presets::load_any(n).ok());
+            *cam = match preset {
+                Some(presets::Preset::Single(p)) => p.camera,
+                Some(presets::Preset::Compare(c)) => c.views[0].camera.clone(),
+                None => Default::default(),
+            };
+            return;
+        }
+        if response.dragged_by(egui::PointerButton::Primary) {
+            let d = response.drag_delta();
+            cam.yaw = (cam.yaw - f64::from(d.x) * 0.4).clamp(-3600.0, 3600.0);
+            cam.pitch = (cam.pitch + f64::from(d.y) * 0.4).clamp(-89.0, 89.0);
+        }
+        if response.dragged_by(egui::PointerButton::Secondary) {
+            let d = response.drag_delta();
+            let view = cam.view_from_world();
+            let right = glam::DVec3::new(view.x_axis.x, view.y_axis.x, view.z_axis.x);
+            let up = glam::DVec3::new(view.x_axis.y, view.y_axis.y, view.z_axis.y);
+            let k = cam.distance * 0.002;
+            let t = glam::DVec3::from(cam.target) - right * f64::from(d.x) * k + up * f64::from(d.y) * k;
+            let lim = crate::scene::POSITION_LIMIT;
+            cam.target = t.clamp(glam::DVec3::splat(-lim), glam::DVec3::splat(lim)).to_array();
+        }
+        if response.hovered() {
+            // Straight from the wheel events: one zoom step per event, no smoothing frames.
+            let scroll: f32 = ui.input(|i| {
+                i.events
+                    .iter()
+                    .map(|e| match e {
+                        egui::Event::MouseWheel { unit, delta, .. } => match unit {
+                            egui::MouseWheelUnit::Point => delta.y,
+                            egui::MouseWheelUnit::Line => delta.y * 40.0,
+                            egui::MouseWheelUnit::Page => delta.y * 400.0,
+                        },
+                        _ => 0.0,
+                    })
+                    .sum()
+            });
+            if scroll != 0.0 {
+                cam.distance = (cam.distance * (-f64::from(scroll) * 0.002).exp()).clamp(0.05, 500.0);
+            }
+        }
+    }
 
-/// What the viewport tells the app after each render.
-#[derive(Debug, Clone, Default)]
-pub struct ViewportReport {
-    /// The GPU time of a recent viewport render in milliseconds, read back a frame or two
-    /// after it was drawn (see `clock`).
-    pub last_render_ms: Option<f64>,
-    /// How `last_render_ms` is measured: "GPU timestamps", or CPU time to work done where
-    /// the device has no timestamp queries.
-    pub clock: &'static str,
-    /// A render's time is still on its way back (the app paints once more to collect it).
-    pub timing_pending: bool,
-    /// CPU time of the viewport's part of egui's `prepare` over the last frames that had
-    /// one: recording (and, before, waiting); the status file's `prepare_ms_p50`.
-    pub prepare: super::pace::FramePace,
-    /// Renders so far (a test sees that idle frames render nothing).
-    pub renders: u64,
-    /// The last render error (e.g. a texture file that vanished); the last image stays.
-    pub error: Option<String>,
-    /// A specialised shader is compiling; the general one draws meanwhile.
-    pub compiling: bool,
-    /// The last render used the specialised shader.
-    pub specialised: bool,
-    /// The size each view was asked for in the last frame that drew the viewport, by slot
-    /// (compared views drop resolution together while dragging).
-    pub sizes: Vec<(usize, [u32; 2])>,
-    /// The pixel inspector's latest GPU probes, by view slot (kept until newer ones arrive).
-    pub probes: [Option<super::probing::ProbeResult>; MAX_VIEWS],
-    /// Probes are on their way back (the app paints once more to collect them).
-    pub probes_pending: bool,
-    /// False colour: the largest value seen over the views, and a readback still on its way.
-    pub term_max: Option<f32>,
-    pub term_pending: bool,
+    pub(super) fn presentation_overlay(&self, ui: &egui::Ui, rect: egui::Rect) {
+        let painter = ui.painter_at(rect);
+        let big = egui::FontId::monospace(26.0);
+        let shadow = egui::Color32::from_black_alpha(170);
+        // Below the compared views' label chips; wrapped inside the viewport (a big plot may
+        // narrow it).
+        let chips = self.view_count() > 1 && self.compare.labels;
+        let mut y = rect.top() + if chips { 50.0 } else { 20.0 };
+        let wrap = (rect.width() - 52.0).max(100.0);
+        for line in formulas::formula_summary(&self.params) {
+            let galley = painter.layout(line, big.clone(), egui::Color32::WHITE, wrap);
+            let r = egui::Rect::from_min_size(egui::pos2(rect.left() + 20.0, y), galley.size()).expand(6.0);
+            painter.rect_filled(r, 4.0, shadow);
+            y += galley.size().y + 16.0;
+            painter.galley(r.min + egui::vec2(6.0, 6.0), galley, egui::Color32::WHITE);
+        }
+        let hint = "B Phong/Blinn · Space gamma · L 1/d or 1/d² · F flip · P plot · F1 keys · Ctrl+S export · F11 exit";
+        let galley = painter.layout(hint.into(), egui::FontId::proportional(22.0), egui::Color32::WHITE, wrap);
+        let pos = egui::pos2(rect.left() + 20.0, rect.bottom() - galley.size().y - 20.0);
+        painter.rect_filled(egui::Rect::from_min_size(pos, galley.size()).expand(6.0), 4.0, shadow);
+        painter.galley(pos, galley, egui::Color32::WHITE);
+    }
 }
 
-pub type SharedReport = Arc<Mutex<ViewportReport>>;
-
-#[repr(C)]
-#[derive(Debug, Clone, Copy, Pod, Zeroable)]
-pub(super) struct CompositeUniform {
-    pub(super) origin: [f32; 2],
-    pub(super) scale: f32,
-    pub(super) surface_srgb: f32,
-}
-
-/// The most views the window compares (A–D).
-pub const MAX_VIEWS: usize = 4;
-
-/// One view's GPU state: its target, slot, what it last drew, its composite uniform and bind
-/// group (made only when the target changes, never per frame).
-pub(super) struct ViewState {
-    slot: ViewSlot,
-    pub(super) target: Option<RenderTarget>,
-    /// The job it last drew.
-    last: Option<Job>,
-    last_specialised: bool,
-    /// The last render's inspector probes on their way back: started after its submit.
-    inspecting: Option<Inspecting>,
-    pub(super) term: super::falsecolour::ViewTerm,
-    pub(super) uniform: wgpu::Buffer,
-    pub(super) bind_group: Option<wgpu::BindGroup>,
-}
-
-/// One render's probes: the readback, whether it was started, the target's size.
-struct Inspecting {
-    readback: InspectReadback,
-    started: bool,
-    size: [u32; 2],
-}
-
-/// Long-lived GPU state of the viewport, kept in egui_wgpu's callback resources.
-pub struct ViewportResources {
-    pub renderer: Renderer,
-    timer: FrameTimer,
-    pub(super) views: Vec<ViewState>,
-    pub(super) pipelines: super::composite::Pipelines,
-    pub(super) surface_srgb: bool,
-    pub(super) report: SharedReport,
-    /// "Error vs f64": view A's uploaded reference.
-    pub(super) reference: Option<super::falsereference::ReferenceTexture>,
-}
-
-impl ViewportResources {
-    pub fn new(
-        device: &wgpu::Device,
-        queue: &wgpu::Queue,
-        surface_format: wgpu::TextureFormat,
-        report: SharedReport,
-    ) -> Result<Self, crate::RenderError> {
-        let mut renderer = Renderer::new(device, queue)?;
-        // Never stall a frame on a shader compile: the general shader draws meanwhile.
-        renderer.mode = crate::gpu::PipelineMode::Async;
-        let pipelines = super::composite::Pipelines::new(device, queue, surface_format);
-        let views = (0..MAX_VIEWS)
-            .map(|_| ViewState {
-                slot: renderer.view_slot(),
-                target: None,
-                last: None,
-                last_specialised: false,
-                inspecting: None,
-                term: super::falsecolour::ViewTerm::new(device),
-                uniform: super::composite::uniform_buffer(device, std::mem::size_of::<CompositeUniform>()),
-                bind_group: None,
+impl ShadelabApp {
+    /// One paint callback per part, each clipped to its part; the first carries every
+    /// view's render job for this frame (all recorded in one `prepare`).
+    fn paint_views(&mut self, ui: &egui::Ui, rect: egui::Rect, px: [u32; 4]) {
+        let ppp = ui.ctx().pixels_per_point();
+        let parts = self.view_parts(px[2], px[3]);
+        let scale = self.scale;
+        let difference = self.effective_layout() == Some(WindowLayout::Difference);
+        let flip = self.flip_frame(ui, parts[0].render);
+        if self.effective_layout() == Some(WindowLayout::Grid) && parts.len() == 3 {
+            // The grid's empty fourth cell: the background code, as in the CLI's figure.
+            let gray = egui::Color32::from_gray(crate::scene::BACKGROUND_CODE);
+            ui.painter().rect_filled(rect, 0.0, gray);
+        }
+        // |A − B| needs both views rendered at the viewport's size.
+        let wanted: Vec<(usize, [u32; 2])> = if difference {
+            vec![(0, parts[0].render), (1, parts[0].render)]
+        } else {
+            parts.iter().map(|p| (p.view, p.render)).collect()
+        };
+        let probe_pixels = self.probing.pixels();
+        let mut jobs: Vec<Job> = wanted
+            .into_iter()
+            .map(|(v, render)| {
+                let mut params = self.view(v);
+                if scale >= MAX_DRAG_SCALE {
+                    // At the lowest preview resolution the rasteriser's triangle setup
+                    // dominates: a coarser sphere looks the same there, and the full one
+                    // returns on release.
+                    params.scene.sphere_segments = params.scene.sphere_segments.min(PREVIEW_SPHERE_SEGMENTS);
+                }
+                let size = [render[0].div_ceil(scale), render[1].div_ceil(scale)];
+                // While dragging the probes follow into the reduced target.
+                let inspect = probe_pixels
+                    .iter()
+                    .map(|p| [p[0] / scale, p[1] / scale])
+                    .filter(|p| p[0] < size[0] && p[1] < size[1])
+                    .collect();
+                let term = if difference { TermOutput::Off } else { self.false_colour.term() };
+                Job { slot: v, params, size, inspect, term }
             })
             .collect();
-        let timer = FrameTimer::new(device, queue);
-        report.lock().unwrap_or_else(std::sync::PoisonError::into_inner).clock = timer.describe();
-        let surface_srgb = surface_format.is_srgb();
-        Ok(Self { renderer, timer, views, pipelines, surface_srgb, report, reference: None })
-    }
-
-    /// A user's shaders' renderer (live shader editing) replaces the current one: each view
-    /// gets a slot of the new renderer and draws again.
-    pub(super) fn replace_renderer(&mut self, renderer: Renderer) {
-        for state in &mut self.views {
-            state.slot = renderer.view_slot();
-            state.last = None;
-            state.inspecting = None;
-        }
-        self.renderer = renderer;
-    }
-
-    /// Records every job whose view changed into egui's `encoder` (one encoder, no waits),
-    /// and collects the time of earlier renders without waiting. The timer's pair spans the
-    /// frame's views: the first pass writes the beginning, the last the end.
-    pub(super) fn update_all(
-        &mut self,
-        device: &wgpu::Device,
-        queue: &wgpu::Queue,
-        encoder: &mut wgpu::CommandEncoder,
-        jobs: &[Job],
-    ) {
-        // Every encoder recorded in an earlier frame has been submitted by egui: its probes'
-        // copies can start, and the poll in `begin_frame` may already finish them.
-        for state in &mut self.views {
-            if let Some(i) = state.inspecting.as_mut().filter(|i| !i.started) {
-                i.readback.start();
-                i.started = true;
-            }
-        }
-        let timed = self.timer.begin_frame(device, queue);
-        self.collect_probes();
-        for v in &mut self.views {
-            v.term.collect();
-        }
-        // A part squeezed to no pixels (a tiny window split in several) has nothing to render: a
-        // zero-sized target is a wgpu validation error.
-        let drawable = |j: &&Job| j.slot < MAX_VIEWS && j.size[0] > 0 && j.size[1] > 0;
-        let todo: Vec<&Job> = jobs.iter().filter(drawable).filter(|j| self.needs_render(j)).collect();
-        for job in &todo {
-            self.ensure_target(device, job);
-        }
-        let mut results = Vec::with_capacity(todo.len());
-        let writes = match &mut self.timer {
-            FrameTimer::Gpu(t) if !todo.is_empty() => t.writes(),
-            _ => None,
-        };
-        let timestamps = |k: usize| {
-            // A pass in the middle writes neither (wgpu refuses a pair of `None`s).
-            let (first, last) = (k == 0, k + 1 == todo.len());
-            writes.as_ref().filter(|_| first || last).map(|w| wgpu::RenderPassTimestampWrites {
-                query_set: w.query_set,
-                beginning_of_pass_write_index: w.beginning_of_pass_write_index.filter(|_| first),
-                end_of_pass_write_index: w.end_of_pass_write_index.filter(|_| last),
-            })
-        };
-        for (k, job) in todo.iter().enumerate() {
-            let state = &mut self.views[job.slot];
-            let Some(target) = state.target.as_ref() else { continue };
-            let view = View {
-                timestamps: timestamps(k),
-                inspect: &job.inspect,
-                term: job.term,
-                ..View::new(&job.params, target)
+        let reference = self.error_reference(ui, &jobs);
+        for (k, part) in parts.iter().enumerate() {
+            let [x, y, w, h] = part.area;
+            let clip = egui::Rect::from_min_size(
+                egui::pos2((px[0] + x) as f32 / ppp, (px[1] + y) as f32 / ppp),
+                egui::vec2(w as f32 / ppp, h as f32 / ppp),
+            );
+            // A split's views are both whole-viewport images, each shown on its side.
+            let origin = if part.split { [px[0], px[1]] } else { [px[0] + x, px[1] + y] };
+            let paint = if difference {
+                self.difference_paint()
+            } else if let (0, Some((reference, generation))) = (part.view, reference.clone()) {
+                Paint::ErrorVsReference { slot: 0, reference, generation }
+            } else if self.false_colour.term() != TermOutput::Off {
+                Paint::FalseColour { slot: part.view, term: self.false_colour.term() }
+            } else {
+                Paint::View(part.view)
             };
-            let result = self.renderer.encode_view(encoder, &view, &mut state.slot).map(|encoded| {
-                if let Some(readback) = encoded.inspected {
-                    state.inspecting = Some(Inspecting { readback, started: false, size: job.size });
-                }
-            });
-            state.last_specialised = self.renderer.last_specialised;
-            if result.is_ok() {
-                state.last = Some((*job).clone());
-                if job.term != TermOutput::Off {
-                    state.term.record(device, encoder, target);
-                }
-            }
-            results.push(result);
-        }
-        let all_ok = results.len() == todo.len() && results.iter().all(Result::is_ok);
-        match &mut self.timer {
-            // A failed encode may have left a timestamp unwritten: nothing to resolve.
-            FrameTimer::Gpu(t) if !all_ok => t.cancel(),
-            FrameTimer::Gpu(t) => t.record(encoder),
-            FrameTimer::WorkDone(t) if !todo.is_empty() => t.record(),
-            FrameTimer::WorkDone(_) => {}
-        }
-        self.report_state(timed, results);
-        let sizes = jobs.iter().map(|j| (j.slot, j.size)).collect();
-        self.report.lock().unwrap_or_else(std::sync::PoisonError::into_inner).sizes = sizes;
-    }
-
-    /// Whether a job's target does not hold it yet (or its specialised shader just arrived:
-    /// the same image is drawn again with it).
-    fn needs_render(&mut self, job: &Job) -> bool {
-        let state = &self.views[job.slot];
-        let unchanged = state.last.as_ref() == Some(job);
-        let missing = state.target.is_none();
-        !unchanged || missing || self.upgrade_ready(job, self.views[job.slot].last_specialised)
-    }
-
-    /// Whether `job`, drawn with the general shader (`specialised` false), has its
-    /// specialised one ready: it is drawn again with it.
-    fn upgrade_ready(&mut self, job: &Job, specialised: bool) -> bool {
-        let params = &job.params;
-        let (format, samples) = match job.term {
-            TermOutput::Off => (color_format(params.output.target), params.quality.msaa),
-            _ => (FLOAT_FORMAT, 1),
-        };
-        !specialised && self.renderer.specialised_term_ready(params, format, samples, job.term)
-    }
-
-    /// Whether the first `n` views hold their final images (after this frame's renders): no
-    /// specialised shader compiling, none ready that a view was not drawn with yet. A copy
-    /// taken before would compare the general shader's image with the specialised one's.
-    pub(super) fn views_final(&mut self, n: usize) -> bool {
-        if self.renderer.compiling() {
-            return false;
-        }
-        let drawn: Vec<(Job, bool)> =
-            self.views.iter().take(n).filter_map(|v| v.last.clone().map(|j| (j, v.last_specialised))).collect();
-        drawn.len() == n && !drawn.iter().any(|(job, specialised)| self.upgrade_ready(job, *specialised))
-    }
-
-    /// A target of the job's size, format and samples (a new one only when they change).
-    fn ensure_target(&mut self, device: &wgpu::Device, job: &Job) {
-        let (mut format, mut samples, size) =
-            (color_format(job.params.output.target), job.params.quality.msaa, job.size);
-        if job.term != TermOutput::Off {
-            // False colour is a scalar per pixel: a float target, single-sampled.
-            (format, samples) = (FLOAT_FORMAT, 1);
-        }
-        let fits = self.views[job.slot]
-            .target
-            .as_ref()
-            .is_some_and(|t| [t.width, t.height] == size && t.format == format && t.samples == samples);
-        if !fits {
-            let target = RenderTarget::with_samples(device, size[0], size[1], format, samples);
-            self.set_target(device, job.slot, target);
-        }
-    }
-
-    /// The composite's bind groups follow the targets: made only when a target changes.
-    fn set_target(&mut self, device: &wgpu::Device, slot: usize, target: RenderTarget) {
-        let state = &mut self.views[slot];
-        state.bind_group = Some(device.create_bind_group(&wgpu::BindGroupDescriptor {
-            label: Some("shadelab composite"),
-            layout: &self.pipelines.layout,
-            entries: &[
-                wgpu::BindGroupEntry { binding: 0, resource: state.uniform.as_entire_binding() },
-                wgpu::BindGroupEntry { binding: 1, resource: wgpu::BindingResource::TextureView(&target.codes_view) },
-            ],
-        }));
-        state.target = Some(target);
-        state.term.group = None;
-        if let Some(r) = self.reference.as_mut().filter(|_| slot == 0) {
-            r.group = None;
-        }
-        if slot < 2 {
-            self.pipelines.difference_group = None;
-        }
-    }
-
-    /// Takes the probes that are back (never waits) into the report.
-    fn collect_probes(&mut self) {
-        let mut report = self.report.lock().unwrap_or_else(std::sync::PoisonError::into_inner);
-        for (slot, state) in self.views.iter_mut().enumerate() {
-            let Some(i) = state.inspecting.as_mut().filter(|i| i.started) else { continue };
-            let Some(result) = i.readback.try_take() else { continue };
-            match result {
-                Ok(probes) => report.probes[slot] = Some(super::probing::ProbeResult { size: i.size, probes }),
-                Err(e) => report.error = Some(crate::error::chain(&e)),
-            }
-            state.inspecting = None;
-        }
-        report.probes_pending = self.views.iter().any(|s| s.inspecting.is_some());
-    }
-
-    /// Tells the app what happened: renders (and their results), a time that came back, a
-    /// shader still compiling.
-    fn report_state(&self, timed: Option<f64>, rendered: Vec<Result<(), crate::RenderError>>) {
-        let mut report = self.report.lock().unwrap_or_else(std::sync::PoisonError::into_inner);
-        report.compiling = self.renderer.compiling();
-        report.timing_pending = self.timer.pending();
-        report.term_pending = self.views.iter().any(|v| v.term.pending());
-        report.term_max = self.term_max();
-        if let Some(ms) = timed {
-            report.last_render_ms = Some(ms);
-        }
-        for result in rendered {
-            report.renders += 1;
-            match result {
-                Ok(()) => {
-                    report.specialised = self.views.iter().filter(|v| v.last.is_some()).all(|v| v.last_specialised);
-                    report.error = None;
-                }
-                Err(e) => report.error = Some(crate::error::chain(&e)),
+            let callback = ViewportCallback {
+                jobs: if k == 0 { std::mem::take(&mut jobs) } else { Vec::new() },
+                paint,
+                origin_px: [origin[0] as f32, origin[1] as f32],
+                scale,
+                flip: if k == 0 { flip } else { None },
+            };
+            let target_rect = if part.split { rect } else { clip };
+            ui.painter()
+                .with_clip_rect(clip.intersect(rect))
+                .add(egui_wgpu::Callback::new_paint_callback(target_rect, callback));
+            if difference {
+                break;
             }
         }
-    }
-}
-
-/// One view to bring up to date in a frame: these params (with the shared camera) at this
-/// size, into view slot `slot` (as the image, or one term in false colour).
-#[derive(Clone, PartialEq)]
-pub struct Job {
-    pub slot: usize,
-    pub params: Params,
-    pub size: [u32; 2],
-    /// Pixels of the target the inspector probes (drawn in the same pass).
-    pub inspect: Vec<[u32; 2]>,
-    pub term: TermOutput,
-}
-
-impl ViewportResources {
-    /// The largest false-colour value seen over the views drawn in false colour.
-    pub(super) fn term_max(&self) -> Option<f32> {
-        let drawn = |v: &&ViewState| v.last.as_ref().is_some_and(|l| l.term != TermOutput::Off);
-        self.views.iter().filter(drawn).filter_map(|v| v.term.max_seen).reduce(f32::max)
-    }
-}
-
-/// Side of the tiles an export is rendered in. Untiled, a 3840×2160 export with MSAA 4 needs
-/// 300 MB of targets for one frame, and the allocator keeps much of it after each new size;
-/// in tiles every export reuses the same few targets (tiling is exact: tests/integration/tiling.rs).
-pub const EXPORT_TILE: u32 = 1024;
-
-impl ViewportResources {
-    /// Renders `params` at `width × height` for an export, in tiles of at most [`EXPORT_TILE`].
-    pub fn render_export(
-        &mut self,
-        params: &Params,
-        width: u32,
-        height: u32,
-    ) -> Result<image::RgbaImage, crate::RenderError> {
-        let max_tile = self.renderer.max_tile;
-        self.renderer.max_tile = max_tile.min(EXPORT_TILE);
-        let image = self.renderer.render_image(params, width, height);
-        self.renderer.max_tile = max_tile;
-        image
+        if self.view_count() > 1 {
+            self.overlay_ui(ui, rect, &parts, ppp);
+        }
+        self.probe_markers_ui(ui, rect, &parts, ppp);
+        self.false_colour_legend(ui, rect, difference, reference.is_some());
     }
 }

@@ -1,6 +1,10 @@
 //! Opening the real window: eframe's options (the device shadelab asks for) and the start.
 
-use super::*;
+use std::path::PathBuf;
+
+use super::{ShadelabApp, WINDOW_SIZE};
+use crate::presets;
+use crate::scene::Params;
 
 /// eframe's device, asked for what the headless one gets: the adapter's limits and GPU
 /// timestamps where it has them (eframe's default is wgpu's default limits, no features).

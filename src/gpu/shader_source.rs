@@ -15,6 +15,15 @@ pub const INSPECT_FILE: &str = "inspect.wgsl";
 /// The analytic sphere's entry points (composed after `inspect.wgsl`).
 pub const SPHERE_FILE: &str = "sphere.wgsl";
 pub const COMPOSITE_FILE: &str = "composite.wgsl";
+/// The composite's built-in extras (never read from a shader folder): the difference map and
+/// false colour, composed after `composite.wgsl`.
+pub const DIFFERENCE_FILE: &str = "difference.wgsl";
+pub const FALSE_COLOUR_FILE: &str = "falsecolour.wgsl";
+
+/// The scene's shader, in the order it is composed (the one place that says so).
+const RENDER_ORDER: [&str; 4] = [LECTURE_FILE, RENDER_FILE, INSPECT_FILE, SPHERE_FILE];
+/// The viewport's composite (its composite, difference and false-colour pipelines), in order.
+const COMPOSITE_ORDER: [&str; 4] = [LECTURE_FILE, COMPOSITE_FILE, DIFFERENCE_FILE, FALSE_COLOUR_FILE];
 
 /// One shader file's text and where it came from.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -31,7 +40,8 @@ impl ShaderFile {
     }
 }
 
-/// The built-in text of one of [`SHADER_FILES`] (empty for any other name).
+/// The built-in text of one of [`SHADER_FILES`] or the composite's extras (empty for any
+/// other name).
 pub fn builtin_text(name: &str) -> &'static str {
     match name {
         LECTURE_FILE => super::LECTURE_WGSL,
@@ -39,6 +49,8 @@ pub fn builtin_text(name: &str) -> &'static str {
         INSPECT_FILE => super::INSPECT_WGSL,
         SPHERE_FILE => super::SPHERE_WGSL,
         COMPOSITE_FILE => super::COMPOSITE_WGSL,
+        DIFFERENCE_FILE => super::DIFFERENCE_WGSL,
+        FALSE_COLOUR_FILE => super::FALSE_COLOUR_WGSL,
         _ => "",
     }
 }
@@ -99,17 +111,27 @@ impl ShaderSet {
 
     /// The scene's shader: `lecture.wgsl`, `render.wgsl`, `inspect.wgsl`, then `sphere.wgsl`.
     pub fn render_source(&self) -> Composed {
-        Composed::new(&[
-            (self.lecture.name, &self.lecture.text),
-            (self.render.name, &self.render.text),
-            (self.inspect.name, &self.inspect.text),
-            (self.sphere.name, &self.sphere.text),
-        ])
+        self.compose(&RENDER_ORDER)
     }
 
-    /// The viewport's composite: `lecture.wgsl`, `composite.wgsl`, then `extra` (built in).
-    pub fn composite_source(&self, extra: (&'static str, &str)) -> Composed {
-        Composed::new(&[(self.lecture.name, &self.lecture.text), (self.composite.name, &self.composite.text), extra])
+    /// The viewport's composite: `lecture.wgsl`, `composite.wgsl`, then the built-in
+    /// `difference.wgsl` and `falsecolour.wgsl`.
+    pub fn composite_source(&self) -> Composed {
+        self.compose(&COMPOSITE_ORDER)
+    }
+
+    /// The files named, in order: this set's text of each, the built-in one of the extras.
+    fn compose(&self, order: &[&'static str]) -> Composed {
+        let text = |name: &'static str| match name {
+            LECTURE_FILE => self.lecture.text.as_str(),
+            RENDER_FILE => &self.render.text,
+            INSPECT_FILE => &self.inspect.text,
+            SPHERE_FILE => &self.sphere.text,
+            COMPOSITE_FILE => &self.composite.text,
+            _ => builtin_text(name),
+        };
+        let files: Vec<(&'static str, &str)> = order.iter().map(|&name| (name, text(name))).collect();
+        Composed::new(&files)
     }
 }
 
@@ -278,7 +300,7 @@ mod tests {
         let mut set = ShaderSet::builtin();
         let line = set.composite.text.lines().count() + 2;
         set.composite.text.push_str("\nfn planted() -> f32 { let x: f32 = 1u; return x; }\n");
-        let e = set.composite_source(("difference.wgsl", "")).validate(naga::valid::Capabilities::all());
+        let e = set.composite_source().validate(naga::valid::Capabilities::all());
         let e = e.unwrap_err();
         assert_eq!((e.file.as_str(), e.line), (COMPOSITE_FILE, line as u32), "{e}");
     }

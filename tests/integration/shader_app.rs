@@ -198,3 +198,28 @@ fn an_edited_composite_changes_the_screen_and_a_broken_one_is_placed() {
     assert!(status.starts_with(&format!("shader error composite.wgsl:{line}:")), "{status}");
     assert!(viewport(&mut h) == expected, "the last good composite keeps drawing");
 }
+
+/// A live edit rebuilds false colour from the edited composite too (it stayed on the built-in
+/// module before): a composite.wgsl whose vertex shader covers no pixel blanks the
+/// false-colour view as it blanks the images.
+#[test]
+fn an_edited_composite_rebuilds_false_colour() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut h = harness(Params::default());
+    h.state_mut().false_colour = shadelab::app::FalseColour::Term(shadelab::gpu::TermOutput::Diffuse);
+    settle(&mut h);
+    let original = viewport(&mut h);
+    let builtin = shadelab::gpu::COMPOSITE_WGSL;
+    let empty = builtin.replacen("return vec4f(xy * 2.0 - 1.0, 0.0, 1.0);", "return vec4f(xy * 0.0, 0.0, 1.0);", 1);
+    assert_ne!(empty, builtin);
+    write(dir.path(), "composite.wgsl", &empty);
+    h.state_mut().set_shader_dir(dir.path().to_owned());
+    wait_for_load(&mut h, 1);
+    assert_eq!(h.state().shader.status_line(), "shader ok");
+    let shown = viewport(&mut h);
+    let changed = shown.pixels().zip(original.pixels()).filter(|(a, b)| a != b).count();
+    assert!(
+        changed > (shown.width() * shown.height() / 20) as usize,
+        "false colour follows the edit: {changed} pixels"
+    );
+}

@@ -19,7 +19,7 @@ const MODES: [Law; 3] = [
 ];
 
 fn name(mode: AttenuationMode) -> &'static str {
-    super::super::controls::attenuation_name(mode)
+    super::super::formulas::attenuation_name(mode)
 }
 
 pub(super) fn attenuation_plot(plots: &Plots<'_>, ui: &mut Ui, height: &mut Height<'_>) -> egui::Rect {

@@ -15,7 +15,7 @@ pub use curves::*;
 use egui::{Color32, Ui};
 use egui_plot::{HoverPosition, MarkerShape, Plot, PlotPoint, PlotTransform, PlotUi, Points, Text};
 
-use super::compare::CHIP_COLORS;
+use super::multiview::CHIP_COLORS;
 use crate::Params;
 use crate::figure::LETTERS;
 

@@ -4,7 +4,6 @@ use egui::Ui;
 use egui_plot::{Line, PlotPoints, Points};
 
 use super::{Height, Key, Plots, colour, emphasis, key_row, plot, probe_points, style};
-use crate::shading;
 
 pub(super) fn rim_cel_plot(plots: &Plots<'_>, ui: &mut Ui, height: &mut Height<'_>) -> egui::Rect {
     ui.label(egui::RichText::new("Rim (1 − n·v)^r and cel steps against n·v").strong());
@@ -58,7 +57,7 @@ pub(super) fn rim_cel_plot(plots: &Plots<'_>, ui: &mut Ui, height: &mut Height<'
                 } else {
                     pu.line(Line::new(rim_name, PlotPoints::from(rim)).color(colour::WARM).width(rw));
                     pu.line(Line::new(cel_name, PlotPoints::from(cel)).color(colour::COOL).width(cw));
-                    let r = shading::safe_pow(0.5, p.rim.power);
+                    let r = super::rim_value(p, 0.5);
                     pu.points(Points::new("rim at n·v = 0.5", vec![[0.5, r]]).radius(4.0).color(colour::MARK));
                 }
             }

@@ -8,7 +8,7 @@ use crate::common;
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable;
 use shadelab::app::ShadelabApp;
-use shadelab::app::compare::WindowLayout;
+use shadelab::app::multiview::WindowLayout;
 use shadelab::compare::code_stats;
 use shadelab::figure::DifferenceSpace;
 use shadelab::{Params, presets};

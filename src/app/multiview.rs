@@ -1,9 +1,15 @@
-//! Compare views in the window: two to four views (A–D) sharing one camera. `app.params` is
+//! Several views in the window: two to four views (A–D) sharing one camera. `app.params` is
 //! always the selected view, so every control edits it unchanged; the other views wait in
-//! [`Compare::views`]. Layouts, the selector, copy/swap and "make B from a preset".
+//! [`MultiView::views`]. Layouts, the selector, copy/swap and "make B from a preset" (the
+//! "Compare" section). Image statistics are `crate::compare`'s.
 
-use super::*;
+use std::path::Path;
+
+use super::ShadelabApp;
+use super::paint::FlipStatus;
 use crate::figure::{Comparison, DifferenceSpace, LETTERS, Layout};
+use crate::scene::Params;
+use crate::{export, presets};
 
 /// How the viewport shows the views.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -55,7 +61,7 @@ pub const CHIP_COLORS: [egui::Color32; 4] = [
 
 /// The views besides the selected one and how they are shown.
 #[derive(Debug, Clone)]
-pub struct Compare {
+pub struct MultiView {
     /// Every view, A first; `views[selected]` is stale while selected (`app.params` is live).
     /// One entry: the single view.
     pub views: Vec<Params>,
@@ -76,14 +82,12 @@ pub struct Compare {
     /// Open the Compare section in the next frame (a comparison was just opened).
     pub(super) reveal: bool,
     /// What the difference layout shows for ꟻLIP, and the views its map is for.
-    pub flip_status: super::flip::FlipStatus,
-    pub(super) flip_key: Option<super::flip::FlipKey>,
+    pub flip_status: FlipStatus,
+    pub(super) flip_key: Option<FlipKey>,
     pub(super) flip_generation: u64,
-    /// Figure exports still finishing on a worker thread (`exporting.rs`).
-    pub(super) exports: Arc<std::sync::atomic::AtomicUsize>,
 }
 
-impl Default for Compare {
+impl Default for MultiView {
     fn default() -> Self {
         Self {
             views: vec![Params::default()],
@@ -99,9 +103,15 @@ impl Default for Compare {
             flip_status: Default::default(),
             flip_key: None,
             flip_generation: 0,
-            exports: Arc::default(),
         }
     }
+}
+
+/// The views a map is made from: when they change, the map is stale.
+#[derive(Debug, Clone, PartialEq)]
+pub(super) struct FlipKey {
+    pub(super) views: [Params; 2],
+    pub(super) size: [u32; 2],
 }
 
 /// One part of the viewport: which view, where (physical pixels, relative to the viewport),
