@@ -1,5 +1,13 @@
 //! The playground window (eframe/egui): the viewport, lecture-ordered controls, live plots,
 //! keys, presets, presentation mode and export. egui lives only under `app`.
+//!
+//! `paint` is the viewport's GPU side (resources, pipelines, the paint callback); it knows
+//! nothing of the UI, which reaches it through its `PaintHandle`. The rest is the UI, by
+//! room: the viewport widget (`viewport`, `overlay`), the views (`multiview`, `flip`), the
+//! inspector (`probing`, `inspector`, `falsecolour`, `falsereference`), the lecture
+//! (`lecture`, `lecture_ui`), export (`exporting`), shader editing (`shader_edit`), files
+//! (`file_field`, `file_dialog`, `recent`, `model_load`, `settings`), and the window's frame
+//! (`panels`, `bars`, `controls`, `plots`, `keys`, `status_file`, `window`).
 
 mod bars;
 pub mod controls;
