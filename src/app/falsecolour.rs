@@ -95,13 +95,13 @@ impl ShadelabApp {
     /// "Error vs f64": keeps view A's reference up to date with its job (a new one only once
     /// the view has stopped changing) and returns it when it matches what is drawn.
     pub(super) fn error_reference(&mut self, ui: &egui::Ui, jobs: &[Job]) -> Option<(Arc<image::RgbaImage>, u64)> {
-        self.reference_pending = false;
+        self.reference.waiting = false;
         if self.false_colour != FalseColour::ErrorVsF64 {
             return None;
         }
         let job = jobs.iter().find(|j| j.slot == 0)?;
         let settled = self.scale == 1 && ui.ctx().dragged_id().is_none();
-        self.reference_pending = self.reference.update(&job.params, job.size, settled);
+        self.reference.waiting = self.reference.update(&job.params, job.size, settled);
         self.reference.current(&job.params, job.size)
     }
 
@@ -126,6 +126,6 @@ impl ShadelabApp {
 impl ShadelabApp {
     /// "Error vs f64": the reference is being computed (the window polls for it).
     pub fn reference_pending(&self) -> bool {
-        self.reference_pending
+        self.reference.waiting
     }
 }

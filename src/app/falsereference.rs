@@ -20,6 +20,8 @@ pub struct ReferenceWorker {
     generation: u64,
     /// The last failure, for the legend.
     pub error: Option<String>,
+    /// The window waits for a reference on its way this frame (it paints again to collect it).
+    pub waiting: bool,
 }
 
 impl ReferenceWorker {

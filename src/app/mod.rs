@@ -102,8 +102,8 @@ pub struct ShadelabApp {
     pub plot_probes: Vec<plots::PlotProbe>,
     /// The term every view shows as false colour (`Off`: the images).
     pub false_colour: falsecolour::FalseColour,
+    /// "Error vs f64": view A's f64 reference, computed on a worker thread.
     reference: falsereference::ReferenceWorker,
-    reference_pending: bool,
 
     // Presentation and the lecture.
     pub presentation: bool,
@@ -193,7 +193,6 @@ impl ShadelabApp {
             plot_probes: Vec::new(),
             false_colour: falsecolour::FalseColour::Off,
             reference: Default::default(),
-            reference_pending: false,
             show_keys: false,
             show_export: false,
             status,
@@ -373,7 +372,7 @@ impl ShadelabApp {
     /// The frames the window asks for after this one: none while idle.
     pub(super) fn request_frames(&mut self, ctx: &egui::Context) {
         let pending = self.take_probes();
-        if self.scale > 1 || self.compiling() || self.term_pending() || self.reference_pending {
+        if self.scale > 1 || self.compiling() || self.term_pending() || self.reference.waiting {
             // Come back for the full-resolution render once the drag has stopped, or to swap
             // in the specialised shader once its worker thread is done.
             ctx.request_repaint_after(std::time::Duration::from_millis(100));
