@@ -209,9 +209,7 @@ impl ShadelabApp {
                 flip: if k == 0 { flip } else { None },
             };
             let target_rect = if part.split { rect } else { clip };
-            ui.painter()
-                .with_clip_rect(clip.intersect(rect))
-                .add(egui_wgpu::Callback::new_paint_callback(target_rect, callback));
+            callback.add_to(&ui.painter().with_clip_rect(clip.intersect(rect)), target_rect);
             if difference {
                 break;
             }

@@ -39,6 +39,13 @@ pub struct ViewportCallback {
     pub flip: Option<u64>,
 }
 
+impl ViewportCallback {
+    /// Paints the part over `rect` (its image's place), clipped as `painter` is.
+    pub fn add_to(self, painter: &egui::Painter, rect: egui::Rect) {
+        painter.add(egui_wgpu::Callback::new_paint_callback(rect, self));
+    }
+}
+
 impl egui_wgpu::CallbackTrait for ViewportCallback {
     fn prepare(
         &self,

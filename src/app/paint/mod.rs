@@ -5,8 +5,9 @@
 //! nothing here waits for the GPU), and `paint` only composites it, one texel per physical pixel.
 //!
 //! The UI builds a [`ViewportCallback`] per part of the viewport; everything else goes through
-//! its [`PaintHandle`]: the [`ViewportReport`] and [`PaintResources`]' methods. Nothing here names the app's UI
-//! types, and `app` and `cli` are the only places that name egui_wgpu.
+//! its [`PaintHandle`]: the [`ViewportReport`] and [`PaintResources`]' methods. Nothing here
+//! names the app's UI types; outside it only `window.rs` (eframe's device options) names
+//! egui_wgpu.
 
 mod callback;
 mod falsecolour;
