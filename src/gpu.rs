@@ -41,9 +41,10 @@ pub(crate) use readback::MapRead;
 pub use readback::{ProbeReadback, Readback, TermReadback, map_read};
 pub use renderer::Renderer;
 pub use shader_source::{
-    COMPOSITE_FILE, COMPOSITE_WGSL, Composed, INSPECT_FILE, INSPECT_WGSL, LECTURE_FILE, LECTURE_WGSL, RENDER_FILE,
-    RENDER_WGSL, SHADER_FILES, SPHERE_FILE, SPHERE_WGSL, ShaderError, ShaderFile, ShaderSet, builtin_text,
-    copy_builtin_to, declared_overrides, has_entry_point,
+    COMPOSITE_FILE, COMPOSITE_WGSL, Composed, DIFFERENCE_FILE, DIFFERENCE_WGSL, FALSE_COLOUR_FILE, FALSE_COLOUR_WGSL,
+    INSPECT_FILE, INSPECT_WGSL, LECTURE_FILE, LECTURE_WGSL, RENDER_FILE, RENDER_WGSL, SHADER_FILES, SPHERE_FILE,
+    SPHERE_WGSL, ShaderError, ShaderFile, ShaderSet, builtin_text, copy_builtin_to, declared_overrides,
+    has_entry_point,
 };
 pub use specialise::{DebugOutput, Features, PipelineMode, TermOutput};
 pub use targets::{DEPTH_FORMAT, FLOAT_FORMAT, RenderTarget, color_format, rgba8_texture_view};
@@ -54,9 +55,9 @@ pub use uniforms::{
 };
 pub use view::{Encoded, View, ViewSlot};
 
-/// The render shader as compiled: `lecture.wgsl`, `render.wgsl`, `inspect.wgsl`, then `sphere.wgsl`.
+/// The built-in render shader as compiled ([`ShaderSet::render_source`]).
 pub fn render_shader_source() -> String {
-    format!("{LECTURE_WGSL}\n{RENDER_WGSL}\n{INSPECT_WGSL}\n{SPHERE_WGSL}")
+    ShaderSet::builtin().render_source().source
 }
 
 /// Renders one image headlessly: open a GPU, render, read back. For the CLI and tests.

@@ -16,6 +16,11 @@ pub const RENDER_WGSL: &str = include_str!("../../shaders/render.wgsl");
 pub const INSPECT_WGSL: &str = include_str!("../../shaders/inspect.wgsl");
 /// The analytic sphere's entry points, composed after `inspect.wgsl`.
 pub const SPHERE_WGSL: &str = include_str!("../../shaders/sphere.wgsl");
+/// The window's difference heat map (views A and B, or a view and its f64 reference),
+/// composed after `composite.wgsl`.
+pub const DIFFERENCE_WGSL: &str = include_str!("../../shaders/difference.wgsl");
+/// The window's false colour: one term through the heat map, composed after `difference.wgsl`.
+pub const FALSE_COLOUR_WGSL: &str = include_str!("../../shaders/falsecolour.wgsl");
 
 /// The files a shader folder may hold, in the order they are composed.
 pub const SHADER_FILES: [&str; 5] = [LECTURE_FILE, RENDER_FILE, INSPECT_FILE, SPHERE_FILE, COMPOSITE_FILE];
@@ -26,6 +31,15 @@ pub const INSPECT_FILE: &str = "inspect.wgsl";
 /// The analytic sphere's entry points (composed after `inspect.wgsl`).
 pub const SPHERE_FILE: &str = "sphere.wgsl";
 pub const COMPOSITE_FILE: &str = "composite.wgsl";
+/// The composite's built-in extras (never read from a shader folder): the difference map and
+/// false colour, composed after `composite.wgsl`.
+pub const DIFFERENCE_FILE: &str = "difference.wgsl";
+pub const FALSE_COLOUR_FILE: &str = "falsecolour.wgsl";
+
+/// The scene's shader, in the order it is composed (the one place that says so).
+const RENDER_ORDER: [&str; 4] = [LECTURE_FILE, RENDER_FILE, INSPECT_FILE, SPHERE_FILE];
+/// The viewport's composite (its composite, difference and false-colour pipelines), in order.
+const COMPOSITE_ORDER: [&str; 4] = [LECTURE_FILE, COMPOSITE_FILE, DIFFERENCE_FILE, FALSE_COLOUR_FILE];
 
 /// One shader file's text and where it came from.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -42,7 +56,8 @@ impl ShaderFile {
     }
 }
 
-/// The built-in text of one of [`SHADER_FILES`] (empty for any other name).
+/// The built-in text of one of [`SHADER_FILES`] or the composite's extras (empty for any
+/// other name).
 pub fn builtin_text(name: &str) -> &'static str {
     match name {
         LECTURE_FILE => LECTURE_WGSL,
@@ -50,6 +65,8 @@ pub fn builtin_text(name: &str) -> &'static str {
         INSPECT_FILE => INSPECT_WGSL,
         SPHERE_FILE => SPHERE_WGSL,
         COMPOSITE_FILE => COMPOSITE_WGSL,
+        DIFFERENCE_FILE => DIFFERENCE_WGSL,
+        FALSE_COLOUR_FILE => FALSE_COLOUR_WGSL,
         _ => "",
     }
 }
@@ -110,17 +127,27 @@ impl ShaderSet {
 
     /// The scene's shader: `lecture.wgsl`, `render.wgsl`, `inspect.wgsl`, then `sphere.wgsl`.
     pub fn render_source(&self) -> Composed {
-        Composed::new(&[
-            (self.lecture.name, &self.lecture.text),
-            (self.render.name, &self.render.text),
-            (self.inspect.name, &self.inspect.text),
-            (self.sphere.name, &self.sphere.text),
-        ])
+        self.compose(&RENDER_ORDER)
     }
 
-    /// The viewport's composite: `lecture.wgsl`, `composite.wgsl`, then `extra` (built in).
-    pub fn composite_source(&self, extra: (&'static str, &str)) -> Composed {
-        Composed::new(&[(self.lecture.name, &self.lecture.text), (self.composite.name, &self.composite.text), extra])
+    /// The viewport's composite: `lecture.wgsl`, `composite.wgsl`, then the built-in
+    /// `difference.wgsl` and `falsecolour.wgsl`.
+    pub fn composite_source(&self) -> Composed {
+        self.compose(&COMPOSITE_ORDER)
+    }
+
+    /// The files named, in order: this set's text of each, the built-in one of the extras.
+    fn compose(&self, order: &[&'static str]) -> Composed {
+        let text = |name: &'static str| match name {
+            LECTURE_FILE => self.lecture.text.as_str(),
+            RENDER_FILE => &self.render.text,
+            INSPECT_FILE => &self.inspect.text,
+            SPHERE_FILE => &self.sphere.text,
+            COMPOSITE_FILE => &self.composite.text,
+            _ => builtin_text(name),
+        };
+        let files: Vec<(&'static str, &str)> = order.iter().map(|&name| (name, text(name))).collect();
+        Composed::new(&files)
     }
 }
 
@@ -289,7 +316,7 @@ mod tests {
         let mut set = ShaderSet::builtin();
         let line = set.composite.text.lines().count() + 2;
         set.composite.text.push_str("\nfn planted() -> f32 { let x: f32 = 1u; return x; }\n");
-        let e = set.composite_source(("difference.wgsl", "")).validate(naga::valid::Capabilities::all());
+        let e = set.composite_source().validate(naga::valid::Capabilities::all());
         let e = e.unwrap_err();
         assert_eq!((e.file.as_str(), e.line), (COMPOSITE_FILE, line as u32), "{e}");
     }
