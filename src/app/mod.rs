@@ -25,7 +25,7 @@ pub mod lecture_ui;
 pub mod model_load;
 pub mod multiview;
 mod overlay;
-mod pace;
+pub(crate) mod pace;
 pub mod paint;
 mod panels;
 pub mod plots;

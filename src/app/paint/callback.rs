@@ -7,7 +7,7 @@ use std::sync::{Arc, PoisonError};
 use super::pipelines::{DifferenceUniform, output_vec};
 use super::reference::{ERROR_FULL_SCALE, ReferenceTexture};
 use super::resources::PaintResources;
-use super::{CompositeUniform, Job};
+use super::types::{CompositeUniform, Job};
 use crate::figure::DifferenceSpace;
 use crate::gpu::TermOutput;
 use crate::scene::Output;

@@ -1,7 +1,7 @@
 //! False colour's GPU half: each view's range uniform, bind group and the readback of the
 //! largest value it drew (without waiting), for the heat map's shared range.
 
-use super::uniform_buffer;
+use super::types::uniform_buffer;
 use crate::gpu::{RenderTarget, TermReadback};
 
 /// The false-colour pipeline's bind group layout: composite uniform, float image, range, heat.

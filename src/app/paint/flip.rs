@@ -5,7 +5,7 @@
 
 use std::sync::{Arc, Mutex, PoisonError};
 
-use super::{CompositeUniform, uniform_buffer};
+use super::types::{CompositeUniform, uniform_buffer};
 use crate::figure::FlipMap;
 use crate::gpu::{MapRead, RenderTarget};
 

@@ -4,7 +4,8 @@
 
 use std::sync::PoisonError;
 
-use super::{PaintResources, SharedReport, ViewportReport};
+use super::resources::PaintResources;
+use super::types::{SharedReport, ViewportReport};
 use crate::RenderError;
 
 pub struct PaintHandle {

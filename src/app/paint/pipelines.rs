@@ -4,7 +4,7 @@
 
 use bytemuck::{Pod, Zeroable};
 
-use super::{CompositeUniform, uniform_buffer};
+use super::types::{CompositeUniform, uniform_buffer};
 use crate::gpu::ShaderSet;
 use crate::scene::{Encode, Output, TargetFormat};
 

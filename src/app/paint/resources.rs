@@ -5,7 +5,7 @@ use super::falsecolour::ViewTerm;
 use super::flip::FlipState;
 use super::pipelines::Pipelines;
 use super::reference::ReferenceTexture;
-use super::{CompositeUniform, EXPORT_TILE, Job, MAX_VIEWS, ProbeResult, SharedReport, uniform_buffer};
+use super::types::{CompositeUniform, EXPORT_TILE, Job, MAX_VIEWS, ProbeResult, SharedReport, uniform_buffer};
 use crate::RenderError;
 use crate::gpu::{
     FLOAT_FORMAT, FrameTimer, InspectReadback, PipelineMode, RenderTarget, Renderer, ShaderError, ShaderSet,

@@ -5,7 +5,8 @@ use egui::Ui;
 use egui_plot::{Line, LineStyle, PlotPoints, PlotUi, VLine};
 use glam::DVec3;
 
-use super::{Height, Key, Plots, colour, distance_x, key_row, plot, probe_points, style};
+use super::common::{Height, Key, Plots, colour, key_row, plot, probe_points, style};
+use super::curves::distance_x;
 use crate::Params;
 use crate::scene::AttenuationMode;
 

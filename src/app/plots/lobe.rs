@@ -3,7 +3,7 @@
 use egui::Ui;
 use egui_plot::{Line, PlotPoints, Points, VLine};
 
-use super::{Height, Key, Plots, colour, emphasis, key_row, plot, probe_points, style};
+use super::common::{Height, Key, Plots, colour, emphasis, key_row, plot, probe_points, style};
 use crate::scene::SpecularModel;
 
 pub(super) fn lobe_plot(plots: &Plots<'_>, ui: &mut Ui, height: &mut Height<'_>) -> egui::Rect {

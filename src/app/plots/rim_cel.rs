@@ -3,7 +3,7 @@
 use egui::Ui;
 use egui_plot::{Line, PlotPoints, Points};
 
-use super::{Height, Key, Plots, colour, emphasis, key_row, plot, probe_points, style};
+use super::common::{Height, Key, Plots, colour, emphasis, key_row, plot, probe_points, style};
 
 pub(super) fn rim_cel_plot(plots: &Plots<'_>, ui: &mut Ui, height: &mut Height<'_>) -> egui::Rect {
     ui.label(egui::RichText::new("Rim (1 − n·v)^r and cel steps against n·v").strong());

@@ -1,4 +1,5 @@
 use super::*;
+use crate::Params;
 use crate::scene::{AttenuationMode, SpecularModel};
 
 #[test]

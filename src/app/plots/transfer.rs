@@ -3,7 +3,8 @@
 use egui::Ui;
 use egui_plot::{Line, PlotPoints, Points};
 
-use super::{Height, Key, Plots, colour, curve, emphasis, key_row, plot, probe_points, style};
+use super::common::{Height, Key, Plots, colour, emphasis, key_row, plot, probe_points, style};
+use super::curves::curve;
 use crate::scene::Encode;
 use crate::shading;
 
