@@ -33,6 +33,7 @@ pub mod probing;
 mod recent;
 pub mod settings;
 pub mod shader_edit;
+mod state;
 mod status_file;
 mod viewport;
 mod window;
@@ -41,6 +42,7 @@ pub use exporting::{ExportSettings, ExportSize, ExportViews};
 pub use falsecolour::FalseColour;
 pub use keys::KEYS;
 pub use lecture::LectureState;
+pub use state::{MAX_DRAG_SCALE, PREVIEW_SPHERE_SEGMENTS, SLOW_FRAME_MS, ShadelabApp, Status, WINDOW_SIZE};
 pub use window::{run_window, run_window_with};
 
 use std::path::{Path, PathBuf};
@@ -49,102 +51,7 @@ use crate::scene::{Encode, TextureFormat, TextureSource};
 use crate::{Params, export, presets};
 use paint::PaintHandle;
 use settings::Saved;
-
-/// A frame slower than this while dragging makes the viewport render at reduced resolution.
-pub const SLOW_FRAME_MS: f64 = 30.0;
-/// The lowest preview resolution while dragging: ½ (a ¼ preview was too coarse to judge a
-/// highlight by; the window's panels, not the viewport, were most of a slow frame).
-pub const MAX_DRAG_SCALE: u32 = 2;
-/// Sphere segments of the lowest-resolution preview while dragging on a slow GPU: at ½
-/// resolution 48 segments stray from the true silhouette by under 0.4 pixel.
-pub const PREVIEW_SPHERE_SEGMENTS: u32 = 48;
-/// Window size at start.
-pub const WINDOW_SIZE: [f32; 2] = [1280.0, 800.0];
-/// Frames the window asks for after a render to collect its GPU time (it takes 1-3).
-const TIMING_FRAMES: u32 = 10;
-
-/// A message in the status line.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Status {
-    pub text: String,
-    pub error: bool,
-}
-
-/// The window's state, by room: each group's type lives in the file that works on it.
-pub struct ShadelabApp {
-    // The scene and its views.
-    /// The selected view's parameters (every control edits these).
-    pub params: Params,
-    /// Every view (A–D), the selected one stale (`params` is live), and how they are shown.
-    pub compare: multiview::MultiView,
-    /// The preset the settings started from ("Reset to preset").
-    pub preset: Option<String>,
-    /// The encode Space restores when it turns gamma correction back on.
-    gamma_on_encode: Encode,
-    /// The Scene section's model field and the model load in flight (`model_load`).
-    pub model: model_load::ModelLoad,
-
-    // The viewport and its painting.
-    /// egui's render state, the viewport's report and the paint resources behind them.
-    paint: PaintHandle,
-    /// Physical pixels per rendered pixel (> 1 while dragging on a slow GPU).
-    pub scale: u32,
-    /// The viewport's rectangle in physical pixels in the last frame: x, y, width, height.
-    pub viewport_px: Option<[u32; 4]>,
-    /// Frames asked for since the last render to collect its time (at most `TIMING_FRAMES`).
-    timing_frames: u32,
-    timing_renders: u64,
-
-    // The inspector: probes, false colour and the f64 reference.
-    /// The pixel inspector's probes and the GPU's answers.
-    pub probing: probing::Probing,
-    /// The probes the plots mark (the pixel inspector fills them).
-    pub plot_probes: Vec<plots::PlotProbe>,
-    /// The term every view shows as false colour (`Off`: the images).
-    pub false_colour: falsecolour::FalseColour,
-    /// "Error vs f64": view A's f64 reference, computed on a worker thread.
-    reference: falsereference::ReferenceWorker,
-
-    // Presentation and the lecture.
-    pub presentation: bool,
-    /// The plot shown large beside the viewport in presentation mode (P cycles it).
-    pub big_plot: Option<plots::PlotKind>,
-    /// Whether the last frame's plots ended inside their panel (no scrolling needed).
-    pub plots_fit: bool,
-    /// Presentation mode's controls, shown while the pointer is at the left edge.
-    reveal_panels: bool,
-    /// The guided lecture, when one is open (`shadelab lecture`, the Lecture section).
-    pub lecture: Option<LectureState>,
-
-    // Export.
-    pub export: ExportSettings,
-    pub show_export: bool,
-    /// Exports and screenshots finishing on other threads.
-    export_jobs: exporting::ExportJobs,
-
-    // Live shader editing: the shader folder, its watcher, the last load's error, the editor.
-    pub shader: shader_edit::ShaderEdit,
-
-    // Files: the path fields and the recent lists.
-    /// Path fields of the Presets and texture sections.
-    pub file_field: String,
-    pub save_field: String,
-    pub texture_field: String,
-    /// Recent files and folders per kind (the path fields' dialogs find them in egui's memory).
-    pub recent: file_field::RecentHandle,
-
-    // The window itself.
-    pub ui_scale: f32,
-    pub show_keys: bool,
-    pub status: Option<Status>,
-    /// The window clears to the panels' colour, so they skip their fill (`window::panel_frame`).
-    pub panels_by_clear: bool,
-    /// `SHADELAB_STATUS_FILE`: where the smoke test reads the viewport's place and renders.
-    status_file: status_file::StatusFile,
-    /// The settings as last saved, and when: saved again every 30 s while they change, and
-    /// at exit. `None`: never saved (tests leave the settings file alone).
-    last_saved: Option<(Saved, std::time::Instant)>,
-}
+use state::TIMING_FRAMES;
 
 impl ShadelabApp {
     /// The app as eframe creates it: last run's settings, the viewport's GPU resources.
