@@ -1,6 +1,6 @@
 //! The top bar, the status line and the status file the smoke test reads.
 
-use super::{ShadelabApp, multiview};
+use super::ShadelabApp;
 use crate::presets;
 
 impl ShadelabApp {
@@ -58,7 +58,7 @@ impl ShadelabApp {
             if self.view_count() > 1 {
                 ui.separator();
                 ui.label("View");
-                multiview::selector_ui(self, ui);
+                super::multiview_ui::selector_ui(self, ui);
             }
             if ui.button("Reset to preset").on_hover_text("Back to the chosen preset's settings").clicked() {
                 let name = self.preset.clone().unwrap_or_else(|| "default".into());

@@ -41,7 +41,7 @@ pub fn controls_ui(app: &mut ShadelabApp, ui: &mut Ui) {
         super::lecture_ui::lecture_section(app, ui);
     }
     super::lecture_ui::begin_marks(&app.lecture_highlight(), ui);
-    let mark = super::multiview::mark_ui;
+    let mark = super::multiview_ui::mark_ui;
     mark(app, ui, "Specular");
     specular_ui(&mut app.params, ui);
     mark(app, ui, "Rim");
@@ -59,7 +59,7 @@ pub fn controls_ui(app: &mut ShadelabApp, ui: &mut Ui) {
     mark(app, ui, "Scene");
     scene_ui(app, ui);
     presets_ui(app, ui);
-    super::multiview::compare_ui(app, ui);
+    super::multiview_ui::compare_ui(app, ui);
     if !lecture {
         super::lecture_ui::lecture_section(app, ui);
     }
@@ -367,7 +367,7 @@ fn scene_ui(app: &mut ShadelabApp, ui: &mut Ui) {
         if let Object::Model(path) = &p.scene.object {
             ui.label(format!("model: {}", path.display()));
         }
-        super::model_load::model_field_ui(app, ui);
+        super::model_load_ui::model_field_ui(app, ui);
         let p = &mut app.params;
         ui.add(Slider::new(&mut p.scene.sphere_segments, 4..=512).logarithmic(true).text("Sphere segments"))
             .on_hover_text("UV sphere tessellation: fewer segments show facets at the silhouette");

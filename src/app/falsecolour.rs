@@ -5,10 +5,6 @@
 //! value seen for the others, read back from the last render without waiting; all views share
 //! it, so their colours compare.
 
-use std::sync::Arc;
-
-use super::ShadelabApp;
-use super::paint::Job;
 use crate::gpu::TermOutput;
 
 /// What the viewport shows instead of the images.
@@ -89,43 +85,4 @@ pub(super) fn legend_ui(ui: &egui::Ui, viewport: egui::Rect, (title, unit): (&st
     let at = |y: f32, v: f32, align| painter.text(egui::pos2(bar.left() - 6.0, y), align, value(v), font.clone(), text);
     at(bar.top(), range.1, egui::Align2::RIGHT_TOP);
     at(bar.bottom(), range.0, egui::Align2::RIGHT_BOTTOM);
-}
-
-impl ShadelabApp {
-    /// "Error vs f64": keeps view A's reference up to date with its job (a new one only once
-    /// the view has stopped changing) and returns it when it matches what is drawn.
-    pub(super) fn error_reference(&mut self, ui: &egui::Ui, jobs: &[Job]) -> Option<(Arc<image::RgbaImage>, u64)> {
-        self.reference.waiting = false;
-        if self.false_colour != FalseColour::ErrorVsF64 {
-            return None;
-        }
-        let job = jobs.iter().find(|j| j.slot == 0)?;
-        let settled = self.scale == 1 && ui.ctx().dragged_id().is_none();
-        self.reference.waiting = self.reference.update(&job.params, job.size, settled);
-        self.reference.current(&job.params, job.size)
-    }
-
-    /// The legend of what the viewport shows, if it is not the images.
-    pub(super) fn false_colour_legend(&self, ui: &egui::Ui, rect: egui::Rect, difference: bool, have_reference: bool) {
-        let range = self.false_colour_range();
-        match self.false_colour {
-            FalseColour::Off => {}
-            _ if difference => {}
-            FalseColour::Term(t) => legend_ui(ui, rect, (t.label(), t.unit()), range),
-            FalseColour::ErrorVsF64 if have_reference => {
-                legend_ui(ui, rect, ("Error vs f64 (view A)", "|GPU − f64 reference|, 8-bit codes"), range);
-            }
-            FalseColour::ErrorVsF64 => {
-                let unit = self.reference.error.as_deref().unwrap_or("computing the f64 reference…");
-                legend_ui(ui, rect, ("Error vs f64 (view A)", unit), range);
-            }
-        }
-    }
-}
-
-impl ShadelabApp {
-    /// "Error vs f64": the reference is being computed (the window polls for it).
-    pub fn reference_pending(&self) -> bool {
-        self.reference.waiting
-    }
 }

@@ -2,27 +2,18 @@
 //! in-window file dialog ([`super::file_dialog`]) with the recent files and folders of the
 //! field's kind ([`super::recent`]).
 
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 use egui::{Key, Role, TextEdit, Ui, WidgetInfo};
 
+use super::file_dialog;
 use super::recent::with_recent;
-use super::{ShadelabApp, file_dialog};
 
 pub use super::recent::{MAX_RECENT, Mode, PathKind, Recent, RecentHandle, install, replace, snapshot};
 
 /// Width of a path field's text box: with "…" and a Load button it fits the side panel at its
 /// narrowest (30 % of a 1024 px window).
-const FIELD_WIDTH: f32 = 150.0;
-
-impl ShadelabApp {
-    /// Remembers a path that loaded (or saved, or was chosen) as the most recent of its kind.
-    pub fn remember(&self, kind: PathKind, path: &Path) {
-        if let Ok(mut r) = self.recent.lock() {
-            r.push(kind, path);
-        }
-    }
-}
+pub(super) const FIELD_WIDTH: f32 = 150.0;
 
 /// A path field: the text box (typed paths work as before), then a "…" button that opens the
 /// in-window file dialog for `kind` (its filter, its recent list). Call it in a

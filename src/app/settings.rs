@@ -8,8 +8,8 @@ use std::path::PathBuf;
 
 use serde::{Deserialize, Serialize};
 
+use super::ExportSettings;
 use super::recent::Recent;
-use super::{ExportSettings, ShadelabApp};
 use crate::Params;
 use crate::files;
 use crate::scene::Encode;
@@ -94,35 +94,4 @@ pub fn save_to(path: &std::path::Path, saved: &Saved) -> Result<(), String> {
     }
     let text = ron::ser::to_string_pretty(saved, ron::ser::PrettyConfig::new()).map_err(|e| e.to_string())?;
     files::write_bytes(path, text.as_bytes()).map_err(|e| e.to_string())
-}
-
-impl ShadelabApp {
-    /// The settings to keep for the next start.
-    pub(super) fn saved(&self) -> Saved {
-        Saved {
-            params: self.params.clone(),
-            preset: self.preset.clone(),
-            ui_scale: self.ui_scale,
-            export: self.export.clone(),
-            gamma_on_encode: self.gamma_on_encode,
-            recent: super::file_field::snapshot(&self.recent),
-        }
-    }
-
-    /// Saves changed settings at most every 30 s, so a crash loses little; only on frames
-    /// that happen anyway (an idle window never wakes up for it).
-    pub(super) fn autosave(&mut self) {
-        let Some((last, at)) = &self.last_saved else { return };
-        if at.elapsed().as_secs() < 30 {
-            return;
-        }
-        let saved = self.saved();
-        if *last == saved {
-            return;
-        }
-        if let Err(e) = save(&saved) {
-            self.error(format!("settings not saved: {e}"));
-        }
-        self.last_saved = Some((saved, std::time::Instant::now()));
-    }
 }

@@ -18,6 +18,7 @@ use super::plots::{PlotKind, PlotProbe};
 use super::probing::Probing;
 use super::settings::Saved;
 use super::shader_edit::ShaderEdit;
+use super::status::Status;
 use super::status_file::StatusFile;
 
 /// A frame slower than this while dragging makes the viewport render at reduced resolution.
@@ -32,13 +33,6 @@ pub const PREVIEW_SPHERE_SEGMENTS: u32 = 48;
 pub const WINDOW_SIZE: [f32; 2] = [1280.0, 800.0];
 /// Frames the window asks for after a render to collect its GPU time (it takes 1-3).
 pub(in crate::app) const TIMING_FRAMES: u32 = 10;
-
-/// A message in the status line.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Status {
-    pub text: String,
-    pub error: bool,
-}
 
 /// The window's state, by room: each group's type lives in the file that works on it.
 pub struct ShadelabApp {
@@ -115,4 +109,3 @@ pub struct ShadelabApp {
     /// at exit. `None`: never saved (tests leave the settings file alone).
     pub(in crate::app) last_saved: Option<(Saved, std::time::Instant)>,
 }
-

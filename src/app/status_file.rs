@@ -6,21 +6,20 @@ use std::path::PathBuf;
 use std::sync::Arc;
 use std::time::{Duration, Instant};
 
-use super::ShadelabApp;
 use super::pace::FramePace;
 
 /// Where the status file goes and what the window counted for it.
 pub(super) struct StatusFile {
     /// `SHADELAB_STATUS_FILE`: the path, and the text last written there.
-    target: Option<(PathBuf, String)>,
+    pub(super) target: Option<(PathBuf, String)>,
     /// `SHADELAB_STATUS_WIDGET`: the control whose rectangle the status file gives.
-    widget: Option<String>,
+    pub(super) widget: Option<String>,
     /// When the status file was last written (a change of the counters alone: at most every
     /// `STATUS_EVERY`).
-    written: Instant,
-    frames: u64,
+    pub(super) written: Instant,
+    pub(super) frames: u64,
     /// Intervals between painted frames.
-    pace: FramePace,
+    pub(super) pace: FramePace,
 }
 
 impl StatusFile {
@@ -36,71 +35,15 @@ impl StatusFile {
     }
 }
 
-impl ShadelabApp {
-    /// Writes the status file to `path` from now on, as `SHADELAB_STATUS_FILE` does (tests:
-    /// the variable is read once at start, and setting it would race the other tests).
-    pub fn set_status_file(&mut self, path: PathBuf) {
-        self.status_file.target = Some((path, String::new()));
-    }
-
-    /// For the smoke test: the viewport's rectangle in physical pixels and the render count.
-    pub(super) fn write_status_file(&mut self, ctx: &egui::Context) {
-        if self.status_file.target.is_none() {
-            return;
-        }
-        self.status_file.frames += 1;
-        self.status_file.pace.frame(Instant::now());
-        let (ms, compiling) = (self.last_render_ms().unwrap_or(0.0), u8::from(self.compiling()));
-        let p = |q| self.status_file.pace.percentile(q).unwrap_or(0.0);
-        let prepare = self.paint.report(|r| r.prepare.clone());
-        let pp = |q| prepare.percentile(q).unwrap_or(0.0);
-        let rest = format!(
-            "views {}\nrenders {}\nframes {}\nrender_ms {ms:.2}\nscale {}\ncompiling {compiling}\nframe_ms_p50 {:.2}\nframe_ms_p95 {:.2}\n\
-             prepare_ms_p50 {:.2}\nprepare_ms_p95 {:.2}\n{}\n",
-            self.view_count(),
-            self.viewport_renders(),
-            self.status_file.frames,
-            self.scale,
-            p(0.5),
-            p(0.95),
-            pp(0.5),
-            pp(0.95),
-            self.shader.status_line(),
-        );
-        let widget = self.watched_widget(ctx);
-        let text = match self.viewport_px {
-            Some([x, y, w, h]) => format!("viewport {x} {y} {w} {h}\n{rest}"),
-            None => format!("viewport none\n{rest}"),
-        } + &widget
-            + &self.lecture_status_line();
-        let file = &mut self.status_file;
-        let Some((path, last)) = &mut file.target else { return };
-        if *last == text {
-            return;
-        }
-        // Each write is synced (~8 ms on this machine's disk, on the UI thread): a change in
-        // the frame counters alone is written at most every STATUS_EVERY, the rest at once.
-        let counters = |t: &str| t.lines().filter(|l| !COUNTERS.iter().any(|c| l.starts_with(c))).collect::<String>();
-        let wait = STATUS_EVERY.saturating_sub(file.written.elapsed());
-        if !wait.is_zero() && counters(last) == counters(&text) {
-            ctx.request_repaint_after(wait);
-            return;
-        }
-        if crate::files::write_bytes(path.as_path(), text.as_bytes()).is_ok() {
-            (*last, file.written) = (text, Instant::now());
-        }
-    }
-}
-
 /// The status file's lines that change with every frame (see `write_status_file`).
-const COUNTERS: [&str; 3] = ["frames ", "frame_ms_", "prepare_ms_"];
-const STATUS_EVERY: Duration = Duration::from_millis(250);
+pub(super) const COUNTERS: [&str; 3] = ["frames ", "frame_ms_", "prepare_ms_"];
+pub(super) const STATUS_EVERY: Duration = Duration::from_millis(250);
 
 /// `SHADELAB_STATUS_WIDGET=PATH` (a control's params path, e.g. `specular.blinn_exponent`):
 /// the status file gives that control's rectangle, `widget PATH X Y W H` in physical pixels,
 /// so that a script can drag it with xdotool (`scripts/measure-drag --slider PATH`). A
 /// slider's rail is the rectangle's left `slider_width` (100 points).
-fn watched_id() -> egui::Id {
+pub(super) fn watched_id() -> egui::Id {
     egui::Id::unique("shadelab status widget")
 }
 
@@ -109,17 +52,5 @@ pub(super) fn watch_widget(ui: &egui::Ui, rect: egui::Rect, path: &str) {
     let watched: Option<Arc<String>> = ui.data(|d| d.get_temp(watched_id()));
     if watched.is_some_and(|w| *w == path) {
         ui.data_mut(|d| d.insert_temp(watched_id().with("rect"), rect));
-    }
-}
-
-impl ShadelabApp {
-    /// The status file's `widget` line (empty unless `SHADELAB_STATUS_WIDGET` is set).
-    fn watched_widget(&self, ctx: &egui::Context) -> String {
-        let Some(path) = self.status_file.widget.as_ref() else { return String::new() };
-        ctx.data_mut(|d| d.insert_temp(watched_id(), Arc::new(path.clone())));
-        let Some(r) = ctx.data(|d| d.get_temp::<egui::Rect>(watched_id().with("rect"))) else { return String::new() };
-        let ppp = ctx.pixels_per_point();
-        let px = |v: f32| (v * ppp).round() as i64;
-        format!("widget {path} {} {} {} {}\n", px(r.min.x), px(r.min.y), px(r.width()), px(r.height()))
     }
 }

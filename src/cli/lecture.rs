@@ -51,7 +51,7 @@ pub fn run(args: LectureArgs, shader_dir: Option<std::path::PathBuf>) -> Result<
     let start = WindowStart::at_step(lecture, args.step)?;
     // The window opens the lecture at the step: its scene (a compare step's comparison after
     // the patch), probes, plot and text.
-    shadelab::app::lecture::run_lecture_window(start, shader_dir)
+    shadelab::app::run_lecture_window(start, shader_dir)
 }
 
 /// `shadelab render --lecture NAME --step N [--caption]`: the step's single view or figure.

@@ -2,12 +2,10 @@
 //! error's span underlined with its message on hover, Ctrl+S saving atomically into the
 //! shader folder, where the watcher picks the save up as it does an outside editor's.
 
-use egui::text::{CCursor, LayoutJob};
+use egui::text::LayoutJob;
 use egui::{Color32, FontId, Stroke, TextFormat};
 
-use super::super::ShadelabApp;
-use crate::files::Kind;
-use crate::gpu::{SHADER_FILES, ShaderError, builtin_text};
+use crate::gpu::ShaderError;
 
 /// One file open in the editor.
 #[derive(Debug, Clone)]
@@ -31,7 +29,7 @@ impl Editor {
     }
 }
 
-const KEYWORDS: &[&str] = &[
+pub(super) const KEYWORDS: &[&str] = &[
     "fn",
     "let",
     "var",
@@ -62,7 +60,7 @@ const KEYWORDS: &[&str] = &[
     "write",
     "read_write",
 ];
-const TYPES: &[&str] = &[
+pub(super) const TYPES: &[&str] = &[
     "f32",
     "f16",
     "i32",
@@ -144,7 +142,7 @@ pub fn highlight(text: &str, error: Option<&ShaderError>, font: &FontId) -> Layo
     job
 }
 
-fn word_len(s: &str) -> usize {
+pub(super) fn word_len(s: &str) -> usize {
     s.find(|c: char| !(c.is_alphanumeric() || c == '_')).unwrap_or(s.len())
 }
 
@@ -160,130 +158,7 @@ pub fn error_range(text: &str, e: &ShaderError) -> Option<std::ops::Range<usize>
     Some(line_start + start..line_start + end.max(start))
 }
 
-impl ShadelabApp {
-    /// Opens `file` of the shader folder (or its built-in text) in the editor.
-    pub fn open_in_editor(&mut self, file: &'static str) {
-        let text = match self.shader.dir.as_ref().map(|d| d.join(file)) {
-            Some(path) if path.exists() => match crate::files::read_text(&path, Kind::Shader) {
-                Ok(text) => text,
-                Err(e) => {
-                    self.error(e.to_string());
-                    return;
-                }
-            },
-            _ => builtin_text(file).to_owned(),
-        };
-        self.shader.editor = Some(Editor { file, disk: text.clone(), text });
-    }
-
-    /// Saves the editor's file atomically into the shader folder (the watcher reloads it).
-    pub fn save_editor(&mut self) {
-        let (Some(dir), Some(editor)) = (self.shader.dir.clone(), self.shader.editor.as_ref()) else {
-            self.error("no shader folder: use \"Edit shaders…\" first");
-            return;
-        };
-        let path = dir.join(editor.file);
-        let text = editor.text.clone();
-        match crate::files::write_bytes(&path, text.as_bytes()) {
-            Ok(()) => {
-                if let Some(e) = self.shader.editor.as_mut() {
-                    e.disk = text;
-                }
-                self.info(format!("saved {}", path.display()));
-            }
-            Err(e) => self.error(e.to_string()),
-        }
-    }
-
-    /// The "Shaders" window: the folder, "Edit shaders…", "revert to built-in", the editor.
-    pub(in crate::app) fn shader_window(&mut self, ctx: &egui::Context) {
-        let mut open = self.shader.show;
-        let mut action = None;
-        egui::Window::new("Shaders").open(&mut open).default_size([640.0, 520.0]).show(ctx, |ui| {
-            ui.horizontal(|ui| {
-                ui.label("Folder");
-                let kind = crate::app::file_field::PathKind::ShaderFolder;
-                crate::app::file_field::path_field_ui(ui, "shader folder", &mut self.shader.dir_field, kind);
-                if ui.button("Edit shaders…").clicked() {
-                    action = Some(Action::EditIn);
-                }
-                if ui.button("revert to built-in").clicked() {
-                    action = Some(Action::Revert);
-                }
-            });
-            ui.horizontal(|ui| {
-                for name in SHADER_FILES {
-                    let selected = self.shader.editor.as_ref().is_some_and(|e| e.file == name);
-                    if ui.selectable_label(selected, name).clicked() {
-                        action = Some(Action::Open(name));
-                    }
-                }
-            });
-            if self.editor_ui(ui) {
-                action = Some(Action::Save);
-            }
-        });
-        self.shader.show = open;
-        match action {
-            Some(Action::EditIn) => self.edit_shaders_in(self.shader.dir_field.trim().into()),
-            Some(Action::Revert) => self.revert_shaders(),
-            Some(Action::Open(name)) => self.open_in_editor(name),
-            Some(Action::Save) => self.save_editor(),
-            None => {}
-        }
-    }
-
-    /// The code editor; true when Ctrl+S was pressed while it had focus.
-    fn editor_ui(&mut self, ui: &mut egui::Ui) -> bool {
-        let error = self.shader.error.as_ref().and_then(|p| p.at.clone());
-        let Some(editor) = self.shader.editor.as_mut() else { return false };
-        let error = error.filter(|e| e.file == editor.file);
-        let font = FontId::monospace(13.0);
-        // No wrapping: one row per line, so the line numbers stay beside their lines.
-        let mut layouter = |ui: &egui::Ui, buf: &dyn egui::TextBuffer, _wrap: f32| {
-            let job = highlight(buf.as_str(), error.as_ref(), &font);
-            ui.fonts_mut(|f| f.layout_job(job))
-        };
-        let lines = editor.text.lines().count().max(1);
-        let numbers: String = (1..=lines).map(|n| format!("{n:>4}\n")).collect();
-        let mut save = false;
-        let title = ui.label(format!("Editing {} (Ctrl+S saves)", editor.file));
-        egui::ScrollArea::both().auto_shrink([false; 2]).show(ui, |ui| {
-            ui.horizontal_top(|ui| {
-                ui.label(egui::RichText::new(numbers).font(font.clone()).color(Color32::GRAY));
-                let output = egui::TextEdit::multiline(&mut editor.text)
-                    .code_editor()
-                    .desired_width(f32::INFINITY)
-                    .layouter(&mut layouter)
-                    .show(ui);
-                let response = &output.response.response.clone().labelled_by(title.id);
-                save = response.has_focus() && ui.input_mut(|i| i.consume_key(egui::Modifiers::COMMAND, egui::Key::S));
-                if let Some(e) = &error
-                    && let Some(range) = error_range(&editor.text, e)
-                {
-                    let at = |byte: usize| {
-                        let cursor = CCursor::new(editor.text[..byte].chars().count());
-                        output.galley.pos_from_cursor(cursor).translate(output.galley_pos.to_vec2())
-                    };
-                    let rect = at(range.start).union(at(range.end)).expand(2.0);
-                    // Drawn here rather than as the text edit's tooltip, which egui hides while
-                    // the editor has focus (as it has while the user types).
-                    if ui.input(|i| i.pointer.hover_pos()).is_some_and(|p| rect.contains(p)) {
-                        egui::Area::new(egui::Id::unique("shader error message"))
-                            .order(egui::Order::Tooltip)
-                            .fixed_pos(rect.left_bottom())
-                            .show(ui.ctx(), |ui| {
-                                egui::Frame::popup(ui.style()).show(ui, |ui| ui.label(&e.message));
-                            });
-                    }
-                }
-            });
-        });
-        save
-    }
-}
-
-enum Action {
+pub(in crate::app) enum Action {
     EditIn,
     Revert,
     Open(&'static str),
@@ -296,7 +171,7 @@ mod tests {
     use super::*;
 
     #[test]
-    fn the_error_span_is_underlined_and_only_it() {
+    pub(super) fn the_error_span_is_underlined_and_only_it() {
         let text = "fn a() {\n    let x = ;\n}\n";
         let e = ShaderError { file: "lecture.wgsl".into(), line: 2, column: 13, len: 1, message: "m".into() };
         assert_eq!(error_range(text, &e), Some(21..22));
