@@ -6,16 +6,16 @@ use crate::presets;
 impl ShadelabApp {
     pub(super) fn status_ui(&mut self, ui: &mut egui::Ui) {
         ui.horizontal_wrapped(|ui| {
-            ui.label(format!("GPU: {}", self.paint.adapter()));
+            ui.label(format!("GPU: {}", self.viewport.paint.adapter()));
             ui.separator();
-            let clock = self.paint.report(|r| r.clock);
+            let clock = self.viewport.paint.report(|r| r.clock);
             match self.last_render_ms() {
                 Some(ms) => ui.label(format!("viewport render {ms:.1} ms")),
                 None => ui.label("viewport render –"),
             }
             .on_hover_text(format!("measured with {clock}, read back without waiting for the GPU"));
-            if self.scale > 1 {
-                ui.label(format!("(1/{} resolution while dragging)", self.scale));
+            if self.viewport.scale > 1 {
+                ui.label(format!("(1/{} resolution while dragging)", self.viewport.scale));
             }
             if self.compiling() {
                 ui.label("(general shader while the specialised one compiles)");
@@ -24,12 +24,12 @@ impl ShadelabApp {
                 ui.separator();
                 ui.colored_label(egui::Color32::from_rgb(255, 190, 60), format!("warning: {w}"));
             }
-            let render_error = self.paint.report(|r| r.error.clone());
+            let render_error = self.viewport.paint.report(|r| r.error.clone());
             if let Some(e) = render_error {
                 ui.separator();
                 ui.colored_label(egui::Color32::from_rgb(255, 110, 110), format!("render error: {e}"));
             }
-            if let Some(s) = &self.status {
+            if let Some(s) = &self.window.status {
                 ui.separator();
                 let color = if s.error { egui::Color32::from_rgb(255, 110, 110) } else { ui.visuals().text_color() };
                 ui.colored_label(color, &s.text);
@@ -66,25 +66,25 @@ impl ShadelabApp {
             }
             ui.separator();
             if ui.button("Export…").on_hover_text("Save the viewport or the window as PNG (Ctrl+S)").clicked() {
-                self.show_export = !self.show_export;
+                self.export.show = !self.export.show;
             }
             if ui
                 .button("Presentation")
                 .on_hover_text("Viewport fills the window, formulas overlaid large (F11)")
                 .clicked()
             {
-                self.presentation = true;
+                self.presentation.on = true;
             }
             if ui.button("Keys").on_hover_text("All keyboard shortcuts (F1 or ?)").clicked() {
-                self.show_keys = !self.show_keys;
+                self.window.show_keys = !self.window.show_keys;
             }
             ui.separator();
             ui.label("UI scale");
             let r = ui
-                .add(egui::Slider::new(&mut self.ui_scale, 0.75..=2.5).step_by(0.05))
+                .add(egui::Slider::new(&mut self.window.ui_scale, 0.75..=2.5).step_by(0.05))
                 .on_hover_text("Size of the panels' text and widgets (for projectors)");
             if r.drag_stopped() || (r.changed() && !r.dragged()) {
-                ui.ctx().set_zoom_factor(self.ui_scale);
+                ui.ctx().set_zoom_factor(self.window.ui_scale);
             }
         });
     }

@@ -202,10 +202,10 @@ fn texture_ui(app: &mut ShadelabApp, ui: &mut Ui) {
             .mark(ui, "texture.gamma");
         formula(ui, texture_formula(p));
         ui.horizontal(|ui| {
-            let chosen = path_field_ui(ui, "texture", &mut app.texture_field, PathKind::Texture);
+            let chosen = path_field_ui(ui, "texture", &mut app.files.texture_field, PathKind::Texture);
             if ui.button("Load texture").on_hover_text("Or drop a PNG/JPEG on the window").clicked() | chosen.is_some()
             {
-                let path = PathBuf::from(app.texture_field.trim());
+                let path = PathBuf::from(app.files.texture_field.trim());
                 app.load_texture_file(&path);
             }
         });
@@ -425,23 +425,23 @@ fn presets_ui(app: &mut ShadelabApp, ui: &mut Ui) {
             }
         });
         ui.horizontal(|ui| {
-            let chosen = path_field_ui(ui, "params", &mut app.file_field, PathKind::Params);
+            let chosen = path_field_ui(ui, "params", &mut app.files.file_field, PathKind::Params);
             if ui.button("Load").on_hover_text("Or drop the file on the window").clicked() | chosen.is_some() {
-                let path = PathBuf::from(app.file_field.trim());
+                let path = PathBuf::from(app.files.file_field.trim());
                 app.load_params_file(&path);
             }
         });
         ui.horizontal(|ui| {
-            let chosen = path_field_ui(ui, "save params", &mut app.save_field, PathKind::SaveParams);
+            let chosen = path_field_ui(ui, "save params", &mut app.files.save_field, PathKind::SaveParams);
             if ui
                 .button("Save as")
                 .on_hover_text("Write the current settings as a params file (never overwrites)")
                 .clicked()
                 | chosen.is_some()
             {
-                let path = PathBuf::from(app.save_field.trim());
-                if app.save_field.trim().is_empty() {
-                    app.status = Some(super::Status { text: "type a file name to save to".into(), error: true });
+                let path = PathBuf::from(app.files.save_field.trim());
+                if app.files.save_field.trim().is_empty() {
+                    app.window.status = Some(super::Status { text: "type a file name to save to".into(), error: true });
                 } else {
                     app.save_params_file(&path);
                 }

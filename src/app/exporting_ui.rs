@@ -13,17 +13,19 @@ use std::sync::atomic::Ordering;
 impl ShadelabApp {
     /// The export size in pixels.
     pub fn export_size(&self) -> [u32; 2] {
-        match self.export.size {
+        match self.export.settings.size {
             ExportSize::FullHd => [1920, 1080],
             ExportSize::Uhd => [3840, 2160],
-            ExportSize::Custom => self.export.custom,
-            ExportSize::Viewport => self.viewport_px.map_or([1280, 800], |v| [v[2].max(1), v[3].max(1)]),
+            ExportSize::Custom => self.export.settings.custom,
+            ExportSize::Viewport => self.viewport.viewport_px.map_or([1280, 800], |v| [v[2].max(1), v[3].max(1)]),
         }
     }
 
     pub(super) fn export_path(&self, suffix: &str) -> PathBuf {
-        let folder = if self.export.folder.trim().is_empty() { "." } else { self.export.folder.trim() };
-        let name = if self.export.name.trim().is_empty() { "shadelab" } else { self.export.name.trim() };
+        let folder =
+            if self.export.settings.folder.trim().is_empty() { "." } else { self.export.settings.folder.trim() };
+        let name =
+            if self.export.settings.name.trim().is_empty() { "shadelab" } else { self.export.settings.name.trim() };
         export::unused_path(&Path::new(folder).join(format!("{name}{suffix}.png")))
     }
 
@@ -37,13 +39,17 @@ impl ShadelabApp {
     /// [`Self::export_viewport`], returning every file written (one per view for "each view").
     pub fn export_views(&mut self) -> Vec<PathBuf> {
         let [w, h] = self.export_size();
-        let folder = Path::new(if self.export.folder.trim().is_empty() { "." } else { self.export.folder.trim() });
+        let folder = Path::new(if self.export.settings.folder.trim().is_empty() {
+            "."
+        } else {
+            self.export.settings.folder.trim()
+        });
         if !folder.is_dir() {
             self.error(format!("export failed: folder {} does not exist", folder.display()));
             return Vec::new();
         }
         let comparison = self.window_comparison();
-        let result = match (&comparison, self.export.views) {
+        let result = match (&comparison, self.export.settings.views) {
             (Some(c), ExportViews::AsShown)
                 if c.layout == Layout::Difference && c.difference == DifferenceSpace::Flip =>
             {
@@ -81,10 +87,11 @@ impl ShadelabApp {
     /// Runs `f` with the viewport's renderer, its tiles capped for exports
     /// ([`PaintResources::with_export_renderer`]).
     fn with_export_renderer<T>(&self, f: impl FnOnce(&mut Renderer) -> Result<T, String>) -> Result<T, String> {
-        if self.paint.render_state().is_none() {
+        if self.viewport.paint.render_state().is_none() {
             return Err("no GPU renderer".into());
         }
-        self.paint
+        self.viewport
+            .paint
             .with(|res| res.with_export_renderer(f))
             .ok_or("the viewport's renderer did not start (see the status line)")?
     }
@@ -113,7 +120,7 @@ impl ShadelabApp {
         let images = self.with_export_renderer(|r| figure::render_parts(c, w, h, r).map_err(|e| e.to_string()))?;
         let path = self.export_path(&format!("-{}", c.layout.name()));
         let (c, target, done, jobs) =
-            (c.clone(), path.clone(), self.export_jobs.done.clone(), self.export_jobs.in_flight.clone());
+            (c.clone(), path.clone(), self.export.jobs.done.clone(), self.export.jobs.in_flight.clone());
         jobs.fetch_add(1, Ordering::SeqCst);
         std::thread::spawn(move || {
             let image = figure::finish(&c, w, h, &images);
@@ -129,12 +136,12 @@ impl ShadelabApp {
 
     /// Exports finishing on worker threads (a ꟻLIP figure's map and PNG).
     pub fn exports_in_flight(&self) -> usize {
-        self.export_jobs.in_flight.load(Ordering::SeqCst)
+        self.export.jobs.in_flight.load(Ordering::SeqCst)
     }
 
     /// The file the next export writes (the first of them for "each view").
     fn next_export_path(&self) -> PathBuf {
-        match (self.window_comparison(), self.export.views) {
+        match (self.window_comparison(), self.export.settings.views) {
             (Some(c), ExportViews::AsShown) => self.export_path(&format!("-{}", c.layout.name())),
             (Some(_), ExportViews::EachView) => self.export_path(&self.view_suffix(0)),
             (None, _) => self.export_path(""),
@@ -157,7 +164,7 @@ impl ShadelabApp {
     pub fn export_window(&mut self, ctx: &egui::Context) {
         let path = self.export_path("-window");
         let params = self.params.clone();
-        let result = self.export_jobs.done.clone();
+        let result = self.export.jobs.done.clone();
         let ctx2 = ctx.clone();
         ctx.request_screenshot(move |image| {
             let [w, h] = image.size;
@@ -181,35 +188,35 @@ impl ShadelabApp {
             // Come back for the worker's status (the dialog may be closed: Ctrl+S).
             ctx.request_repaint_after(std::time::Duration::from_millis(100));
         }
-        let mut open = self.show_export;
+        let mut open = self.export.show;
         egui::Window::new("Export").open(&mut open).collapsible(false).show(ctx, |ui| {
             ui.horizontal(|ui| {
                 ui.label("Resolution");
-                let e = &mut self.export.size;
+                let e = &mut self.export.settings.size;
                 ui.selectable_value(e, ExportSize::FullHd, "1920×1080");
                 ui.selectable_value(e, ExportSize::Uhd, "3840×2160");
                 ui.selectable_value(e, ExportSize::Viewport, "viewport");
                 ui.selectable_value(e, ExportSize::Custom, "custom");
             });
-            if self.export.size == ExportSize::Custom {
+            if self.export.settings.size == ExportSize::Custom {
                 ui.horizontal(|ui| {
-                    ui.add(egui::DragValue::new(&mut self.export.custom[0]).range(1..=16384).suffix(" px"));
+                    ui.add(egui::DragValue::new(&mut self.export.settings.custom[0]).range(1..=16384).suffix(" px"));
                     ui.label("×");
-                    ui.add(egui::DragValue::new(&mut self.export.custom[1]).range(1..=16384).suffix(" px"));
+                    ui.add(egui::DragValue::new(&mut self.export.settings.custom[1]).range(1..=16384).suffix(" px"));
                 });
             }
             ui.horizontal(|ui| {
                 ui.label("Folder");
-                super::file_field::path_field_ui(ui, "export folder", &mut self.export.folder, super::file_field::PathKind::ExportFolder);
+                super::file_field::path_field_ui(ui, "export folder", &mut self.export.settings.folder, super::file_field::PathKind::ExportFolder);
             });
             ui.horizontal(|ui| {
                 let label = ui.label("Name");
-                ui.text_edit_singleline(&mut self.export.name).labelled_by(label.id);
+                ui.text_edit_singleline(&mut self.export.settings.name).labelled_by(label.id);
                 ui.label(".png");
             });
             if self.view_count() > 1 {
                 ui.horizontal(|ui| {
-                    let v = &mut self.export.views;
+                    let v = &mut self.export.settings.views;
                     ui.radio_value(v, ExportViews::AsShown, "the comparison as shown");
                     ui.radio_value(v, ExportViews::EachView, "each view on its own");
                 });
@@ -220,7 +227,7 @@ impl ShadelabApp {
             ui.label(format!("Next file: {}", self.next_export_path().display()));
             ui.horizontal(|ui| {
                 let [w, h] = self.export_size();
-                let (text, tip) = match (self.view_count() > 1, self.export.views) {
+                let (text, tip) = match (self.view_count() > 1, self.export.settings.views) {
                     (false, _) => ("Export viewport", "Render the scene offscreen at this resolution; the settings are embedded in the PNG"),
                     (true, ExportViews::AsShown) => ("Export comparison", "The views as shown (layout, labels, divider) in one PNG; every view's settings and the layout are embedded, and opening it restores the comparison"),
                     (true, ExportViews::EachView) => ("Export each view", "One PNG per view at this resolution, named with its letter and label, each with its own settings"),
@@ -233,6 +240,6 @@ impl ShadelabApp {
                 }
             });
         });
-        self.show_export = open && self.show_export;
+        self.export.show = open && self.export.show;
     }
 }

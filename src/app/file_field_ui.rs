@@ -7,7 +7,7 @@ use std::path::Path;
 impl ShadelabApp {
     /// Remembers a path that loaded (or saved, or was chosen) as the most recent of its kind.
     pub fn remember(&self, kind: PathKind, path: &Path) {
-        if let Ok(mut r) = self.recent.lock() {
+        if let Ok(mut r) = self.files.recent.lock() {
             r.push(kind, path);
         }
     }

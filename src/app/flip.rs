@@ -26,10 +26,10 @@ impl ShadelabApp {
             self.compare.flip_generation += 1;
         }
         let generation = self.compare.flip_generation;
-        let status = self.paint.with(|r| r.flip_status(generation));
+        let status = self.viewport.paint.with(|r| r.flip_status(generation));
         self.compare.flip_status = status.unwrap_or(FlipStatus::Failed);
         let dragging = ui.ctx().dragged_id().is_some() || ui.input(|i| i.pointer.any_down());
-        let settled = self.scale == 1 && !dragging && !self.compiling();
+        let settled = self.viewport.scale == 1 && !dragging && !self.compiling();
         if self.compare.flip_status == FlipStatus::Pending {
             // Come back for the map (or to ask for it once the drag is over).
             ui.ctx().request_repaint_after(std::time::Duration::from_millis(30));

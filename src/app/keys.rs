@@ -41,9 +41,9 @@ impl ShadelabApp {
     /// P: the big plot beside the viewport in presentation mode: none → lobes → rim/cel →
     /// transfer → attenuation → none.
     pub fn cycle_big_plot(&mut self) {
-        self.big_plot = plots::PlotKind::cycle(self.big_plot);
-        let what = self.big_plot.map_or("none", plots::PlotKind::name);
-        let hint = if self.presentation { "" } else { " (shown in presentation mode, F11)" };
+        self.presentation.big_plot = plots::PlotKind::cycle(self.presentation.big_plot);
+        let what = self.presentation.big_plot.map_or("none", plots::PlotKind::name);
+        let hint = if self.presentation.on { "" } else { " (shown in presentation mode, F11)" };
         self.info(format!("P: big plot {what}{hint}"));
     }
 
@@ -90,22 +90,22 @@ impl ShadelabApp {
             self.cycle_big_plot();
         }
         if help {
-            self.show_keys = !self.show_keys;
+            self.window.show_keys = !self.window.show_keys;
         }
         if save {
             self.export_viewport();
         }
         if f11 {
-            self.presentation = !self.presentation;
+            self.presentation.on = !self.presentation.on;
         }
         if esc {
-            self.show_keys = false;
-            self.presentation = false;
+            self.window.show_keys = false;
+            self.presentation.on = false;
         }
     }
 
     pub(super) fn keys_window(&mut self, ctx: &egui::Context) {
-        let mut open = self.show_keys;
+        let mut open = self.window.show_keys;
         egui::Window::new("Keys").open(&mut open).collapsible(false).resizable(false).show(ctx, |ui| {
             egui::Grid::new("keys").striped(true).show(ui, |ui| {
                 for (k, what) in KEYS {
@@ -117,7 +117,7 @@ impl ShadelabApp {
             ui.label("Shortcuts work when no text field or button has keyboard focus; the lecture's PageDown, PageUp, F5 and \".\" also while a button or slider has it (not a text field).");
             ui.label("A presentation clicker sends PageDown / PageUp (or the arrows), F5, Esc, \".\" and \"b\": its \"b\" toggles the model as B does.");
         });
-        self.show_keys = open && self.show_keys;
+        self.window.show_keys = open && self.window.show_keys;
     }
 }
 

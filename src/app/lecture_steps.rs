@@ -66,7 +66,7 @@ impl ShadelabApp {
         }
         self.preset = Some(step.preset.clone());
         self.clear_probes();
-        self.big_plot = step.plot.map(plot_kind);
+        self.presentation.big_plot = step.plot.map(plot_kind);
         let to = self.all_views();
         let easing = (ease && from.len() == to.len() && from != to).then(|| Easing {
             from,
@@ -156,9 +156,9 @@ impl ShadelabApp {
     /// mode) unless the user moved them. `false` while they wait for the viewport's size.
     fn place_probes(&mut self) -> bool {
         let Some(l) = &self.lecture else { return true };
-        let Some([_, _, w, h]) = self.viewport_px else { return l.probes.is_empty() };
+        let Some([_, _, w, h]) = self.viewport.viewport_px else { return l.probes.is_empty() };
         let placed_here = l.placed.as_ref().is_some_and(|(size, _)| *size == [w, h]);
-        let moved = l.placed.as_ref().is_some_and(|(_, pins)| *pins != self.probing.pinned);
+        let moved = l.placed.as_ref().is_some_and(|(_, pins)| *pins != self.inspector.probing.pinned);
         if placed_here || moved {
             return true;
         }
@@ -186,7 +186,7 @@ impl ShadelabApp {
         let mut pins = pins;
         let mut seen = std::collections::HashSet::new();
         pins.retain(|p| seen.insert(*p));
-        self.probing.pinned = pins.clone();
+        self.inspector.probing.pinned = pins.clone();
         if let Some(l) = &mut self.lecture {
             l.placed = Some(([w, h], pins));
         }
@@ -201,7 +201,7 @@ impl ShadelabApp {
         if from_start {
             self.go_to_step(0);
         }
-        self.presentation = true;
+        self.presentation.on = true;
     }
 
     /// ".": blanks the viewport, or shows it again.

@@ -84,7 +84,7 @@ pub fn lecture_section(app: &mut ShadelabApp, ui: &mut Ui) {
         Some(Action::Open(name)) => {
             app.open_lecture_named(&name);
             // A lecture file that opened (not a built-in name) becomes a recent one.
-            if !crate::lecture::names().any(|n| n == name) && app.status.as_ref().is_some_and(|s| !s.error) {
+            if !crate::lecture::names().any(|n| n == name) && app.window.status.as_ref().is_some_and(|s| !s.error) {
                 app.remember(super::file_field::PathKind::Lecture, std::path::Path::new(&name));
             }
         }

@@ -54,7 +54,10 @@ pub use falsecolour::FalseColour;
 pub use keys::KEYS;
 pub use lecture::LectureState;
 pub use lecture_steps::run_lecture_window;
-pub use state::{MAX_DRAG_SCALE, PREVIEW_SPHERE_SEGMENTS, SLOW_FRAME_MS, ShadelabApp, WINDOW_SIZE};
+pub use state::{
+    ExportRoom, FilesRoom, InspectorRoom, MAX_DRAG_SCALE, PREVIEW_SPHERE_SEGMENTS, PresentationRoom, SLOW_FRAME_MS,
+    ShadelabApp, ViewportRoom, WINDOW_SIZE, WindowRoom,
+};
 pub use status::Status;
 pub use window::{run_window, run_window_with};
 
@@ -82,15 +85,15 @@ impl ShadelabApp {
         };
         let mut app = Self::with_params(cc, saved.params);
         app.preset = saved.preset;
-        app.ui_scale = saved.ui_scale.clamp(0.5, 3.0);
-        app.export = saved.export;
+        app.window.ui_scale = saved.ui_scale.clamp(0.5, 3.0);
+        app.export.settings = saved.export;
         app.gamma_on_encode = saved.gamma_on_encode;
-        file_field::replace(&app.recent, saved.recent);
+        file_field::replace(&app.files.recent, saved.recent);
         if status.is_some() {
-            app.status = status;
+            app.window.status = status;
         }
-        cc.egui_ctx.set_zoom_factor(app.ui_scale);
-        app.last_saved = Some((app.saved(), std::time::Instant::now()));
+        cc.egui_ctx.set_zoom_factor(app.window.ui_scale);
+        app.window.last_saved = Some((app.saved(), std::time::Instant::now()));
         app
     }
 
@@ -105,92 +108,89 @@ impl ShadelabApp {
             compare: multiview::MultiView { views: vec![params.clone()], ..Default::default() },
             params,
             preset: Some("default".into()),
-            ui_scale: 1.0,
-            export: ExportSettings::default(),
             gamma_on_encode: Encode::Pow,
-            presentation: false,
-            big_plot: None,
-            plot_probes: Vec::new(),
-            false_colour: falsecolour::FalseColour::Off,
-            reference: Default::default(),
-            show_keys: false,
-            show_export: false,
-            status,
-            paint,
-            scale: 1,
-            viewport_px: None,
-            plots_fit: false,
-            probing: probing::Probing::default(),
-            lecture: None,
-            timing_frames: 0,
-            timing_renders: 0,
-            file_field: String::new(),
-            save_field: String::new(),
-            texture_field: String::new(),
-            recent: file_field::install(&cc.egui_ctx),
             model: Default::default(),
-            export_jobs: Default::default(),
-            reveal_panels: false,
-            status_file: status_file::StatusFile::from_env(),
-            last_saved: None,
+            viewport: ViewportRoom { paint, scale: 1, viewport_px: None, timing_frames: 0, timing_renders: 0 },
+            inspector: InspectorRoom {
+                probing: probing::Probing::default(),
+                plot_probes: Vec::new(),
+                false_colour: falsecolour::FalseColour::Off,
+                reference: Default::default(),
+            },
+            presentation: PresentationRoom::default(),
+            lecture: None,
+            export: ExportRoom { settings: ExportSettings::default(), show: false, jobs: Default::default() },
             shader: shader_edit::ShaderEdit::default(),
-            panels_by_clear: false,
+            files: FilesRoom {
+                file_field: String::new(),
+                save_field: String::new(),
+                texture_field: String::new(),
+                recent: file_field::install(&cc.egui_ctx),
+            },
+            window: WindowRoom {
+                ui_scale: 1.0,
+                show_keys: false,
+                status,
+                panels_by_clear: false,
+                status_file: status_file::StatusFile::from_env(),
+                last_saved: None,
+            },
         }
     }
 
     /// Viewport renders so far (no change, no render).
     pub fn viewport_renders(&self) -> u64 {
-        self.paint.report(|r| r.renders)
+        self.viewport.paint.report(|r| r.renders)
     }
 
     /// The size each view slot was asked for in the last frame, as (slot, [w, h]).
     pub fn viewport_sizes(&self) -> Vec<(usize, [u32; 2])> {
-        self.paint.report(|r| r.sizes.clone())
+        self.viewport.paint.report(|r| r.sizes.clone())
     }
 
     /// The last viewport render's time in milliseconds.
     pub fn last_render_ms(&self) -> Option<f64> {
-        self.paint.report(|r| r.last_render_ms)
+        self.viewport.paint.report(|r| r.last_render_ms)
     }
 
     /// A render's GPU time has not come back yet.
     fn timing_pending(&self) -> bool {
-        self.paint.report(|r| r.timing_pending)
+        self.viewport.paint.report(|r| r.timing_pending)
     }
 
     /// A false-colour readback (the range's largest value) is on its way.
     pub fn term_pending(&self) -> bool {
-        self.paint.report(|r| r.term_pending)
+        self.viewport.paint.report(|r| r.term_pending)
     }
 
     /// The false-colour heat map's range (`TermOutput::range` over the largest value seen).
     pub fn false_colour_range(&self) -> (f32, f32) {
-        if self.false_colour == falsecolour::FalseColour::ErrorVsF64 {
+        if self.inspector.false_colour == falsecolour::FalseColour::ErrorVsF64 {
             return (0.0, paint::ERROR_FULL_SCALE);
         }
-        self.false_colour.term().range(self.paint.report(|r| r.term_max).unwrap_or(1.0))
+        self.inspector.false_colour.term().range(self.viewport.paint.report(|r| r.term_max).unwrap_or(1.0))
     }
 
     /// A specialised shader is compiling on a worker thread.
     pub fn compiling(&self) -> bool {
-        self.paint.report(|r| r.compiling)
+        self.viewport.paint.report(|r| r.compiling)
     }
 
     /// Whether the last viewport render used the specialised shader.
     pub fn viewport_specialised(&self) -> bool {
-        self.paint.report(|r| r.specialised)
+        self.viewport.paint.report(|r| r.specialised)
     }
 
     pub fn adapter(&self) -> &str {
-        self.paint.adapter()
+        self.viewport.paint.adapter()
     }
 
     fn info(&mut self, text: impl Into<String>) {
-        self.status = Some(Status { text: text.into(), error: false });
+        self.window.status = Some(Status { text: text.into(), error: false });
     }
 
     fn error(&mut self, text: impl Into<String>) {
-        self.status = Some(Status { text: text.into(), error: true });
+        self.window.status = Some(Status { text: text.into(), error: true });
     }
 
     /// Switches to a preset; an unknown name keeps the current settings.
@@ -292,22 +292,25 @@ impl ShadelabApp {
     /// The frames the window asks for after this one: none while idle.
     pub(super) fn request_frames(&mut self, ctx: &egui::Context) {
         let pending = self.take_probes();
-        if self.scale > 1 || self.compiling() || self.term_pending() || self.reference.waiting {
+        if self.viewport.scale > 1 || self.compiling() || self.term_pending() || self.inspector.reference.waiting {
             // Come back for the full-resolution render once the drag has stopped, or to swap
             // in the specialised shader once its worker thread is done.
             ctx.request_repaint_after(std::time::Duration::from_millis(100));
-        } else if self.timing_pending() && self.viewport_px.is_some() && self.timing_frames < TIMING_FRAMES {
+        } else if self.timing_pending()
+            && self.viewport.viewport_px.is_some()
+            && self.viewport.timing_frames < TIMING_FRAMES
+        {
             // The last render's time is read back without waiting: one or two more frames
             // (which render nothing) collect it for the status line. Only while the viewport
             // is drawn (its callback collects it), and a few frames at most.
-            self.timing_frames += 1;
+            self.viewport.timing_frames += 1;
             ctx.request_repaint_after(std::time::Duration::from_millis(30));
-        } else if pending && self.viewport_px.is_some() {
+        } else if pending && self.viewport.viewport_px.is_some() {
             // The inspector's probes come back a frame or two after their render.
             ctx.request_repaint_after(std::time::Duration::from_millis(16));
         }
-        if self.viewport_renders() != self.timing_renders {
-            (self.timing_renders, self.timing_frames) = (self.viewport_renders(), 0);
+        if self.viewport_renders() != self.viewport.timing_renders {
+            (self.viewport.timing_renders, self.viewport.timing_frames) = (self.viewport_renders(), 0);
         }
     }
 }
@@ -315,8 +318,8 @@ impl ShadelabApp {
 impl eframe::App for ShadelabApp {
     fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
         let ctx = ui.ctx().clone();
-        if let Some(s) = self.export_jobs.done.lock().ok().and_then(|mut r| r.take()) {
-            self.status = Some(s);
+        if let Some(s) = self.export.jobs.done.lock().ok().and_then(|mut r| r.take()) {
+            self.window.status = Some(s);
         }
         let dropped: Vec<PathBuf> = ctx.input(|i| {
             i.raw.dropped_files.iter().map(|f| f.path().to_path_buf()).filter(|p| !p.as_os_str().is_empty()).collect()
@@ -328,13 +331,13 @@ impl eframe::App for ShadelabApp {
         self.lecture_frame(&ctx);
         self.handle_keys(&ctx);
         self.poll_shaders(&ctx);
-        if self.presentation {
+        if self.presentation.on {
             let near_edge = ctx.input(|i| i.pointer.hover_pos()).is_some_and(|p| p.x < 12.0);
             let in_panel = ctx.input(|i| i.pointer.hover_pos()).is_some_and(|p| p.x < 380.0);
-            self.reveal_panels = near_edge || (self.reveal_panels && in_panel);
+            self.presentation.reveal_panels = near_edge || (self.presentation.reveal_panels && in_panel);
         }
         self.panels_ui(ui);
-        if self.presentation && self.reveal_panels {
+        if self.presentation.on && self.presentation.reveal_panels {
             // Over the viewport, so revealing the controls neither moves nor re-renders it.
             let height = (ctx.content_rect().height() - 20.0).max(0.0); // < 0 makes egui panic
             egui::Area::new(egui::Id::unique("presentation controls")).fixed_pos(egui::pos2(0.0, 0.0)).show(
@@ -366,7 +369,7 @@ impl eframe::App for ShadelabApp {
     }
 
     fn on_exit(&mut self) {
-        if self.last_saved.is_some() {
+        if self.window.last_saved.is_some() {
             // Nothing else can be told at exit: the message goes to the terminal.
             if let Err(e) = settings::save(&self.saved()) {
                 eprintln!("shadelab: the settings were not saved: {e}");

@@ -11,7 +11,7 @@ impl ShadelabApp {
     /// egui blends against (a scroll area's fade) stays as before. The same ui either way, so
     /// widget ids (a plot's remembered bounds) do not change with the setting.
     pub(super) fn panels_ui(&mut self, ui: &mut egui::Ui) {
-        let fill = if self.panels_by_clear { ui.visuals().panel_fill } else { egui::Color32::TRANSPARENT };
+        let fill = if self.window.panels_by_clear { ui.visuals().panel_fill } else { egui::Color32::TRANSPARENT };
         let info = egui::UiStackInfo::default().with_frame(egui::Frame::NONE.fill(fill));
         ui.scope_builder(egui::UiBuilder::new().ui_stack_info(info), |ui| self.panels_inner_ui(ui));
     }
@@ -21,10 +21,10 @@ impl ShadelabApp {
         // At a large UI scale the side panels would leave no viewport: each keeps to its share
         // of the window (at 1280×800 and scale 1 both keep their default widths).
         let window_width = ctx.content_rect().width();
-        if !self.presentation {
+        if !self.presentation.on {
             egui::Panel::top("top").frame(self.panel_frame(ui)).show(ui, |ui| {
                 self.top_bar_ui(ui);
-                falsecolour::selector_ui(&mut self.false_colour, ui);
+                falsecolour::selector_ui(&mut self.inspector.false_colour, ui);
             });
             egui::Panel::bottom("status").frame(self.panel_frame(ui)).show(ui, |ui| self.status_ui(ui));
             let frame = self.panel_frame(ui);
@@ -38,9 +38,9 @@ impl ShadelabApp {
                 });
         }
         let (views, labels) = (self.all_views(), self.chip_texts());
-        let shown = plots::Plots { views: &views, labels: &labels, probes: &self.plot_probes };
+        let shown = plots::Plots { views: &views, labels: &labels, probes: &self.inspector.plot_probes };
         let marked_plot = self.lecture_plot();
-        if !self.presentation {
+        if !self.presentation.on {
             let frame = self.panel_frame(ui);
             egui::Panel::right("plots")
                 .frame(frame)
@@ -50,13 +50,13 @@ impl ShadelabApp {
                 .show(ui, |ui| {
                     let (height, bottom) = (ui.available_height(), ui.max_rect().bottom());
                     let end = egui::ScrollArea::vertical().show(ui, |ui| plots::plots_ui(&shown, ui, height)).inner;
-                    self.plots_fit = end <= bottom + 0.5;
+                    self.presentation.plots_fit = end <= bottom + 0.5;
                     lecture_ui::mark_plot(ui, marked_plot);
                 });
-        } else if let Some(kind) = self.big_plot {
+        } else if let Some(kind) = self.presentation.big_plot {
             // A third of the window beside the viewport (which shrinks: one re-render), its
             // text as large as the UI scale makes it, and at least 1.6 times the normal size.
-            let (width, zoom) = ((ctx.content_rect().width() / 3.0).round(), (1.6 / self.ui_scale).max(1.0));
+            let (width, zoom) = ((ctx.content_rect().width() / 3.0).round(), (1.6 / self.window.ui_scale).max(1.0));
             egui::Panel::right("big plot").exact_size(width).resizable(false).show(ui, |ui| {
                 plots::big_plot_ui(&shown, kind, ui, zoom);
             });
@@ -67,13 +67,13 @@ impl ShadelabApp {
     /// The side and top panels' frame: no fill where the window clears to their colour.
     pub(super) fn panel_frame(&self, ui: &egui::Ui) -> egui::Frame {
         let frame = egui::Frame::side_top_panel(ui.style());
-        if self.panels_by_clear { frame.fill(egui::Color32::TRANSPARENT) } else { frame }
+        if self.window.panels_by_clear { frame.fill(egui::Color32::TRANSPARENT) } else { frame }
     }
 
     /// What the window clears to: the panels' colour (opaque) where they rely on it, else
     /// eframe's default.
     pub fn clear_color_for(&self, visuals: &egui::Visuals) -> [f32; 4] {
-        if self.panels_by_clear {
+        if self.window.panels_by_clear {
             visuals.panel_fill.to_normalized_gamma_f32()
         } else {
             egui::Color32::from_rgba_unmultiplied(12, 12, 12, 180).to_normalized_gamma_f32()

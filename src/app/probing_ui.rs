@@ -11,9 +11,9 @@ impl ShadelabApp {
     /// The GPU's latest probes into `probing.results` and the inspector's tables; whether
     /// another frame is needed (more on their way, or new ones to draw).
     pub(super) fn take_probes(&mut self) -> bool {
-        let (results, pending) = self.paint.report(|r| (r.probes.to_vec(), r.probes_pending));
-        self.probing.results = results;
-        self.plot_probes = self.plot_points();
+        let (results, pending) = self.viewport.paint.report(|r| (r.probes.to_vec(), r.probes_pending));
+        self.inspector.probing.results = results;
+        self.inspector.plot_probes = self.plot_points();
         // New answers are drawn in the next frame.
         self.inspect_results() || pending
     }
@@ -22,21 +22,23 @@ impl ShadelabApp {
     /// exact ray, per probe and view (one ray each; made again only when something changed).
     fn inspect_results(&mut self) -> bool {
         let views: Vec<Params> = (0..self.view_count()).map(|v| self.view(v)).collect();
-        let key = (self.probing.results.clone(), views);
-        if self.probing.made_from.as_ref() == Some(&key) {
+        let key = (self.inspector.probing.results.clone(), views);
+        if self.inspector.probing.made_from.as_ref() == Some(&key) {
             return false;
         }
         let (results, views) = &key;
         let mut entries = Vec::new();
         let mut error = None;
         for (v, (result, params)) in results.iter().zip(views).enumerate() {
-            let Some(result) = result.as_ref().filter(|_| !self.probing.pixels().is_empty()) else { continue };
+            let Some(result) = result.as_ref().filter(|_| !self.inspector.probing.pixels().is_empty()) else {
+                continue;
+            };
             let [w, h] = result.size;
-            match self.probing.inspector.inspect(&[(params, &result.probes)], w, h) {
+            match self.inspector.probing.inspector.inspect(&[(params, &result.probes)], w, h) {
                 Ok(mut per_view) => {
                     for (k, inspection) in per_view.pop().unwrap_or_default().into_iter().enumerate() {
                         let view = crate::figure::LETTERS.get(v).copied().unwrap_or('?');
-                        entries.push((k, Entry { probe: self.probing.label(k), view, inspection }));
+                        entries.push((k, Entry { probe: self.inspector.probing.label(k), view, inspection }));
                     }
                 }
                 Err(e) => error = Some(crate::error::chain(&e)),
@@ -44,15 +46,15 @@ impl ShadelabApp {
         }
         // Probe by probe, each with its views side by side in the list.
         entries.sort_by_key(|(k, e)| (*k, e.view));
-        self.probing.entries = entries.into_iter().map(|(_, e)| e).collect();
-        self.probing.error = error;
-        self.probing.made_from = Some(key);
+        self.inspector.probing.entries = entries.into_iter().map(|(_, e)| e).collect();
+        self.inspector.probing.error = error;
+        self.inspector.probing.made_from = Some(key);
         true
     }
 
     /// The inspector's window while any probe is set; closing it clears the probes.
     pub(super) fn inspector_window(&mut self, ctx: &egui::Context) {
-        if self.probing.pixels().is_empty() {
+        if self.inspector.probing.pixels().is_empty() {
             return;
         }
         let mut open = true;
@@ -74,10 +76,10 @@ impl ShadelabApp {
                     }
                     ui.label("click: probe · Shift+hover: live · Ctrl+click: pin (up to 4)");
                 });
-                if let Some(e) = &self.probing.error {
+                if let Some(e) = &self.inspector.probing.error {
                     ui.colored_label(ui.visuals().error_fg_color, e);
                 }
-                inspector::show(ui, &self.probing.entries);
+                inspector::show(ui, &self.inspector.probing.entries);
             });
         if !open {
             self.clear_probes();
@@ -87,10 +89,10 @@ impl ShadelabApp {
     /// Each view's probes as points on the plots (where the pixel lies on each curve).
     fn plot_points(&self) -> Vec<PlotProbe> {
         let mut points = Vec::new();
-        if self.probing.pixels().is_empty() {
+        if self.inspector.probing.pixels().is_empty() {
             return points;
         }
-        for (view, result) in self.probing.results.iter().enumerate().take(self.view_count()) {
+        for (view, result) in self.inspector.probing.results.iter().enumerate().take(self.view_count()) {
             let Some(result) = result else { continue };
             let model = self.view(view).specular.model;
             for (k, probe) in result.probes.iter().enumerate().filter(|(_, p)| p.hit) {
@@ -101,7 +103,7 @@ impl ShadelabApp {
                     .map(|c| plots::lobe_angle_deg(model, f64::from(c)))
                     .collect();
                 points.push(PlotProbe {
-                    label: self.probing.label(k),
+                    label: self.inspector.probing.label(k),
                     view,
                     angle_deg,
                     n_dot_v: f64::from(probe.n_dot_v),
@@ -115,8 +117,8 @@ impl ShadelabApp {
 
     /// Forgets every probe and the GPU's answers.
     pub fn clear_probes(&mut self) {
-        self.probing.clear();
-        self.paint.report(|r| r.probes = Default::default());
+        self.inspector.probing.clear();
+        self.viewport.paint.report(|r| r.probes = Default::default());
     }
 
     /// Probes from the pointer: click, Shift+hover, Ctrl+click. A drag is not a click, so
@@ -129,23 +131,23 @@ impl ShadelabApp {
             && let Some(pixel) = response.interact_pointer_pos().and_then(|p| pixel_at(&parts, rect, ppp, p))
         {
             if modifiers.command {
-                if let Some(message) = self.probing.toggle_pin(pixel) {
+                if let Some(message) = self.inspector.probing.toggle_pin(pixel) {
                     self.info(message);
                 }
             } else {
-                self.probing.current = Some(pixel);
+                self.inspector.probing.current = Some(pixel);
             }
         } else if modifiers.shift
             && !modifiers.command
             && let Some(pixel) = response.hover_pos().and_then(|p| pixel_at(&parts, rect, ppp, p))
         {
-            self.probing.current = Some(pixel);
+            self.inspector.probing.current = Some(pixel);
         }
     }
 
     /// The probes' numbered markers, in every part.
     pub(super) fn probe_markers_ui(&self, ui: &egui::Ui, rect: egui::Rect, parts: &[ViewPart], ppp: f32) {
-        let pixels = self.probing.pixels();
+        let pixels = self.inspector.probing.pixels();
         if pixels.is_empty() {
             return;
         }
@@ -167,8 +169,8 @@ impl ShadelabApp {
                 // A ring, so the probed pixel itself stays visible.
                 painter.circle_stroke(centre, 6.0, egui::Stroke::new(3.0, egui::Color32::BLACK));
                 painter.circle_stroke(centre, 6.0, egui::Stroke::new(1.5, egui::Color32::WHITE));
-                let label = self.probing.label(k);
-                if self.probing.current.is_some() && k == 0 {
+                let label = self.inspector.probing.label(k);
+                if self.inspector.probing.current.is_some() && k == 0 {
                     // The current probe: cross-hair ticks outside the ring instead of a number.
                     for d in [egui::vec2(1.0, 0.0), egui::vec2(-1.0, 0.0), egui::vec2(0.0, 1.0), egui::vec2(0.0, -1.0)]
                     {

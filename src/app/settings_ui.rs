@@ -9,17 +9,17 @@ impl ShadelabApp {
         Saved {
             params: self.params.clone(),
             preset: self.preset.clone(),
-            ui_scale: self.ui_scale,
-            export: self.export.clone(),
+            ui_scale: self.window.ui_scale,
+            export: self.export.settings.clone(),
             gamma_on_encode: self.gamma_on_encode,
-            recent: super::file_field::snapshot(&self.recent),
+            recent: super::file_field::snapshot(&self.files.recent),
         }
     }
 
     /// Saves changed settings at most every 30 s, so a crash loses little; only on frames
     /// that happen anyway (an idle window never wakes up for it).
     pub(super) fn autosave(&mut self) {
-        let Some((last, at)) = &self.last_saved else { return };
+        let Some((last, at)) = &self.window.last_saved else { return };
         if at.elapsed().as_secs() < 30 {
             return;
         }
@@ -30,6 +30,6 @@ impl ShadelabApp {
         if let Err(e) = save(&saved) {
             self.error(format!("settings not saved: {e}"));
         }
-        self.last_saved = Some((saved, std::time::Instant::now()));
+        self.window.last_saved = Some((saved, std::time::Instant::now()));
     }
 }

@@ -73,7 +73,7 @@ impl ShadelabApp {
         if let Some(editor) = self.shader.editor.as_mut() {
             editor.follow(&set);
         }
-        let Some(rs) = self.paint.render_state().cloned() else { return };
+        let Some(rs) = self.viewport.paint.render_state().cloned() else { return };
         self.shader.requested = Some(set.clone());
         let (tx, rx) = mpsc::channel();
         let spawned = std::thread::Builder::new().name("shadelab shader load".into()).spawn(move || {
@@ -121,8 +121,8 @@ impl ShadelabApp {
     }
 
     fn swap_in(&mut self, set: &ShaderSet, renderer: Renderer) {
-        let Some(device) = self.paint.render_state().map(|rs| rs.device.clone()) else { return };
-        match self.paint.with(|res| res.replace_shaders(&device, set, renderer)) {
+        let Some(device) = self.viewport.paint.render_state().map(|rs| rs.device.clone()) else { return };
+        match self.viewport.paint.with(|res| res.replace_shaders(&device, set, renderer)) {
             None => {}
             Some(Ok(())) => self.shader.error = None,
             Some(Err(at)) => self.shader.error = Some(ShaderProblem { text: at.to_string(), at: Some(at) }),
@@ -131,7 +131,9 @@ impl ShadelabApp {
 
     /// The banner at the viewport's top edge while an edit fails.
     pub(super) fn shader_banner(&mut self, ctx: &egui::Context) {
-        let (Some(problem), Some([x, y, w, _])) = (self.shader.error.clone(), self.viewport_px) else { return };
+        let (Some(problem), Some([x, y, w, _])) = (self.shader.error.clone(), self.viewport.viewport_px) else {
+            return;
+        };
         let ppp = ctx.pixels_per_point();
         let (x, y, w) = (x as f32 / ppp, y as f32 / ppp, w as f32 / ppp);
         let mut revert = false;

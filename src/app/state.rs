@@ -48,7 +48,26 @@ pub struct ShadelabApp {
     /// The Scene section's model field and the model load in flight (`model_load`).
     pub model: ModelLoad,
 
-    // The viewport and its painting.
+    /// The viewport and its painting.
+    pub viewport: ViewportRoom,
+    /// The inspector: probes, false colour and the f64 reference.
+    pub inspector: InspectorRoom,
+    /// Presentation mode.
+    pub presentation: PresentationRoom,
+    /// The guided lecture, when one is open (`shadelab lecture`, the Lecture section).
+    pub lecture: Option<LectureState>,
+    /// Export: its settings, its window and the jobs in flight.
+    pub export: ExportRoom,
+    /// Live shader editing: the shader folder, its watcher, the last load's error, the editor.
+    pub shader: ShaderEdit,
+    /// Files: the path fields and the recent lists.
+    pub files: FilesRoom,
+    /// The window itself: scale, keys, the status line, the settings file.
+    pub window: WindowRoom,
+}
+
+/// The viewport and its painting.
+pub struct ViewportRoom {
     /// egui's render state, the viewport's report and the paint resources behind them.
     pub(in crate::app) paint: PaintHandle,
     /// Physical pixels per rendered pixel (> 1 while dragging on a slow GPU).
@@ -58,8 +77,10 @@ pub struct ShadelabApp {
     /// Frames asked for since the last render to collect its time (at most `TIMING_FRAMES`).
     pub(in crate::app) timing_frames: u32,
     pub(in crate::app) timing_renders: u64,
+}
 
-    // The inspector: probes, false colour and the f64 reference.
+/// The inspector: probes, false colour and the f64 reference.
+pub struct InspectorRoom {
     /// The pixel inspector's probes and the GPU's answers.
     pub probing: Probing,
     /// The probes the plots mark (the pixel inspector fills them).
@@ -68,36 +89,42 @@ pub struct ShadelabApp {
     pub false_colour: FalseColour,
     /// "Error vs f64": view A's f64 reference, computed on a worker thread.
     pub(in crate::app) reference: ReferenceWorker,
+}
 
-    // Presentation and the lecture.
-    pub presentation: bool,
+/// Presentation mode.
+#[derive(Default)]
+pub struct PresentationRoom {
+    /// Presentation mode is on: the viewport and a big plot fill the window.
+    pub on: bool,
     /// The plot shown large beside the viewport in presentation mode (P cycles it).
     pub big_plot: Option<PlotKind>,
     /// Whether the last frame's plots ended inside their panel (no scrolling needed).
     pub plots_fit: bool,
     /// Presentation mode's controls, shown while the pointer is at the left edge.
     pub(in crate::app) reveal_panels: bool,
-    /// The guided lecture, when one is open (`shadelab lecture`, the Lecture section).
-    pub lecture: Option<LectureState>,
+}
 
-    // Export.
-    pub export: ExportSettings,
-    pub show_export: bool,
+/// Export: its settings, its window and the jobs in flight.
+pub struct ExportRoom {
+    pub settings: ExportSettings,
+    /// The export window is open.
+    pub show: bool,
     /// Exports and screenshots finishing on other threads.
-    pub(in crate::app) export_jobs: ExportJobs,
+    pub(in crate::app) jobs: ExportJobs,
+}
 
-    // Live shader editing: the shader folder, its watcher, the last load's error, the editor.
-    pub shader: ShaderEdit,
-
-    // Files: the path fields and the recent lists.
+/// Files: the path fields and the recent lists.
+pub struct FilesRoom {
     /// Path fields of the Presets and texture sections.
     pub file_field: String,
     pub save_field: String,
     pub texture_field: String,
     /// Recent files and folders per kind (the path fields' dialogs find them in egui's memory).
     pub recent: RecentHandle,
+}
 
-    // The window itself.
+/// The window itself.
+pub struct WindowRoom {
     pub ui_scale: f32,
     pub show_keys: bool,
     pub status: Option<Status>,

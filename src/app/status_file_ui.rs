@@ -10,27 +10,27 @@ impl ShadelabApp {
     /// Writes the status file to `path` from now on, as `SHADELAB_STATUS_FILE` does (tests:
     /// the variable is read once at start, and setting it would race the other tests).
     pub fn set_status_file(&mut self, path: PathBuf) {
-        self.status_file.target = Some((path, String::new()));
+        self.window.status_file.target = Some((path, String::new()));
     }
 
     /// For the smoke test: the viewport's rectangle in physical pixels and the render count.
     pub(super) fn write_status_file(&mut self, ctx: &egui::Context) {
-        if self.status_file.target.is_none() {
+        if self.window.status_file.target.is_none() {
             return;
         }
-        self.status_file.frames += 1;
-        self.status_file.pace.frame(Instant::now());
+        self.window.status_file.frames += 1;
+        self.window.status_file.pace.frame(Instant::now());
         let (ms, compiling) = (self.last_render_ms().unwrap_or(0.0), u8::from(self.compiling()));
-        let p = |q| self.status_file.pace.percentile(q).unwrap_or(0.0);
-        let prepare = self.paint.report(|r| r.prepare.clone());
+        let p = |q| self.window.status_file.pace.percentile(q).unwrap_or(0.0);
+        let prepare = self.viewport.paint.report(|r| r.prepare.clone());
         let pp = |q| prepare.percentile(q).unwrap_or(0.0);
         let rest = format!(
             "views {}\nrenders {}\nframes {}\nrender_ms {ms:.2}\nscale {}\ncompiling {compiling}\nframe_ms_p50 {:.2}\nframe_ms_p95 {:.2}\n\
              prepare_ms_p50 {:.2}\nprepare_ms_p95 {:.2}\n{}\n",
             self.view_count(),
             self.viewport_renders(),
-            self.status_file.frames,
-            self.scale,
+            self.window.status_file.frames,
+            self.viewport.scale,
             p(0.5),
             p(0.95),
             pp(0.5),
@@ -38,12 +38,12 @@ impl ShadelabApp {
             self.shader.status_line(),
         );
         let widget = self.watched_widget(ctx);
-        let text = match self.viewport_px {
+        let text = match self.viewport.viewport_px {
             Some([x, y, w, h]) => format!("viewport {x} {y} {w} {h}\n{rest}"),
             None => format!("viewport none\n{rest}"),
         } + &widget
             + &self.lecture_status_line();
-        let file = &mut self.status_file;
+        let file = &mut self.window.status_file;
         let Some((path, last)) = &mut file.target else { return };
         if *last == text {
             return;
@@ -65,7 +65,7 @@ impl ShadelabApp {
 impl ShadelabApp {
     /// The status file's `widget` line (empty unless `SHADELAB_STATUS_WIDGET` is set).
     fn watched_widget(&self, ctx: &egui::Context) -> String {
-        let Some(path) = self.status_file.widget.as_ref() else { return String::new() };
+        let Some(path) = self.window.status_file.widget.as_ref() else { return String::new() };
         ctx.data_mut(|d| d.insert_temp(watched_id(), Arc::new(path.clone())));
         let Some(r) = ctx.data(|d| d.get_temp::<egui::Rect>(watched_id().with("rect"))) else { return String::new() };
         let ppp = ctx.pixels_per_point();

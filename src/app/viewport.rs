@@ -28,27 +28,27 @@ impl ShadelabApp {
         }
         if px[2] == 0 || px[3] == 0 {
             // Minimised or squeezed to nothing: nothing to render.
-            self.viewport_px = None;
+            self.viewport.viewport_px = None;
             return;
         }
-        self.viewport_px = Some(px);
+        self.viewport.viewport_px = Some(px);
         let dragging = ui.ctx().dragged_id().is_some() || response.dragged();
         let last = self.last_render_ms().unwrap_or(0.0);
         // The whole frame counts (egui's own drawing too): while dragging, frames are paced by
         // input, so the time since the last one is what the user feels.
         let frame_ms = f64::from(ui.input(|i| i.unstable_dt)) * 1e3;
         if dragging {
-            if (last > SLOW_FRAME_MS || frame_ms > SLOW_FRAME_MS) && self.scale < MAX_DRAG_SCALE {
-                self.scale *= 2;
-            } else if last < SLOW_FRAME_MS / 8.0 && frame_ms < SLOW_FRAME_MS / 2.0 && self.scale > 1 {
-                self.scale /= 2;
+            if (last > SLOW_FRAME_MS || frame_ms > SLOW_FRAME_MS) && self.viewport.scale < MAX_DRAG_SCALE {
+                self.viewport.scale *= 2;
+            } else if last < SLOW_FRAME_MS / 8.0 && frame_ms < SLOW_FRAME_MS / 2.0 && self.viewport.scale > 1 {
+                self.viewport.scale /= 2;
             }
-        } else if self.scale != 1 {
+        } else if self.viewport.scale != 1 {
             // Full resolution again once the input stops.
-            self.scale = 1;
+            self.viewport.scale = 1;
             ui.ctx().request_repaint();
         }
-        if self.paint.render_state().is_some() {
+        if self.viewport.paint.render_state().is_some() {
             self.paint_views(ui, rect, px);
         } else {
             ui.painter().rect_filled(rect, 0.0, egui::Color32::from_gray(26));
@@ -62,9 +62,9 @@ impl ShadelabApp {
         }
         if self.lecture.as_ref().is_some_and(|l| l.blank) {
             ui.painter().rect_filled(rect, 0.0, egui::Color32::BLACK);
-        } else if self.presentation && self.lecture.is_some() {
+        } else if self.presentation.on && self.lecture.is_some() {
             self.lecture_overlay(ui, rect);
-        } else if self.presentation {
+        } else if self.presentation.on {
             self.presentation_overlay(ui, rect);
         }
     }
@@ -147,7 +147,7 @@ impl ShadelabApp {
     fn paint_views(&mut self, ui: &egui::Ui, rect: egui::Rect, px: [u32; 4]) {
         let ppp = ui.ctx().pixels_per_point();
         let parts = self.view_parts(px[2], px[3]);
-        let scale = self.scale;
+        let scale = self.viewport.scale;
         let difference = self.effective_layout() == Some(WindowLayout::Difference);
         let flip = self.flip_frame(ui, parts[0].render);
         if self.effective_layout() == Some(WindowLayout::Grid) && parts.len() == 3 {
@@ -161,7 +161,7 @@ impl ShadelabApp {
         } else {
             parts.iter().map(|p| (p.view, p.render)).collect()
         };
-        let probe_pixels = self.probing.pixels();
+        let probe_pixels = self.inspector.probing.pixels();
         let mut jobs: Vec<Job> = wanted
             .into_iter()
             .map(|(v, render)| {
@@ -179,7 +179,7 @@ impl ShadelabApp {
                     .map(|p| [p[0] / scale, p[1] / scale])
                     .filter(|p| p[0] < size[0] && p[1] < size[1])
                     .collect();
-                let term = if difference { TermOutput::Off } else { self.false_colour.term() };
+                let term = if difference { TermOutput::Off } else { self.inspector.false_colour.term() };
                 Job { slot: v, params, size, inspect, term }
             })
             .collect();
@@ -196,8 +196,8 @@ impl ShadelabApp {
                 self.difference_paint()
             } else if let (0, Some((reference, generation))) = (part.view, reference.clone()) {
                 Paint::ErrorVsReference { slot: 0, reference, generation }
-            } else if self.false_colour.term() != TermOutput::Off {
-                Paint::FalseColour { slot: part.view, term: self.false_colour.term() }
+            } else if self.inspector.false_colour.term() != TermOutput::Off {
+                Paint::FalseColour { slot: part.view, term: self.inspector.false_colour.term() }
             } else {
                 Paint::View(part.view)
             };

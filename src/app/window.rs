@@ -56,7 +56,7 @@ pub fn run_window_with(setup: impl FnOnce(&mut ShadelabApp) + 'static) -> anyhow
     let build = move |cc: &eframe::CreationContext<'_>| {
         let mut app = ShadelabApp::new(cc);
         // Only on a surface that stores the clear colour's codes as they are (see `panel_frame`).
-        app.panels_by_clear = cc.wgpu_render_state.as_ref().is_some_and(|rs| !rs.target_format.is_srgb());
+        app.window.panels_by_clear = cc.wgpu_render_state.as_ref().is_some_and(|rs| !rs.target_format.is_srgb());
         setup(&mut app);
         app
     };

@@ -97,13 +97,13 @@ fn keys_act_as_in_the_lecture() {
 
     h.key_press(egui::Key::F1);
     h.run();
-    assert!(h.state().show_keys);
+    assert!(h.state().window.show_keys);
     h.key_press(egui::Key::F11);
     h.run();
-    assert!(h.state().presentation);
+    assert!(h.state().presentation.on);
     h.key_press(egui::Key::Escape);
     h.run();
-    assert!(!h.state().presentation);
+    assert!(!h.state().presentation.on);
 }
 
 #[test]
@@ -142,11 +142,11 @@ fn a_bad_file_shows_its_error_and_keeps_the_settings() {
     h.state_mut().load_params_file(&bad);
     h.run();
     assert_eq!(h.state().params, before);
-    let status = h.state().status.clone().unwrap();
+    let status = h.state().window.status.clone().unwrap();
     assert!(status.error && status.text.contains("cel.bands = 0"), "{status:?}");
     h.state_mut().load_texture_file(&bad);
     assert_eq!(h.state().params, before);
-    assert!(h.state().status.as_ref().unwrap().text.contains("texture not loaded"));
+    assert!(h.state().window.status.as_ref().unwrap().text.contains("texture not loaded"));
 }
 
 #[test]
@@ -163,7 +163,7 @@ fn viewport_shows_exactly_the_pixels_render_writes() {
     ] {
         let mut h = harness(params.clone());
         let window = h.render().expect("render");
-        let [x, y, w, hh] = h.state().viewport_px.expect("viewport");
+        let [x, y, w, hh] = h.state().viewport.viewport_px.expect("viewport");
         let shown = image::imageops::crop_imm(&window, x, y, w, hh).to_image();
         let rendered = renderer.render_image(&params, w, hh).unwrap();
         let stats = code_stats(&shown, &rendered, None).expect("comparable images");
@@ -239,7 +239,7 @@ fn the_specialised_shader_is_swapped_in_without_changing_a_pixel() {
     settle(&mut h);
     let settled = h.render().unwrap();
     assert!(h.state().viewport_specialised(), "still on the general shader");
-    let [x, y, w, hh] = h.state().viewport_px.unwrap();
+    let [x, y, w, hh] = h.state().viewport.viewport_px.unwrap();
     let crop = |img: &image::RgbaImage| image::imageops::crop_imm(img, x, y, w, hh).to_image();
     let stats = code_stats(&crop(&first), &crop(&settled), None).expect("comparable images");
     assert!(stats.max_diff <= 1, "general and specialised differ: {stats}");
@@ -248,7 +248,7 @@ fn the_specialised_shader_is_swapped_in_without_changing_a_pixel() {
 #[test]
 fn orbit_zoom_and_reset_with_the_mouse() {
     let mut h = harness(Params::default());
-    let [x, y, w, hh] = h.state().viewport_px.unwrap();
+    let [x, y, w, hh] = h.state().viewport.viewport_px.unwrap();
     let c = egui::pos2((x + w / 2) as f32, (y + hh / 2) as f32);
     h.hover_at(c);
     h.drag_at(c);
@@ -279,13 +279,13 @@ fn zero_size_and_tiny_windows_do_not_panic() {
     // A minimised window: egui lays out a zero-size screen (kittest itself cannot render one).
     h.set_size(egui::vec2(0.0, 0.0));
     h.run();
-    assert_eq!(h.state().viewport_px, None);
+    assert_eq!(h.state().viewport.viewport_px, None);
     for size in [egui::vec2(1.0, 1.0), egui::vec2(300.0, 100.0), egui::vec2(1280.0, 800.0)] {
         h.set_size(size);
         h.run();
         h.render().unwrap();
     }
-    assert!(h.state().viewport_px.is_some());
+    assert!(h.state().viewport.viewport_px.is_some());
 }
 
 #[test]
@@ -295,17 +295,17 @@ fn export_writes_numbered_pngs_with_params_and_reports_bad_folders() {
     let mut h = harness(presets::load("cel-5").unwrap());
     h.render().unwrap();
     let app = h.state_mut();
-    app.export.folder = dir.display().to_string();
-    app.export.size = shadelab::app::ExportSize::Custom;
-    app.export.custom = [320, 200];
+    app.export.settings.folder = dir.display().to_string();
+    app.export.settings.size = shadelab::app::ExportSize::Custom;
+    app.export.settings.custom = [320, 200];
     let first = app.export_viewport().expect("exported");
     let second = app.export_viewport().expect("exported again");
     assert_ne!(first, second, "an export overwrote the previous one");
     assert_eq!(image::open(&first).unwrap().to_rgba8().dimensions(), (320, 200));
     assert_eq!(shadelab::export::read_png_params(&second).unwrap(), presets::load("cel-5").unwrap());
-    app.export.folder = "/nonexistent/folder".into();
+    app.export.settings.folder = "/nonexistent/folder".into();
     assert!(app.export_viewport().is_none());
-    let status = app.status.clone().unwrap();
+    let status = app.window.status.clone().unwrap();
     assert!(status.error && status.text.contains("/nonexistent/folder does not exist"), "{status:?}");
     // The exported PNG loads back as a preset.
     let mut h2 = harness(Params::default());
@@ -347,7 +347,7 @@ fn dropped_files_open_as_params_or_texture() {
     let before = h.state().params.clone();
     h.state_mut().open_dropped(&dir.join("notes.txt"));
     assert_eq!(h.state().params, before);
-    assert!(h.state().status.as_ref().unwrap().text.contains("drop a params file (.ron)"));
+    assert!(h.state().window.status.as_ref().unwrap().text.contains("drop a params file (.ron)"));
 }
 
 /// The viewport records its render into egui's own encoder and never waits for the GPU: the
@@ -379,10 +379,10 @@ fn the_plots_fit_the_default_window() {
     for preset in ["default", "gamma-on-quadratic", "attenuation-klq"] {
         let mut h = harness(presets::load(preset).unwrap());
         h.run();
-        assert!(h.state().plots_fit, "{preset}: the plots need scrolling at 1280×800");
+        assert!(h.state().presentation.plots_fit, "{preset}: the plots need scrolling at 1280×800");
         h.get_by_label("log d").click();
         h.run();
-        assert!(h.state().plots_fit, "{preset}: the log-distance plots need scrolling at 1280×800");
+        assert!(h.state().presentation.plots_fit, "{preset}: the log-distance plots need scrolling at 1280×800");
     }
     // The check can fail: a window too short for four plots of their minimum height.
     let mut h = Harness::builder()
@@ -390,7 +390,7 @@ fn the_plots_fit_the_default_window() {
         .renderer(kittest_renderer())
         .build_eframe(|cc| ShadelabApp::with_params(cc, Params::default()));
     h.run();
-    assert!(!h.state().plots_fit, "420 px cannot hold four plots: the check does not measure");
+    assert!(!h.state().presentation.plots_fit, "420 px cannot hold four plots: the check does not measure");
 }
 
 /// The specular map's own format toggle sets the map's format, not the diffuse texture's.

@@ -53,9 +53,9 @@ fn png(path: &Path) {
 fn open_dialog(h: &mut H, browse: &str, start: &Path) {
     let start = format!("{}/", start.display());
     match browse {
-        "Browse: texture" => h.state_mut().texture_field = start,
-        "Browse: export folder" => h.state_mut().export.folder = start,
-        "Browse: save params" => h.state_mut().save_field = start,
+        "Browse: texture" => h.state_mut().files.texture_field = start,
+        "Browse: export folder" => h.state_mut().export.settings.folder = start,
+        "Browse: save params" => h.state_mut().files.save_field = start,
         _ => unreachable!(),
     }
     h.run();
@@ -96,11 +96,11 @@ fn the_texture_dialog_filters_navigates_and_loads_the_chosen_png() {
     let chosen = pics.join("a.png");
     assert!(!dialog_open(&h, "Open texture"), "the dialog stayed open after Open");
     assert_eq!(h.state().params.texture.source, Some(TextureSource::File(chosen.clone())));
-    assert_eq!(h.state().texture_field, chosen.display().to_string());
-    assert!(h.state().status.as_ref().is_some_and(|s| !s.error), "{:?}", h.state().status);
+    assert_eq!(h.state().files.texture_field, chosen.display().to_string());
+    assert!(h.state().window.status.as_ref().is_some_and(|s| !s.error), "{:?}", h.state().window.status);
     h.render().unwrap();
     assert!(h.state().viewport_renders() > before, "the viewport was not rendered with the texture");
-    assert_eq!(file_field::snapshot(&h.state().recent).texture, vec![chosen]);
+    assert_eq!(file_field::snapshot(&h.state().files.recent).texture, vec![chosen]);
 }
 
 #[test]
@@ -110,15 +110,15 @@ fn the_export_folder_picker_sets_the_field_and_esc_closes_it() {
     std::fs::create_dir(&shots).unwrap();
     png(&tmp.path().join("old.png"));
     let mut h = harness(Params::default());
-    h.state_mut().show_export = true;
+    h.state_mut().export.show = true;
     // Esc closes the dialog and leaves the field as it was.
     open_dialog(&mut h, "Browse: export folder", tmp.path());
     assert!(dialog_open(&h, "Choose the export folder"));
     h.key_press(egui::Key::Escape);
     h.run();
     assert!(!dialog_open(&h, "Choose the export folder"), "Esc did not close the dialog");
-    assert_eq!(h.state().export.folder, format!("{}/", tmp.path().display()));
-    assert!(h.state().show_export, "Esc in the dialog also closed the export window");
+    assert_eq!(h.state().export.settings.folder, format!("{}/", tmp.path().display()));
+    assert!(h.state().export.show, "Esc in the dialog also closed the export window");
 
     open_dialog(&mut h, "Browse: export folder", tmp.path());
     wait_until(&mut h, "shots/ in the listing", |h| h.query_by_label("shots/").is_some());
@@ -128,8 +128,8 @@ fn the_export_folder_picker_sets_the_field_and_esc_closes_it() {
     h.get_by_label("Choose folder").click_accesskit();
     h.run();
     assert!(!dialog_open(&h, "Choose the export folder"));
-    assert_eq!(h.state().export.folder, shots.display().to_string());
-    assert_eq!(file_field::snapshot(&h.state().recent).export_folder, vec![shots]);
+    assert_eq!(h.state().export.settings.folder, shots.display().to_string());
+    assert_eq!(file_field::snapshot(&h.state().files.recent).export_folder, vec![shots]);
 }
 
 #[test]
@@ -163,14 +163,14 @@ fn recent_files_survive_the_settings_file_and_missing_ones_are_pruned() {
 
     // The dialog shows the recent list and prunes the missing path when it checks it.
     let mut h = harness(Params::default());
-    file_field::replace(&h.state().recent, recent);
+    file_field::replace(&h.state().files.recent, recent);
     open_dialog(&mut h, "Browse: texture", tmp.path());
-    wait_until(&mut h, "gone.png pruned", |h| file_field::snapshot(&h.state().recent).texture.len() == 1);
-    assert_eq!(file_field::snapshot(&h.state().recent).texture, vec![kept.clone()]);
+    wait_until(&mut h, "gone.png pruned", |h| file_field::snapshot(&h.state().files.recent).texture.len() == 1);
+    assert_eq!(file_field::snapshot(&h.state().files.recent).texture, vec![kept.clone()]);
     assert!(h.query_by_label("gone.png").is_none(), "the missing file is still offered");
     // kept.png is both in Recent and in the folder's listing.
     assert_eq!(h.query_all_by_label("kept.png").count(), 2);
-    assert_eq!(file_field::snapshot(&h.state().recent).shader_folder, vec![PathBuf::from(tmp.path())]);
+    assert_eq!(file_field::snapshot(&h.state().files.recent).shader_folder, vec![PathBuf::from(tmp.path())]);
 }
 
 #[test]
@@ -186,17 +186,17 @@ fn a_bad_file_chosen_in_the_dialog_gets_the_typed_paths_message_and_changes_noth
     h.run();
     h.get_by_label("Open").click_accesskit();
     h.run();
-    let status = h.state().status.clone().expect("no message");
+    let status = h.state().window.status.clone().expect("no message");
     assert!(status.error && status.text.starts_with("texture not loaded, settings kept"), "{status:?}");
     assert_eq!(h.state().params, before, "a bad file changed the settings");
-    assert!(file_field::snapshot(&h.state().recent).texture.is_empty(), "a file that failed became recent");
+    assert!(file_field::snapshot(&h.state().files.recent).texture.is_empty(), "a file that failed became recent");
     // The same path typed: the same message.
-    h.state_mut().status = None;
-    h.state_mut().texture_field = bad.display().to_string();
+    h.state_mut().window.status = None;
+    h.state_mut().files.texture_field = bad.display().to_string();
     h.run();
     h.get_by_label("Load texture").click_accesskit();
     h.run();
-    assert_eq!(h.state().status.as_ref(), Some(&status));
+    assert_eq!(h.state().window.status.as_ref(), Some(&status));
 }
 
 #[test]
@@ -210,7 +210,7 @@ fn save_as_in_the_dialog_writes_beside_a_recent_file_that_a_click_only_names() {
     let mut h = harness(Params::default());
     let mut recent = Recent::default();
     recent.push(PathKind::Params, &prev);
-    file_field::replace(&h.state().recent, recent);
+    file_field::replace(&h.state().files.recent, recent);
     open_dialog(&mut h, "Browse: save params", &start);
     wait_until(&mut h, "the listing of start/", |h| h.query_by_label_contains("no folders or").is_some());
     // A recent entry in "Save as" goes to its folder and takes its name; it writes nothing.
@@ -225,7 +225,7 @@ fn save_as_in_the_dialog_writes_beside_a_recent_file_that_a_click_only_names() {
     let written = other.join("prev-2.ron");
     assert_eq!(std::fs::read_to_string(&prev).unwrap(), "// an earlier save");
     assert!(shadelab::export::load_params_file(&written).unwrap() == h.state().params);
-    assert_eq!(file_field::snapshot(&h.state().recent).params[0], written);
+    assert_eq!(file_field::snapshot(&h.state().files.recent).params[0], written);
 }
 
 #[test]
@@ -240,5 +240,5 @@ fn a_folder_that_cannot_be_listed_is_said_so_in_the_dialog_and_up_leaves_it() {
     assert!(dialog_open(&h, "Open texture"), "a folder that cannot be listed closed the dialog");
     h.get_by_label("Up").click_accesskit();
     wait_until(&mut h, "here.png in the parent", |h| h.query_by_label("here.png").is_some());
-    assert!(h.state().status.as_ref().is_none_or(|s| !s.error), "{:?}", h.state().status);
+    assert!(h.state().window.status.as_ref().is_none_or(|s| !s.error), "{:?}", h.state().window.status);
 }

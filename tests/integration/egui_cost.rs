@@ -223,8 +223,8 @@ fn window_harness(by_clear: bool) -> (Harness<'static, ShadelabApp>, Arc<Mutex<S
         .with_size(egui::vec2(1280.0, 800.0))
         .renderer(TimedRenderer::new(shared.clone()))
         .build_eframe(|cc| ShadelabApp::with_params(cc, Params::default()));
-    h.state_mut().panels_by_clear = by_clear;
-    h.state_mut().presentation = std::env::var_os("EGUI_COST_PRESENTATION").is_some();
+    h.state_mut().window.panels_by_clear = by_clear;
+    h.state_mut().presentation.on = std::env::var_os("EGUI_COST_PRESENTATION").is_some();
     shared.lock().unwrap().clear = h.state().clear_color_for(&h.ctx.global_style().visuals);
     h.run();
     crate::app::settle(&mut h);
@@ -236,7 +236,7 @@ fn window_harness(by_clear: bool) -> (Harness<'static, ShadelabApp>, Arc<Mutex<S
 fn measure(what: &str, frames: usize, by_clear: bool) {
     let (mut h, shared) = window_harness(by_clear);
     let (start, dx) = if what == "orbit" {
-        let [x, y, w, hh] = h.state().viewport_px.unwrap();
+        let [x, y, w, hh] = h.state().viewport.viewport_px.unwrap();
         (egui::pos2((x + w / 2) as f32, (y + hh / 2) as f32), 120.0)
     } else {
         let r = h.get_by_role_and_label(Role::Slider, what).rect();
@@ -262,7 +262,11 @@ fn measure(what: &str, frames: usize, by_clear: bool) {
         println!("  {name:<30} p50 {:7.2} ms  p95 {:7.2} ms", percentile(v.clone(), 0.5), percentile(v, 0.95));
     };
     let panels = if by_clear { "by clear" } else { "filled" };
-    println!("egui cost, {what} drag, 1280x800, panels {panels}, {} frames, scale {}:", t.len(), h.state().scale);
+    println!(
+        "egui cost, {what} drag, 1280x800, panels {panels}, {} frames, scale {}:",
+        t.len(),
+        h.state().viewport.scale
+    );
     row("egui pass GPU", col(|f| f.egui_gpu));
     row("tessellate CPU", col(|f| f.tessellate_cpu));
     row("update_buffers CPU (+prepare)", col(|f| f.update_buffers_cpu));
@@ -291,7 +295,7 @@ fn panels_drawn_by_the_clear_colour_are_pixel_identical() {
     let (mut h, shared) = window_harness(false);
     shared.lock().unwrap().read_back = true;
     let mut frame = |by_clear| {
-        h.state_mut().panels_by_clear = by_clear;
+        h.state_mut().window.panels_by_clear = by_clear;
         shared.lock().unwrap().clear = h.state().clear_color_for(&h.ctx.global_style().visuals);
         h.step();
         h.render().unwrap()

@@ -32,18 +32,18 @@ fn probes_back(h: &mut Harness<'static, ShadelabApp>, views: usize, count: usize
     for _ in 0..100 {
         h.step();
         h.render().unwrap();
-        let results = &h.state().probing.results;
+        let results = &h.state().inspector.probing.results;
         if results.iter().take(views).all(|r| r.as_ref().is_some_and(|r| r.probes.len() == count)) {
             return;
         }
         std::thread::sleep(std::time::Duration::from_millis(10));
     }
-    panic!("the probes never came back: {:?}", h.state().probing.results);
+    panic!("the probes never came back: {:?}", h.state().inspector.probing.results);
 }
 
 /// The viewport's centre in points (kittest renders at 1 pixel per point).
 fn centre(h: &Harness<'static, ShadelabApp>) -> (egui::Pos2, [u32; 2]) {
-    let [x, y, w, hh] = h.state().viewport_px.unwrap();
+    let [x, y, w, hh] = h.state().viewport.viewport_px.unwrap();
     (egui::pos2((x + w / 2) as f32 + 0.5, (y + hh / 2) as f32 + 0.5), [w / 2, hh / 2])
 }
 
@@ -54,14 +54,14 @@ fn a_click_probes_the_pixel_the_viewport_shows() {
     let camera = h.state().params.camera.clone();
     let (pos, pixel) = centre(&h);
     click(&mut h, pos, Modifiers::NONE);
-    assert_eq!(h.state().probing.current, Some(pixel));
+    assert_eq!(h.state().inspector.probing.current, Some(pixel));
     assert_eq!(h.state().params.camera, camera, "a click must not orbit");
     probes_back(&mut h, 1, 1);
-    let probe = h.state().probing.results[0].as_ref().unwrap().probes[0].clone();
+    let probe = h.state().inspector.probing.results[0].as_ref().unwrap().probes[0].clone();
     assert!(probe.hit && probe.front_facing, "{probe:?}");
     assert_eq!(probe.pixel, pixel);
     // The probe is a point on the plots: its n·v and each light's distance.
-    let points = &h.state().plot_probes;
+    let points = &h.state().inspector.plot_probes;
     assert_eq!(points.len(), 1, "{points:?}");
     assert_eq!((points[0].label.as_str(), points[0].view), ("·", 0));
     assert_eq!(points[0].n_dot_v, f64::from(probe.n_dot_v));
@@ -71,7 +71,7 @@ fn a_click_probes_the_pixel_the_viewport_shows() {
     h.event(Event::PointerGone);
     h.run();
     let window = h.render().unwrap();
-    let [x, y, ..] = h.state().viewport_px.unwrap();
+    let [x, y, ..] = h.state().viewport.viewport_px.unwrap();
     let shown = window.get_pixel(x + pixel[0], y + pixel[1]);
     let d = (0..3).map(|c| shown[c].abs_diff(probe.code[c])).max().unwrap();
     if d > 1 {
@@ -80,7 +80,7 @@ fn a_click_probes_the_pixel_the_viewport_shows() {
     assert!(d <= 1, "window {shown:?} vs probe {:?}", probe.code);
     // The inspector's table: the GPU column with both f64 columns, for view A.
     h.run();
-    let entries = &h.state().probing.entries;
+    let entries = &h.state().inspector.probing.entries;
     assert_eq!(entries.len(), 1);
     assert_eq!((entries[0].probe.as_str(), entries[0].view), ("·", 'A'));
     assert_eq!(entries[0].inspection.gpu.code, probe.code);
@@ -105,17 +105,17 @@ fn a_drag_orbits_without_probing_and_ctrl_click_pins() {
     h.hover_at(pos + egui::vec2(40.0, 10.0));
     h.run();
     button(&mut h, pos + egui::vec2(40.0, 10.0), false, Modifiers::NONE);
-    assert_eq!(h.state().probing.current, None, "a drag is not a click");
+    assert_eq!(h.state().inspector.probing.current, None, "a drag is not a click");
     assert_ne!(h.state().params.camera, Params::default().camera);
     for k in 0..5 {
         click(&mut h, pos + egui::vec2(20.0 * k as f32 - 40.0, 0.0), Modifiers::COMMAND);
     }
-    assert_eq!(h.state().probing.pinned.len(), 4, "at most four pins");
-    assert_eq!(h.state().probing.current, None);
+    assert_eq!(h.state().inspector.probing.pinned.len(), 4, "at most four pins");
+    assert_eq!(h.state().inspector.probing.current, None);
     probes_back(&mut h, 1, 4);
     // Ctrl+click on a pin unpins it.
     click(&mut h, pos + egui::vec2(-40.0, 0.0), Modifiers::COMMAND);
-    assert_eq!(h.state().probing.pinned.len(), 3);
+    assert_eq!(h.state().inspector.probing.pinned.len(), 3);
 }
 
 #[test]
@@ -123,21 +123,21 @@ fn shift_hover_probes_live_in_every_view() {
     let mut h = harness(presets::load("phong-8").unwrap());
     h.state_mut().view_from_preset(1, "blinn-32");
     h.run();
-    let [x, y, w, hh] = h.state().viewport_px.unwrap();
+    let [x, y, w, hh] = h.state().viewport.viewport_px.unwrap();
     // Side by side: view B's half, on the lecture's floor (above it is the background).
     let pos = egui::pos2((x + w * 3 / 4) as f32 + 0.5, (y + hh * 3 / 4) as f32 + 0.5);
     h.event(Event::ModifiersChanged(Modifiers::SHIFT));
     h.hover_at(pos);
     h.run();
-    let Some(pixel) = h.state().probing.current else { panic!("Shift+hover did not probe") };
+    let Some(pixel) = h.state().inspector.probing.current else { panic!("Shift+hover did not probe") };
     assert_eq!(pixel[0], w * 3 / 4 - w / 2, "the pixel is in B's own image");
     probes_back(&mut h, 2, 1);
-    let results = &h.state().probing.results;
+    let results = &h.state().inspector.probing.results;
     let (a, b) = (&results[0].as_ref().unwrap().probes[0], &results[1].as_ref().unwrap().probes[0]);
-    assert!(a.hit && b.hit, "{a:?} {b:?} {:?}", h.state().viewport_px);
+    assert!(a.hit && b.hit, "{a:?} {b:?} {:?}", h.state().viewport.viewport_px);
     assert_eq!(a.position, b.position, "one camera, one pixel: the same surface point");
     assert_ne!(a.specular, b.specular, "Phong 8 and Blinn-Phong 32 differ in the specular term");
     h.hover_at(pos + egui::vec2(-30.0, 0.0));
     h.run();
-    assert_eq!(h.state().probing.current.map(|p| p[0]), Some(pixel[0] - 30));
+    assert_eq!(h.state().inspector.probing.current.map(|p| p[0]), Some(pixel[0] - 30));
 }

@@ -67,16 +67,16 @@ fn opening_at_a_step_shows_exactly_that_steps_scene() {
         let lecture = builtin();
         let step = lecture.step(number).unwrap();
         assert_eq!(h.state().all_views(), expected_views(number), "step {number}");
-        assert_eq!(h.state().big_plot, step.plot.map(shadelab::app::lecture::plot_kind), "step {number}");
-        assert!(!h.state().probing.pinned.is_empty() || step.probes.is_empty(), "step {number}: probes");
+        assert_eq!(h.state().presentation.big_plot, step.plot.map(shadelab::app::lecture::plot_kind), "step {number}");
+        assert!(!h.state().inspector.probing.pinned.is_empty() || step.probes.is_empty(), "step {number}: probes");
         // A single step's viewport: the very pixels `render --lecture --step N` writes at its size.
         if number == 1 {
             settle(&mut h);
             let window = h.render().unwrap();
-            let [x, y, w, hh] = h.state().viewport_px.unwrap();
+            let [x, y, w, hh] = h.state().viewport.viewport_px.unwrap();
             // The probes, scaled from 800×600 to the viewport.
             let scaled: Vec<[u32; 2]> = step.probes.iter().map(|&[px, py]| [px * w / 800, py * hh / 600]).collect();
-            assert_eq!(h.state().probing.pinned, scaled);
+            assert_eq!(h.state().inspector.probing.pinned, scaled);
             // Without the probe markers drawn over the image.
             h.state_mut().clear_probes();
             h.run();
@@ -96,18 +96,18 @@ fn opening_at_a_step_shows_exactly_that_steps_scene() {
 fn nothing_is_inherited_from_the_step_before() {
     // Step 5 (a comparison with its own camera) and then step 2 equals step 2 opened alone.
     let mut h = at_step(5);
-    h.state_mut().probing.current = Some([10, 10]);
+    h.state_mut().inspector.probing.current = Some([10, 10]);
     h.state_mut().go_to_step(1);
     h.run();
-    assert_eq!(h.state().probing.current, None, "the clicked probe stayed");
+    assert_eq!(h.state().inspector.probing.current, None, "the clicked probe stayed");
     assert_eq!(h.state().all_views(), expected_views(2));
     assert_eq!(h.state().view_count(), 1);
-    assert_eq!(h.state().probing.pinned.len(), builtin().steps[1].probes.len());
+    assert_eq!(h.state().inspector.probing.pinned.len(), builtin().steps[1].probes.len());
     // Step 4 has no probes and no camera of its own: none stay from step 2.
     assert!(builtin().steps[3].probes.is_empty());
     h.state_mut().go_to_step(3);
     h.run();
-    assert!(h.state().probing.pinned.is_empty(), "{:?}", h.state().probing.pinned);
+    assert!(h.state().inspector.probing.pinned.is_empty(), "{:?}", h.state().inspector.probing.pinned);
     assert_eq!(h.state().all_views(), expected_views(4));
 }
 
@@ -182,7 +182,7 @@ fn dot_blanks_the_viewport_and_shows_it_again() {
     let mut h = at_step(4);
     let centre = |h: &mut H| {
         let image = h.render().unwrap();
-        let [x, y, w, hh] = h.state().viewport_px.unwrap();
+        let [x, y, w, hh] = h.state().viewport.viewport_px.unwrap();
         // A quarter in: view A's part (the step is a comparison), not a marker.
         image.get_pixel(x + w / 4, y + hh / 2).0
     };
@@ -242,12 +242,12 @@ fn f5_presents_from_step_1_shift_f5_from_this_step_and_esc_leaves() {
     let mut h = at_step(5);
     h.key_press_modifiers(egui::Modifiers::SHIFT, Key::F5);
     h.run();
-    assert!(h.state().presentation);
+    assert!(h.state().presentation.on);
     assert_eq!(step_of(&h), 5, "Shift+F5 moved off the step");
     press(&mut h, Key::Escape);
-    assert!(!h.state().presentation);
+    assert!(!h.state().presentation.on);
     press(&mut h, Key::F5);
-    assert!(h.state().presentation);
+    assert!(h.state().presentation.on);
     assert_eq!(step_of(&h), 1, "F5 did not start from step 1");
     assert_eq!(h.state().all_views(), expected_views(1));
 }
@@ -255,7 +255,7 @@ fn f5_presents_from_step_1_shift_f5_from_this_step_and_esc_leaves() {
 #[test]
 fn the_presentation_overlay_is_large_high_contrast_and_off_centre() {
     let mut h = at_step(1);
-    h.state_mut().ui_scale = 2.0;
+    h.state_mut().window.ui_scale = 2.0;
     h.ctx.set_zoom_factor(2.0);
     press(&mut h, Key::F5);
     h.run();
@@ -267,7 +267,7 @@ fn the_presentation_overlay_is_large_high_contrast_and_off_centre() {
     let share = shown.body_size / window_height;
     println!("body text {:.1} pt of {window_height} pt: {:.1} %", shown.body_size, share * 100.0);
     assert!(share >= 0.03, "body text {:.2} % of the window", share * 100.0);
-    let [_, vy, _, vh] = h.state().viewport_px.unwrap();
+    let [_, vy, _, vh] = h.state().viewport.viewport_px.unwrap();
     let centre_y = (vy + vh / 2) as f32 / ppp;
     let centre_free = shown.band.bottom() < centre_y || shown.band.top() > centre_y;
     assert!(centre_free, "the band {:?} covers the viewport's centre {centre_y}", shown.band);
@@ -350,7 +350,7 @@ fn every_step_shows_in_the_panel_and_in_presentation_mode() {
         }
         press(&mut h, Key::PageDown);
     }
-    assert!(h.state().presentation);
+    assert!(h.state().presentation.on);
 }
 
 #[test]
@@ -362,7 +362,7 @@ fn a_bad_lecture_file_is_reported_and_the_window_keeps_its_lecture() {
     let before = h.state().all_views();
     h.state_mut().open_lecture_named(path.to_str().unwrap());
     h.run();
-    let status = h.state().status.clone().unwrap();
+    let status = h.state().window.status.clone().unwrap();
     println!("{}", status.text);
     assert!(status.error && status.text.contains("broken.ron:3:"), "{}", status.text);
     assert_eq!(step_of(&h), 2);

@@ -288,7 +288,7 @@ fn a_dropped_model_is_shown_and_a_bad_one_changes_nothing() {
     let before = h.render().unwrap();
     h.state_mut().open_dropped(&knot_file());
     settle_model(&mut h);
-    let status = h.state().status.as_ref().map(|s| (s.error, s.text.clone()));
+    let status = h.state().window.status.as_ref().map(|s| (s.error, s.text.clone()));
     assert!(status.as_ref().is_some_and(|(e, t)| !e && t.contains("7680 triangles")), "{status:?}");
     let knot = std::path::absolute(knot_file()).unwrap();
     assert_eq!(h.state().params.scene.object, Object::Model(knot));
@@ -296,7 +296,7 @@ fn a_dropped_model_is_shown_and_a_bad_one_changes_nothing() {
     let changed = before.pixels().zip(after.pixels()).filter(|(a, b)| a != b).count();
     assert!(changed > 20_000, "the viewport did not change: {changed} pixels");
     // What it shows is the knot: the pixels `render` writes for the same params.
-    let [x, y, w, vh] = h.state().viewport_px.expect("viewport");
+    let [x, y, w, vh] = h.state().viewport.viewport_px.expect("viewport");
     let shown = image::imageops::crop_imm(&after, x, y, w, vh).to_image();
     let rendered = common::renderer(common::gpu()).render_image(&h.state().params, w, vh).unwrap();
     let stats = shadelab::compare::code_stats(&shown, &rendered, None).unwrap();
@@ -310,7 +310,7 @@ fn a_dropped_model_is_shown_and_a_bad_one_changes_nothing() {
     let params = h.state().params.clone();
     h.state_mut().open_dropped(&bad);
     settle_model(&mut h);
-    let status = h.state().status.clone().unwrap();
+    let status = h.state().window.status.clone().unwrap();
     assert!(
         status.error && status.text.contains("model not loaded, scene kept") && status.text.contains("bad.glb"),
         "{}",
@@ -325,7 +325,7 @@ fn a_dropped_model_is_shown_and_a_bad_one_changes_nothing() {
     let hostile = shared_tree(dir.path());
     h.state_mut().open_dropped(&hostile);
     settle_model(&mut h);
-    let status = h.state().status.clone().unwrap();
+    let status = h.state().window.status.clone().unwrap();
     assert!(status.error && status.text.contains("scene kept") && status.text.contains(LIMIT), "{}", status.text);
     assert_eq!(h.state().params, params);
 }

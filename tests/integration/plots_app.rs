@@ -27,10 +27,10 @@ fn the_plots_of_several_views_fit_the_default_window() {
     for preset in ["compare-phong-blinn", "compare-gamma-attenuation", "compare-cel"] {
         let mut h = open(preset);
         assert!(h.state().view_count() >= 2);
-        assert!(h.state().plots_fit, "{preset}: the plots need scrolling at 1280×800");
+        assert!(h.state().presentation.plots_fit, "{preset}: the plots need scrolling at 1280×800");
         h.get_by_label("log d").click();
         h.run();
-        assert!(h.state().plots_fit, "{preset}: the log-distance plots need scrolling at 1280×800");
+        assert!(h.state().presentation.plots_fit, "{preset}: the log-distance plots need scrolling at 1280×800");
     }
 }
 
@@ -117,12 +117,12 @@ fn a_probe_is_a_point_on_each_plot() {
             if log {
                 h.get_by_label("log d").click();
             }
-            h.state_mut().plot_probes = Vec::new();
+            h.state_mut().inspector.plot_probes = Vec::new();
             let before = panel(&mut h, x0);
-            h.state_mut().plot_probes = vec![PlotProbe { view: 7, ..probe.clone() }];
+            h.state_mut().inspector.plot_probes = vec![PlotProbe { view: 7, ..probe.clone() }];
             let changed = panel(&mut h, x0).pixels().zip(before.pixels()).filter(|(a, b)| a != b).count();
             assert_eq!(changed, 0, "{preset}: a probe of a missing view drew something");
-            h.state_mut().plot_probes = vec![probe.clone()];
+            h.state_mut().inspector.plot_probes = vec![probe.clone()];
             let after = panel(&mut h, x0);
             check_probe(&h, (&before, &after, x0), &probe, log);
         }
@@ -137,25 +137,25 @@ fn presentation_shows_the_big_plot_beside_the_viewport() {
     let mut h = harness(presets::load("blinn-32").unwrap());
     h.key_press(egui::Key::F11);
     settle(&mut h);
-    assert!(h.state().presentation);
-    let full = h.state().viewport_px.unwrap();
+    assert!(h.state().presentation.on);
+    let full = h.state().viewport.viewport_px.unwrap();
     let renders = h.state().viewport_renders();
     h.key_press(egui::Key::P);
     settle(&mut h);
-    assert_eq!(h.state().big_plot, Some(PlotKind::Lobes));
+    assert_eq!(h.state().presentation.big_plot, Some(PlotKind::Lobes));
     h.get_by_label(&plots::big_plot_hint(PlotKind::Lobes));
-    let beside = h.state().viewport_px.unwrap();
+    let beside = h.state().viewport.viewport_px.unwrap();
     assert!(beside[2] * 3 <= full[2] * 2 + 2, "the viewport did not make room: {full:?} → {beside:?}");
     assert_eq!(h.state().viewport_renders(), renders + 1, "showing the plot re-rendered more than once");
     for kind in [PlotKind::RimCel, PlotKind::Transfer, PlotKind::Attenuation] {
         h.key_press(egui::Key::P);
         h.run();
-        assert_eq!(h.state().big_plot, Some(kind));
+        assert_eq!(h.state().presentation.big_plot, Some(kind));
         h.get_by_label(&plots::big_plot_hint(kind));
     }
     assert_eq!(h.state().viewport_renders(), renders + 1, "switching plots re-rendered the viewport");
     h.key_press(egui::Key::P);
     settle(&mut h);
-    assert_eq!(h.state().big_plot, None);
-    assert_eq!(h.state().viewport_px.unwrap(), full);
+    assert_eq!(h.state().presentation.big_plot, None);
+    assert_eq!(h.state().viewport.viewport_px.unwrap(), full);
 }

@@ -376,10 +376,10 @@ fn the_window_shows_a_term_in_heat_colours_with_its_range_and_idles() {
     h.run();
     h.get_by_label("n·v").click();
     h.run();
-    assert_eq!(h.state().false_colour, shadelab::app::FalseColour::Term(TermOutput::NDotV));
+    assert_eq!(h.state().inspector.false_colour, shadelab::app::FalseColour::Term(TermOutput::NDotV));
     settle_false_colour(&mut h);
     let window = h.render().unwrap();
-    let [x, y, w, hh] = h.state().viewport_px.expect("viewport");
+    let [x, y, w, hh] = h.state().viewport.viewport_px.expect("viewport");
     // The sphere's centre faces the camera: n·v = 1, the top of the fixed −1..1 range.
     let centre = window.get_pixel(x + w / 2, y + hh / 2).0;
     let top = shadelab::figure::heat_color(1.0).0;
@@ -390,7 +390,7 @@ fn the_window_shows_a_term_in_heat_colours_with_its_range_and_idles() {
     assert_eq!(corner[..3], [shadelab::scene::BACKGROUND_CODE; 3], "the background stays grey");
 
     // Diffuse: 0..the largest value seen, which is the render's own maximum.
-    h.state_mut().false_colour = shadelab::app::FalseColour::Term(TermOutput::Diffuse);
+    h.state_mut().inspector.false_colour = shadelab::app::FalseColour::Term(TermOutput::Diffuse);
     settle_false_colour(&mut h);
     let values = renderer.render_term(&params, w, hh, TermOutput::Diffuse).unwrap();
     let max = values.iter().flatten().copied().fold(f32::MIN, f32::max);
@@ -405,7 +405,7 @@ fn the_window_shows_a_term_in_heat_colours_with_its_range_and_idles() {
     assert_eq!(h.state().viewport_renders(), settled, "idle frames re-rendered the false colour");
     // Error vs f64: |GPU − reference| in codes over the fixed 0..8 codes, once the reference
     // (computed on a thread) is back.
-    h.state_mut().false_colour = shadelab::app::FalseColour::ErrorVsF64;
+    h.state_mut().inspector.false_colour = shadelab::app::FalseColour::ErrorVsF64;
     settle_false_colour(&mut h);
     let window = h.render().unwrap();
     assert_eq!(h.state().false_colour_range(), (0.0, 8.0));
@@ -436,7 +436,7 @@ fn the_window_shows_a_term_in_heat_colours_with_its_range_and_idles() {
     }
     assert_eq!(h.state().viewport_renders(), settled, "idle frames re-rendered the error map");
     // Back to the image.
-    h.state_mut().false_colour = shadelab::app::FalseColour::Off;
+    h.state_mut().inspector.false_colour = shadelab::app::FalseColour::Off;
     settle_false_colour(&mut h);
     let window = h.render().unwrap();
     assert_ne!(window.get_pixel(x + w / 2, y + hh / 2).0, centre, "the image is back");

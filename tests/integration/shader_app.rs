@@ -17,7 +17,7 @@ use crate::common;
 /// The viewport's lower two thirds (the banner covers its top edge), as painted.
 fn viewport(h: &mut Harness<'static, ShadelabApp>) -> image::RgbaImage {
     let window = h.render().unwrap();
-    let [x, y, w, hh] = h.state().viewport_px.expect("viewport");
+    let [x, y, w, hh] = h.state().viewport.viewport_px.expect("viewport");
     image::imageops::crop_imm(&window, x, y + hh / 3, w, hh - hh / 3).to_image()
 }
 
@@ -134,7 +134,7 @@ fn edit_shaders_keeps_a_users_files_and_refuses_an_empty_folder() {
     h.get_by_label("Edit shaders…").click();
     h.run();
     assert_eq!(h.state().shader.dir, None, "an empty field set no folder");
-    assert!(h.state().status.as_ref().is_some_and(|s| s.error), "an empty field is an error");
+    assert!(h.state().window.status.as_ref().is_some_and(|s| s.error), "an empty field is an error");
     h.state_mut().shader.dir_field = dir.path().display().to_string();
     h.get_by_label("Edit shaders…").click();
     h.run();
@@ -206,7 +206,7 @@ fn an_edited_composite_changes_the_screen_and_a_broken_one_is_placed() {
 fn an_edited_composite_rebuilds_false_colour() {
     let dir = tempfile::tempdir().unwrap();
     let mut h = harness(Params::default());
-    h.state_mut().false_colour = shadelab::app::FalseColour::Term(shadelab::gpu::TermOutput::Diffuse);
+    h.state_mut().inspector.false_colour = shadelab::app::FalseColour::Term(shadelab::gpu::TermOutput::Diffuse);
     settle(&mut h);
     let original = viewport(&mut h);
     let builtin = shadelab::gpu::COMPOSITE_WGSL;

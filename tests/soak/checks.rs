@@ -36,9 +36,9 @@ impl Soak {
                 self.step,
                 (now - last_rss) as f64 / 1e6,
                 now as f64 / 1e6,
-                app.export.size,
-                app.export.custom,
-                app.ui_scale,
+                app.export.settings.size,
+                app.export.settings.custom,
+                app.window.ui_scale,
                 self.size,
                 app.params.quality.msaa
             );
@@ -83,7 +83,7 @@ impl Soak {
         self.size = egui::vec2(1600.0, 1000.0);
         for zoom in [2.5, 1.0] {
             self.h.ctx.set_zoom_factor(zoom);
-            self.h.state_mut().ui_scale = zoom;
+            self.h.state_mut().window.ui_scale = zoom;
             self.h.state_mut().params = params.clone();
             self.settle();
             self.fit_zoom();
@@ -123,10 +123,10 @@ impl Soak {
             self.paint();
             for size in [ExportSize::FullHd, ExportSize::Uhd] {
                 let app = self.h.state_mut();
-                app.export.folder = self.fx.export_ok.display().to_string();
-                app.export.size = size;
+                app.export.settings.folder = self.fx.export_ok.display().to_string();
+                app.export.settings.size = size;
                 let exported = app.export_viewport();
-                assert!(exported.is_some(), "the {size:?} export of {preset} failed: {:?}", app.status);
+                assert!(exported.is_some(), "the {size:?} export of {preset} failed: {:?}", app.window.status);
                 self.settle();
             }
         }

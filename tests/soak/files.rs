@@ -27,14 +27,14 @@ impl Soak {
         };
         // The Load buttons only exist while the panels are shown.
         let shown = |h: &App, label: &str| h.query_all_by_role_and_label(Role::Button, label).next().is_some();
-        self.h.state_mut().status = None;
+        self.h.state_mut().window.status = None;
         let app = self.h.state_mut();
         match via {
             Via::ParamsMethod => app.load_params_file(&path),
             Via::TextureMethod => app.load_texture_file(&path),
             Via::OpenDropped => app.open_dropped(&path),
-            Via::ParamsField => app.file_field = path.display().to_string(),
-            Via::TextureField => app.texture_field = path.display().to_string(),
+            Via::ParamsField => app.files.file_field = path.display().to_string(),
+            Via::TextureField => app.files.texture_field = path.display().to_string(),
             Via::DropOnWindow => self.h.input_mut().dropped_files.push(Arc::new(Dropped(path.clone()))),
         }
         let button = match via {
@@ -55,7 +55,7 @@ impl Soak {
     pub(super) fn check_load(&self, path: &Path, before: &Params, expect: &Expect, via: Via) {
         let at = format!("{} via {via:?}; {}", path.display(), self.at());
         let app = self.app();
-        let status = app.status.clone();
+        let status = app.window.status.clone();
         match expect {
             Expect::Params(p) => {
                 assert_eq!(&app.params, p.as_ref(), "{at}");
@@ -80,8 +80,8 @@ impl Soak {
     pub(super) fn check_export(&mut self, files_before: usize, returned: Option<Option<PathBuf>>) {
         let at = self.at();
         let app = self.app();
-        let good = Path::new(&app.export.folder) == self.fx.export_ok;
-        let status = app.status.clone().expect("a status after an export");
+        let good = Path::new(&app.export.settings.folder) == self.fx.export_ok;
+        let status = app.window.status.clone().expect("a status after an export");
         let files = self.export_count();
         // A comparison has a smallest size (each part at least 1×1): below it the export is
         // refused with its message and writes nothing.
@@ -92,7 +92,7 @@ impl Soak {
         } else if good {
             assert!(!status.error, "export to a good folder failed: {status:?}; {at}");
             // "Each view on its own" writes one PNG per view.
-            let each = app.export.views == shadelab::app::ExportViews::EachView && app.view_count() > 1;
+            let each = app.export.settings.views == shadelab::app::ExportViews::EachView && app.view_count() > 1;
             let written = if each { app.view_count() } else { 1 };
             assert_eq!(files, files_before + written, "not {written} new files in the export folder; {at}");
             if let Some(path) = returned.flatten() {
@@ -124,10 +124,10 @@ impl Soak {
         let custom = [1 + self.rng.below(400) as u32, 1 + self.rng.below(300) as u32];
         let how = self.rng.below(4);
         let app = self.h.state_mut();
-        app.export.folder = folder.display().to_string();
-        app.export.size = size;
-        app.export.custom = custom;
-        app.status = None;
+        app.export.settings.folder = folder.display().to_string();
+        app.export.settings.size = size;
+        app.export.settings.custom = custom;
+        app.window.status = None;
         let files = self.export_count();
         match how {
             0 => {
@@ -136,7 +136,7 @@ impl Soak {
                 self.check_export(files, Some(returned));
             }
             1 => {
-                self.h.state_mut().show_export = true;
+                self.h.state_mut().export.show = true;
                 self.settle();
                 let Some(b) = self.h.query_all_by_label_contains("Export viewport (").next() else { return };
                 b.click_accesskit();
@@ -146,7 +146,7 @@ impl Soak {
             2 => {
                 self.h.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::S);
                 self.settle();
-                if !self.focused() && self.app().status.is_some() {
+                if !self.focused() && self.app().window.status.is_some() {
                     self.check_export(files, None);
                 }
             }
@@ -160,7 +160,7 @@ impl Soak {
         if self.size.x < 1.0 || self.size.y < 1.0 {
             return;
         }
-        self.h.state_mut().show_export = true;
+        self.h.state_mut().export.show = true;
         self.settle();
         let Some(b) = self.h.query_all_by_role_and_label(Role::Button, "Export window").next() else { return };
         b.click_accesskit();

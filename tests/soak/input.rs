@@ -13,7 +13,7 @@ impl Soak {
         let focused = self.focused();
         let before = self.app().params.clone();
         let files = self.export_count();
-        self.h.state_mut().status = None;
+        self.h.state_mut().window.status = None;
         match key {
             Shortcut::Plain(k) => self.h.key_press(k),
             Shortcut::Question => self.h.event(egui::Event::Text("?".into())),
@@ -41,7 +41,7 @@ impl Soak {
 
     /// The viewport's rectangle in points, if it is shown.
     pub(super) fn viewport(&self) -> Option<egui::Rect> {
-        let [x, y, w, h] = self.app().viewport_px?;
+        let [x, y, w, h] = self.app().viewport.viewport_px?;
         let ppp = self.h.ctx.pixels_per_point();
         Some(egui::Rect::from_min_size(egui::pos2(x as f32, y as f32), egui::vec2(w as f32, h as f32)) / ppp)
     }
@@ -111,7 +111,7 @@ impl Soak {
         self.settle();
         let at = self.at();
         if size.x == 0.0 || size.y == 0.0 {
-            assert_eq!(self.app().viewport_px, None, "a {size:?} window shows a viewport; {at}");
+            assert_eq!(self.app().viewport.viewport_px, None, "a {size:?} window shows a viewport; {at}");
         }
     }
 }

@@ -69,8 +69,8 @@ impl Soak {
         let saved = self.fx.dir.path().join("saved").display().to_string();
         let exports = self.fx.export_ok.display().to_string();
         let app = self.h.state_mut();
-        app.save_field = saved;
-        app.export.folder = exports;
+        app.files.save_field = saved;
+        app.export.settings.folder = exports;
     }
 
     /// Gives the harness the window's physical size at the current zoom; true if it changed.

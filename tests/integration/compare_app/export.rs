@@ -4,7 +4,7 @@
 use super::*;
 fn viewport(h: &mut H) -> image::RgbaImage {
     let window = h.render().unwrap();
-    let [x, y, w, hh] = h.state().viewport_px.unwrap();
+    let [x, y, w, hh] = h.state().viewport.viewport_px.unwrap();
     image::imageops::crop_imm(&window, x, y, w, hh).to_image()
 }
 
@@ -20,16 +20,16 @@ fn a_comparison_exported_from_the_window_opens_again_as_it_was() {
         app.compare.layout = WindowLayout::Split;
         app.compare.divider = 0.37;
         app.compare.labels = false;
-        app.export.folder = tmp.path().display().to_string();
-        app.export.size = shadelab::app::ExportSize::Custom;
-        app.export.custom = [320, 200];
-        app.status = None;
+        app.export.settings.folder = tmp.path().display().to_string();
+        app.export.settings.size = shadelab::app::ExportSize::Custom;
+        app.export.settings.custom = [320, 200];
+        app.window.status = None;
     }
     settle_views(&mut h);
     let shown = viewport(&mut h);
     let path = h.state_mut().export_viewport().expect("exported");
     // The status line's text may wrap and move the viewport: compared without it.
-    h.state_mut().status = None;
+    h.state_mut().window.status = None;
     assert!(path.file_name().unwrap().to_string_lossy().ends_with("-split.png"), "{path:?}");
     let embedded = shadelab::export::read_png_compare(&path).unwrap().expect("a shadelab-compare chunk");
     assert_eq!(Some(&embedded), h.state().window_comparison().as_ref());
@@ -45,7 +45,7 @@ fn a_comparison_exported_from_the_window_opens_again_as_it_was() {
     h.state_mut().compare.labels = true;
     h.run();
     h.state_mut().open_dropped(&path);
-    h.state_mut().status = None;
+    h.state_mut().window.status = None;
     settle_views(&mut h);
     assert_eq!((h.state().all_views(), h.state().window_comparison()), before);
     assert_eq!(h.state().effective_layout(), Some(WindowLayout::Split));
@@ -60,7 +60,7 @@ fn a_comparison_exported_from_the_window_opens_again_as_it_was() {
     h.state_mut().single_view();
     let kept = h.state().all_views();
     h.state_mut().open_dropped(&bad);
-    let status = h.state().status.clone().unwrap();
+    let status = h.state().window.status.clone().unwrap();
     assert!(status.error && status.text.contains("not loaded") && status.text.contains("divider"), "{status:?}");
     assert_eq!(h.state().all_views(), kept, "a bad chunk changed the views");
     h.state_mut().load_params_file(&bad);
@@ -75,11 +75,11 @@ fn each_view_exports_on_its_own_with_its_letter_and_label() {
     let mut h = open("compare-phong-blinn");
     {
         let app = h.state_mut();
-        app.export.folder = tmp.path().display().to_string();
-        app.export.name = "fig".into();
-        app.export.size = shadelab::app::ExportSize::Custom;
-        app.export.custom = [200, 150];
-        app.export.views = shadelab::app::ExportViews::EachView;
+        app.export.settings.folder = tmp.path().display().to_string();
+        app.export.settings.name = "fig".into();
+        app.export.settings.size = shadelab::app::ExportSize::Custom;
+        app.export.settings.custom = [200, 150];
+        app.export.settings.views = shadelab::app::ExportViews::EachView;
     }
     let paths = h.state_mut().export_views();
     let names: Vec<String> = paths.iter().map(|p| p.file_name().unwrap().to_string_lossy().into_owned()).collect();
@@ -90,7 +90,7 @@ fn each_view_exports_on_its_own_with_its_letter_and_label() {
         assert_eq!(shadelab::export::read_png_params(path).unwrap(), view);
         assert!(image::open(path).unwrap().to_rgba8() == renderer.render_image(&view, 200, 150).unwrap());
     }
-    h.state_mut().export.views = shadelab::app::ExportViews::AsShown;
+    h.state_mut().export.settings.views = shadelab::app::ExportViews::AsShown;
     h.state_mut().compare.layout = WindowLayout::Difference;
     h.state_mut().compare.difference = DifferenceSpace::Codes;
     h.state_mut().compare.full_scale[1] = 40.0;
@@ -104,7 +104,7 @@ fn each_view_exports_on_its_own_with_its_letter_and_label() {
     let path = h.state_mut().export_viewport().unwrap();
     assert!(step_until(&mut h, |a| a.exports_in_flight() == 0), "the FLIP export never finished");
     h.run();
-    let status = h.state().status.clone().unwrap();
+    let status = h.state().window.status.clone().unwrap();
     assert_eq!(status.text, format!("exported 200×150 to {}", path.display()), "the worker's status did not come");
     let c = shadelab::export::read_png_compare(&path).unwrap().unwrap();
     assert_eq!((c.difference, c.full_scale), (DifferenceSpace::Flip, None));
@@ -175,7 +175,7 @@ fn the_flip_map_shows_once_the_views_settle_and_never_during_a_drag() {
     // The window's targets equal `render_image` to 1 code (check_parts): ꟻLIP barely moves.
     assert!((mean - cpu.mean).abs() < 2e-3, "window {mean} vs {}", cpu.mean);
     // A drag: the pointer down, moved, then held still over the scene.
-    let [x, y, vw, vh] = h.state().viewport_px.unwrap();
+    let [x, y, vw, vh] = h.state().viewport.viewport_px.unwrap();
     let c = egui::pos2((x + vw / 3) as f32, (y + vh / 2) as f32);
     h.hover_at(c);
     h.drag_at(c);

@@ -49,7 +49,7 @@ fn check_parts(h: &mut H, what: &str, order: &[usize]) -> u8 {
     h.state_mut().compare.labels = false;
     h.run();
     let window = h.render().expect("render");
-    let [vx, vy, vw, vh] = h.state().viewport_px.expect("viewport");
+    let [vx, vy, vw, vh] = h.state().viewport.viewport_px.expect("viewport");
     let parts = h.state().view_parts(vw, vh);
     // Which view each part shows, left to right and top to bottom, as the layout says.
     assert_eq!(parts.iter().map(|p| p.view).collect::<Vec<_>>(), order, "{what}: views in the wrong parts");
@@ -83,7 +83,7 @@ fn compare_phong_blinn_opens_with_each_part_equal_to_its_render() {
     assert_eq!(app.all_views(), vec![a, b], "the preset's views, through view A's camera");
     assert_eq!(app.effective_layout(), Some(WindowLayout::SideBySide));
     assert_eq!(app.chip_texts(), ["A: Phong 8", "B: Blinn-Phong 32"]);
-    let [_, _, w, _] = app.viewport_px.unwrap();
+    let [_, _, w, _] = app.viewport.viewport_px.unwrap();
     assert_eq!(app.view_parts(w, 10).len(), 2);
     assert!(check_parts(&mut h, "side-by-side", &[0, 1]) <= 1);
     h.state_mut().compare.layout = WindowLayout::Split;
@@ -104,7 +104,7 @@ fn the_two_by_two_grid_shows_each_view_at_its_size() {
     h.run();
     assert!(check_parts(&mut h, "grid-3", &[0, 1, 2]) <= 1);
     let window = h.render().unwrap();
-    let [x, y, w, hh] = h.state().viewport_px.unwrap();
+    let [x, y, w, hh] = h.state().viewport.viewport_px.unwrap();
     let empty = image::imageops::crop_imm(&window, x + w / 2 + 1, y + hh / 2 + 1, w / 2 - 2, hh / 2 - 2).to_image();
     let code = shadelab::scene::BACKGROUND_CODE;
     assert!(empty.pixels().all(|p| p.0[..3] == [code; 3]), "the empty cell is not the background");
@@ -119,7 +119,7 @@ fn f_flips_a_and_b_in_place() {
     assert!(!h.state().compare.flipped);
     assert_eq!(h.state().view_parts(100, 80)[0].view, 0);
     assert!(check_parts(&mut h, "flip-a", &[0]) <= 1);
-    let [x, y, w, hh] = h.state().viewport_px.unwrap();
+    let [x, y, w, hh] = h.state().viewport.viewport_px.unwrap();
     let crop = |img: &image::RgbaImage| image::imageops::crop_imm(img, x, y, w, hh).to_image();
     let shown_a = crop(&h.render().unwrap());
     h.key_press(egui::Key::F);
@@ -128,7 +128,7 @@ fn f_flips_a_and_b_in_place() {
     assert_eq!(h.state().view_parts(100, 80)[0].view, 1);
     assert!(check_parts(&mut h, "flip-b", &[1]) <= 1);
     let shown_b = crop(&h.render().unwrap());
-    assert_eq!(h.state().viewport_px, Some([x, y, w, hh]), "flipping moved the viewport");
+    assert_eq!(h.state().viewport.viewport_px, Some([x, y, w, hh]), "flipping moved the viewport");
     assert!(code_stats(&shown_a, &shown_b, None).unwrap().max_diff > 10, "F changed nothing on screen");
     // F stays free of the other keys (F1 and F11 are their own keys).
     assert!(shadelab::app::KEYS.iter().filter(|(k, _)| *k == "F").count() == 1);
@@ -145,7 +145,7 @@ fn the_difference_is_the_heat_map_of_the_two_renders() {
         h.state_mut().compare.full_scale = [full, full];
         h.run();
         let window = h.render().unwrap();
-        let [x, y, w, hh] = h.state().viewport_px.unwrap();
+        let [x, y, w, hh] = h.state().viewport.viewport_px.unwrap();
         let mut renderer = common::renderer(common::gpu());
         let (a, b) = (h.state().view(0), h.state().view(1));
         let (ia, ib) = (renderer.render_image(&a, w, hh).unwrap(), renderer.render_image(&b, w, hh).unwrap());
@@ -227,19 +227,19 @@ fn two_views_render_nothing_while_nothing_changes() {
 fn every_view_drops_resolution_together_while_dragging() {
     let mut h = open("compare-gamma-attenuation");
     h.render().unwrap();
-    let [x, y, w, hh] = h.state().viewport_px.unwrap();
+    let [x, y, w, hh] = h.state().viewport.viewport_px.unwrap();
     let full: Vec<(usize, [u32; 2])> = h.state().view_parts(w, hh).iter().map(|p| (p.view, p.render)).collect();
     assert_eq!(h.state().viewport_sizes(), full);
     let c = egui::pos2((x + w / 2) as f32, (y + hh / 2) as f32);
     h.hover_at(c);
     h.drag_at(c);
     h.run();
-    h.state_mut().scale = shadelab::app::MAX_DRAG_SCALE;
+    h.state_mut().viewport.scale = shadelab::app::MAX_DRAG_SCALE;
     for step in 1..4 {
         h.hover_at(c + egui::vec2(10.0 * step as f32, 0.0));
         h.step();
         h.render().unwrap();
-        let scale = h.state().scale;
+        let scale = h.state().viewport.scale;
         let want: Vec<_> = full.iter().map(|(v, [fw, fh])| (*v, [fw.div_ceil(scale), fh.div_ceil(scale)])).collect();
         println!("drag step {step}: scale {scale}, sizes {:?}", h.state().viewport_sizes());
         assert!(scale > 1, "the drag is over");
@@ -248,7 +248,7 @@ fn every_view_drops_resolution_together_while_dragging() {
     h.drop_at(c + egui::vec2(40.0, 0.0));
     h.run();
     h.render().unwrap();
-    assert_eq!(h.state().scale, 1);
+    assert_eq!(h.state().viewport.scale, 1);
     assert_eq!(h.state().viewport_sizes(), full, "a view stayed at the preview resolution");
 }
 
@@ -258,7 +258,7 @@ fn the_split_divider_follows_the_pointer() {
     let mut h = open("compare-phong-blinn");
     h.state_mut().compare.layout = WindowLayout::Split;
     h.run();
-    let [x, y, w, hh] = h.state().viewport_px.unwrap();
+    let [x, y, w, hh] = h.state().viewport.viewport_px.unwrap();
     let drag = |h: &mut H, from: egui::Pos2, by: f32| {
         h.hover_at(from);
         h.drag_at(from);
@@ -275,7 +275,7 @@ fn the_split_divider_follows_the_pointer() {
     println!("divider after dragging it a quarter of the width left: {divider}");
     assert!((divider - 0.25).abs() < 0.02, "{divider}");
     assert_eq!(h.state().params.camera, camera, "dragging the divider orbited the camera");
-    let [_, _, vw, vh] = h.state().viewport_px.unwrap();
+    let [_, _, vw, vh] = h.state().viewport.viewport_px.unwrap();
     assert_eq!(h.state().view_parts(vw, vh)[1].area[0], (divider * f64::from(vw)).round() as u32);
     drag(&mut h, egui::pos2(x as f32 + w as f32 * 0.7, (y + hh / 2) as f32), 40.0);
     assert_eq!(h.state().compare.divider, divider, "an orbit moved the divider");
