@@ -1,4 +1,4 @@
-//! The guided lecture in the window (issue 10, section 1): going to a step applies exactly
+//! The guided lecture in the window: going to a step applies exactly
 //! what the step says (its scene after the patch, camera, probes and plot; nothing from the
 //! step before), its numbers eased in over [`EASE_SECONDS`] so that a change is seen as it
 //! happens. Any change by the user afterwards is free play, undone by "back to this step".

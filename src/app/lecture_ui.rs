@@ -12,7 +12,7 @@ use crate::lecture::text::{Kind, plain};
 /// contrast is [`overlay_contrast`] (≈ 14:1, WCAG asks ≥ 7:1 for AAA).
 pub const OVERLAY_TEXT: Color32 = Color32::WHITE;
 pub const OVERLAY_PANEL_ALPHA: u8 = 217;
-/// The overlay's body text height as a share of the window's height (issue: ≥ 3 %).
+/// The overlay's body text height as a share of the window's height (at least 3 %, legible from the back of a lecture hall).
 pub const OVERLAY_BODY: f32 = 0.034;
 /// The overlay band's bottom at most, as a share of the viewport's height: the centre stays free.
 pub const OVERLAY_MAX_HEIGHT: f32 = 0.36;
