@@ -2,12 +2,15 @@
 //! keys, presets, presentation mode and export. egui lives only under `app`.
 //!
 //! `paint` is the viewport's GPU side (resources, pipelines, the paint callback); it knows
-//! nothing of the UI, which reaches it through its `PaintHandle`. The rest is the UI, by
-//! room: the viewport widget (`viewport`, `overlay`), the views (`multiview`, `flip`), the
-//! inspector (`probing`, `inspector`, `falsecolour`, `falsereference`), the lecture
-//! (`lecture`, `lecture_ui`), export (`exporting`), shader editing (`shader_edit`), files
-//! (`file_field`, `file_dialog`, `recent`, `model_load`, `settings`), and the window's frame
-//! (`panels`, `bars`, `controls`, `plots`, `keys`, `status_file`, `window`).
+//! nothing of the UI, which reaches it through its `PaintHandle`. `state` holds the app's
+//! fields by room. The rest is the UI, by room: the viewport widget (`viewport`, `overlay`),
+//! the views (`multiview`, `flip`), the inspector (`probing`, `inspector`, `falsecolour`,
+//! `falsereference`), the lecture (`lecture`, `lecture_ui`, `lecture_steps`), export
+//! (`exporting`), shader editing (`shader_edit`), files (`file_field`, `file_dialog`,
+//! `recent`, `model_load`, `settings`), and the window's frame (`panels`, `bars`,
+//! `controls`, `plots`, `keys`, `status_file`, `window`). A room's own type and its methods
+//! are in its file; what the app does with the room (`impl ShadelabApp`) is in its `*_ui.rs`,
+//! so `state` can name every room's type without a room importing the state back.
 
 mod bars;
 pub mod controls;
