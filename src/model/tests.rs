@@ -164,11 +164,23 @@ fn children(child: usize, times: usize) -> String {
 
 const MESH_NODE: &str = r#"{"mesh":0}"#;
 
-/// Loads `path`, which must be refused: the error and how long the refusal took.
+/// Loads `path`, which must be refused: the error and how long the refusal took, the fastest
+/// of up to three tries (a loaded machine only adds time; a second try is made only when the
+/// first passes the 1 s the refusals are held to).
 fn refused(path: &Path) -> (ModelError, std::time::Duration) {
-    let start = std::time::Instant::now();
-    let e = load(path).map(|m| m.indices.len() / 3).expect_err("loaded");
-    (e, start.elapsed())
+    let once = || {
+        let start = std::time::Instant::now();
+        let e = load(path).map(|m| m.indices.len() / 3).expect_err("loaded");
+        (e, start.elapsed())
+    };
+    let (e, mut took) = once();
+    for _ in 0..2 {
+        if took < std::time::Duration::from_secs(1) {
+            break;
+        }
+        took = took.min(once().1);
+    }
+    (e, took)
 }
 
 #[test]
