@@ -118,6 +118,18 @@ fn start_xvfb() -> (Killed, String) {
     );
     let socket = format!("/tmp/.X11-unix/X{n}");
     wait_for(|| Path::new(&socket).exists(), 10, "Xvfb");
+    // The socket can exist a moment before the server accepts connections; a client started
+    // then fails to open the display. Wait until one does.
+    let accepts = || {
+        Command::new("xdotool")
+            .arg("getdisplaygeometry")
+            .env("DISPLAY", &display)
+            .stdout(Stdio::null())
+            .stderr(Stdio::null())
+            .status()
+            .is_ok_and(|s| s.success())
+    };
+    wait_for(accepts, 10, "Xvfb to accept connections");
     (xvfb, display)
 }
 
@@ -290,7 +302,21 @@ fn bench_window(present: &str) {
             .expect("xdotool (scripts/test installs it)");
         String::from_utf8_lossy(&out.stdout).lines().next().map(str::to_owned)
     };
-    wait_for(|| search().is_some(), 60, "the bench window");
+    // A bench that exits before its window shows says why, rather than the wait timing out.
+    wait_for(
+        || {
+            if let Ok(Some(status)) = bench.0.try_wait() {
+                let mut err = String::new();
+                if let Some(mut pipe) = bench.0.stderr.take() {
+                    let _ = std::io::Read::read_to_string(&mut pipe, &mut err);
+                }
+                panic!("bench --window --present {present} exited ({status}) before its window showed: {err}");
+            }
+            search().is_some()
+        },
+        60,
+        "the bench window",
+    );
     // Past the warm-up's first frames (the texture upload, the specialised pipeline); the
     // measurement goes on for 4 s after the 2 s warm-up.
     std::thread::sleep(Duration::from_millis(2500));
