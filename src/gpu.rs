@@ -42,9 +42,9 @@ pub use readback::{ProbeReadback, Readback, TermReadback, map_read};
 pub use renderer::Renderer;
 pub use shader_source::{
     COMPOSITE_FILE, COMPOSITE_WGSL, Composed, DIFFERENCE_FILE, DIFFERENCE_WGSL, FALSE_COLOUR_FILE, FALSE_COLOUR_WGSL,
-    INSPECT_FILE, INSPECT_WGSL, LECTURE_FILE, LECTURE_WGSL, RENDER_FILE, RENDER_WGSL, SHADER_FILES, SPHERE_FILE,
-    SPHERE_WGSL, ShaderError, ShaderFile, ShaderSet, builtin_text, copy_builtin_to, declared_overrides,
-    has_entry_point,
+    INSPECT_FILE, INSPECT_WGSL, LECTURE_FILE, LECTURE_WGSL, RENDER_FILE, RENDER_WGSL, Replacement, SHADER_FILES,
+    SPHERE_FILE, SPHERE_WGSL, ShaderError, ShaderFile, ShaderSet, builtin_text, copy_builtin_to, declared_overrides,
+    has_entry_point, without_function,
 };
 pub use specialise::{DebugOutput, Features, PipelineMode, TermOutput};
 pub use targets::{DEPTH_FORMAT, FLOAT_FORMAT, RenderTarget, color_format, rgba8_texture_view};

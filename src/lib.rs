@@ -8,6 +8,7 @@ pub mod app;
 pub mod bench;
 pub mod compare;
 pub mod error;
+pub mod exercise;
 pub mod export;
 pub mod figure;
 pub mod files;

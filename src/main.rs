@@ -110,6 +110,10 @@ enum Command {
     /// fps, M ms/frame (median), spread S %`, where F is frames ÷ measured time, M the median
     /// interval and S = (p90 − p10) ÷ median of the intervals.
     Bench(cli::bench::BenchArgs),
+    /// Graded exercises: write a function of the lecture (or set the controls) and have it
+    /// checked term by term against the f64 reference.
+    #[command(subcommand)]
+    Exercise(cli::exercise::ExerciseCommand),
     /// Run every function of shaders/lecture.wgsl over many inputs on the GPU against its
     /// f64 twin and print max errors, NaN/∞ counts and failures per function.
     Stability {
@@ -279,6 +283,10 @@ fn run() -> Result<()> {
         Some(Command::Stability { inputs }) => stability(inputs, &shaders),
         Some(Command::Inspect(args)) => Ok(cli::inspect::run(args, &shaders)?),
         Some(Command::Lecture(args)) => cli::lecture::run(args, cli.shader_dir),
+        Some(Command::Exercise(command)) => match cli::exercise::run(command)? {
+            0 => Ok(()),
+            code => std::process::exit(code),
+        },
     }
 }
 

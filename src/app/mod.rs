@@ -56,7 +56,7 @@ pub use exporting::{ExportSettings, ExportSize, ExportViews};
 pub use falsecolour::FalseColour;
 pub use keys::KEYS;
 pub use lecture::LectureState;
-pub use lecture_steps::run_lecture_window;
+pub use lecture_steps::{run_exercise_window, run_lecture_window};
 pub use state::{
     ExportRoom, FilesRoom, InspectorRoom, MAX_DRAG_SCALE, PREVIEW_SPHERE_SEGMENTS, PresentationRoom, SLOW_FRAME_MS,
     ShadelabApp, ViewportRoom, WINDOW_SIZE, WindowRoom,

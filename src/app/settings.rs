@@ -25,6 +25,8 @@ pub struct Saved {
     pub gamma_on_encode: Encode,
     /// Recent files and folders per kind (absent in files written before they were kept).
     pub recent: Recent,
+    /// The exercises passed, and when (absent in files written before there were any).
+    pub exercises: crate::exercise::Progress,
 }
 
 impl Default for Saved {
@@ -36,6 +38,7 @@ impl Default for Saved {
             export: ExportSettings::default(),
             gamma_on_encode: Encode::Pow,
             recent: Recent::default(),
+            exercises: crate::exercise::Progress::default(),
         }
     }
 }
@@ -92,6 +95,12 @@ pub fn save_to(path: &std::path::Path, saved: &Saved) -> Result<(), String> {
     if let Some(dir) = path.parent() {
         std::fs::create_dir_all(dir).map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
     }
-    let text = ron::ser::to_string_pretty(saved, ron::ser::PrettyConfig::new()).map_err(|e| e.to_string())?;
+    // Exercise passes come from the window and from `exercise check`: a pass the file already
+    // holds is kept, whoever wrote it.
+    let mut saved = saved.clone();
+    if let Ok(Some(on_disk)) = load_from(path) {
+        saved.exercises.merge(&on_disk.exercises);
+    }
+    let text = ron::ser::to_string_pretty(&saved, ron::ser::PrettyConfig::new()).map_err(|e| e.to_string())?;
     files::write_bytes(path, text.as_bytes()).map_err(|e| e.to_string())
 }

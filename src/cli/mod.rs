@@ -2,6 +2,7 @@
 
 pub mod args;
 pub mod bench;
+pub mod exercise;
 pub mod figure;
 pub mod inspect;
 pub mod lecture;

@@ -79,6 +79,19 @@ pub struct ShaderSet {
     pub inspect: ShaderFile,
     pub sphere: ShaderFile,
     pub composite: ShaderFile,
+    /// An exercise's function, composed in place of the built-in one of `lecture.wgsl`.
+    pub exercise: Option<Replacement>,
+}
+
+/// A student's function composed in place of the built-in one of `lecture.wgsl`: the module
+/// it is compiled into does not hold the built-in's body.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Replacement {
+    /// The built-in function it replaces (`phong_specular`).
+    pub function: String,
+    /// The file's name as errors name it.
+    pub file: String,
+    pub text: String,
 }
 
 impl Default for ShaderSet {
@@ -95,6 +108,7 @@ impl ShaderSet {
             inspect: ShaderFile::builtin(INSPECT_FILE),
             sphere: ShaderFile::builtin(SPHERE_FILE),
             composite: ShaderFile::builtin(COMPOSITE_FILE),
+            exercise: None,
         }
     }
 
@@ -117,12 +131,16 @@ impl ShaderSet {
             inspect: read(INSPECT_FILE)?,
             sphere: read(SPHERE_FILE)?,
             composite: read(COMPOSITE_FILE)?,
+            exercise: None,
         })
     }
 
     /// Whether every file is the built-in one.
     pub fn is_builtin(&self) -> bool {
-        [&self.lecture, &self.render, &self.inspect, &self.sphere, &self.composite].iter().all(|f| f.path.is_none())
+        self.exercise.is_none()
+            && [&self.lecture, &self.render, &self.inspect, &self.sphere, &self.composite]
+                .iter()
+                .all(|f| f.path.is_none())
     }
 
     /// The scene's shader: `lecture.wgsl`, `render.wgsl`, `inspect.wgsl`, then `sphere.wgsl`.
@@ -136,6 +154,18 @@ impl ShaderSet {
         self.compose(&COMPOSITE_ORDER)
     }
 
+    /// `lecture.wgsl` with its exercise's function: the built-in one blanked (its lines kept,
+    /// so errors still point at the right lines), the student's file after it.
+    pub fn lecture_parts(&self) -> Vec<(&str, String)> {
+        match &self.exercise {
+            None => vec![(LECTURE_FILE, self.lecture.text.clone())],
+            Some(r) => vec![
+                (LECTURE_FILE, without_function(&self.lecture.text, &r.function)),
+                (r.file.as_str(), r.text.clone()),
+            ],
+        }
+    }
+
     /// The files named, in order: this set's text of each, the built-in one of the extras.
     fn compose(&self, order: &[&'static str]) -> Composed {
         let text = |name: &'static str| match name {
@@ -146,7 +176,15 @@ impl ShaderSet {
             COMPOSITE_FILE => &self.composite.text,
             _ => builtin_text(name),
         };
-        let files: Vec<(&'static str, &str)> = order.iter().map(|&name| (name, text(name))).collect();
+        let mut owned: Vec<(&str, String)> = Vec::new();
+        for &name in order {
+            if name == LECTURE_FILE {
+                owned.extend(self.lecture_parts());
+            } else {
+                owned.push((name, text(name).to_owned()));
+            }
+        }
+        let files: Vec<(&str, &str)> = owned.iter().map(|(n, t)| (*n, t.as_str())).collect();
         Composed::new(&files)
     }
 }
@@ -182,9 +220,36 @@ pub struct ShaderError {
     pub message: String,
 }
 
+/// `text` with the module-scope function `name` replaced by spaces (newlines kept); the
+/// text unchanged when it has none. Its end is the brace that closes the first `{` after
+/// `fn name(` (lecture.wgsl's bodies hold no braces in comments or strings).
+pub fn without_function(text: &str, name: &str) -> String {
+    let needle = format!("fn {name}(");
+    let start = text.match_indices(&needle).map(|(i, _)| i).find(|&i| i == 0 || text[..i].ends_with('\n'));
+    let Some(start) = start else { return text.to_owned() };
+    let Some(open) = text[start..].find('{').map(|o| start + o) else { return text.to_owned() };
+    let mut depth = 0usize;
+    let mut end = text.len();
+    for (i, c) in text[open..].char_indices() {
+        match c {
+            '{' => depth += 1,
+            '}' => {
+                depth -= 1;
+                if depth == 0 {
+                    end = open + i + 1;
+                    break;
+                }
+            }
+            _ => {}
+        }
+    }
+    let blank: String = text[start..end].chars().map(|c| if c == '\n' { '\n' } else { ' ' }).collect();
+    format!("{}{blank}{}", &text[..start], &text[end..])
+}
+
 #[derive(Debug, Clone)]
 struct Part {
-    name: &'static str,
+    name: String,
     /// Byte range of the part in the composed source.
     start: usize,
     end: usize,
@@ -198,7 +263,7 @@ pub struct Composed {
 }
 
 impl Composed {
-    pub fn new(files: &[(&'static str, &str)]) -> Self {
+    pub fn new(files: &[(&str, &str)]) -> Self {
         let mut source = String::new();
         let mut parts = Vec::with_capacity(files.len());
         for (i, (name, text)) in files.iter().enumerate() {
@@ -207,7 +272,7 @@ impl Composed {
             }
             let start = source.len();
             source.push_str(text);
-            parts.push(Part { name, start, end: source.len() });
+            parts.push(Part { name: (*name).to_owned(), start, end: source.len() });
         }
         Self { source, parts }
     }
@@ -223,7 +288,7 @@ impl Composed {
     pub fn error_at(&self, span: std::ops::Range<usize>, message: String) -> ShaderError {
         let offset = span.start.min(self.source.len());
         let part = self.parts.iter().rev().find(|p| p.start <= offset).or(self.parts.first());
-        let (name, start, end) = part.map_or(("shader", 0, self.source.len()), |p| (p.name, p.start, p.end));
+        let (name, start, end) = part.map_or(("shader", 0, self.source.len()), |p| (p.name.as_str(), p.start, p.end));
         let text = &self.source[start..end];
         let local = offset.saturating_sub(start).min(text.len());
         let local = (0..=local).rev().find(|&i| text.is_char_boundary(i)).unwrap_or(0);

@@ -175,51 +175,82 @@ impl Report {
     }
 }
 
+/// How one GPU result compares with the f64 twin.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Judged {
+    /// Within the tolerance; `error` is the largest channel's |GPU − f64|.
+    Close { error: f64 },
+    /// Outside the tolerance but equal to the formula's value somewhere in the dot-product
+    /// band around its scalar (a step edge or a steep spot, judged on its inputs).
+    SideChecked,
+    /// NaN or infinity in some channel.
+    NonFinite,
+    /// Wrong: the largest channel's |GPU − f64|.
+    Wrong { error: f64 },
+}
+
+/// Judges one GPU result `out` of `f` at input `x` against `r`, the f64 twin there.
+pub fn judge(f: Function, x: &Input, out: &[f32; 4], r: &[f64; 3]) -> Judged {
+    if out.iter().any(|v| !v.is_finite()) {
+        return Judged::NonFinite;
+    }
+    let errs: Vec<f64> = (0..3).map(|c| (f64::from(out[c]) - r[c]).abs()).collect();
+    let error = errs.iter().copied().fold(0.0, f64::max);
+    if (0..3).all(|c| errs[c] <= f.tolerance(x, r[c])) {
+        return Judged::Close { error };
+    }
+    if let Some(core) = f.scalar_core(x) {
+        // Any value the formula takes within the band around the scalar is right.
+        let (s, band) = (core.s, core.band);
+        let samples: Vec<[f64; 3]> = (0..=16).map(|i| (core.f)(s - band + 2.0 * band * f64::from(i) / 16.0)).collect();
+        let within = (0..3).all(|c| {
+            let lo = samples.iter().map(|v| v[c]).fold(f64::INFINITY, f64::min);
+            let hi = samples.iter().map(|v| v[c]).fold(f64::NEG_INFINITY, f64::max);
+            let tol = f.tolerance(x, hi.abs());
+            let g = f64::from(out[c]);
+            g >= lo - tol && g <= hi + tol
+        });
+        if within {
+            return Judged::SideChecked;
+        }
+    }
+    if f == Function::SafeNormalize {
+        // At the zero-length threshold either answer is right.
+        let len2 = DVec3::new(f64::from(x[0]), f64::from(x[1]), f64::from(x[2])).length_squared();
+        if (1e-31..1e-29).contains(&len2) || len2 > 1e37 {
+            return Judged::SideChecked;
+        }
+    }
+    Judged::Wrong { error }
+}
+
 /// Compares GPU outputs with the f64 twin.
 pub fn check(f: Function, inputs: &[Input], outputs: &[[f32; 4]]) -> Report {
     let mut rep = Report { inputs: inputs.len(), ..Report::empty(f) };
     for (x, out) in inputs.iter().zip(outputs) {
-        if out.iter().any(|v| !v.is_finite()) {
-            rep.non_finite += 1;
-            rep.first_failure.get_or_insert((*x, *out, [f64::NAN; 3]));
-            continue;
-        }
         let r = f.reference(x);
-        let errs: Vec<f64> = (0..3).map(|c| (f64::from(out[c]) - r[c]).abs()).collect();
-        let ok = (0..3).all(|c| errs[c] <= f.tolerance(x, r[c]));
-        if !ok && let Some(core) = f.scalar_core(x) {
-            // Any value the formula takes within the band around the scalar is right.
-            let (s, band) = (core.s, core.band);
-            let samples: Vec<[f64; 3]> =
-                (0..=16).map(|i| (core.f)(s - band + 2.0 * band * f64::from(i) / 16.0)).collect();
-            let within = (0..3).all(|c| {
-                let lo = samples.iter().map(|v| v[c]).fold(f64::INFINITY, f64::min);
-                let hi = samples.iter().map(|v| v[c]).fold(f64::NEG_INFINITY, f64::max);
-                let tol = f.tolerance(x, hi.abs());
-                let g = f64::from(out[c]);
-                g >= lo - tol && g <= hi + tol
-            });
-            if within {
+        let judged = judge(f, x, out, &r);
+        match judged {
+            Judged::NonFinite => {
+                rep.non_finite += 1;
+                rep.first_failure.get_or_insert((*x, *out, [f64::NAN; 3]));
+                continue;
+            }
+            Judged::SideChecked => {
                 rep.side_checked += 1;
                 continue;
             }
-        }
-        if f == Function::SafeNormalize && !ok {
-            // At the zero-length threshold either answer is right.
-            let len2 = DVec3::new(f64::from(x[0]), f64::from(x[1]), f64::from(x[2])).length_squared();
-            if (1e-31..1e-29).contains(&len2) || len2 > 1e37 {
-                rep.side_checked += 1;
-                continue;
-            }
+            Judged::Close { .. } | Judged::Wrong { .. } => {}
         }
         // Errors of the results judged by distance (side-checked ones are not distances).
         for c in 0..3 {
-            rep.max_abs = rep.max_abs.max(errs[c]);
+            let e = (f64::from(out[c]) - r[c]).abs();
+            rep.max_abs = rep.max_abs.max(e);
             if r[c].abs() > 1e-3 {
-                rep.max_rel = rep.max_rel.max(errs[c] / r[c].abs());
+                rep.max_rel = rep.max_rel.max(e / r[c].abs());
             }
         }
-        if !ok {
+        if matches!(judged, Judged::Wrong { .. }) {
             rep.failures += 1;
             rep.first_failure.get_or_insert((*x, *out, r));
         }
@@ -272,15 +303,7 @@ fn run_source(
     });
     let mut reports = Vec::new();
     for f in FUNCTIONS {
-        let constants = [("FUNCTION", f64::from(f.index()))];
-        let pipeline = device.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
-            label: Some(f.name()),
-            layout: None,
-            module: &module,
-            entry_point: Some("main"),
-            compilation_options: wgpu::PipelineCompilationOptions { constants: &constants, ..Default::default() },
-            cache: None,
-        });
+        let pipeline = pipeline_for(device, &module, f);
         let per = chunk.clamp(1, chunk_len(device)).min(STREAM_CHUNK);
         let mut stream = inputs::stream(f);
         let mut report = Report::empty(f);
@@ -304,6 +327,40 @@ pub fn chunk_len(device: &wgpu::Device) -> usize {
     let by_binding = limits.max_storage_buffer_binding_size.min(limits.max_buffer_size) / input_size;
     let by_groups = u64::from(limits.max_compute_workgroups_per_dimension) * 64;
     by_binding.min(by_groups).max(64) as usize
+}
+
+/// Runs `f` of the composed `source` (a `lecture.wgsl`, then [`STABILITY_WGSL`], already
+/// validated) over `data`, in as many dispatches as the device needs: the exercises' grader.
+pub fn run_function(
+    device: &wgpu::Device,
+    queue: &wgpu::Queue,
+    source: &str,
+    f: Function,
+    data: &[Input],
+) -> Result<Vec<[f32; 4]>, RenderError> {
+    let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+        label: Some(f.name()),
+        source: wgpu::ShaderSource::Wgsl(source.into()),
+    });
+    let pipeline = pipeline_for(device, &module, f);
+    let mut out = Vec::with_capacity(data.len());
+    for part in data.chunks(chunk_len(device).min(STREAM_CHUNK)) {
+        out.extend(dispatch(device, queue, &pipeline, part)?);
+    }
+    Ok(out)
+}
+
+/// `f`'s pipeline: the module's `main` with `FUNCTION` set to its index.
+fn pipeline_for(device: &wgpu::Device, module: &wgpu::ShaderModule, f: Function) -> wgpu::ComputePipeline {
+    let constants = [("FUNCTION", f64::from(f.index()))];
+    device.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
+        label: Some(f.name()),
+        layout: None,
+        module,
+        entry_point: Some("main"),
+        compilation_options: wgpu::PipelineCompilationOptions { constants: &constants, ..Default::default() },
+        cache: None,
+    })
 }
 
 /// Runs `pipeline` over one chunk of inputs and reads the outputs back.
