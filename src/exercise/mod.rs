@@ -10,6 +10,7 @@ mod compose;
 mod error;
 mod grade;
 mod inputs;
+mod load;
 mod measure;
 mod num;
 mod progress;
