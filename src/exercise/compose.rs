@@ -164,10 +164,15 @@ pub fn student_set(code: &CodeExercise, file: &str, text: &str) -> Result<Shader
         exercise: Some(Replacement { function: code.function.clone(), file: file.to_owned(), text: text.to_owned() }),
         ..ShaderSet::builtin()
     };
-    let render = set.render_source();
-    let module = render.validate(naga::valid::Capabilities::EARLY_DEPTH_TEST)?;
-    set.composite_source().validate(naga::valid::Capabilities::all())?;
+    // lecture.wgsl with the student's function alone first: nothing in it calls the function,
+    // so a wrong signature is reported as one, in the student's file, before the render
+    // shader's calls would report it in render.wgsl.
+    let parts = set.lecture_parts();
+    let files: Vec<(&str, &str)> = parts.iter().map(|(n, t)| (*n, t.as_str())).collect();
+    let module = Composed::new(&files).validate(naga::valid::Capabilities::empty())?;
     check_signature(code, file, text, &module)?;
+    set.render_source().validate(naga::valid::Capabilities::EARLY_DEPTH_TEST)?;
+    set.composite_source().validate(naga::valid::Capabilities::all())?;
     Ok(set)
 }
 

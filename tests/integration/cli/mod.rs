@@ -7,6 +7,7 @@ use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
 
 mod bench;
+mod exercise;
 mod lecture;
 
 pub(super) fn shadelab(args: &[&str]) -> std::process::Output {
