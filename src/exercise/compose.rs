@@ -187,13 +187,14 @@ pub fn harness_source(set: &ShaderSet) -> Composed {
 
 /// The student's function takes and returns what the built-in one does.
 fn check_signature(code: &CodeExercise, file: &str, text: &str, module: &naga::Module) -> Result<(), ShaderError> {
-    let builtin = crate::gpu::render_shader_source();
-    let reference = naga::front::wgsl::parse_str(&builtin).ok();
+    // The built-in module, parsed once: every grading composes several files.
+    static BUILTIN: std::sync::OnceLock<Option<naga::Module>> = std::sync::OnceLock::new();
+    let reference = BUILTIN.get_or_init(|| naga::front::wgsl::parse_str(&crate::gpu::render_shader_source()).ok());
     let find = |m: &naga::Module| {
         m.functions.iter().find(|(_, f)| f.name.as_deref() == Some(&code.function)).map(|(_, f)| f.clone())
     };
-    let (Some(theirs), Some(ours)) = (find(module), reference.as_ref().and_then(find)) else { return Ok(()) };
     let Some(reference) = reference.as_ref() else { return Ok(()) };
+    let (Some(theirs), Some(ours)) = (find(module), find(reference)) else { return Ok(()) };
     let types = |m: &naga::Module, f: &naga::Function| -> (Vec<naga::TypeInner>, Option<naga::TypeInner>) {
         (
             f.arguments.iter().map(|a| m.types[a.ty].inner.clone()).collect(),

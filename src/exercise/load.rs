@@ -19,8 +19,9 @@ impl Catalogue {
     }
 
     /// Parses and checks an exercise file: every step exists in the lecture, every code
-    /// exercise names a function of `lecture.wgsl`, has checks and at least four mistakes,
-    /// and every mistake composes.
+    /// exercise names a function of `lecture.wgsl`, has checks and at least four mistakes.
+    /// Whether the mistakes compile is [`Catalogue::check_mistakes`] (a test runs it: naga
+    /// over every variant costs most of a second, too much for each command).
     pub fn from_ron(file: &str, text: &str) -> Result<Self, ExerciseError> {
         let options = ron::Options::default().with_default_extension(
             ron::extensions::Extensions::IMPLICIT_SOME | ron::extensions::Extensions::UNWRAP_VARIANT_NEWTYPES,
@@ -61,13 +62,26 @@ impl Catalogue {
                 if code.mistakes.len() < 4 {
                     return Err(invalid(format!("{} mistakes; a code exercise needs at least 4", code.mistakes.len())));
                 }
-                for m in &code.mistakes {
-                    super::compose::student_set(code, &format!("mistake '{}'", m.name), &m.wgsl)
-                        .map_err(|err| invalid(format!("mistake '{}' does not compose: {err}", m.name)))?;
-                }
             }
         }
         Ok(Self { file: file.to_owned(), exercises: parsed.exercises })
+    }
+
+    /// Every mistake of every code exercise composes (rules, naga, signature).
+    pub fn check_mistakes(&self) -> Result<(), ExerciseError> {
+        for e in &self.exercises {
+            let Kind::Code(code) = &e.kind else { continue };
+            for m in &code.mistakes {
+                super::compose::student_set(code, &format!("mistake '{}'", m.name), &m.wgsl).map_err(|err| {
+                    ExerciseError::Invalid {
+                        file: self.file.clone(),
+                        name: e.name.clone(),
+                        reason: format!("mistake '{}' does not compose: {err}", m.name),
+                    }
+                })?;
+            }
+        }
+        Ok(())
     }
 
     /// The exercise called `name`.

@@ -277,3 +277,9 @@ fn measurement_exercises_grade_the_controls() {
     p.attenuation.mode = shadelab::scene::AttenuationMode::Quadratic;
     assert!(!exercise::grade_measure(range, m, &p).unwrap().passed, "another mode passes");
 }
+
+/// Every catalogued mistake composes: a variant that did not would fail every grading.
+#[test]
+fn every_mistake_composes() {
+    catalogue().check_mistakes().unwrap();
+}
