@@ -59,6 +59,20 @@ pub struct CheckArgs {
     /// Run the check in this process (the child the parent starts).
     #[arg(long, hide = true)]
     worker: bool,
+    /// With --worker: instead of grading, time one frame of the exercise's first scene at
+    /// WIDTHxHEIGHT with the student's function and print `{"frame_ms": …}` (the window's
+    /// gate before it draws a student's shader live).
+    #[arg(long, hide = true, value_name = "WxH", value_parser = parse_size, requires = "worker")]
+    frame_ms: Option<(u32, u32)>,
+}
+
+fn parse_size(s: &str) -> Result<(u32, u32), String> {
+    let bad = || format!("'{s}' is not a size: give WIDTHxHEIGHT, each 1 to 8192");
+    let (w, h) = s.split_once('x').ok_or_else(bad)?;
+    match (w.parse::<u32>(), h.parse::<u32>()) {
+        (Ok(w), Ok(h)) if (1..=8192).contains(&w) && (1..=8192).contains(&h) => Ok((w, h)),
+        _ => Err(bad()),
+    }
 }
 
 fn parse_timeout(s: &str) -> Result<f64, String> {
@@ -134,6 +148,13 @@ fn check(catalogue: &Catalogue, args: &CheckArgs) -> Result<i32> {
             if let Err(e) = exercise::student_set(code, &shown, &text) {
                 eprintln!("{e}");
                 return Ok(EXIT_SHADER);
+            }
+            if let (true, Some(size)) = (args.worker, args.frame_ms) {
+                let gpu = shadelab::gpu::GpuContext::headless()?;
+                let params = exercise::first_scene(exercise);
+                let ms = exercise::frame_ms(&gpu.device, &gpu.queue, exercise, &shown, &text, &params, size)?;
+                println!("{}", serde_json::json!({ "frame_ms": ms }));
+                return Ok(0);
             }
             if args.worker {
                 let gpu = shadelab::gpu::GpuContext::headless()?;

@@ -8,6 +8,7 @@
 mod catalogue;
 mod compose;
 mod error;
+mod frame;
 mod grade;
 mod inputs;
 mod load;
@@ -19,6 +20,7 @@ mod report;
 pub use catalogue::{Catalogue, Check, CheckScene, CodeExercise, EXERCISE_FILES, Exercise, Kind, Measure, Mistake};
 pub use compose::{check_rules, harness_source, signature, stub, student_set};
 pub use error::ExerciseError;
+pub use frame::{first_scene, frame_ms};
 pub use grade::{
     CheckResult, DIAGNOSIS_MATCH, DIAGNOSIS_MATCH_ALL, Diagnosis, Example, Grade, Grader, term, timed_out,
 };
