@@ -267,8 +267,3 @@ pub fn run_lecture_window(
         }
     })
 }
-
-/// TEMPORARY until the window's exercise mode lands.
-pub fn run_exercise_window(_e: crate::exercise::Exercise, _f: Option<std::path::PathBuf>) -> anyhow::Result<()> {
-    anyhow::bail!("the window's exercise mode is not built yet")
-}

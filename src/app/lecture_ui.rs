@@ -100,7 +100,7 @@ pub fn lecture_section(app: &mut ShadelabApp, ui: &mut Ui) {
 
 /// The step's Markdown: prose through egui_commonmark, fenced code blocks as monospace
 /// labels (egui_commonmark's copy button is an emoji glyph egui's default font lacks).
-fn markdown_ui(ui: &mut Ui, cache: &mut egui_commonmark::CommonMarkCache, text: &str) {
+pub(super) fn markdown_ui(ui: &mut Ui, cache: &mut egui_commonmark::CommonMarkCache, text: &str) {
     for (k, chunk) in text.split("```").enumerate() {
         if k % 2 == 1 {
             // The fence's info string ("glsl") is on its first line.

@@ -6,7 +6,8 @@
 //! fields by room. The rest is the UI, by room: the viewport widget (`viewport`, `overlay`),
 //! the views (`multiview`, `flip`), the inspector (`probing`, `inspector`, `falsecolour`,
 //! `falsereference`), the lecture (`lecture`, `lecture_ui`, `lecture_steps`), export
-//! (`exporting`), shader editing (`shader_edit`), files (`file_field`, `file_dialog`,
+//! (`exporting`), exercises (`exercise`, `exercise_ui`, `exercise_panel`, `exercise_view`),
+//! shader editing (`shader_edit`), files (`file_field`, `file_dialog`,
 //! `recent`, `model_load`, `settings`), and the window's frame (`panels`, `bars`,
 //! `controls`, `plots`, `keys`, `status_file`, `window`). A room's own type and its methods
 //! are in its file; what the app does with the room (`impl ShadelabApp`) is in its `*_ui.rs`,
@@ -14,6 +15,10 @@
 
 mod bars;
 pub mod controls;
+pub mod exercise;
+mod exercise_panel;
+mod exercise_ui;
+mod exercise_view;
 mod exporting;
 mod exporting_ui;
 mod falsecolour;
@@ -52,11 +57,12 @@ mod status_file_ui;
 mod viewport;
 mod window;
 
+pub use exercise_ui::run_exercise_window;
 pub use exporting::{ExportSettings, ExportSize, ExportViews};
 pub use falsecolour::FalseColour;
 pub use keys::KEYS;
 pub use lecture::LectureState;
-pub use lecture_steps::{run_exercise_window, run_lecture_window};
+pub use lecture_steps::run_lecture_window;
 pub use state::{
     ExportRoom, FilesRoom, InspectorRoom, MAX_DRAG_SCALE, PREVIEW_SPHERE_SEGMENTS, PresentationRoom, SLOW_FRAME_MS,
     ShadelabApp, ViewportRoom, WINDOW_SIZE, WindowRoom,
@@ -92,6 +98,7 @@ impl ShadelabApp {
         app.export.settings = saved.export;
         app.gamma_on_encode = saved.gamma_on_encode;
         file_field::replace(&app.files.recent, saved.recent);
+        app.exercises.progress = saved.exercises;
         if status.is_some() {
             app.window.status = status;
         }
@@ -122,6 +129,7 @@ impl ShadelabApp {
             },
             presentation: PresentationRoom::default(),
             lecture: None,
+            exercises: exercise::ExerciseRoom::default(),
             export: ExportRoom { settings: ExportSettings::default(), show: false, jobs: Default::default() },
             shader: shader_edit::ShaderEdit::default(),
             files: FilesRoom {
@@ -334,6 +342,7 @@ impl eframe::App for ShadelabApp {
         self.lecture_frame(&ctx);
         self.handle_keys(&ctx);
         self.poll_shaders(&ctx);
+        self.exercise_frame(&ctx);
         if self.presentation.on {
             let near_edge = ctx.input(|i| i.pointer.hover_pos()).is_some_and(|p| p.x < 12.0);
             let in_panel = ctx.input(|i| i.pointer.hover_pos()).is_some_and(|p| p.x < 380.0);

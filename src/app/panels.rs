@@ -3,7 +3,7 @@
 //! their colour (`panels_by_clear`), the same pixels for 0.56 M fewer fragments per
 //! 1280×800 frame, which the software rasteriser shades one by one.
 
-use super::{ShadelabApp, controls, falsecolour, lecture_ui, plots};
+use super::{ShadelabApp, controls, exercise_panel, falsecolour, lecture_ui, plots};
 
 impl ShadelabApp {
     /// The panels and the viewport. Where the panels skip their fill, they are laid out in a
@@ -21,6 +21,13 @@ impl ShadelabApp {
         // At a large UI scale the side panels would leave no viewport: each keeps to its share
         // of the window (at 1280×800 and scale 1 both keep their default widths).
         let window_width = ctx.content_rect().width();
+        if let Some(code) = self.exercises.open.as_ref().map(|s| s.file.is_some())
+            && !self.presentation.on
+        {
+            // Exercise mode: the task and the verdict where the plots were; a code
+            // exercise's scene is its checks', so the controls give way to the two panes.
+            return self.exercise_panels_ui(ui, code, window_width);
+        }
         if !self.presentation.on {
             egui::Panel::top("top").frame(self.panel_frame(ui)).show(ui, |ui| {
                 self.top_bar_ui(ui);
@@ -62,6 +69,33 @@ impl ShadelabApp {
             });
         }
         egui::CentralPanel::default().frame(egui::Frame::NONE).show(ui, |ui| self.viewport_ui(ui));
+    }
+
+    fn exercise_panels_ui(&mut self, ui: &mut egui::Ui, code: bool, window_width: f32) {
+        egui::Panel::bottom("status").frame(self.panel_frame(ui)).show(ui, |ui| self.status_ui(ui));
+        if !code {
+            let frame = self.panel_frame(ui);
+            egui::Panel::left("controls")
+                .frame(frame)
+                .resizable(true)
+                .default_size(340.0)
+                .max_size(window_width * 0.3)
+                .show(ui, |ui| {
+                    egui::ScrollArea::vertical().show(ui, |ui| controls::controls_ui(self, ui));
+                });
+        }
+        let frame = self.panel_frame(ui);
+        egui::Panel::right("exercise")
+            .frame(frame)
+            .resizable(true)
+            .default_size(420.0)
+            .max_size(window_width * 0.45)
+            .show(ui, |ui| {
+                egui::ScrollArea::vertical()
+                    .id_salt("exercise panel")
+                    .show(ui, |ui| exercise_panel::exercise_panel_ui(self, ui));
+            });
+        egui::CentralPanel::default().frame(egui::Frame::NONE).show(ui, |ui| self.exercise_central_ui(ui));
     }
 
     /// The side and top panels' frame: no fill where the window clears to their colour.

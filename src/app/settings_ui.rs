@@ -13,8 +13,8 @@ impl ShadelabApp {
             export: self.export.settings.clone(),
             gamma_on_encode: self.gamma_on_encode,
             recent: super::file_field::snapshot(&self.files.recent),
-            // The file's passes are merged in when it is written.
-            exercises: crate::exercise::Progress::default(),
+            // The file's passes (another process's too) are merged in when it is written.
+            exercises: self.exercises.progress.clone(),
         }
     }
 

@@ -6,6 +6,7 @@
 use crate::Params;
 use crate::scene::Encode;
 
+use super::exercise::ExerciseRoom;
 use super::exporting::{ExportJobs, ExportSettings};
 use super::falsecolour::FalseColour;
 use super::falsereference::ReferenceWorker;
@@ -56,6 +57,8 @@ pub struct ShadelabApp {
     pub presentation: PresentationRoom,
     /// The guided lecture, when one is open (`shadelab lecture`, the Lecture section).
     pub lecture: Option<LectureState>,
+    /// Exercise mode (`shadelab exercise start`): the exercise open, and the passes.
+    pub exercises: ExerciseRoom,
     /// Export: its settings, its window and the jobs in flight.
     pub export: ExportRoom,
     /// Live shader editing: the shader folder, its watcher, the last load's error, the editor.

@@ -110,4 +110,3 @@ pub enum Measure {
     /// Kc, Kl, Kq of a light that reaches `range`, by the range table's neighbouring rows.
     AttenuationRange { range: f64 },
 }
-

@@ -13,6 +13,7 @@ mod cli;
 mod compare_app;
 mod dialogs;
 mod egui_cost;
+mod exercise_app;
 mod figure;
 mod gpu_vs_reference;
 mod inspect;

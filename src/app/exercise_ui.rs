@@ -1,0 +1,456 @@
+//! What the app does in exercise mode: opening an exercise, noticing saves, running the
+//! checks off the UI thread, drawing the student's shader live once it is known to be fast
+//! enough, and recording passes.
+
+use std::path::{Path, PathBuf};
+use std::sync::mpsc;
+use std::time::{Duration, Instant};
+
+use notify_debouncer_full::notify::RecursiveMode;
+use notify_debouncer_full::{DebounceEventResult, new_debouncer};
+
+use super::exercise::{
+    CHECK_TIMEOUT_S, CHILD_GRACE_S, ChildJob, DEFAULT_PANE, ExerciseState, FRAME_LIMIT_MS, MEASURE_DEBOUNCE_S, Run,
+    parse_frame, parse_grade,
+};
+use super::shader_edit::{ShaderProblem, compile};
+use super::{ShadelabApp, run_window_with};
+use crate::exercise::{Catalogue, Exercise, Kind, Measure};
+use crate::files::Kind as FileKind;
+
+impl ShadelabApp {
+    /// Opens `exercise` (a code exercise on `file`, which is watched); the exercise open
+    /// before is closed.
+    pub fn open_exercise(&mut self, exercise: Exercise, file: Option<PathBuf>) {
+        self.close_exercise();
+        let name = exercise.name.clone();
+        let mut state = ExerciseState::new(exercise, file.clone());
+        match &state.exercise.kind {
+            Kind::Code(code) => {
+                self.params = crate::exercise::first_scene(&state.exercise);
+                let (f, checks) = (code.harness_function(), code.checks.clone());
+                let (tx, rx) = mpsc::channel();
+                // The scenes of every check's images, for "show failing pixels" (f64 work).
+                let spawned = std::thread::Builder::new().name("shadelab exercise scenes".into()).spawn(move || {
+                    let scenes = checks
+                        .iter()
+                        .map(|c| {
+                            f.and_then(|f| crate::exercise::check_inputs(f, c).ok())
+                                .map_or_else(Vec::new, |i| i.images.into_iter().map(|i| i.params).collect())
+                        })
+                        .collect();
+                    let _ = tx.send(scenes);
+                });
+                if spawned.is_ok() {
+                    state.scenes_rx = Some(rx);
+                }
+            }
+            Kind::Measure(m) => {
+                let (preset, model) = match m {
+                    Measure::BlinnMatchesPhong { .. } => ("phong-8", Some(crate::scene::SpecularModel::BlinnPhong)),
+                    Measure::AttenuationRange { .. } => ("attenuation-klq", None),
+                };
+                if let Ok(mut p) = crate::presets::load(preset) {
+                    if let Some(model) = model {
+                        p.specular.model = model;
+                    }
+                    self.params = p;
+                    self.preset = Some(preset.into());
+                }
+            }
+        }
+        self.single_view();
+        self.inspector.false_colour = super::FalseColour::Off;
+        if let Some(path) = &file {
+            match crate::files::read_text(path, FileKind::Shader) {
+                Ok(text) => state.editor = super::exercise::ExerciseEditor { disk: text.clone(), text },
+                Err(e) => self.error(e.to_string()),
+            }
+            self.watch_exercise_file(&mut state, path);
+        }
+        self.exercises.open = Some(state);
+        self.info(format!("exercise {name}"));
+    }
+
+    /// The file's folder watched (editors replace a file on save), events for its name only.
+    fn watch_exercise_file(&mut self, state: &mut ExerciseState, path: &Path) {
+        let Some(dir) = path.parent().map(|d| if d.as_os_str().is_empty() { Path::new(".") } else { d }) else {
+            return;
+        };
+        let (tx, rx) = mpsc::channel();
+        let waker = state.waker.clone();
+        let handler = move |result: DebounceEventResult| {
+            let _ = tx.send(result);
+            if let Some(ctx) = waker.lock().ok().and_then(|c| c.clone()) {
+                ctx.request_repaint();
+            }
+        };
+        match new_debouncer(Duration::from_millis(150), None, handler) {
+            Ok(mut watcher) => match watcher.watch(dir, RecursiveMode::NonRecursive) {
+                Ok(()) => (state.watcher, state.changes) = (Some(watcher), Some(rx)),
+                Err(e) => self.error(format!("{} is not watched: {e}; save in the window", dir.display())),
+            },
+            Err(e) => self.error(format!("the exercise file cannot be watched: {e}")),
+        }
+    }
+
+    /// Leaves exercise mode: its checks are stopped and the built-in shaders come back.
+    pub fn close_exercise(&mut self) {
+        let Some(state) = self.exercises.open.take() else { return };
+        if state.live.is_some() {
+            self.revert_shaders();
+        }
+        if let Some(p) = state.before_mask {
+            self.params = p;
+        }
+    }
+
+    /// Opens another built-in exercise: its file beside the open one's (or in the data
+    /// folder's exercises folder), the stub written if there is none.
+    pub fn open_exercise_named(&mut self, name: &str) {
+        let exercise = match Catalogue::builtin().and_then(|c| c.get(name).cloned()) {
+            Ok(e) => e,
+            Err(e) => return self.error(e.to_string()),
+        };
+        let file = match &exercise.kind {
+            Kind::Code(code) => {
+                let dir = self
+                    .exercises
+                    .open
+                    .as_ref()
+                    .and_then(|s| s.file.as_ref())
+                    .and_then(|f| f.parent().map(Path::to_path_buf))
+                    .or_else(|| super::settings::path().and_then(|p| p.parent().map(|d| d.join("exercises"))));
+                let Some(dir) = dir else { return self.error("no folder for the exercise's file: set HOME") };
+                let path = dir.join(format!("{}.wgsl", exercise.name));
+                if std::fs::symlink_metadata(&path).is_err() {
+                    let written = std::fs::create_dir_all(&dir).map_err(|e| e.to_string()).and_then(|()| {
+                        let stub = crate::exercise::stub(&exercise, code);
+                        crate::files::write_bytes(&path, stub.as_bytes()).map_err(|e| e.to_string())
+                    });
+                    if let Err(e) = written {
+                        return self.error(format!("{}: not written: {e}", path.display()));
+                    }
+                }
+                Some(path)
+            }
+            Kind::Measure(_) => None,
+        };
+        self.open_exercise(exercise, file);
+    }
+
+    /// The in-app editor's Save: written atomically; the check starts now (the watcher's
+    /// event for it finds the text already checked).
+    pub fn save_exercise_file(&mut self) {
+        let Some(state) = self.exercises.open.as_mut() else { return };
+        let Some(path) = state.file.clone() else { return };
+        let text = state.editor.text.clone();
+        match crate::files::write_bytes(&path, text.as_bytes()) {
+            Ok(()) => {
+                state.editor.disk = text;
+                state.check_due = true;
+            }
+            Err(e) => self.error(format!("not saved: {e}")),
+        }
+    }
+
+    /// Each frame: saves noticed, checks started and collected, the measurement debounced.
+    pub(super) fn exercise_frame(&mut self, ctx: &egui::Context) {
+        let Some(state) = self.exercises.open.as_mut() else { return };
+        if let Ok(mut waker) = state.waker.lock()
+            && waker.is_none()
+        {
+            *waker = Some(ctx.clone());
+        }
+        if let Some(scenes) = state.scenes_rx.as_ref().and_then(|rx| rx.try_recv().ok()) {
+            state.scenes = Some(scenes);
+            state.scenes_rx = None;
+        }
+        let name = state.file_name();
+        let changed = state.changes.as_ref().is_some_and(|rx| {
+            let ours = |r: &DebounceEventResult| {
+                r.as_ref().is_ok_and(|events| {
+                    events.iter().any(|e| e.paths.iter().any(|p| p.file_name().is_some_and(|n| *n == *name)))
+                })
+            };
+            // Every pending event drained, not only up to the first of ours.
+            rx.try_iter().filter(ours).count() > 0
+        });
+        if changed {
+            state.check_due = true;
+        }
+        if state.check_due {
+            state.check_due = false;
+            self.start_exercise_check();
+        }
+        self.poll_exercise_run();
+        self.measure_frame(ctx);
+        if self.exercises.open.as_ref().is_some_and(|s| s.busy() || s.run.is_some() || s.scenes_rx.is_some()) {
+            // The jobs wake the window when they end; this is only the fallback.
+            ctx.request_repaint_after(Duration::from_millis(100));
+        }
+    }
+
+    /// Reads the file; a changed, non-empty text is checked: the rules and naga here (an
+    /// error goes to the banner at once), the verdict, the frame's time and the compile for
+    /// live drawing off the UI thread.
+    fn start_exercise_check(&mut self) {
+        let pane = self.viewport.viewport_px.map_or(DEFAULT_PANE, |[_, _, w, h]| (w.max(1), h.max(1)));
+        let program = self.exercises.program();
+        let data_home = self.exercises.child_data_home.clone();
+        let render_state = self.viewport.paint.render_state().cloned();
+        let Some(state) = self.exercises.open.as_mut() else { return };
+        let (Some(path), Kind::Code(code)) = (state.file.clone(), &state.exercise.kind) else { return };
+        let text = match crate::files::read_text(&path, FileKind::Shader) {
+            Ok(t) => t,
+            Err(e) => {
+                state.problem = Some(ShaderProblem { text: e.to_string(), at: None });
+                return;
+            }
+        };
+        // An editor part-way through a save, or a save that changed nothing.
+        if text.trim().is_empty() || state.checked_text.as_deref() == Some(text.as_str()) {
+            return;
+        }
+        if state.editor.text == state.editor.disk {
+            state.editor.text = text.clone();
+        }
+        state.editor.disk = text.clone();
+        state.checked_text = Some(text.clone());
+        let set = match crate::exercise::student_set(code, &state.file_name(), &text) {
+            Ok(set) => set,
+            Err(at) => {
+                // The last good shader keeps drawing, and the last verdict stays.
+                state.problem = Some(ShaderProblem { text: at.to_string(), at: Some(at) });
+                state.run = None;
+                state.checks_done += 1;
+                return;
+            }
+        };
+        state.problem = None;
+        state.generation += 1;
+        let program = match program {
+            Ok(p) => p,
+            Err(e) => {
+                state.not_live = Some(e);
+                return;
+            }
+        };
+        let env: Vec<(String, PathBuf)> = data_home.into_iter().map(|d| ("XDG_DATA_HOME".to_owned(), d)).collect();
+        let file = path.display().to_string();
+        let name = state.exercise.name.clone();
+        let base = ["exercise", "check", &name, "--shader", &file].map(String::from).to_vec();
+        let mut check_args = base.clone();
+        check_args.extend(["--json", "--masks", "--timeout"].map(String::from));
+        check_args.push(format!("{CHECK_TIMEOUT_S}"));
+        let mut frame_args = base;
+        frame_args.extend(["--worker".into(), "--frame-ms".into(), format!("{}x{}", pane.0, pane.1)]);
+        let limit = Duration::from_secs_f64(CHECK_TIMEOUT_S + CHILD_GRACE_S);
+        let waker = state.waker.clone();
+        let check = ChildJob::start(&program, &check_args, &env, limit, waker.clone());
+        let frame = ChildJob::start(&program, &frame_args, &env, limit, waker.clone());
+        let mut run = Run {
+            generation: state.generation,
+            set: set.clone(),
+            check: None,
+            frame: None,
+            compile: None,
+            grade: None,
+            frame_ms: None,
+            renderer: None,
+        };
+        match check {
+            Ok(job) => run.check = Some(job),
+            Err(e) => state.not_live = Some(e),
+        }
+        match frame {
+            Ok(job) => run.frame = Some(job),
+            Err(e) => run.frame_ms = Some(Err(e)),
+        }
+        // The window's own pipelines, compiled (never drawn) on a thread meanwhile.
+        if let Some(rs) = render_state {
+            let (tx, rx) = mpsc::channel();
+            let spawned = std::thread::Builder::new().name("shadelab exercise compile".into()).spawn(move || {
+                let _ = tx.send(compile(&rs.device, &rs.queue, &set));
+                if let Some(ctx) = waker.lock().ok().and_then(|c| c.clone()) {
+                    ctx.request_repaint();
+                }
+            });
+            if spawned.is_ok() {
+                run.compile = Some(rx);
+            }
+        }
+        // A check still running for an older save is dropped here, and its process killed.
+        state.run = Some(run);
+    }
+
+    /// Collects the run's parts; the verdict is shown as soon as it is in, the shader drawn
+    /// live once the verdict, the frame's time and the compile all say it may be.
+    fn poll_exercise_run(&mut self) {
+        let Some(state) = self.exercises.open.as_mut() else { return };
+        let Some(run) = state.run.as_mut() else { return };
+        let mut passed = None;
+        if let Some(out) = run.check.as_ref().and_then(|j| j.poll()) {
+            run.check = None;
+            state.checks_done += 1;
+            match parse_grade(&out) {
+                Ok(grade) => {
+                    if grade.passed {
+                        passed = Some(grade.exercise.clone());
+                    }
+                    run.grade = Some(grade.clone());
+                    state.selected = grade.checks.iter().position(|c| !c.passed).unwrap_or(0);
+                    state.image = 0;
+                    state.mask_texture = None;
+                    state.grade = Some(grade);
+                }
+                Err(e) => state.not_live = Some(format!("no verdict: {e}")),
+            }
+        }
+        if let Some(out) = run.frame.as_ref().and_then(|j| j.poll()) {
+            run.frame = None;
+            run.frame_ms = Some(parse_frame(&out));
+        }
+        if let Some(done) = run.compile.as_ref().and_then(|rx| rx.try_recv().ok()) {
+            run.compile = None;
+            run.renderer = Some(done);
+        }
+        let settled = run.check.is_none() && run.frame.is_none() && run.compile.is_none();
+        if let Some(name) = passed {
+            self.record_pass(&name);
+        }
+        if settled {
+            self.exercise_gate();
+        }
+    }
+
+    /// A finished run: its shader drawn live, or the reason it is not (the last good image
+    /// stays until the next save).
+    fn exercise_gate(&mut self) {
+        let Some(state) = self.exercises.open.as_mut() else { return };
+        let Some(run) = state.run.take() else { return };
+        let timed_out = run.grade.as_ref().is_some_and(|g| g.checks.iter().any(|c| c.term == "time"));
+        let reason = match (&run.grade, &run.frame_ms, run.renderer) {
+            (None, _, _) => Some(state.not_live.clone().unwrap_or_else(|| "no verdict".into())),
+            _ if timed_out => Some(format!("the checks did not finish in {CHECK_TIMEOUT_S:.0} s")),
+            (_, None | Some(Err(_)), _) | (_, _, None) => {
+                let why = match &run.frame_ms {
+                    Some(Err(e)) => e.clone(),
+                    _ => "it was not compiled".into(),
+                };
+                Some(why)
+            }
+            (_, Some(Ok(ms)), _) if *ms > FRAME_LIMIT_MS => {
+                Some(format!("one frame took {ms:.0} ms, over the {FRAME_LIMIT_MS:.0} ms limit"))
+            }
+            (_, _, Some(Err(problem))) => Some(problem.text),
+            (_, Some(Ok(_)), Some(Ok(renderer))) => {
+                let device = self.viewport.paint.render_state().map(|rs| rs.device.clone());
+                let swapped =
+                    device.and_then(|d| self.viewport.paint.with(|res| res.replace_shaders(&d, &run.set, renderer)));
+                match swapped {
+                    Some(Ok(())) => None,
+                    Some(Err(at)) => Some(at.to_string()),
+                    None => Some("the viewport has no renderer".into()),
+                }
+            }
+        };
+        let Some(state) = self.exercises.open.as_mut() else { return };
+        match reason {
+            None => {
+                (state.live, state.not_live) = (Some(run.generation), None);
+                // The shader edit room's last request no longer says what draws: "revert"
+                // must compile the built-in shaders again.
+                self.shader.requested = None;
+            }
+            Some(r) => state.not_live = Some(r),
+        }
+    }
+
+    /// A pass: into the app's progress and, in a window with a settings file, saved now.
+    fn record_pass(&mut self, name: &str) {
+        let first = !self.exercises.progress.0.contains_key(name);
+        self.exercises.progress.passed(name);
+        if first {
+            self.info(format!("{name} passed: well done"));
+        }
+        if self.window.last_saved.is_some() {
+            let saved = self.saved();
+            if let Err(e) = super::settings::save(&saved) {
+                self.error(format!("the pass is not recorded in the settings file: {e}"));
+            }
+            self.window.last_saved = Some((saved, Instant::now()));
+        }
+    }
+
+    /// Measurement exercises: checked once the controls have been still for
+    /// [`MEASURE_DEBOUNCE_S`] (or on "Check"), on a thread; the result collected.
+    fn measure_frame(&mut self, ctx: &egui::Context) {
+        let params = self.params.clone();
+        let Some(state) = self.exercises.open.as_mut() else { return };
+        let Kind::Measure(_) = state.exercise.kind else { return };
+        if let Some((_, rx)) = &state.measure {
+            match rx.try_recv() {
+                Ok(result) => {
+                    let graded = state.measure.take().map(|(p, _)| p);
+                    state.checks_done += 1;
+                    match result {
+                        Ok(grade) => {
+                            let passed = grade.passed.then(|| grade.exercise.clone());
+                            (state.grade, state.measured, state.problem) = (Some(grade), graded, None);
+                            if let Some(name) = passed {
+                                self.record_pass(&name);
+                            }
+                        }
+                        Err(e) => state.problem = Some(ShaderProblem { text: e, at: None }),
+                    }
+                }
+                Err(mpsc::TryRecvError::Empty) => {}
+                Err(mpsc::TryRecvError::Disconnected) => state.measure = None,
+            }
+            return;
+        }
+        if state.seen.as_ref() != Some(&params) {
+            (state.seen, state.changed_at) = (Some(params.clone()), Some(Instant::now()));
+        }
+        let still = state.changed_at.is_some_and(|t| t.elapsed().as_secs_f64() >= MEASURE_DEBOUNCE_S);
+        if state.measured.as_ref() != Some(&params) && ctx.dragged_id().is_none() {
+            if still {
+                self.start_measure();
+            } else {
+                ctx.request_repaint_after(Duration::from_secs_f64(MEASURE_DEBOUNCE_S / 3.0));
+            }
+        }
+    }
+
+    /// "Check": grades the current controls now, on a thread.
+    pub fn start_measure(&mut self) {
+        let params = self.params.clone();
+        let Some(state) = self.exercises.open.as_mut() else { return };
+        let Kind::Measure(m) = state.exercise.kind else { return };
+        if state.measure.is_some() {
+            return;
+        }
+        let (tx, rx) = mpsc::channel();
+        let (exercise, job, waker) = (state.exercise.clone(), params.clone(), state.waker.clone());
+        let spawned = std::thread::Builder::new().name("shadelab exercise measure".into()).spawn(move || {
+            let result = crate::exercise::grade_measure(&exercise, m, &job).map_err(|e| crate::error::chain(&e));
+            let _ = tx.send(result);
+            if let Some(ctx) = waker.lock().ok().and_then(|c| c.clone()) {
+                ctx.request_repaint();
+            }
+        });
+        match spawned {
+            Ok(_) => {
+                state.measure = Some((params.clone(), rx));
+                state.measured = Some(params);
+            }
+            Err(e) => state.problem = Some(ShaderProblem { text: format!("the check did not start: {e}"), at: None }),
+        }
+    }
+}
+
+/// `shadelab exercise start`: the window in exercise mode on `file`.
+pub fn run_exercise_window(exercise: Exercise, file: Option<PathBuf>) -> anyhow::Result<()> {
+    run_window_with(move |app| app.open_exercise(exercise, file))
+}
