@@ -302,3 +302,34 @@ pub fn parse_frame(out: &ChildOutput) -> Result<f64, String> {
             }
         })
 }
+
+/// The failing pixels' colour over the student's image (magenta: in no scene of the lecture).
+const MASK_COLOUR: egui::Color32 = egui::Color32::from_rgba_premultiplied(230, 0, 200, 210);
+
+/// The text with the glyphs egui's built-in fonts lack replaced (they would panic in tests
+/// and draw as boxes in the window): the catalogue's texts write ꟻLIP and the marks ✓ ✗.
+pub fn shown(text: &str) -> String {
+    text.replace('ꟻ', "F").replace('✓', "ok").replace('✗', "×").replace('→', "->")
+}
+
+/// The selected check's failing pixels as a texture (transparent where they pass), made once
+/// per verdict, check and image.
+pub fn mask_texture(ctx: &egui::Context, state: &mut ExerciseState) -> Option<egui::TextureHandle> {
+    let key = (state.selected, state.image, state.checks_done);
+    if let Some((k, t)) = &state.mask_texture
+        && *k == key
+    {
+        return Some(t.clone());
+    }
+    let check = state.grade.as_ref()?.checks.get(state.selected)?;
+    let (w, h) = (check.width as usize, check.height as usize);
+    let failed = check.failed_in(state.image);
+    if w == 0 || h == 0 || failed.len() != w * h {
+        return None;
+    }
+    let pixels = failed.iter().map(|&f| if f { MASK_COLOUR } else { egui::Color32::TRANSPARENT }).collect();
+    let image = egui::ColorImage { size: [w, h], source_size: egui::vec2(w as f32, h as f32), pixels };
+    let texture = ctx.load_texture("exercise mask", image, egui::TextureOptions::NEAREST);
+    state.mask_texture = Some((key, texture.clone()));
+    Some(texture)
+}

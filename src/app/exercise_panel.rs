@@ -5,7 +5,7 @@
 use egui::{Color32, RichText, Ui};
 
 use super::ShadelabApp;
-use super::exercise_view::mask_texture;
+use super::exercise::{mask_texture, shown};
 use crate::exercise::{Catalogue, Kind};
 
 enum Action {
@@ -129,7 +129,19 @@ fn verdict_ui(state: &mut super::exercise::ExerciseState, ui: &mut Ui, action: &
             *action = Some(Action::Select(i, 0));
         }
     }
-    let Some(c) = grade.checks.get(state.selected) else { return };
+    if let Some(c) = grade.checks.get(state.selected) {
+        selected_check_ui(state, c, ui, action);
+    }
+}
+
+/// The selected check: its text (term, pixels, largest error, example pixel, likely mistake),
+/// its images and its mask.
+fn selected_check_ui(
+    state: &mut super::exercise::ExerciseState,
+    c: &crate::exercise::CheckResult,
+    ui: &mut Ui,
+    action: &mut Option<Action>,
+) {
     egui::Frame::group(ui.style()).show(ui, |ui| {
         ui.label(RichText::new(shown(crate::exercise::check_text(c).trim_end())).monospace().size(11.5));
         let images = c.mask.len();
@@ -175,12 +187,6 @@ fn verdict_ui(state: &mut super::exercise::ExerciseState, ui: &mut Ui, action: &
             ui.label(RichText::new("failing pixels (magenta)").weak().size(11.0));
         }
     });
-}
-
-/// The text with the glyphs egui's built-in fonts lack replaced (they would panic in tests
-/// and draw as boxes in the window): the catalogue's texts write ꟻLIP and the marks ✓ ✗.
-pub(super) fn shown(text: &str) -> String {
-    text.replace('ꟻ', "F").replace('✓', "ok").replace('✗', "×").replace('→', "->")
 }
 
 impl ShadelabApp {

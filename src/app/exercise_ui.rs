@@ -198,7 +198,7 @@ impl ShadelabApp {
         let pane = self.viewport.viewport_px.map_or(DEFAULT_PANE, |[_, _, w, h]| (w.max(1), h.max(1)));
         let program = self.exercises.program();
         let data_home = self.exercises.child_data_home.clone();
-        let render_state = self.viewport.paint.render_state().cloned();
+        let gpu = self.viewport.paint.render_state().map(|rs| (rs.device.clone(), rs.queue.clone()));
         let Some(state) = self.exercises.open.as_mut() else { return };
         let (Some(path), Kind::Code(code)) = (state.file.clone(), &state.exercise.kind) else { return };
         let text = match crate::files::read_text(&path, FileKind::Shader) {
@@ -236,54 +236,70 @@ impl ShadelabApp {
                 return;
             }
         };
-        let env: Vec<(String, PathBuf)> = data_home.into_iter().map(|d| ("XDG_DATA_HOME".to_owned(), d)).collect();
-        let file = path.display().to_string();
-        let name = state.exercise.name.clone();
-        let base = ["exercise", "check", &name, "--shader", &file].map(String::from).to_vec();
-        let mut check_args = base.clone();
-        check_args.extend(["--json", "--masks", "--timeout"].map(String::from));
-        check_args.push(format!("{CHECK_TIMEOUT_S}"));
-        let mut frame_args = base;
-        frame_args.extend(["--worker".into(), "--frame-ms".into(), format!("{}x{}", pane.0, pane.1)]);
-        let limit = Duration::from_secs_f64(CHECK_TIMEOUT_S + CHILD_GRACE_S);
-        let waker = state.waker.clone();
-        let check = ChildJob::start(&program, &check_args, &env, limit, waker.clone());
-        let frame = ChildJob::start(&program, &frame_args, &env, limit, waker.clone());
-        let mut run = Run {
-            generation: state.generation,
-            set: set.clone(),
-            check: None,
-            frame: None,
-            compile: None,
-            grade: None,
-            frame_ms: None,
-            renderer: None,
-        };
-        match check {
-            Ok(job) => run.check = Some(job),
-            Err(e) => state.not_live = Some(e),
-        }
-        match frame {
-            Ok(job) => run.frame = Some(job),
-            Err(e) => run.frame_ms = Some(Err(e)),
-        }
-        // The window's own pipelines, compiled (never drawn) on a thread meanwhile.
-        if let Some(rs) = render_state {
-            let (tx, rx) = mpsc::channel();
-            let spawned = std::thread::Builder::new().name("shadelab exercise compile".into()).spawn(move || {
-                let _ = tx.send(compile(&rs.device, &rs.queue, &set));
-                if let Some(ctx) = waker.lock().ok().and_then(|c| c.clone()) {
-                    ctx.request_repaint();
-                }
-            });
-            if spawned.is_ok() {
-                run.compile = Some(rx);
-            }
-        }
-        // A check still running for an older save is dropped here, and its process killed.
-        state.run = Some(run);
+        state.run = Some(start_jobs(state, &program, &path, data_home, pane, set, gpu));
     }
+}
 
+/// A save's three jobs: the verdict's child, the frame's child and the window's compile.
+fn start_jobs(
+    state: &mut ExerciseState,
+    program: &Path,
+    path: &Path,
+    data_home: Option<PathBuf>,
+    pane: (u32, u32),
+    set: crate::gpu::ShaderSet,
+    gpu: Option<(wgpu::Device, wgpu::Queue)>,
+) -> Run {
+    let env: Vec<(String, PathBuf)> = data_home.into_iter().map(|d| ("XDG_DATA_HOME".to_owned(), d)).collect();
+    let file = path.display().to_string();
+    let name = state.exercise.name.clone();
+    let base = ["exercise", "check", &name, "--shader", &file].map(String::from).to_vec();
+    let mut check_args = base.clone();
+    check_args.extend(["--json", "--masks", "--timeout"].map(String::from));
+    check_args.push(format!("{CHECK_TIMEOUT_S}"));
+    let mut frame_args = base;
+    frame_args.extend(["--worker".into(), "--frame-ms".into(), format!("{}x{}", pane.0, pane.1)]);
+    let limit = Duration::from_secs_f64(CHECK_TIMEOUT_S + CHILD_GRACE_S);
+    let waker = state.waker.clone();
+    let check = ChildJob::start(program, &check_args, &env, limit, waker.clone());
+    let frame = ChildJob::start(program, &frame_args, &env, limit, waker.clone());
+    let mut run = Run {
+        generation: state.generation,
+        set: set.clone(),
+        check: None,
+        frame: None,
+        compile: None,
+        grade: None,
+        frame_ms: None,
+        renderer: None,
+    };
+    match check {
+        Ok(job) => run.check = Some(job),
+        Err(e) => state.not_live = Some(e),
+    }
+    match frame {
+        Ok(job) => run.frame = Some(job),
+        Err(e) => run.frame_ms = Some(Err(e)),
+    }
+    // The window's own pipelines, compiled (never drawn) on a thread meanwhile.
+    if let Some((device, queue)) = gpu {
+        let (tx, rx) = mpsc::channel();
+        let spawned = std::thread::Builder::new().name("shadelab exercise compile".into()).spawn(move || {
+            let _ = tx.send(compile(&device, &queue, &set));
+            if let Some(ctx) = waker.lock().ok().and_then(|c| c.clone()) {
+                ctx.request_repaint();
+            }
+        });
+        if spawned.is_ok() {
+            run.compile = Some(rx);
+        }
+    }
+    // A check still running for an older save is dropped where this replaces it, and
+    // its process killed.
+    run
+}
+
+impl ShadelabApp {
     /// Collects the run's parts; the verdict is shown as soon as it is in, the shader drawn
     /// live once the verdict, the frame's time and the compile all say it may be.
     fn poll_exercise_run(&mut self) {

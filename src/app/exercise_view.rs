@@ -6,12 +6,10 @@ use egui::text::CCursor;
 use egui::{Color32, FontId, Rect, RichText};
 
 use super::ShadelabApp;
+use super::exercise::{mask_texture, shown};
 use super::falsecolour::FalseColour;
 use super::shader_edit::editor::{error_range, highlight};
 use crate::exercise::Kind;
-
-/// The failing pixels' colour over the student's image (magenta: in no scene of the lecture).
-const MASK_COLOUR: Color32 = Color32::from_rgba_premultiplied(230, 0, 200, 210);
 
 impl ShadelabApp {
     /// The central panel in exercise mode.
@@ -129,7 +127,7 @@ impl ShadelabApp {
         area.show(ui.ctx(), |ui| {
             egui::Frame::NONE.fill(Color32::from_rgb(120, 20, 20)).inner_margin(6.0).show(ui, |ui| {
                 ui.set_width((rect.width() - 12.0).max(0.0));
-                ui.label(RichText::new(super::exercise_panel::shown(&text)).color(Color32::WHITE));
+                ui.label(RichText::new(shown(&text)).color(Color32::WHITE));
             });
         });
     }
@@ -188,29 +186,4 @@ impl ShadelabApp {
             self.save_exercise_file();
         }
     }
-}
-
-/// The selected check's failing pixels as a texture (transparent where they pass), made once
-/// per verdict, check and image.
-pub(super) fn mask_texture(
-    ctx: &egui::Context,
-    state: &mut super::exercise::ExerciseState,
-) -> Option<egui::TextureHandle> {
-    let key = (state.selected, state.image, state.checks_done);
-    if let Some((k, t)) = &state.mask_texture
-        && *k == key
-    {
-        return Some(t.clone());
-    }
-    let check = state.grade.as_ref()?.checks.get(state.selected)?;
-    let (w, h) = (check.width as usize, check.height as usize);
-    let failed = check.failed_in(state.image);
-    if w == 0 || h == 0 || failed.len() != w * h {
-        return None;
-    }
-    let pixels = failed.iter().map(|&f| if f { MASK_COLOUR } else { Color32::TRANSPARENT }).collect();
-    let image = egui::ColorImage { size: [w, h], source_size: egui::vec2(w as f32, h as f32), pixels };
-    let texture = ctx.load_texture("exercise mask", image, egui::TextureOptions::NEAREST);
-    state.mask_texture = Some((key, texture.clone()));
-    Some(texture)
 }
