@@ -14,6 +14,7 @@ mod compare_app;
 mod dialogs;
 mod egui_cost;
 mod exercise;
+mod exercise_app;
 mod figure;
 mod gpu_vs_reference;
 mod inspect;
