@@ -45,9 +45,16 @@ pub struct ExerciseRoom {
     /// `XDG_DATA_HOME` for the checks' processes, which record passes in the settings file
     /// there (tests point it at a temporary folder).
     pub child_data_home: Option<PathBuf>,
+    /// The checks' budget in seconds; `None`: [`CHECK_TIMEOUT_S`] (tests shorten it).
+    pub check_timeout_s: Option<f64>,
 }
 
 impl ExerciseRoom {
+    /// The checks' budget in seconds.
+    pub fn timeout(&self) -> f64 {
+        self.check_timeout_s.unwrap_or(CHECK_TIMEOUT_S)
+    }
+
     /// The program to run `exercise check` with.
     pub fn program(&self) -> Result<PathBuf, String> {
         if let Some(p) = &self.program {
@@ -286,9 +293,9 @@ pub fn parse_grade(out: &ChildOutput) -> Result<Grade, String> {
 }
 
 /// The frame time in a `--frame-ms` child's output, or why there is none.
-pub fn parse_frame(out: &ChildOutput) -> Result<f64, String> {
+pub fn parse_frame(out: &ChildOutput, timeout: f64) -> Result<f64, String> {
     let Some(_) = out.code else {
-        return Err(format!("one frame took longer than {:.0} s, and was stopped", CHECK_TIMEOUT_S + CHILD_GRACE_S));
+        return Err(format!("one frame took longer than {:.0} s, and was stopped", timeout + CHILD_GRACE_S));
     };
     serde_json::from_str::<serde_json::Value>(&out.stdout)
         .ok()

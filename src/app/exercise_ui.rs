@@ -10,8 +10,8 @@ use notify_debouncer_full::notify::RecursiveMode;
 use notify_debouncer_full::{DebounceEventResult, new_debouncer};
 
 use super::exercise::{
-    CHECK_TIMEOUT_S, CHILD_GRACE_S, ChildJob, DEFAULT_PANE, ExerciseState, FRAME_LIMIT_MS, MEASURE_DEBOUNCE_S, Run,
-    parse_frame, parse_grade,
+    CHILD_GRACE_S, ChildJob, DEFAULT_PANE, ExerciseState, FRAME_LIMIT_MS, MEASURE_DEBOUNCE_S, Run, parse_frame,
+    parse_grade,
 };
 use super::shader_edit::{ShaderProblem, compile};
 use super::{ShadelabApp, run_window_with};
@@ -198,6 +198,7 @@ impl ShadelabApp {
         let pane = self.viewport.viewport_px.map_or(DEFAULT_PANE, |[_, _, w, h]| (w.max(1), h.max(1)));
         let program = self.exercises.program();
         let data_home = self.exercises.child_data_home.clone();
+        let timeout = self.exercises.timeout();
         let gpu = self.viewport.paint.render_state().map(|rs| (rs.device.clone(), rs.queue.clone()));
         let Some(state) = self.exercises.open.as_mut() else { return };
         let (Some(path), Kind::Code(code)) = (state.file.clone(), &state.exercise.kind) else { return };
@@ -236,7 +237,7 @@ impl ShadelabApp {
                 return;
             }
         };
-        state.run = Some(start_jobs(state, &program, &path, data_home, pane, set, gpu));
+        state.run = Some(start_jobs(state, &program, &path, (data_home, timeout), pane, set, gpu));
     }
 }
 
@@ -245,7 +246,7 @@ fn start_jobs(
     state: &mut ExerciseState,
     program: &Path,
     path: &Path,
-    data_home: Option<PathBuf>,
+    (data_home, timeout): (Option<PathBuf>, f64),
     pane: (u32, u32),
     set: crate::gpu::ShaderSet,
     gpu: Option<(wgpu::Device, wgpu::Queue)>,
@@ -256,10 +257,10 @@ fn start_jobs(
     let base = ["exercise", "check", &name, "--shader", &file].map(String::from).to_vec();
     let mut check_args = base.clone();
     check_args.extend(["--json", "--masks", "--timeout"].map(String::from));
-    check_args.push(format!("{CHECK_TIMEOUT_S}"));
+    check_args.push(format!("{timeout}"));
     let mut frame_args = base;
     frame_args.extend(["--worker".into(), "--frame-ms".into(), format!("{}x{}", pane.0, pane.1)]);
-    let limit = Duration::from_secs_f64(CHECK_TIMEOUT_S + CHILD_GRACE_S);
+    let limit = Duration::from_secs_f64(timeout + CHILD_GRACE_S);
     let waker = state.waker.clone();
     let check = ChildJob::start(program, &check_args, &env, limit, waker.clone());
     let frame = ChildJob::start(program, &frame_args, &env, limit, waker.clone());
@@ -303,6 +304,7 @@ impl ShadelabApp {
     /// Collects the run's parts; the verdict is shown as soon as it is in, the shader drawn
     /// live once the verdict, the frame's time and the compile all say it may be.
     fn poll_exercise_run(&mut self) {
+        let timeout = self.exercises.timeout();
         let Some(state) = self.exercises.open.as_mut() else { return };
         let Some(run) = state.run.as_mut() else { return };
         let mut passed = None;
@@ -325,7 +327,7 @@ impl ShadelabApp {
         }
         if let Some(out) = run.frame.as_ref().and_then(|j| j.poll()) {
             run.frame = None;
-            run.frame_ms = Some(parse_frame(&out));
+            run.frame_ms = Some(parse_frame(&out, timeout));
         }
         if let Some(done) = run.compile.as_ref().and_then(|rx| rx.try_recv().ok()) {
             run.compile = None;
@@ -343,12 +345,13 @@ impl ShadelabApp {
     /// A finished run: its shader drawn live, or the reason it is not (the last good image
     /// stays until the next save).
     fn exercise_gate(&mut self) {
+        let timeout = self.exercises.timeout();
         let Some(state) = self.exercises.open.as_mut() else { return };
         let Some(run) = state.run.take() else { return };
         let timed_out = run.grade.as_ref().is_some_and(|g| g.checks.iter().any(|c| c.term == "time"));
         let reason = match (&run.grade, &run.frame_ms, run.renderer) {
             (None, _, _) => Some(state.not_live.clone().unwrap_or_else(|| "no verdict".into())),
-            _ if timed_out => Some(format!("the checks did not finish in {CHECK_TIMEOUT_S:.0} s")),
+            _ if timed_out => Some(format!("the checks did not finish in {} s", crate::exercise::short(timeout))),
             (_, None | Some(Err(_)), _) | (_, _, None) => {
                 let why = match &run.frame_ms {
                     Some(Err(e)) => e.clone(),

@@ -148,3 +148,36 @@ fn a_measurement_exercise_is_checked_from_the_controls() {
     assert!(grade(&h).passed, "{}", shadelab::exercise::text(&grade(&h)));
     assert!(h.state().exercises.progress.when("blinn_exponent").is_some());
 }
+
+/// A student's shader that never finishes: the check is stopped at its budget, the shader is
+/// not drawn live (the last good one keeps drawing, the reason in the banner; the window's
+/// frames never waited on it: they are stepped throughout); the next fast save is drawn again.
+#[test]
+fn a_shader_that_does_not_finish_is_not_drawn_live() {
+    let (mut h, _dir, file) = open("rim_lighting");
+    let file = file.unwrap();
+    h.state_mut().exercises.check_timeout_s = Some(2.0);
+    wait_for_checks(&mut h, 1);
+    assert_eq!(h.state().exercises.open.as_ref().unwrap().live, Some(1), "the stub is drawn live");
+    // lavapipe ends any loop after 65535 iterations, so each iteration is made long.
+    let body = "        acc = fract(sin(acc * 12.9898 + f32(i)) * 43758.5453);\n".repeat(32);
+    let endless = format!(
+        "fn rim_lighting(n: vec3f, v: vec3f, rim_color: vec3f, rim_power: f32) -> vec3f {{\n    var acc = dot(n, v);\n    for (var i = 0u; i < 4000000000u; i++) {{\n{body}    }}\n    return rim_color * acc;\n}}\n"
+    );
+    write(&file, &endless);
+    wait_for_checks(&mut h, 2);
+    let s = h.state().exercises.open.as_ref().unwrap();
+    assert_eq!(s.live, Some(1), "the slow shader is not drawn live");
+    let reason = s.not_live.clone().expect("a reason");
+    assert!(reason.contains("did not finish in 2 s"), "{reason}");
+    let g = grade(&h);
+    assert_eq!(g.diagnosis.map(|d| d.mistake), Some("did not finish in 2 s".into()));
+    // In the banner (why it is not drawn) and in the verdict.
+    assert!(h.query_all_by_label_contains("did not finish in 2 s").count() >= 2);
+    // The next save, a fast one, is drawn live again.
+    write(&file, &std::fs::read_to_string(Path::new(SOLUTIONS).join("rim_lighting.wgsl")).unwrap());
+    wait_for_checks(&mut h, 3);
+    let s = h.state().exercises.open.as_ref().unwrap();
+    assert_eq!(s.live, Some(3));
+    assert!(s.not_live.is_none());
+}
