@@ -295,7 +295,12 @@ impl ShadelabApp {
     /// The frames the window asks for after this one: none while idle.
     pub(super) fn request_frames(&mut self, ctx: &egui::Context) {
         let pending = self.take_probes();
-        if self.viewport.scale > 1 || self.compiling() || self.term_pending() || self.inspector.reference.waiting {
+        if self.viewport.paint.report(|r| r.reload_pending) {
+            // A shader edit's first frame is drawn: the frames after it collect its time (the
+            // queue's callback runs in their poll or submit), so a short wait keeps it exact.
+            ctx.request_repaint_after(std::time::Duration::from_millis(5));
+        } else if self.viewport.scale > 1 || self.compiling() || self.term_pending() || self.inspector.reference.waiting
+        {
             // Come back for the full-resolution render once the drag has stopped, or to swap
             // in the specialised shader once its worker thread is done.
             ctx.request_repaint_after(std::time::Duration::from_millis(100));

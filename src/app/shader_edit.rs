@@ -5,6 +5,7 @@
 
 use std::path::PathBuf;
 use std::sync::mpsc;
+use std::time::Instant;
 
 use notify_debouncer_full::notify::RecommendedWatcher;
 use notify_debouncer_full::{DebounceEventResult, Debouncer, RecommendedCache};
@@ -20,7 +21,9 @@ pub struct ShaderProblem {
     pub at: Option<ShaderError>,
 }
 
-type Compiled = (ShaderSet, Result<Renderer, ShaderProblem>);
+/// A finished load: its set, its renderer or problem, and when the change that asked for it
+/// was seen (`None` for a load no file change asked for).
+pub(super) type Compiled = (ShaderSet, Result<Renderer, ShaderProblem>, Option<Instant>);
 
 /// The window's shader state.
 #[derive(Default)]
@@ -32,6 +35,8 @@ pub struct ShaderEdit {
     /// The texts of the last load asked for: unchanged contents are not compiled again.
     pub(super) requested: Option<ShaderSet>,
     pub(super) compiling: Option<mpsc::Receiver<Compiled>>,
+    /// When the watcher saw the first change not yet loaded (the reload's clock starts there).
+    pub(super) changed_at: Option<Instant>,
     /// The last load's failure; the last good shader keeps drawing.
     pub error: Option<ShaderProblem>,
     /// Loads finished, good or not (tests wait on it).

@@ -9,10 +9,10 @@ use crate::gpu::{LECTURE_FILE, Renderer, SHADER_FILES, ShaderSet};
 use egui::text::CCursor;
 use egui::{Color32, FontId};
 use notify_debouncer_full::notify::RecursiveMode;
-use notify_debouncer_full::{DebounceEventResult, new_debouncer};
+use notify_debouncer_full::{DebounceEventResult, DebouncedEvent, new_debouncer};
 use std::path::PathBuf;
 use std::sync::mpsc;
-use std::time::Duration;
+use std::time::{Duration, Instant};
 
 impl ShadelabApp {
     /// Compiles the shaders from `dir` and watches it.
@@ -64,9 +64,12 @@ impl ShadelabApp {
             None => ShaderSet::builtin(),
         };
         let files = [&set.lecture, &set.render, &set.composite];
-        if files.iter().any(|f| f.path.is_some() && f.text.trim().is_empty())
-            || self.shader.requested.as_ref() == Some(&set)
-        {
+        // A half-written file keeps the change's time for the save that completes it.
+        if files.iter().any(|f| f.path.is_some() && f.text.trim().is_empty()) {
+            return;
+        }
+        let changed_at = self.shader.changed_at.take();
+        if self.shader.requested.as_ref() == Some(&set) {
             return;
         }
         // After the empty-file check: a save in progress does not blank the editor.
@@ -78,7 +81,7 @@ impl ShadelabApp {
         let (tx, rx) = mpsc::channel();
         let spawned = std::thread::Builder::new().name("shadelab shader load".into()).spawn(move || {
             let result = compile(&rs.device, &rs.queue, &set);
-            let _ = tx.send((set, result));
+            let _ = tx.send((set, result, changed_at));
         });
         match spawned {
             Ok(_) => self.shader.compiling = Some(rx),
@@ -93,25 +96,25 @@ impl ShadelabApp {
         {
             *waker = Some(ctx.clone());
         }
-        let changed = self.shader.changes.as_ref().is_some_and(|rx| {
-            let names = |r: &DebounceEventResult| match r {
-                Ok(events) => events.iter().any(|e| {
-                    e.paths.iter().any(|p| p.file_name().is_some_and(|n| SHADER_FILES.iter().any(|f| n == *f)))
-                }),
-                Err(_) => false,
+        // The earliest event of a shader file: when the watcher saw the save (its rename).
+        let changed = self.shader.changes.as_ref().and_then(|rx| {
+            let ours = |e: &&DebouncedEvent| {
+                e.paths.iter().any(|p| p.file_name().is_some_and(|n| SHADER_FILES.iter().any(|f| n == *f)))
             };
             // Every pending event is drained, not only up to the first match.
-            rx.try_iter().filter(names).count() > 0
+            let results: Vec<DebounceEventResult> = rx.try_iter().collect();
+            results.iter().flat_map(|r| r.iter().flatten()).filter(ours).map(|e| e.time).min()
         });
-        if changed {
+        if let Some(at) = changed {
+            self.shader.changed_at = Some(self.shader.changed_at.map_or(at, |t| t.min(at)));
             self.reload_shaders();
         }
         let done = self.shader.compiling.as_ref().and_then(|rx| rx.try_recv().ok());
-        if let Some((set, result)) = done {
+        if let Some((set, result, changed_at)) = done {
             self.shader.compiling = None;
             self.shader.loads += 1;
             match result {
-                Ok(renderer) => self.swap_in(&set, renderer),
+                Ok(renderer) => self.swap_in(&set, renderer, changed_at),
                 Err(problem) => self.shader.error = Some(problem),
             }
             ctx.request_repaint();
@@ -120,9 +123,9 @@ impl ShadelabApp {
         }
     }
 
-    fn swap_in(&mut self, set: &ShaderSet, renderer: Renderer) {
+    fn swap_in(&mut self, set: &ShaderSet, renderer: Renderer, changed_at: Option<Instant>) {
         let Some(device) = self.viewport.paint.render_state().map(|rs| rs.device.clone()) else { return };
-        match self.viewport.paint.with(|res| res.replace_shaders(&device, set, renderer)) {
+        match self.viewport.paint.with(|res| res.replace_shaders(&device, set, renderer, changed_at)) {
             None => {}
             Some(Ok(())) => self.shader.error = None,
             Some(Err(at)) => self.shader.error = Some(ShaderProblem { text: at.to_string(), at: Some(at) }),

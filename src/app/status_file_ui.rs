@@ -24,9 +24,12 @@ impl ShadelabApp {
         let p = |q| self.window.status_file.pace.percentile(q).unwrap_or(0.0);
         let prepare = self.viewport.paint.report(|r| r.prepare.clone());
         let pp = |q| prepare.percentile(q).unwrap_or(0.0);
+        let (reload, reloads) = self.viewport.paint.report(|r| (r.shader_reload.clone(), r.shader_reloads));
+        let rp = |q| reload.percentile(q).unwrap_or(0.0);
         let rest = format!(
             "views {}\nrenders {}\nframes {}\nrender_ms {ms:.2}\nscale {}\ncompiling {compiling}\nframe_ms_p50 {:.2}\nframe_ms_p95 {:.2}\n\
-             prepare_ms_p50 {:.2}\nprepare_ms_p95 {:.2}\n{}\n",
+             prepare_ms_p50 {:.2}\nprepare_ms_p95 {:.2}\nshader_reload_ms_p50 {:.2}\nshader_reload_ms_p95 {:.2}\n\
+             shader_reload_count {reloads}\n{}\n",
             self.view_count(),
             self.viewport_renders(),
             self.window.status_file.frames,
@@ -35,6 +38,8 @@ impl ShadelabApp {
             p(0.95),
             pp(0.5),
             pp(0.95),
+            rp(0.5),
+            rp(0.95),
             self.shader.status_line(),
         );
         let widget = self.watched_widget(ctx);

@@ -15,6 +15,7 @@ mod flip;
 mod handle;
 mod pipelines;
 mod reference;
+mod reload_clock;
 mod resources;
 mod types;
 

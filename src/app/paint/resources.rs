@@ -5,6 +5,7 @@ use super::falsecolour::ViewTerm;
 use super::flip::FlipState;
 use super::pipelines::Pipelines;
 use super::reference::ReferenceTexture;
+use super::reload_clock::ReloadClock;
 use super::types::{CompositeUniform, EXPORT_TILE, Job, MAX_VIEWS, ProbeResult, SharedReport, uniform_buffer};
 use crate::RenderError;
 use crate::gpu::{
@@ -47,6 +48,8 @@ pub struct PaintResources {
     pub(super) report: SharedReport,
     /// "Error vs f64": view A's uploaded reference.
     pub(super) reference: Option<ReferenceTexture>,
+    /// The newest live shader edit on its way to the screen.
+    reload: ReloadClock,
 }
 
 impl PaintResources {
@@ -75,7 +78,17 @@ impl PaintResources {
         let timer = FrameTimer::new(device, queue);
         report.lock().unwrap_or_else(std::sync::PoisonError::into_inner).clock = timer.describe();
         let flip = FlipState::new(device);
-        Ok(Self { renderer, timer, views, pipelines, flip, surface_format, report, reference: None })
+        Ok(Self {
+            renderer,
+            timer,
+            views,
+            pipelines,
+            flip,
+            surface_format,
+            report,
+            reference: None,
+            reload: ReloadClock::Idle,
+        })
     }
 
     /// A user's shaders' renderer (live shader editing) replaces the current one: each view
@@ -108,6 +121,7 @@ impl PaintResources {
             }
         }
         let timed = self.timer.begin_frame(device, queue);
+        let reloaded = self.reload.begin_frame(queue);
         self.collect_probes();
         for v in &mut self.views {
             v.term.collect();
@@ -164,9 +178,18 @@ impl PaintResources {
             FrameTimer::WorkDone(t) if !todo.is_empty() => t.record(),
             FrameTimer::WorkDone(_) => {}
         }
+        if all_ok {
+            self.reload.drawn();
+        }
         self.report_state(timed, results);
-        let sizes = jobs.iter().map(|j| (j.slot, j.size)).collect();
-        self.report.lock().unwrap_or_else(std::sync::PoisonError::into_inner).sizes = sizes;
+        let mut report = self.report.lock().unwrap_or_else(std::sync::PoisonError::into_inner);
+        if let Some(ms) = reloaded {
+            report.shader_reload.push(ms);
+            report.shader_reloads += 1;
+        }
+        // Also the frame that timed it: one more frame writes its time to the status file.
+        report.reload_pending = self.reload.pending() || reloaded.is_some();
+        report.sizes = jobs.iter().map(|j| (j.slot, j.size)).collect();
     }
 
     /// Whether a job's target does not hold it yet (or its specialised shader just arrived:
@@ -314,11 +337,13 @@ impl PaintResources {
     /// A user's shaders: the composite's pipelines rebuilt from `set` (on the same layouts),
     /// then `renderer` (compiled from `set`) replaces the current one. On an error nothing
     /// changes and the error is placed in the user's file.
+    /// `since`: when the change was seen, for `shader_reload_ms` (`None`: not timed).
     pub fn replace_shaders(
         &mut self,
         device: &wgpu::Device,
         set: &ShaderSet,
         renderer: Renderer,
+        since: Option<std::time::Instant>,
     ) -> Result<(), ShaderError> {
         let source = set.composite_source();
         let format = self.surface_format;
@@ -326,6 +351,9 @@ impl PaintResources {
             .replace_module(device, &source.source, format)
             .map_err(|e| source.error_at_entry("fs_composite", e))?;
         self.replace_renderer(renderer);
+        if let Some(since) = since {
+            self.reload.installed(since);
+        }
         Ok(())
     }
 

@@ -46,6 +46,12 @@ pub struct ViewportReport {
     /// False colour: the largest value seen over the views, and a readback still on its way.
     pub term_max: Option<f32>,
     pub term_pending: bool,
+    /// Live shader edits: the time from each file change to its first frame done, over the
+    /// last ones (the status file's `shader_reload_ms_p50`), and how many were timed.
+    pub shader_reload: FramePace,
+    pub shader_reloads: u64,
+    /// A reload's first frame is drawn but not yet timed (the app paints once more).
+    pub reload_pending: bool,
 }
 
 pub type SharedReport = Arc<Mutex<ViewportReport>>;
