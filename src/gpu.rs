@@ -16,11 +16,14 @@ mod context;
 mod error;
 mod geometry;
 mod globals;
+mod module;
 mod pipeline;
+mod pipeline_key;
 mod probe;
 mod probe_draw;
 pub mod probe_layout;
 mod readback;
+mod reload;
 mod renderer;
 mod renderer_caches;
 mod shader_source;
@@ -39,6 +42,7 @@ pub use probe_draw::InspectReadback;
 /// For the window's late readbacks (its ꟻLIP map): mapped after the submit, taken with a try.
 pub(crate) use readback::MapRead;
 pub use readback::{ProbeReadback, Readback, TermReadback, map_read};
+pub use reload::{LaterPipelines, MorePipelines, NewShaders, ShaderBuilder};
 pub use renderer::Renderer;
 pub use shader_source::{
     COMPOSITE_FILE, COMPOSITE_WGSL, Composed, DIFFERENCE_FILE, DIFFERENCE_WGSL, FALSE_COLOUR_FILE, FALSE_COLOUR_WGSL,

@@ -1,16 +1,19 @@
 //! Live shader editing: the shader folder watched (the folder, not the files: editors
-//! replace a file on save), every change compiled off the UI thread (naga first, then the
-//! module and the general pipeline in error scopes on that thread), the last good shader
-//! drawing while an edit fails, and the in-app editor.
+//! replace a file on save), every change compiled off the UI thread, only the parts it changed
+//! (naga first, then the module and the pipelines the views draw with, in error scopes on that
+//! thread, shown as soon as they are ready), the last good shader drawing while an edit fails,
+//! and the in-app editor.
 
 use std::path::PathBuf;
-use std::sync::mpsc;
+use std::sync::atomic::AtomicBool;
+use std::sync::{Arc, mpsc};
 use std::time::Instant;
 
 use notify_debouncer_full::notify::RecommendedWatcher;
 use notify_debouncer_full::{DebounceEventResult, Debouncer, RecommendedCache};
 
-use crate::gpu::{Renderer, ShaderError, ShaderSet};
+use super::paint::{CompositeBuilder, CompositePipelines};
+use crate::gpu::{MorePipelines, NewShaders, ShaderBuilder, ShaderError, ShaderSet};
 
 pub(super) mod editor;
 
@@ -21,9 +24,26 @@ pub struct ShaderProblem {
     pub at: Option<ShaderError>,
 }
 
-/// A finished load: its set, its renderer or problem, and when the change that asked for it
-/// was seen (`None` for a load no file change asked for).
-pub(super) type Compiled = (ShaderSet, Result<Renderer, ShaderProblem>, Option<Instant>);
+/// A load to run on a loading thread: the files, a builder for each part that differs from
+/// the shaders drawing now (the scene's module, the composite), and when the change was seen.
+pub(super) struct LoadJob {
+    pub(super) set: ShaderSet,
+    pub(super) render: Option<ShaderBuilder>,
+    pub(super) composite: Option<CompositeBuilder>,
+    pub(super) changed_at: Option<Instant>,
+    /// Set when a newer load starts: this one's later pipelines are not worth compiling.
+    pub(super) cancel: Arc<AtomicBool>,
+}
+
+/// What a loading thread sends, in order.
+pub(super) enum Loaded {
+    /// The parts that changed, compiled (`None`: unchanged), or the first problem.
+    Shaders { set: ShaderSet, result: Result<NewParts, ShaderProblem>, changed_at: Option<Instant> },
+    /// The general pipelines compiled after the new shaders were shown.
+    More(Result<MorePipelines, ShaderProblem>),
+}
+
+pub(super) type NewParts = (Option<NewShaders>, Option<CompositePipelines>);
 
 /// The window's shader state.
 #[derive(Default)]
@@ -34,7 +54,11 @@ pub struct ShaderEdit {
     pub(super) changes: Option<mpsc::Receiver<DebounceEventResult>>,
     /// The texts of the last load asked for: unchanged contents are not compiled again.
     pub(super) requested: Option<ShaderSet>,
-    pub(super) compiling: Option<mpsc::Receiver<Compiled>>,
+    /// The running load's messages (`None` once its thread has ended) and its cancel flag.
+    pub(super) compiling: Option<mpsc::Receiver<Loaded>>,
+    pub(super) cancel: Arc<AtomicBool>,
+    /// The files the GPU draws with now (a load compiles only the parts that differ).
+    pub(super) installed: ShaderSet,
     /// When the watcher saw the first change not yet loaded (the reload's clock starts there).
     pub(super) changed_at: Option<Instant>,
     /// The last load's failure; the last good shader keeps drawing.
@@ -58,22 +82,42 @@ impl ShaderEdit {
         }
     }
 
-    /// Whether a load is compiling.
+    /// Whether a load is compiling (its later general pipelines too).
     pub fn busy(&self) -> bool {
         self.compiling.is_some()
     }
 }
 
-/// Everything a load checks, on the loading thread: the composite's naga validation, then the
-/// scene's renderer (naga, the module and the general pipeline in error scopes).
-pub(super) fn compile(device: &wgpu::Device, queue: &wgpu::Queue, set: &ShaderSet) -> Result<Renderer, ShaderProblem> {
-    let placed = |e: ShaderError| ShaderProblem { text: e.to_string(), at: Some(e) };
-    set.composite_source().validate(naga::valid::Capabilities::all()).map_err(placed)?;
-    let mut renderer = Renderer::with_shaders(device, queue, set).map_err(|e| match e {
-        crate::RenderError::ShaderAt(at) => placed(at),
-        e => ShaderProblem { text: crate::error::chain(&e), at: None },
-    })?;
-    // Never stall a frame on a shader compile: the general shader draws meanwhile.
-    renderer.mode = crate::gpu::PipelineMode::Async;
-    Ok(renderer)
+fn placed(e: ShaderError) -> ShaderProblem {
+    ShaderProblem { text: e.to_string(), at: Some(e) }
+}
+
+/// Everything a load checks and compiles, on the loading thread: the composite's naga
+/// validation, the scene's module and the pipelines the views drew with (shown as soon as they
+/// are ready), the composite's pipelines; then the general twins of the scene's pipelines.
+pub(super) fn load(job: LoadJob, send: impl Fn(Loaded)) {
+    let LoadJob { set, render, composite, changed_at, cancel } = job;
+    let compiled = || -> Result<_, ShaderProblem> {
+        let composite_source = set.composite_source();
+        if composite.is_some() {
+            composite_source.validate(naga::valid::Capabilities::all()).map_err(placed)?;
+        }
+        let scene = render.map(|b| b.compile(&set)).transpose().map_err(|e| match e {
+            crate::RenderError::ShaderAt(at) => placed(at),
+            e => ShaderProblem { text: crate::error::chain(&e), at: None },
+        })?;
+        let built = composite.map(|b| b.build(&composite_source.source)).transpose();
+        let built = built.map_err(|e| placed(composite_source.error_at_entry("fs_composite", e)))?;
+        Ok((scene, built))
+    };
+    match compiled() {
+        Ok((scene, built)) => {
+            let (new, later) = scene.unzip();
+            send(Loaded::Shaders { set, result: Ok((new, built)), changed_at });
+            if let Some(later) = later {
+                send(Loaded::More(later.compile(&cancel).map_err(placed)));
+            }
+        }
+        Err(problem) => send(Loaded::Shaders { set, result: Err(problem), changed_at }),
+    }
 }

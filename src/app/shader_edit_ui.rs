@@ -1,17 +1,19 @@
 //! The app's side of live shader editing: watching the folder and swapping the shaders in.
 
 use super::ShadelabApp;
+use super::paint::CompositePipelines;
 use super::shader_edit::editor::{Action, Editor, error_range, highlight};
-use super::shader_edit::{ShaderProblem, compile};
+use super::shader_edit::{LoadJob, Loaded, ShaderProblem, load};
 use crate::files::Kind;
 use crate::gpu::builtin_text;
-use crate::gpu::{LECTURE_FILE, Renderer, SHADER_FILES, ShaderSet};
+use crate::gpu::{LECTURE_FILE, NewShaders, SHADER_FILES, ShaderSet};
 use egui::text::CCursor;
 use egui::{Color32, FontId};
 use notify_debouncer_full::notify::RecursiveMode;
 use notify_debouncer_full::{DebounceEventResult, DebouncedEvent, new_debouncer};
 use std::path::PathBuf;
-use std::sync::mpsc;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::{Arc, mpsc};
 use std::time::{Duration, Instant};
 
 impl ShadelabApp {
@@ -26,8 +28,10 @@ impl ShadelabApp {
                 ctx.request_repaint();
             }
         };
-        // 150 ms: an editor's save (write, rename) lands as one change.
-        match new_debouncer(Duration::from_millis(150), None, handler) {
+        // An editor's save (write a temporary file, rename it over) is one event: it needs no
+        // wait, and 15 ms (checked every 5) still lands a write in place as one change. A file
+        // caught empty part-way through a save is not loaded (`reload_shaders`).
+        match new_debouncer(Duration::from_millis(15), Some(Duration::from_millis(5)), handler) {
             Ok(mut watcher) => match watcher.watch(&dir, RecursiveMode::NonRecursive) {
                 Ok(()) => {
                     self.shader.watcher = Some(watcher);
@@ -76,12 +80,31 @@ impl ShadelabApp {
         if let Some(editor) = self.shader.editor.as_mut() {
             editor.follow(&set);
         }
-        let Some(rs) = self.viewport.paint.render_state().cloned() else { return };
+        let Some(device) = self.viewport.paint.render_state().map(|rs| rs.device.clone()) else { return };
+        // Only the parts that differ from what draws now: an edit of composite.wgsl leaves the
+        // scene's pipelines alone, one of render.wgsl the composite's; lecture.wgsl is in both.
+        let installed = &self.shader.installed;
+        let render = set.render_source().source != installed.render_source().source;
+        let composite = set.composite_source().source != installed.composite_source().source;
+        let Some((render, composite)) = self.viewport.paint.with(|res| res.shader_builders(&device, render, composite))
+        else {
+            return;
+        };
         self.shader.requested = Some(set.clone());
+        // A newer load: the running one's later pipelines are not worth the CPU.
+        self.shader.cancel.store(true, Ordering::Relaxed);
+        self.shader.cancel = Arc::new(AtomicBool::new(false));
+        let job = LoadJob { set, render, composite, changed_at, cancel: self.shader.cancel.clone() };
         let (tx, rx) = mpsc::channel();
+        let waker = self.shader.waker.clone();
         let spawned = std::thread::Builder::new().name("shadelab shader load".into()).spawn(move || {
-            let result = compile(&rs.device, &rs.queue, &set);
-            let _ = tx.send((set, result, changed_at));
+            // Each message wakes the UI: a finished load is shown without a polling frame.
+            load(job, |message| {
+                let _ = tx.send(message);
+                if let Some(ctx) = waker.lock().ok().and_then(|c| c.clone()) {
+                    ctx.request_repaint();
+                }
+            });
         });
         match spawned {
             Ok(_) => self.shader.compiling = Some(rx),
@@ -109,26 +132,52 @@ impl ShadelabApp {
             self.shader.changed_at = Some(self.shader.changed_at.map_or(at, |t| t.min(at)));
             self.reload_shaders();
         }
-        let done = self.shader.compiling.as_ref().and_then(|rx| rx.try_recv().ok());
-        if let Some((set, result, changed_at)) = done {
-            self.shader.compiling = None;
-            self.shader.loads += 1;
-            match result {
-                Ok(renderer) => self.swap_in(&set, renderer, changed_at),
-                Err(problem) => self.shader.error = Some(problem),
+        let mut messages = Vec::new();
+        if let Some(rx) = &self.shader.compiling {
+            loop {
+                match rx.try_recv() {
+                    Ok(message) => messages.push(message),
+                    Err(mpsc::TryRecvError::Empty) => break,
+                    Err(mpsc::TryRecvError::Disconnected) => {
+                        self.shader.compiling = None;
+                        break;
+                    }
+                }
+            }
+        }
+        for message in messages {
+            match message {
+                Loaded::Shaders { set, result, changed_at } => {
+                    self.shader.loads += 1;
+                    match result {
+                        Ok((render, composite)) => self.swap_in(set, render, composite, changed_at),
+                        Err(problem) => self.shader.error = Some(problem),
+                    }
+                }
+                Loaded::More(Ok(more)) => {
+                    self.viewport.paint.with(|res| res.add_pipelines(more));
+                }
+                Loaded::More(Err(problem)) => self.shader.error = Some(problem),
             }
             ctx.request_repaint();
-        } else if self.shader.busy() {
+        }
+        let no_waker = self.shader.waker.lock().map_or(true, |w| w.is_none());
+        if self.shader.busy() && no_waker {
+            // The loading thread wakes the UI once it has a context to wake.
             ctx.request_repaint_after(Duration::from_millis(30));
         }
     }
 
-    fn swap_in(&mut self, set: &ShaderSet, renderer: Renderer, changed_at: Option<Instant>) {
-        let Some(device) = self.viewport.paint.render_state().map(|rs| rs.device.clone()) else { return };
-        match self.viewport.paint.with(|res| res.replace_shaders(&device, set, renderer, changed_at)) {
-            None => {}
-            Some(Ok(())) => self.shader.error = None,
-            Some(Err(at)) => self.shader.error = Some(ShaderProblem { text: at.to_string(), at: Some(at) }),
+    fn swap_in(
+        &mut self,
+        set: ShaderSet,
+        render: Option<NewShaders>,
+        composite: Option<CompositePipelines>,
+        changed_at: Option<Instant>,
+    ) {
+        if self.viewport.paint.with(|res| res.install_shaders(render, composite, changed_at)).is_some() {
+            self.shader.installed = set;
+            self.shader.error = None;
         }
     }
 

@@ -10,7 +10,7 @@ use std::sync::{Mutex, mpsc};
 
 use super::error::RenderError;
 use super::geometry::GpuMesh;
-use super::pipeline::PipelineKey;
+use super::pipeline_key::PipelineKey;
 use crate::scene::{Object, SceneGeometry, TextureFormat, TextureSource};
 
 /// Meshes kept: entries and bytes (vertex + index buffers).
@@ -159,6 +159,11 @@ impl<K: Eq + Hash + Clone, V> Lru<K, V> {
             e.last_used = clock;
             &e.value
         })
+    }
+
+    pub(super) fn clear(&mut self) {
+        self.entries.clear();
+        self.bytes = 0;
     }
 
     pub(super) fn contains(&self, key: &K) -> bool {

@@ -7,7 +7,9 @@ use image::RgbaImage;
 use super::cache::{Caches, Compiler, WHITE_TEXTURE};
 use super::error::RenderError;
 use super::globals::globals;
+use super::module::{SceneModule, scene_module};
 use super::pipeline::{Layouts, texture_layout_entry, uniform_layout_entry};
+use super::pipeline_key::PipelineKey;
 use super::probe_draw::{InspectReadback, ProbeBuffers, probe_layout, stride};
 use super::readback::{ProbeReadback, Readback};
 use super::targets::clear_color;
@@ -33,6 +35,10 @@ pub struct Renderer {
     white: wgpu::TextureView,
     pub(super) caches: Caches,
     pub(super) compiler: Compiler,
+    /// The pipeline the last `pipeline` call wanted under the mode (kept in the view's slot).
+    pub(super) wanted_key: Option<PipelineKey>,
+    /// Which module the renderer draws with: pipelines compiled for an older one are dropped.
+    pub(super) module_id: u64,
     /// Which pipeline `encode` uses.
     pub mode: PipelineMode,
     /// Whether the last `encode` used a specialised pipeline.
@@ -47,15 +53,12 @@ pub struct Renderer {
     own_slot: Option<ViewSlot>,
     bind_groups_made: u64,
     /// The device has early depth tests, which the probe shader needs.
-    probe_supported: bool,
+    pub(super) probe_supported: bool,
     /// The shaders have the analytic sphere's entry points (`sphere.wgsl`).
     pub(super) sphere_supported: bool,
     /// The view being encoded draws the analytic sphere (`sphere::analytic_instances`).
     pub(super) analytic: bool,
 }
-
-/// The probe shader's attribute, removed where the device lacks the feature.
-const EARLY_DEPTH_TEST: &str = "@early_depth_test(force)";
 
 impl Renderer {
     pub fn new(device: &wgpu::Device, queue: &wgpu::Queue) -> Result<Self, RenderError> {
@@ -81,41 +84,7 @@ impl Renderer {
     }
 
     fn with_composed(device: &wgpu::Device, queue: &wgpu::Queue, composed: &Composed) -> Result<Self, RenderError> {
-        // The probe shader needs early depth tests (Vulkan and GLES 3.1 have them, Metal and
-        // DX12 not): without them the module is compiled without that attribute, so the
-        // scene still renders, and the inspector's GPU column says it is unavailable.
-        let probe_supported = device.features().contains(wgpu::Features::SHADER_EARLY_DEPTH_TEST);
-        let stripped;
-        let composed = if probe_supported {
-            composed
-        } else {
-            // Same length, so the error map still holds.
-            stripped = composed.blanked(EARLY_DEPTH_TEST);
-            &stripped
-        };
-        let source = composed.source.as_str();
-        let capabilities = if probe_supported {
-            naga::valid::Capabilities::EARLY_DEPTH_TEST
-        } else {
-            naga::valid::Capabilities::empty()
-        };
-        // Validate with naga first: wgpu would only report a bad module at first use.
-        let parsed = composed.validate(capabilities)?;
-        // A user's render.wgsl without the probe: the scene draws, the inspector says why not.
-        let probe_supported = probe_supported && super::has_entry_point(&parsed, "fs_probe");
-        // Not on OpenGL: naga's GLSL output assigns the u32 sample mask to `gl_SampleMask`
-        // (an int array), which llvmpipe's GL compiler rejects; the sphere mesh draws there.
-        let sphere_supported = device.adapter_info().backend != wgpu::Backend::Gl
-            && ["vs_sphere", "fs_sphere", "fs_sphere_term"].iter().all(|e| super::has_entry_point(&parsed, e));
-        let overrides = std::sync::Arc::new(super::declared_overrides(&parsed));
-        let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
-        let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
-            label: Some("render.wgsl"),
-            source: wgpu::ShaderSource::Wgsl(source.into()),
-        });
-        if let Some(e) = pollster::block_on(scope.pop()) {
-            return Err(RenderError::ShaderModule(e));
-        }
+        let SceneModule { module, overrides, probe_supported, sphere_supported } = scene_module(device, composed)?;
         let bind_group_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
             label: Some("shadelab globals"),
             entries: &[
@@ -159,6 +128,8 @@ impl Renderer {
             white,
             caches: Caches::new(),
             compiler: Compiler::new(),
+            wanted_key: None,
+            module_id: 0,
             mode: PipelineMode::Specialised,
             last_specialised: true,
             max_tile: device.limits().max_texture_dimension_2d,
@@ -224,6 +195,8 @@ impl Renderer {
         }
         (self.term_output, self.analytic) = (view.term, instances.is_some());
         let (pipeline, specialised) = self.pipeline(params, target.format, target.samples, false);
+        slot.keys.clear();
+        slot.keys.extend(self.wanted_key);
         self.term_output = TermOutput::Off;
         self.last_specialised = specialised;
         let probe = if view.inspect.is_empty() {
@@ -232,6 +205,7 @@ impl Renderer {
             return Err(RenderError::ProbeUnsupported);
         } else {
             let (pipeline, _) = self.pipeline(params, target.format, target.samples, true);
+            slot.keys.extend(self.wanted_key);
             let buffers =
                 ProbeBuffers::ensure(&mut slot.probe, &self.device, &self.probe_group_layout, view.inspect.len());
             // A pixel no fragment reaches reads back as hit = false.
@@ -460,7 +434,7 @@ fn filtering_index(f: Filtering) -> usize {
 
 #[cfg(test)]
 mod tests {
-    use super::EARLY_DEPTH_TEST;
+    use crate::gpu::module::EARLY_DEPTH_TEST;
 
     /// On a device without early depth tests the module is compiled with the probe's
     /// attribute removed: that text must be in the shader once, and the rest must validate

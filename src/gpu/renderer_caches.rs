@@ -8,7 +8,8 @@ use std::sync::mpsc;
 use super::cache::{MeshKey, Outcome, TextureKey, compile_worker};
 use super::error::RenderError;
 use super::geometry::GpuMesh;
-use super::pipeline::{Layouts, PipelineKey, create_pipeline};
+use super::pipeline::{Layouts, create_pipeline};
+use super::pipeline_key::PipelineKey;
 use super::renderer::Renderer;
 use super::specialise::{DebugOutput, Features, PipelineMode, TermOutput};
 use super::sphere;
@@ -21,7 +22,7 @@ use crate::texture;
 /// `create_pipeline` inside a validation error scope, pushed and popped on the calling
 /// thread (wgpu's scopes are per thread): the worker's rejected pipeline is reported, not
 /// left to the uncaptured-error handler.
-fn checked_pipeline(
+pub(super) fn checked_pipeline(
     device: &wgpu::Device,
     module: &wgpu::ShaderModule,
     layouts: &Layouts,
@@ -55,7 +56,7 @@ impl Renderer {
         }
     }
 
-    fn pipeline_key(
+    pub(super) fn pipeline_key(
         &self,
         params: &Params,
         features: Features,
@@ -136,6 +137,11 @@ impl Renderer {
         self.collect_compiled();
         let specialised = self.pipeline_key(params, Features::of(params), format, samples, probe);
         let general = self.pipeline_key(params, Features::general(), format, samples, probe);
+        self.wanted_key = Some(match self.mode {
+            PipelineMode::General => general,
+            PipelineMode::Flat if !probe => PipelineKey { flat: true, ..specialised },
+            _ => specialised,
+        });
         match self.mode {
             PipelineMode::Specialised => (self.get_or_compile(specialised), true),
             PipelineMode::General => (self.get_or_compile(general), false),

@@ -67,6 +67,9 @@ pub struct ViewSlot {
     pub(super) bind_group: Option<(BindKey, wgpu::BindGroup)>,
     /// The probe storage, made on the first inspected frame.
     pub(super) probe: Option<super::probe_draw::ProbeBuffers>,
+    /// The pipelines its last encode wanted (the scene's, the probe's): a live reload compiles
+    /// these before it shows the new shaders.
+    pub(super) keys: Vec<super::pipeline_key::PipelineKey>,
 }
 
 impl ViewSlot {
@@ -77,7 +80,7 @@ impl ViewSlot {
             usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
             mapped_at_creation: false,
         });
-        Self { uniforms, bind_group: None, probe: None }
+        Self { uniforms, bind_group: None, probe: None, keys: Vec::new() }
     }
 
     /// The bind group for `key`, made only when the texture or sampler changed (and whether

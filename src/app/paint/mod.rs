@@ -22,6 +22,7 @@ mod types;
 pub use callback::{Paint, ViewportCallback};
 pub use flip::FlipStatus;
 pub use handle::PaintHandle;
+pub use pipelines::{CompositeBuilder, CompositePipelines};
 pub use reference::ERROR_FULL_SCALE;
 pub use resources::PaintResources;
 pub use types::*;

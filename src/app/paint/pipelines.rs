@@ -80,31 +80,55 @@ fn heat_table(device: &wgpu::Device, queue: &wgpu::Queue) -> wgpu::TextureView {
     crate::gpu::rgba8_texture_view(device, queue, "shadelab heat colours", &table)
 }
 
-impl Pipelines {
-    /// A user's composite (`ShaderSet::composite_source`, as `new` composes the built-in one):
-    /// the composite, difference and false-colour pipelines rebuilt on the same layouts (the
-    /// views' bind groups stay valid), in an error scope; on an error the old ones stay. The
-    /// message is wgpu's.
-    pub(super) fn replace_module(
-        &mut self,
-        device: &wgpu::Device,
-        source: &str,
-        format: wgpu::TextureFormat,
-    ) -> Result<(), String> {
+/// What a loading thread needs to build a user's composite: the device, the layouts the
+/// pipelines share (the views' bind groups stay valid) and the surface's format.
+pub struct CompositeBuilder {
+    device: wgpu::Device,
+    layouts: [wgpu::BindGroupLayout; 3],
+    format: wgpu::TextureFormat,
+}
+
+/// The composite, difference and false-colour pipelines of one composite source.
+pub struct CompositePipelines {
+    composite: wgpu::RenderPipeline,
+    difference: wgpu::RenderPipeline,
+    false_colour: wgpu::RenderPipeline,
+}
+
+impl CompositeBuilder {
+    /// A user's composite (`ShaderSet::composite_source`, as `Pipelines::new` composes the
+    /// built-in one): its three pipelines in an error scope. The message is wgpu's.
+    pub fn build(&self, source: &str) -> Result<CompositePipelines, String> {
+        let device = &self.device;
         let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
         let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
             label: Some("composite.wgsl"),
             source: wgpu::ShaderSource::Wgsl(source.into()),
         });
         let module = (&module, source.contains(SURFACE_CONSTANT));
-        let composite = pipeline(device, module, &self.layout, "fs_composite", format);
-        let difference = pipeline(device, module, &self.difference_layout, "fs_difference", format);
-        let false_colour = pipeline(device, module, &self.false_colour_layout, "fs_false_colour", format);
-        if let Some(e) = pollster::block_on(scope.pop()) {
-            return Err(crate::error::chain(&e));
+        let [layout, difference, false_colour] = &self.layouts;
+        let built = CompositePipelines {
+            composite: pipeline(device, module, layout, "fs_composite", self.format),
+            difference: pipeline(device, module, difference, "fs_difference", self.format),
+            false_colour: pipeline(device, module, false_colour, "fs_false_colour", self.format),
+        };
+        match pollster::block_on(scope.pop()) {
+            Some(e) => Err(crate::error::chain(&e)),
+            None => Ok(built),
         }
+    }
+}
+
+impl Pipelines {
+    pub(super) fn builder(&self, device: &wgpu::Device, format: wgpu::TextureFormat) -> CompositeBuilder {
+        let layouts = [self.layout.clone(), self.difference_layout.clone(), self.false_colour_layout.clone()];
+        CompositeBuilder { device: device.clone(), layouts, format }
+    }
+
+    /// Draws with `built` from now on.
+    pub(super) fn install(&mut self, built: CompositePipelines) {
+        let CompositePipelines { composite, difference, false_colour } = built;
         (self.composite, self.difference, self.false_colour) = (composite, difference, false_colour);
-        Ok(())
     }
 
     pub(super) fn new(device: &wgpu::Device, queue: &wgpu::Queue, format: wgpu::TextureFormat) -> Self {

@@ -30,7 +30,7 @@ impl ReloadClock {
 
     /// At a frame's start, after its non-blocking poll (every encoder recorded earlier has been
     /// submitted): the reload's time once its first frame is done.
-    pub(super) fn begin_frame(&mut self, queue: &wgpu::Queue) -> Option<f64> {
+    pub(super) fn begin_frame(&mut self, device: &wgpu::Device, queue: &wgpu::Queue) -> Option<f64> {
         match std::mem::take(self) {
             Self::Recorded(since) => {
                 let done = Done::default();
@@ -38,8 +38,11 @@ impl ReloadClock {
                 queue.on_submitted_work_done(move || {
                     *flag.lock().unwrap_or_else(PoisonError::into_inner) = Some(Instant::now());
                 });
+                // Non-blocking: the frame's work is usually done by now, and this runs the
+                // callback at once rather than at the next frame's poll.
+                let _ = device.poll(wgpu::PollType::Poll);
                 *self = Self::Submitted(since, done);
-                None
+                self.begin_frame(device, queue)
             }
             Self::Submitted(since, done) => {
                 let end = *done.lock().unwrap_or_else(PoisonError::into_inner);

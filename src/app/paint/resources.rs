@@ -3,14 +3,14 @@
 
 use super::falsecolour::ViewTerm;
 use super::flip::FlipState;
-use super::pipelines::Pipelines;
+use super::pipelines::{CompositeBuilder, CompositePipelines, Pipelines};
 use super::reference::ReferenceTexture;
 use super::reload_clock::ReloadClock;
 use super::types::{CompositeUniform, EXPORT_TILE, Job, MAX_VIEWS, ProbeResult, SharedReport, uniform_buffer};
 use crate::RenderError;
 use crate::gpu::{
-    FLOAT_FORMAT, FrameTimer, InspectReadback, PipelineMode, RenderTarget, Renderer, ShaderError, ShaderSet,
-    TermOutput, View, ViewSlot, color_format,
+    FLOAT_FORMAT, FrameTimer, InspectReadback, MorePipelines, NewShaders, PipelineMode, RenderTarget, Renderer,
+    ShaderBuilder, TermOutput, View, ViewSlot, color_format,
 };
 
 /// One view's GPU state: its target, slot, what it last drew, its composite uniform and bind
@@ -50,6 +50,8 @@ pub struct PaintResources {
     pub(super) reference: Option<ReferenceTexture>,
     /// The newest live shader edit on its way to the screen.
     reload: ReloadClock,
+    /// The view slots the last frame drew (a live edit compiles their pipelines first).
+    drawn: Vec<usize>,
 }
 
 impl PaintResources {
@@ -88,18 +90,8 @@ impl PaintResources {
             report,
             reference: None,
             reload: ReloadClock::Idle,
+            drawn: Vec::new(),
         })
-    }
-
-    /// A user's shaders' renderer (live shader editing) replaces the current one: each view
-    /// gets a slot of the new renderer and draws again.
-    fn replace_renderer(&mut self, renderer: Renderer) {
-        for state in &mut self.views {
-            state.slot = renderer.view_slot();
-            state.last = None;
-            state.inspecting = None;
-        }
-        self.renderer = renderer;
     }
 
     /// Records every job whose view changed into egui's `encoder` (one encoder, no waits),
@@ -121,7 +113,7 @@ impl PaintResources {
             }
         }
         let timed = self.timer.begin_frame(device, queue);
-        let reloaded = self.reload.begin_frame(queue);
+        let reloaded = self.reload.begin_frame(device, queue);
         self.collect_probes();
         for v in &mut self.views {
             v.term.collect();
@@ -129,6 +121,7 @@ impl PaintResources {
         // A part squeezed to no pixels (a tiny window split in several) has nothing to render: a
         // zero-sized target is a wgpu validation error.
         let drawable = |j: &&Job| j.slot < MAX_VIEWS && j.size[0] > 0 && j.size[1] > 0;
+        self.drawn = jobs.iter().filter(drawable).map(|j| j.slot).collect();
         let todo: Vec<&Job> = jobs.iter().filter(drawable).filter(|j| self.needs_render(j)).collect();
         for job in &todo {
             self.ensure_target(device, job);
@@ -334,27 +327,46 @@ impl PaintResources {
         result
     }
 
-    /// A user's shaders: the composite's pipelines rebuilt from `set` (on the same layouts),
-    /// then `renderer` (compiled from `set`) replaces the current one. On an error nothing
-    /// changes and the error is placed in the user's file.
-    /// `since`: when the change was seen, for `shader_reload_ms` (`None`: not timed).
-    pub fn replace_shaders(
-        &mut self,
+    /// What a live edit's loading thread compiles with: the scene's builder (for the pipelines
+    /// the views on screen drew with) when `render`, the composite's when `composite`.
+    pub fn shader_builders(
+        &self,
         device: &wgpu::Device,
-        set: &ShaderSet,
-        renderer: Renderer,
+        render: bool,
+        composite: bool,
+    ) -> (Option<ShaderBuilder>, Option<CompositeBuilder>) {
+        let slots = self.drawn.iter().filter_map(|&slot| self.views.get(slot)).map(|v| &v.slot);
+        let render = render.then(|| self.renderer.shader_builder(slots));
+        (render, composite.then(|| self.pipelines.builder(device, self.surface_format)))
+    }
+
+    /// A live edit's compiled shaders replace the current ones (either part may be unchanged);
+    /// with a new scene module every view draws again. `since`: when the change was seen, for
+    /// `shader_reload_ms` (`None`: not timed).
+    pub fn install_shaders(
+        &mut self,
+        render: Option<NewShaders>,
+        composite: Option<CompositePipelines>,
         since: Option<std::time::Instant>,
-    ) -> Result<(), ShaderError> {
-        let source = set.composite_source();
-        let format = self.surface_format;
-        self.pipelines
-            .replace_module(device, &source.source, format)
-            .map_err(|e| source.error_at_entry("fs_composite", e))?;
-        self.replace_renderer(renderer);
+    ) {
+        if let Some(new) = render {
+            self.renderer.install_shaders(new);
+            for state in &mut self.views {
+                state.last = None;
+                state.inspecting = None;
+            }
+        }
+        if let Some(built) = composite {
+            self.pipelines.install(built);
+        }
         if let Some(since) = since {
             self.reload.installed(since);
         }
-        Ok(())
+    }
+
+    /// The general pipelines a loading thread compiled after its shaders were installed.
+    pub fn add_pipelines(&mut self, more: MorePipelines) {
+        self.renderer.add_pipelines(more);
     }
 
     /// What the window shows for ꟻLIP generation `generation`.
