@@ -236,7 +236,8 @@ fn check_idle(pid: u32, status_file: &Path) {
 
 /// `--shader-dir` in the real window: a broken lecture.wgsl is reported in the status file at
 /// its line and column (the built-in shader keeps drawing), a fixed one saved over it (as an
-/// editor does: write a temp file, rename) clears it, with no input to the window.
+/// editor does: write a temp file, rename) clears it, with no input to the window, and the
+/// save's time to its first frame is in the status file.
 #[test]
 fn real_window_watches_the_shader_folder() {
     let _one = ONE_WINDOW.lock().unwrap_or_else(std::sync::PoisonError::into_inner);
@@ -268,8 +269,19 @@ fn real_window_watches_the_shader_folder() {
     wait_for(|| status(&status_file).is_some_and(|s| s.renders >= 1), 60, "the built-in shader's render");
     // Idle first: the save alone must wake the window (nothing else paints a frame).
     wait_until_settled(&status_file);
-    shadelab::files::write_bytes(&shaders.join("lecture.wgsl"), lecture.as_bytes()).unwrap();
+    // Not the built-in text: the fix is compiled, not found unchanged.
+    let fixed = format!("{lecture}\n// fixed\n");
+    shadelab::files::write_bytes(&shaders.join("lecture.wgsl"), fixed.as_bytes()).unwrap();
     wait_for(|| shader_line().as_deref() == Some("shader ok"), 30, "the fixed shader");
+    // The save is timed to its first frame and reported (a time, never a bound here).
+    let value = |key: &str| {
+        let text = std::fs::read_to_string(&status_file).unwrap_or_default();
+        text.lines().find_map(|l| l.strip_prefix(key)?.strip_prefix(' ')?.parse::<f64>().ok())
+    };
+    wait_for(|| value("shader_reload_count").is_some_and(|n| n >= 1.0), 30, "the save's time in the status file");
+    for key in ["shader_reload_ms_p50", "shader_reload_ms_p95"] {
+        assert!(value(key).is_some_and(|ms| ms > 0.0 && ms.is_finite()), "{key}");
+    }
 }
 
 /// `bench --preset NAME --window` opens its own window under Xvfb, measures in it, and the

@@ -38,9 +38,16 @@ pub(super) struct LoadJob {
 /// What a loading thread sends, in order.
 pub(super) enum Loaded {
     /// The parts that changed, compiled (`None`: unchanged), or the first problem.
-    Shaders { set: ShaderSet, result: Result<NewParts, ShaderProblem>, changed_at: Option<Instant> },
+    /// (Boxed: the set's texts and the compiled parts are large beside `More`.)
+    Shaders(Box<LoadedShaders>),
     /// The general pipelines compiled after the new shaders were shown.
     More(Result<MorePipelines, ShaderProblem>),
+}
+
+pub(super) struct LoadedShaders {
+    pub(super) set: ShaderSet,
+    pub(super) result: Result<NewParts, ShaderProblem>,
+    pub(super) changed_at: Option<Instant>,
 }
 
 pub(super) type NewParts = (Option<NewShaders>, Option<CompositePipelines>);
@@ -88,6 +95,13 @@ impl ShaderEdit {
     }
 }
 
+/// Which parts of `set` differ from `installed` as composed: (the scene's, the composite's).
+/// lecture.wgsl is in both; composite.wgsl only in the composite; the others only in the scene.
+pub fn changed_parts(installed: &ShaderSet, set: &ShaderSet) -> (bool, bool) {
+    let render = set.render_source().source != installed.render_source().source;
+    (render, set.composite_source().source != installed.composite_source().source)
+}
+
 fn placed(e: ShaderError) -> ShaderProblem {
     ShaderProblem { text: e.to_string(), at: Some(e) }
 }
@@ -113,11 +127,11 @@ pub(super) fn load(job: LoadJob, send: impl Fn(Loaded)) {
     match compiled() {
         Ok((scene, built)) => {
             let (new, later) = scene.unzip();
-            send(Loaded::Shaders { set, result: Ok((new, built)), changed_at });
+            send(Loaded::Shaders(Box::new(LoadedShaders { set, result: Ok((new, built)), changed_at })));
             if let Some(later) = later {
                 send(Loaded::More(later.compile(&cancel).map_err(placed)));
             }
         }
-        Err(problem) => send(Loaded::Shaders { set, result: Err(problem), changed_at }),
+        Err(problem) => send(Loaded::Shaders(Box::new(LoadedShaders { set, result: Err(problem), changed_at }))),
     }
 }

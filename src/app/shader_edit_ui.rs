@@ -3,7 +3,7 @@
 use super::ShadelabApp;
 use super::paint::CompositePipelines;
 use super::shader_edit::editor::{Action, Editor, error_range, highlight};
-use super::shader_edit::{LoadJob, Loaded, ShaderProblem, load};
+use super::shader_edit::{LoadJob, Loaded, LoadedShaders, ShaderProblem, changed_parts, load};
 use crate::files::Kind;
 use crate::gpu::builtin_text;
 use crate::gpu::{LECTURE_FILE, NewShaders, SHADER_FILES, ShaderSet};
@@ -83,9 +83,7 @@ impl ShadelabApp {
         let Some(device) = self.viewport.paint.render_state().map(|rs| rs.device.clone()) else { return };
         // Only the parts that differ from what draws now: an edit of composite.wgsl leaves the
         // scene's pipelines alone, one of render.wgsl the composite's; lecture.wgsl is in both.
-        let installed = &self.shader.installed;
-        let render = set.render_source().source != installed.render_source().source;
-        let composite = set.composite_source().source != installed.composite_source().source;
+        let (render, composite) = changed_parts(&self.shader.installed, &set);
         let Some((render, composite)) = self.viewport.paint.with(|res| res.shader_builders(&device, render, composite))
         else {
             return;
@@ -147,7 +145,8 @@ impl ShadelabApp {
         }
         for message in messages {
             match message {
-                Loaded::Shaders { set, result, changed_at } => {
+                Loaded::Shaders(loaded) => {
+                    let LoadedShaders { set, result, changed_at } = *loaded;
                     self.shader.loads += 1;
                     match result {
                         Ok((render, composite)) => self.swap_in(set, render, composite, changed_at),

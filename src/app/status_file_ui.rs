@@ -28,8 +28,8 @@ impl ShadelabApp {
         let rp = |q| reload.percentile(q).unwrap_or(0.0);
         let rest = format!(
             "views {}\nrenders {}\nframes {}\nrender_ms {ms:.2}\nscale {}\ncompiling {compiling}\nframe_ms_p50 {:.2}\nframe_ms_p95 {:.2}\n\
-             prepare_ms_p50 {:.2}\nprepare_ms_p95 {:.2}\nshader_reload_ms_p50 {:.2}\nshader_reload_ms_p95 {:.2}\n\
-             shader_reload_count {reloads}\n{}\n",
+             prepare_ms_p50 {:.2}\nprepare_ms_p95 {:.2}\n{}\nshader_reload_ms_p50 {:.2}\nshader_reload_ms_p95 {:.2}\n\
+             shader_reload_count {reloads}\n",
             self.view_count(),
             self.viewport_renders(),
             self.window.status_file.frames,
@@ -38,9 +38,11 @@ impl ShadelabApp {
             p(0.95),
             pp(0.5),
             pp(0.95),
+            // After the `shader` line: a reader that takes the first line starting "shader"
+            // still finds it.
+            self.shader.status_line(),
             rp(0.5),
             rp(0.95),
-            self.shader.status_line(),
         );
         let widget = self.watched_widget(ctx);
         let text = match self.viewport.viewport_px {

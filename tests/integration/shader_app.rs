@@ -223,3 +223,85 @@ fn an_edited_composite_rebuilds_false_colour() {
         "false colour follows the edit: {changed} pixels"
     );
 }
+
+/// The status file's value of `key` (its first field after the name).
+fn status_value(path: &Path, key: &str) -> Option<f64> {
+    let text = std::fs::read_to_string(path).ok()?;
+    text.lines().find_map(|l| l.strip_prefix(key)?.strip_prefix(' ')?.trim().parse().ok())
+}
+
+/// A save the watcher sees is timed, from its event to the first frame drawn with the new
+/// shader, and the status file reports it: `shader_reload_ms_p50`/`_p95` and
+/// `shader_reload_count`. Only that there is a positive time is asserted, never a bound (the
+/// bound is the benchmark's, `scripts/measure-reload`).
+#[test]
+fn a_watched_edit_is_timed_and_reported_in_the_status_file() {
+    let dir = tempfile::tempdir().unwrap();
+    let (shaders, status) = (dir.path().join("shaders"), dir.path().join("status.txt"));
+    std::fs::create_dir(&shaders).unwrap();
+    let mut h = harness(Params::default());
+    h.state_mut().set_status_file(status.clone());
+    // An empty folder: the built-in files, nothing to compile.
+    h.state_mut().set_shader_dir(shaders.clone());
+    wait_for_load(&mut h, 1);
+    let original = viewport(&mut h);
+    assert_eq!(status_value(&status, "shader_reload_count"), Some(0.0), "no save yet");
+    let dark = LECTURE_WGSL.replacen("return max(dot(n, l), 0.0);", "return 0.0;", 1);
+    write(&shaders, "lecture.wgsl", &dark);
+    wait_for_load(&mut h, 2);
+    let edited = viewport(&mut h);
+    let changed = edited.pixels().zip(original.pixels()).filter(|(a, b)| a != b).count();
+    assert!(changed > (edited.width() * edited.height() / 20) as usize, "the edit shows: {changed} pixels");
+    // The frames after the first one drawn with it collect its time (bounded by frames).
+    for _ in 0..100 {
+        if status_value(&status, "shader_reload_count").is_some_and(|n| n >= 1.0) {
+            break;
+        }
+        h.step();
+        h.render().unwrap();
+        std::thread::sleep(Duration::from_millis(10));
+    }
+    let text = std::fs::read_to_string(&status).unwrap();
+    assert_eq!(status_value(&status, "shader_reload_count"), Some(1.0), "{text}");
+    for key in ["shader_reload_ms_p50", "shader_reload_ms_p95"] {
+        assert!(status_value(&status, key).is_some_and(|ms| ms > 0.0 && ms.is_finite()), "{key}: {text}");
+    }
+}
+
+/// Only the parts an edit changes are compiled: composite.wgsl alone is the composite's, the
+/// scene's files alone the scene's, lecture.wgsl both. In the window, an edit of composite.wgsl
+/// alone draws no view again (the scene's pipelines are not rebuilt), yet shows.
+#[test]
+fn an_edit_compiles_only_the_parts_it_changes() {
+    use shadelab::app::shader_edit::changed_parts;
+    let builtin = ShaderSet::builtin();
+    let edit = |f: fn(&mut ShaderSet) -> &mut String| {
+        let mut set = builtin.clone();
+        f(&mut set).push_str("\n// edited\n");
+        changed_parts(&builtin, &set)
+    };
+    assert_eq!(edit(|s| &mut s.composite.text), (false, true));
+    assert_eq!(edit(|s| &mut s.render.text), (true, false));
+    assert_eq!(edit(|s| &mut s.inspect.text), (true, false));
+    assert_eq!(edit(|s| &mut s.sphere.text), (true, false));
+    assert_eq!(edit(|s| &mut s.lecture.text), (true, true));
+    assert_eq!(changed_parts(&builtin, &builtin), (false, false));
+
+    let dir = tempfile::tempdir().unwrap();
+    let mut h = harness(Params::default());
+    h.state_mut().set_shader_dir(dir.path().to_owned());
+    wait_for_load(&mut h, 1);
+    let (original, renders) = (viewport(&mut h), h.state().viewport_renders());
+    let builtin = shadelab::gpu::COMPOSITE_WGSL;
+    let swapped = builtin.replacen("return vec4f(c.rgb, 1.0);", "return vec4f(c.bgr, 1.0);", 1).replacen(
+        "srgb_to_linear(c.r), srgb_to_linear(c.g), srgb_to_linear(c.b)",
+        "srgb_to_linear(c.b), srgb_to_linear(c.g), srgb_to_linear(c.r)",
+        1,
+    );
+    assert_ne!(swapped, builtin);
+    write(dir.path(), "composite.wgsl", &swapped);
+    wait_for_load(&mut h, 2);
+    assert_eq!(h.state().shader.status_line(), "shader ok");
+    assert!(viewport(&mut h) != original, "the edited composite shows");
+    assert_eq!(h.state().viewport_renders(), renders, "no view was drawn again for a composite edit");
+}
