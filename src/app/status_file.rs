@@ -1,5 +1,6 @@
 //! The status file (`SHADELAB_STATUS_FILE`), for the smoke test and scripts: the viewport's
-//! place, the render and frame counters, the frame pace and, with `SHADELAB_STATUS_WIDGET`,
+//! place, the render and frame counters, the frame pace, the live shader edits' times
+//! (`shader_reload_ms_p50`/`_p95`, `shader_reload_count`) and, with `SHADELAB_STATUS_WIDGET`,
 //! one control's rectangle.
 
 use std::path::PathBuf;

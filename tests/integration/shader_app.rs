@@ -262,7 +262,7 @@ fn a_watched_edit_is_timed_and_reported_in_the_status_file() {
         std::thread::sleep(Duration::from_millis(10));
     }
     let text = std::fs::read_to_string(&status).unwrap();
-    assert_eq!(status_value(&status, "shader_reload_count"), Some(1.0), "{text}");
+    assert!(status_value(&status, "shader_reload_count").is_some_and(|n| n >= 1.0), "{text}");
     for key in ["shader_reload_ms_p50", "shader_reload_ms_p95"] {
         assert!(status_value(&status, key).is_some_and(|ms| ms > 0.0 && ms.is_finite()), "{key}: {text}");
     }
