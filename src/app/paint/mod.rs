@@ -15,12 +15,14 @@ mod flip;
 mod handle;
 mod pipelines;
 mod reference;
+mod reload_clock;
 mod resources;
 mod types;
 
 pub use callback::{Paint, ViewportCallback};
 pub use flip::FlipStatus;
 pub use handle::PaintHandle;
+pub use pipelines::{CompositeBuilder, CompositePipelines};
 pub use reference::ERROR_FULL_SCALE;
 pub use resources::PaintResources;
 pub use types::*;
