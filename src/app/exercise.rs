@@ -17,7 +17,7 @@ use notify_debouncer_full::{DebounceEventResult, Debouncer, RecommendedCache};
 use super::shader_edit::ShaderProblem;
 use crate::Params;
 use crate::exercise::{Exercise, Grade, Progress};
-use crate::gpu::{Renderer, ShaderSet};
+use crate::gpu::ShaderSet;
 
 /// A student's shader whose frame takes longer than this is not drawn live (until the next
 /// save): the window would freeze that long on every frame it draws.
@@ -123,6 +123,8 @@ pub struct ExerciseState {
     pub(super) mask_texture: Option<((usize, usize, u64), egui::TextureHandle)>,
     /// The f64 reference's texture and its generation.
     pub(super) ref_texture: Option<(u64, egui::TextureHandle)>,
+    /// The live run's loader after its shaders were installed: its general pipelines.
+    pub(super) later: Option<mpsc::Receiver<super::shader_edit::Loaded>>,
     /// "difference": |yours − f64 reference| in place of yours.
     pub difference: bool,
 }
@@ -157,6 +159,7 @@ impl ExerciseState {
             measured: None,
             seen: None,
             ref_texture: None,
+            later: None,
             changed_at: None,
             markdown: Default::default(),
             mask_texture: None,
@@ -187,11 +190,17 @@ pub struct Run {
     pub set: ShaderSet,
     pub check: Option<ChildJob>,
     pub frame: Option<ChildJob>,
-    pub compile: Option<mpsc::Receiver<Result<Renderer, ShaderProblem>>>,
+    /// The live-edit loader's messages (`shader_edit::load`): the shaders, then the general
+    /// pipelines; kept after the gate for the latter.
+    pub(super) compile: Option<mpsc::Receiver<super::shader_edit::Loaded>>,
+    pub(super) cancel: Arc<AtomicBool>,
     pub grade: Option<Grade>,
     /// The frame's time, or why there is none.
     pub frame_ms: Option<Result<f64, String>>,
-    pub renderer: Option<Result<Renderer, ShaderProblem>>,
+    /// The compiled shaders, not yet installed: they draw only once the gate says so.
+    pub(super) shaders: Option<Result<super::shader_edit::NewParts, ShaderProblem>>,
+    /// General pipelines compiled before the gate, added with the shaders.
+    pub(super) more: Vec<crate::gpu::MorePipelines>,
 }
 
 /// What a child process left: its exit (`None`: killed at its limit), stdout and stderr.

@@ -3,17 +3,15 @@
 //! enough, and recording passes.
 
 use std::path::{Path, PathBuf};
-use std::sync::mpsc;
-use std::time::{Duration, Instant};
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::{Arc, mpsc};
+use std::time::Duration;
 
 use notify_debouncer_full::notify::RecursiveMode;
 use notify_debouncer_full::{DebounceEventResult, new_debouncer};
 
-use super::exercise::{
-    CHILD_GRACE_S, ChildJob, DEFAULT_PANE, ExerciseState, FRAME_LIMIT_MS, MEASURE_DEBOUNCE_S, Run, parse_frame,
-    parse_grade,
-};
-use super::shader_edit::{ShaderProblem, compile};
+use super::exercise::{CHILD_GRACE_S, ChildJob, DEFAULT_PANE, ExerciseState, Run};
+use super::shader_edit::{LoadJob, ShaderProblem, load};
 use super::{ShadelabApp, run_window_with};
 use crate::exercise::{Catalogue, Exercise, Kind, Measure};
 use crate::files::Kind as FileKind;
@@ -184,6 +182,7 @@ impl ShadelabApp {
             self.start_exercise_check();
         }
         self.poll_exercise_run();
+        self.poll_exercise_later();
         self.measure_frame(ctx);
         if self.exercises.open.as_ref().is_some_and(|s| s.busy() || s.run.is_some() || s.scenes_rx.is_some()) {
             // The jobs wake the window when they end; this is only the fallback.
@@ -199,7 +198,9 @@ impl ShadelabApp {
         let program = self.exercises.program();
         let data_home = self.exercises.child_data_home.clone();
         let timeout = self.exercises.timeout();
-        let gpu = self.viewport.paint.render_state().map(|rs| (rs.device.clone(), rs.queue.clone()));
+        // lecture.wgsl is in both the scene's shader and the composite's: both are rebuilt.
+        let device = self.viewport.paint.render_state().map(|rs| rs.device.clone());
+        let builders = device.and_then(|d| self.viewport.paint.with(|res| res.shader_builders(&d, true, true)));
         let Some(state) = self.exercises.open.as_mut() else { return };
         let (Some(path), Kind::Code(code)) = (state.file.clone(), &state.exercise.kind) else { return };
         let text = match crate::files::read_text(&path, FileKind::Shader) {
@@ -237,7 +238,11 @@ impl ShadelabApp {
                 return;
             }
         };
-        state.run = Some(start_jobs(state, &program, &path, (data_home, timeout), pane, set, gpu));
+        // An older run's later pipelines are not worth the CPU.
+        if let Some(old) = state.run.as_ref() {
+            old.cancel.store(true, Ordering::Relaxed);
+        }
+        state.run = Some(start_jobs(state, &program, &path, (data_home, timeout), pane, set, builders));
     }
 }
 
@@ -249,7 +254,7 @@ fn start_jobs(
     (data_home, timeout): (Option<PathBuf>, f64),
     pane: (u32, u32),
     set: crate::gpu::ShaderSet,
-    gpu: Option<(wgpu::Device, wgpu::Queue)>,
+    builders: Option<(Option<crate::gpu::ShaderBuilder>, Option<super::paint::CompositeBuilder>)>,
 ) -> Run {
     let env: Vec<(String, PathBuf)> = data_home.into_iter().map(|d| ("XDG_DATA_HOME".to_owned(), d)).collect();
     let file = path.display().to_string();
@@ -270,9 +275,11 @@ fn start_jobs(
         check: None,
         frame: None,
         compile: None,
+        cancel: Arc::new(AtomicBool::new(false)),
         grade: None,
         frame_ms: None,
-        renderer: None,
+        shaders: None,
+        more: Vec::new(),
     };
     match check {
         Ok(job) => run.check = Some(job),
@@ -282,14 +289,18 @@ fn start_jobs(
         Ok(job) => run.frame = Some(job),
         Err(e) => run.frame_ms = Some(Err(e)),
     }
-    // The window's own pipelines, compiled (never drawn) on a thread meanwhile.
-    if let Some((device, queue)) = gpu {
+    // The window's own pipelines, compiled (never drawn before the gate) on a thread
+    // meanwhile, by the live-edit loader: the views' pipelines, then the general ones.
+    if let Some((render, composite)) = builders {
         let (tx, rx) = mpsc::channel();
+        let job = LoadJob { set, render, composite, changed_at: None, cancel: run.cancel.clone() };
         let spawned = std::thread::Builder::new().name("shadelab exercise compile".into()).spawn(move || {
-            let _ = tx.send(compile(&device, &queue, &set));
-            if let Some(ctx) = waker.lock().ok().and_then(|c| c.clone()) {
-                ctx.request_repaint();
-            }
+            load(job, |message| {
+                let _ = tx.send(message);
+                if let Some(ctx) = waker.lock().ok().and_then(|c| c.clone()) {
+                    ctx.request_repaint();
+                }
+            });
         });
         if spawned.is_ok() {
             run.compile = Some(rx);
@@ -298,175 +309,6 @@ fn start_jobs(
     // A check still running for an older save is dropped where this replaces it, and
     // its process killed.
     run
-}
-
-impl ShadelabApp {
-    /// Collects the run's parts; the verdict is shown as soon as it is in, the shader drawn
-    /// live once the verdict, the frame's time and the compile all say it may be.
-    fn poll_exercise_run(&mut self) {
-        let timeout = self.exercises.timeout();
-        let Some(state) = self.exercises.open.as_mut() else { return };
-        let Some(run) = state.run.as_mut() else { return };
-        let mut passed = None;
-        if let Some(out) = run.check.as_ref().and_then(|j| j.poll()) {
-            run.check = None;
-            state.checks_done += 1;
-            match parse_grade(&out) {
-                Ok(grade) => {
-                    if grade.passed {
-                        passed = Some(grade.exercise.clone());
-                    }
-                    run.grade = Some(grade.clone());
-                    state.selected = grade.checks.iter().position(|c| !c.passed).unwrap_or(0);
-                    state.image = 0;
-                    state.mask_texture = None;
-                    state.grade = Some(grade);
-                }
-                Err(e) => state.not_live = Some(format!("no verdict: {e}")),
-            }
-        }
-        if let Some(out) = run.frame.as_ref().and_then(|j| j.poll()) {
-            run.frame = None;
-            run.frame_ms = Some(parse_frame(&out, timeout));
-        }
-        if let Some(done) = run.compile.as_ref().and_then(|rx| rx.try_recv().ok()) {
-            run.compile = None;
-            run.renderer = Some(done);
-        }
-        let settled = run.check.is_none() && run.frame.is_none() && run.compile.is_none();
-        if let Some(name) = passed {
-            self.record_pass(&name);
-        }
-        if settled {
-            self.exercise_gate();
-        }
-    }
-
-    /// A finished run: its shader drawn live, or the reason it is not (the last good image
-    /// stays until the next save).
-    fn exercise_gate(&mut self) {
-        let timeout = self.exercises.timeout();
-        let Some(state) = self.exercises.open.as_mut() else { return };
-        let Some(run) = state.run.take() else { return };
-        let timed_out = run.grade.as_ref().is_some_and(|g| g.checks.iter().any(|c| c.term == "time"));
-        let reason = match (&run.grade, &run.frame_ms, run.renderer) {
-            (None, _, _) => Some(state.not_live.clone().unwrap_or_else(|| "no verdict".into())),
-            _ if timed_out => Some(format!("the checks did not finish in {} s", crate::exercise::short(timeout))),
-            (_, None | Some(Err(_)), _) | (_, _, None) => {
-                let why = match &run.frame_ms {
-                    Some(Err(e)) => e.clone(),
-                    _ => "it was not compiled".into(),
-                };
-                Some(why)
-            }
-            (_, Some(Ok(ms)), _) if *ms > FRAME_LIMIT_MS => {
-                Some(format!("one frame took {ms:.0} ms, over the {FRAME_LIMIT_MS:.0} ms limit"))
-            }
-            (_, _, Some(Err(problem))) => Some(problem.text),
-            (_, Some(Ok(_)), Some(Ok(renderer))) => {
-                let device = self.viewport.paint.render_state().map(|rs| rs.device.clone());
-                let swapped =
-                    device.and_then(|d| self.viewport.paint.with(|res| res.replace_shaders(&d, &run.set, renderer)));
-                match swapped {
-                    Some(Ok(())) => None,
-                    Some(Err(at)) => Some(at.to_string()),
-                    None => Some("the viewport has no renderer".into()),
-                }
-            }
-        };
-        let Some(state) = self.exercises.open.as_mut() else { return };
-        match reason {
-            None => {
-                (state.live, state.not_live) = (Some(run.generation), None);
-                // The shader edit room's last request no longer says what draws: "revert"
-                // must compile the built-in shaders again.
-                self.shader.requested = None;
-            }
-            Some(r) => state.not_live = Some(r),
-        }
-    }
-
-    /// A pass: into the app's progress and, in a window with a settings file, saved now.
-    fn record_pass(&mut self, name: &str) {
-        let first = !self.exercises.progress.0.contains_key(name);
-        self.exercises.progress.passed(name);
-        if first {
-            self.info(format!("{name} passed: well done"));
-        }
-        if self.window.last_saved.is_some() {
-            let saved = self.saved();
-            if let Err(e) = super::settings::save(&saved) {
-                self.error(format!("the pass is not recorded in the settings file: {e}"));
-            }
-            self.window.last_saved = Some((saved, Instant::now()));
-        }
-    }
-
-    /// Measurement exercises: checked once the controls have been still for
-    /// [`MEASURE_DEBOUNCE_S`] (or on "Check"), on a thread; the result collected.
-    fn measure_frame(&mut self, ctx: &egui::Context) {
-        let params = self.params.clone();
-        let Some(state) = self.exercises.open.as_mut() else { return };
-        let Kind::Measure(_) = state.exercise.kind else { return };
-        if let Some((_, rx)) = &state.measure {
-            match rx.try_recv() {
-                Ok(result) => {
-                    let graded = state.measure.take().map(|(p, _)| p);
-                    state.checks_done += 1;
-                    match result {
-                        Ok(grade) => {
-                            let passed = grade.passed.then(|| grade.exercise.clone());
-                            (state.grade, state.measured, state.problem) = (Some(grade), graded, None);
-                            if let Some(name) = passed {
-                                self.record_pass(&name);
-                            }
-                        }
-                        Err(e) => state.problem = Some(ShaderProblem { text: e, at: None }),
-                    }
-                }
-                Err(mpsc::TryRecvError::Empty) => {}
-                Err(mpsc::TryRecvError::Disconnected) => state.measure = None,
-            }
-            return;
-        }
-        if state.seen.as_ref() != Some(&params) {
-            (state.seen, state.changed_at) = (Some(params.clone()), Some(Instant::now()));
-        }
-        let still = state.changed_at.is_some_and(|t| t.elapsed().as_secs_f64() >= MEASURE_DEBOUNCE_S);
-        if state.measured.as_ref() != Some(&params) && ctx.dragged_id().is_none() {
-            if still {
-                self.start_measure();
-            } else {
-                ctx.request_repaint_after(Duration::from_secs_f64(MEASURE_DEBOUNCE_S / 3.0));
-            }
-        }
-    }
-
-    /// "Check": grades the current controls now, on a thread.
-    pub fn start_measure(&mut self) {
-        let params = self.params.clone();
-        let Some(state) = self.exercises.open.as_mut() else { return };
-        let Kind::Measure(m) = state.exercise.kind else { return };
-        if state.measure.is_some() {
-            return;
-        }
-        let (tx, rx) = mpsc::channel();
-        let (exercise, job, waker) = (state.exercise.clone(), params.clone(), state.waker.clone());
-        let spawned = std::thread::Builder::new().name("shadelab exercise measure".into()).spawn(move || {
-            let result = crate::exercise::grade_measure(&exercise, m, &job).map_err(|e| crate::error::chain(&e));
-            let _ = tx.send(result);
-            if let Some(ctx) = waker.lock().ok().and_then(|c| c.clone()) {
-                ctx.request_repaint();
-            }
-        });
-        match spawned {
-            Ok(_) => {
-                state.measure = Some((params.clone(), rx));
-                state.measured = Some(params);
-            }
-            Err(e) => state.problem = Some(ShaderProblem { text: format!("the check did not start: {e}"), at: None }),
-        }
-    }
 }
 
 /// `shadelab exercise start`: the window in exercise mode on `file`.

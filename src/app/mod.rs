@@ -17,6 +17,7 @@ mod bars;
 pub mod controls;
 pub mod exercise;
 mod exercise_panel;
+mod exercise_run_ui;
 mod exercise_ui;
 mod exercise_view;
 mod exporting;
