@@ -47,6 +47,10 @@ pub struct ExerciseRoom {
     pub child_data_home: Option<PathBuf>,
     /// The checks' budget in seconds; `None`: [`CHECK_TIMEOUT_S`] (tests shorten it).
     pub check_timeout_s: Option<f64>,
+    /// From each save to its verdict in the panel, over the last ones (the status file's
+    /// `exercise_verdict_ms_p50`), and how many were timed.
+    pub verdict_ms: super::pace::FramePace,
+    pub verdicts_timed: u64,
 }
 
 impl ExerciseRoom {
@@ -123,6 +127,8 @@ pub struct ExerciseState {
     pub(super) mask_texture: Option<((usize, usize, u64), egui::TextureHandle)>,
     /// The f64 reference's texture and its generation.
     pub(super) ref_texture: Option<(u64, egui::TextureHandle)>,
+    /// The save being checked next, when it was seen.
+    pub(super) saved_at: Option<Instant>,
     /// The live run's loader after its shaders were installed: its general pipelines.
     pub(super) later: Option<mpsc::Receiver<super::shader_edit::Loaded>>,
     /// "difference": |yours − f64 reference| in place of yours.
@@ -160,6 +166,7 @@ impl ExerciseState {
             seen: None,
             ref_texture: None,
             later: None,
+            saved_at: None,
             changed_at: None,
             markdown: Default::default(),
             mask_texture: None,
@@ -186,6 +193,9 @@ impl ExerciseState {
 /// One save's checks: the verdict's child, the frame's child and the window's own compile of
 /// the student's shader, all off the UI thread.
 pub struct Run {
+    /// When the save was seen (the watcher's event, or the in-app editor's write), for the
+    /// status file's `exercise_verdict_ms`.
+    pub saved_at: Option<Instant>,
     pub generation: u64,
     pub set: ShaderSet,
     pub check: Option<ChildJob>,

@@ -15,7 +15,8 @@ impl ShadelabApp {
     /// live once the verdict, the frame's time and the compile all say it may be.
     pub(super) fn poll_exercise_run(&mut self) {
         let timeout = self.exercises.timeout();
-        let Some(state) = self.exercises.open.as_mut() else { return };
+        let room = &mut self.exercises;
+        let Some(state) = room.open.as_mut() else { return };
         let Some(run) = state.run.as_mut() else { return };
         let mut passed = None;
         if let Some(out) = run.check.as_ref().and_then(|j| j.poll()) {
@@ -23,6 +24,10 @@ impl ShadelabApp {
             state.checks_done += 1;
             match parse_grade(&out) {
                 Ok(grade) => {
+                    if let Some(at) = run.saved_at.take() {
+                        room.verdict_ms.push(at.elapsed().as_secs_f64() * 1e3);
+                        room.verdicts_timed += 1;
+                    }
                     if grade.passed {
                         passed = Some(grade.exercise.clone());
                     }

@@ -83,7 +83,9 @@ impl ShadelabApp {
                 ctx.request_repaint();
             }
         };
-        match new_debouncer(Duration::from_millis(150), None, handler) {
+        // An editor's save is an atomic rename (the empty-file check skips a half-written
+        // one): a short debounce, as the shader folder's.
+        match new_debouncer(Duration::from_millis(15), None, handler) {
             Ok(mut watcher) => match watcher.watch(dir, RecursiveMode::NonRecursive) {
                 Ok(()) => (state.watcher, state.changes) = (Some(watcher), Some(rx)),
                 Err(e) => self.error(format!("{} is not watched: {e}; save in the window", dir.display())),
@@ -147,6 +149,7 @@ impl ShadelabApp {
             Ok(()) => {
                 state.editor.disk = text;
                 state.check_due = true;
+                state.saved_at.get_or_insert_with(std::time::Instant::now);
             }
             Err(e) => self.error(format!("not saved: {e}")),
         }
@@ -165,17 +168,18 @@ impl ShadelabApp {
             state.scenes_rx = None;
         }
         let name = state.file_name();
-        let changed = state.changes.as_ref().is_some_and(|rx| {
-            let ours = |r: &DebounceEventResult| {
-                r.as_ref().is_ok_and(|events| {
-                    events.iter().any(|e| e.paths.iter().any(|p| p.file_name().is_some_and(|n| *n == *name)))
-                })
-            };
+        // The earliest event of the file: when the watcher saw the save (its rename).
+        let changed = state.changes.as_ref().and_then(|rx| {
             // Every pending event drained, not only up to the first of ours.
-            rx.try_iter().filter(ours).count() > 0
+            let results: Vec<DebounceEventResult> = rx.try_iter().collect();
+            let ours = |e: &&notify_debouncer_full::DebouncedEvent| {
+                e.paths.iter().any(|p| p.file_name().is_some_and(|n| *n == *name))
+            };
+            results.iter().flat_map(|r| r.iter().flatten()).filter(ours).map(|e| e.time).min()
         });
-        if changed {
+        if let Some(at) = changed {
             state.check_due = true;
+            state.saved_at = Some(state.saved_at.map_or(at, |t| t.min(at)));
         }
         if state.check_due {
             state.check_due = false;
@@ -270,6 +274,7 @@ fn start_jobs(
     let check = ChildJob::start(program, &check_args, &env, limit, waker.clone());
     let frame = ChildJob::start(program, &frame_args, &env, limit, waker.clone());
     let mut run = Run {
+        saved_at: state.saved_at.take(),
         generation: state.generation,
         set: set.clone(),
         check: None,

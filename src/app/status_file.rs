@@ -1,6 +1,7 @@
 //! The status file (`SHADELAB_STATUS_FILE`), for the smoke test and scripts: the viewport's
 //! place, the render and frame counters, the frame pace, the live shader edits' times
-//! (`shader_reload_ms_p50`/`_p95`, `shader_reload_count`) and, with `SHADELAB_STATUS_WIDGET`,
+//! (`shader_reload_ms_p50`/`_p95`, `shader_reload_count`), the exercise verdicts' times
+//! (`exercise_verdict_ms_p50`/`_p95`, `exercise_verdict_count`) and, with `SHADELAB_STATUS_WIDGET`,
 //! one control's rectangle.
 
 use std::path::PathBuf;

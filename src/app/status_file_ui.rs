@@ -29,7 +29,8 @@ impl ShadelabApp {
         let rest = format!(
             "views {}\nrenders {}\nframes {}\nrender_ms {ms:.2}\nscale {}\ncompiling {compiling}\nframe_ms_p50 {:.2}\nframe_ms_p95 {:.2}\n\
              prepare_ms_p50 {:.2}\nprepare_ms_p95 {:.2}\n{}\nshader_reload_ms_p50 {:.2}\nshader_reload_ms_p95 {:.2}\n\
-             shader_reload_count {reloads}\n",
+             shader_reload_count {reloads}\nexercise_verdict_ms_p50 {:.2}\nexercise_verdict_ms_p95 {:.2}\n\
+             exercise_verdict_count {}\n",
             self.view_count(),
             self.viewport_renders(),
             self.window.status_file.frames,
@@ -43,6 +44,9 @@ impl ShadelabApp {
             self.shader.status_line(),
             rp(0.5),
             rp(0.95),
+            self.exercises.verdict_ms.percentile(0.5).unwrap_or(0.0),
+            self.exercises.verdict_ms.percentile(0.95).unwrap_or(0.0),
+            self.exercises.verdicts_timed,
         );
         let widget = self.watched_widget(ctx);
         let text = match self.viewport.viewport_px {

@@ -97,6 +97,9 @@ fn a_code_exercise_from_the_stub_through_a_mistake_and_an_error_to_a_pass() {
     let d = g.diagnosis.clone().expect("a diagnosis");
     assert_eq!(d.mistake, "reflect(l, n) for reflect(-l, n)");
     h.get_by_label_contains("Likely mistake: reflect(l, n) for reflect(-l, n)");
+    // The save was timed to its verdict (the status file's exercise_verdict_ms; no bound).
+    assert!(h.state().exercises.verdicts_timed >= 1);
+    assert!(h.state().exercises.verdict_ms.percentile(0.5).is_some_and(|ms| ms > 0.0));
     let live = h.state().exercises.open.as_ref().unwrap().live;
     // The failing pixels: the check's scene in the viewport, its mask over it.
     h.get_by_label("show failing pixels").click();
