@@ -284,6 +284,43 @@ fn real_window_watches_the_shader_folder() {
     }
 }
 
+/// `exercise start` in the real window: the stub is checked by the binary's own child
+/// process, a save from outside (a rename) is checked again and its pass recorded in the
+/// settings file, with the save's time to its verdict in the status file.
+#[test]
+fn real_window_grades_an_exercise() {
+    let _one = ONE_WINDOW.lock().unwrap_or_else(std::sync::PoisonError::into_inner);
+    let dir = tempfile::tempdir().unwrap();
+    let tmp = dir.path();
+    let work = tmp.join("exercises");
+    let (_xvfb, display) = start_xvfb();
+    let status_file = tmp.join("status.txt");
+    let _app = Killed(
+        in_window(&display, tmp, &status_file)
+            .args(["exercise", "start", "rim_lighting", "--dir", work.to_str().unwrap()])
+            .stdout(Stdio::null())
+            .stderr(Stdio::null())
+            .spawn()
+            .expect("shadelab"),
+    );
+    let file = work.join("rim_lighting.wgsl");
+    wait_for(|| file.exists(), 60, "the stub");
+    wait_for(|| status(&status_file).is_some_and(|s| s.frames >= 1), 60, "the window");
+    let value = |key: &str| {
+        let text = std::fs::read_to_string(&status_file).unwrap_or_default();
+        text.lines().find_map(|l| l.strip_prefix(key)?.strip_prefix(' ')?.parse::<f64>().ok())
+    };
+    let solution =
+        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/tests/exercises/solutions/rim_lighting.wgsl"))
+            .unwrap();
+    shadelab::files::write_bytes(&file, solution.as_bytes()).unwrap();
+    wait_for(|| value("exercise_verdict_count").is_some_and(|n| n >= 1.0), 90, "the save's verdict");
+    assert!(value("exercise_verdict_ms_p50").is_some_and(|ms| ms > 0.0 && ms.is_finite()));
+    let settings = tmp.join("data/shadelab/settings.ron");
+    let passed = || std::fs::read_to_string(&settings).is_ok_and(|t| t.contains("\"rim_lighting\""));
+    wait_for(passed, 60, "the pass in the settings file");
+}
+
 /// `bench --preset NAME --window` opens its own window under Xvfb, measures in it, and the
 /// window shows the preset as a headless render does, through either present path.
 #[test]
