@@ -159,9 +159,10 @@ fn a_measurement_exercise_is_checked_from_the_controls() {
 fn a_shader_that_does_not_finish_is_not_drawn_live() {
     let (mut h, _dir, file) = open("rim_lighting");
     let file = file.unwrap();
-    h.state_mut().exercises.check_timeout_s = Some(2.0);
     wait_for_checks(&mut h, 1);
     assert_eq!(h.state().exercises.open.as_ref().unwrap().live, Some(1), "the stub is drawn live");
+    // A short budget only for the endless shader: a loaded machine must not stop the others.
+    h.state_mut().exercises.check_timeout_s = Some(2.0);
     // lavapipe ends any loop after 65535 iterations, so each iteration is made long.
     let body = "        acc = fract(sin(acc * 12.9898 + f32(i)) * 43758.5453);\n".repeat(32);
     let endless = format!(
@@ -178,6 +179,7 @@ fn a_shader_that_does_not_finish_is_not_drawn_live() {
     // In the banner (why it is not drawn) and in the verdict.
     assert!(h.query_all_by_label_contains("did not finish in 2 s").count() >= 2);
     // The next save, a fast one, is drawn live again.
+    h.state_mut().exercises.check_timeout_s = None;
     write(&file, &std::fs::read_to_string(Path::new(SOLUTIONS).join("rim_lighting.wgsl")).unwrap());
     wait_for_checks(&mut h, 3);
     let s = h.state().exercises.open.as_ref().unwrap();
