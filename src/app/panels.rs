@@ -34,15 +34,7 @@ impl ShadelabApp {
                 falsecolour::selector_ui(&mut self.inspector.false_colour, ui);
             });
             egui::Panel::bottom("status").frame(self.panel_frame(ui)).show(ui, |ui| self.status_ui(ui));
-            let frame = self.panel_frame(ui);
-            egui::Panel::left("controls")
-                .frame(frame)
-                .resizable(true)
-                .default_size(340.0)
-                .max_size(window_width * 0.3)
-                .show(ui, |ui| {
-                    egui::ScrollArea::vertical().show(ui, |ui| controls::controls_ui(self, ui));
-                });
+            self.controls_panel(ui, window_width);
         }
         let (views, labels) = (self.all_views(), self.chip_texts());
         let shown = plots::Plots { views: &views, labels: &labels, probes: &self.inspector.plot_probes };
@@ -71,18 +63,23 @@ impl ShadelabApp {
         egui::CentralPanel::default().frame(egui::Frame::NONE).show(ui, |ui| self.viewport_ui(ui));
     }
 
+    /// The controls at the left edge, resizable up to 30 % of the window.
+    fn controls_panel(&mut self, ui: &mut egui::Ui, window_width: f32) {
+        let frame = self.panel_frame(ui);
+        egui::Panel::left("controls")
+            .frame(frame)
+            .resizable(true)
+            .default_size(340.0)
+            .max_size(window_width * 0.3)
+            .show(ui, |ui| {
+                egui::ScrollArea::vertical().show(ui, |ui| controls::controls_ui(self, ui));
+            });
+    }
+
     fn exercise_panels_ui(&mut self, ui: &mut egui::Ui, code: bool, window_width: f32) {
         egui::Panel::bottom("status").frame(self.panel_frame(ui)).show(ui, |ui| self.status_ui(ui));
         if !code {
-            let frame = self.panel_frame(ui);
-            egui::Panel::left("controls")
-                .frame(frame)
-                .resizable(true)
-                .default_size(340.0)
-                .max_size(window_width * 0.3)
-                .show(ui, |ui| {
-                    egui::ScrollArea::vertical().show(ui, |ui| controls::controls_ui(self, ui));
-                });
+            self.controls_panel(ui, window_width);
         }
         let frame = self.panel_frame(ui);
         egui::Panel::right("exercise")
