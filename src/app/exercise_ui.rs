@@ -318,5 +318,10 @@ fn start_jobs(
 
 /// `shadelab exercise start`: the window in exercise mode on `file`.
 pub fn run_exercise_window(exercise: Exercise, file: Option<PathBuf>) -> anyhow::Result<()> {
+    let alternative = match &file {
+        Some(f) => format!("`shadelab exercise check {} --shader {}`", exercise.name, f.display()),
+        None => format!("`shadelab exercise check {} --params FILE`", exercise.name),
+    };
+    super::window::check_display(&alternative)?;
     run_window_with(move |app| app.open_exercise(exercise, file))
 }

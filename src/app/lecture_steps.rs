@@ -256,6 +256,7 @@ pub fn run_lecture_window(
     start: crate::lecture::WindowStart,
     shader_dir: Option<std::path::PathBuf>,
 ) -> anyhow::Result<()> {
+    super::window::check_display("`shadelab render --lecture …`")?;
     run_window_with(move |app| {
         if let Some(dir) = shader_dir {
             app.set_shader_dir(dir);

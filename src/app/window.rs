@@ -22,6 +22,7 @@ pub fn run_window(
     figure: Option<crate::figure::Comparison>,
     shader_dir: Option<PathBuf>,
 ) -> anyhow::Result<()> {
+    check_display("`shadelab render …`")?;
     run_window_with(move |app| {
         if let Some(dir) = shader_dir {
             app.set_shader_dir(dir);
@@ -62,6 +63,19 @@ pub fn run_window_with(setup: impl FnOnce(&mut ShadelabApp) + 'static) -> anyhow
     };
     eframe::run_native("shadelab", options, Box::new(|cc| Ok(Box::new(build(cc)))))
         .map_err(|e| anyhow::anyhow!("could not open the window: {e}. {NO_WINDOW_HINT}"))
+}
+
+/// With neither an X11 nor a Wayland display (ssh, CI, a console) winit cannot open a window,
+/// and its error would read like a driver problem: say what is missing and what works
+/// without (`alternative`, a command).
+pub fn check_display(alternative: &str) -> anyhow::Result<()> {
+    let set = |name: &str| std::env::var_os(name).is_some_and(|v| !v.is_empty());
+    if cfg!(all(unix, not(target_vendor = "apple"))) && !set("DISPLAY") && !set("WAYLAND_DISPLAY") {
+        anyhow::bail!(
+            "no display (DISPLAY and WAYLAND_DISPLAY are unset): the window needs one; {alternative} works without"
+        );
+    }
+    Ok(())
 }
 
 /// What to do when the window cannot open: where Mesa is the driver it has a software one.

@@ -393,3 +393,32 @@ fn inspect_explains_the_rendered_pixel_and_refuses_outside_ones() {
     assert_eq!(out.status.code(), Some(1));
     assert!(stderr(&out).contains("use X,Y"), "{}", stderr(&out));
 }
+
+/// Without any display the window commands say so, and what works without one (not a
+/// driver hint); nothing is opened.
+#[test]
+#[cfg(all(unix, not(target_vendor = "apple")))]
+fn no_display_says_what_works_without() {
+    let data = tmpdir();
+    let env = [("DISPLAY", None), ("WAYLAND_DISPLAY", None), ("XDG_DATA_HOME", Some(text(data.path())))];
+    let dir = tmpdir();
+    let cases: [(&[&str], &str); 3] = [
+        (&["lecture"], "`shadelab render --lecture …` works without"),
+        (&[], "`shadelab render …` works without"),
+        (
+            &["exercise", "start", "cel_shading", "--dir", text(dir.path())],
+            "`shadelab exercise check cel_shading --shader ",
+        ),
+    ];
+    for (args, expect) in cases {
+        let out = run_with(args, &env, Duration::from_secs(60));
+        assert_eq!(out.status.code(), Some(1), "{args:?}");
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(
+            err.starts_with("shadelab: no display (DISPLAY and WAYLAND_DISPLAY are unset): the window needs one; "),
+            "{err}"
+        );
+        assert!(err.contains(expect), "{args:?}: {err}");
+    }
+    assert!(dir.path().join("cel_shading.wgsl").exists(), "the exercise's file is written all the same");
+}
