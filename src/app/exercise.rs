@@ -4,9 +4,8 @@
 //! of a student's shader, which may never end, stays out of the window), and drawn live only
 //! once another child has timed one of its frames under [`FRAME_LIMIT_MS`].
 
-use std::io::Read;
 use std::path::PathBuf;
-use std::process::{Command, Stdio};
+use std::process::Command;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::{Arc, Mutex, mpsc};
 use std::time::{Duration, Instant};
@@ -16,7 +15,8 @@ use notify_debouncer_full::{DebounceEventResult, Debouncer, RecommendedCache};
 
 use super::shader_edit::ShaderProblem;
 use crate::Params;
-use crate::exercise::{Exercise, Grade, Progress};
+pub use crate::exercise::ChildOutput;
+use crate::exercise::{Exercise, Grade, Progress, spawn_child, wait_child};
 use crate::gpu::ShaderSet;
 
 /// A student's shader whose frame takes longer than this is not drawn live (until the next
@@ -213,14 +213,6 @@ pub struct Run {
     pub(super) more: Vec<crate::gpu::MorePipelines>,
 }
 
-/// What a child process left: its exit (`None`: killed at its limit), stdout and stderr.
-#[derive(Debug, Clone)]
-pub struct ChildOutput {
-    pub code: Option<i32>,
-    pub stdout: String,
-    pub stderr: String,
-}
-
 /// A child process on its own thread; dropped, it is killed (a new save makes the old check
 /// moot).
 pub struct ChildJob {
@@ -245,43 +237,16 @@ impl ChildJob {
         waker: Arc<Mutex<Option<egui::Context>>>,
     ) -> Result<Self, String> {
         let mut cmd = Command::new(program);
-        cmd.args(args).stdin(Stdio::null()).stdout(Stdio::piped()).stderr(Stdio::piped());
+        cmd.args(args);
         for (k, v) in env {
             cmd.env(k, v);
         }
-        let mut child = cmd.spawn().map_err(|e| format!("the check did not start ({}): {e}", program.display()))?;
+        let child = spawn_child(cmd).map_err(|e| format!("the check did not start ({}): {e}", program.display()))?;
         let (tx, rx) = mpsc::channel();
         let cancel = Arc::new(AtomicBool::new(false));
         let stop = Arc::clone(&cancel);
-        let pipe = |p: Option<Box<dyn Read + Send>>| {
-            std::thread::spawn(move || {
-                let mut s = String::new();
-                if let Some(mut p) = p {
-                    let _ = p.read_to_string(&mut s);
-                }
-                s
-            })
-        };
-        // Read on threads: a child blocked on a full pipe would look endless.
-        let out = pipe(child.stdout.take().map(|p| Box::new(p) as Box<dyn Read + Send>));
-        let err = pipe(child.stderr.take().map(|p| Box::new(p) as Box<dyn Read + Send>));
         let spawned = std::thread::Builder::new().name("shadelab exercise check".into()).spawn(move || {
-            let start = Instant::now();
-            let code = loop {
-                match child.try_wait() {
-                    Ok(Some(status)) => break status.code().or(Some(-1)),
-                    Ok(None) if start.elapsed() < limit && !stop.load(Ordering::Relaxed) => {
-                        std::thread::sleep(Duration::from_millis(10));
-                    }
-                    _ => {
-                        let _ = child.kill();
-                        let _ = child.wait();
-                        break None;
-                    }
-                }
-            };
-            let (stdout, stderr) = (out.join().unwrap_or_default(), err.join().unwrap_or_default());
-            let _ = tx.send(ChildOutput { code, stdout, stderr });
+            let _ = tx.send(wait_child(child, limit, &stop));
             if let Some(ctx) = waker.lock().ok().and_then(|c| c.clone()) {
                 ctx.request_repaint();
             }

@@ -2,9 +2,9 @@
 //! process (this binary again, `--worker`) that is killed when it passes its budget: a
 //! software rasteriser cannot be interrupted, and a student's loop may never end.
 
-use std::io::Read;
 use std::path::{Path, PathBuf};
-use std::process::{Command, Stdio};
+use std::process::Command;
+use std::sync::atomic::AtomicBool;
 use std::time::{Duration, Instant};
 
 use anyhow::{Context, Result};
@@ -222,45 +222,17 @@ fn in_child(args: &CheckArgs, exercise: &exercise::Exercise) -> Result<i32> {
     if let Some(s) = &args.shader {
         cmd.arg("--shader").arg(s);
     }
-    let mut child =
-        cmd.stdout(Stdio::piped()).stderr(Stdio::piped()).spawn().context("could not start the check's process")?;
-    // Read the pipes on threads: a child blocked on a full pipe would look endless.
-    let mut stdout = child.stdout.take();
-    let mut stderr = child.stderr.take();
-    let out = std::thread::spawn(move || {
-        let mut s = String::new();
-        if let Some(o) = stdout.as_mut() {
-            let _ = o.read_to_string(&mut s);
-        }
-        s
-    });
-    let err = std::thread::spawn(move || {
-        let mut s = String::new();
-        if let Some(e) = stderr.as_mut() {
-            let _ = e.read_to_string(&mut s);
-        }
-        s
-    });
-    let budget = Duration::from_secs_f64(args.timeout);
-    let status = loop {
-        if let Some(status) = child.try_wait()? {
-            break Some(status);
-        }
-        if start.elapsed() >= budget {
-            let _ = child.kill();
-            let _ = child.wait();
-            break None;
-        }
-        std::thread::sleep(Duration::from_millis(10));
-    };
-    let (stdout, stderr) = (out.join().unwrap_or_default(), err.join().unwrap_or_default());
-    let Some(status) = status else {
+    let child = exercise::spawn_child(cmd).context("could not start the check's process")?;
+    let out = exercise::wait_child(child, Duration::from_secs_f64(args.timeout), &AtomicBool::new(false));
+    let Some(code) = out.code else {
         let grade = exercise::timed_out(exercise, args.timeout, start.elapsed().as_secs_f64());
         print_grade(&grade, args)?;
         return Ok(EXIT_FAILED);
     };
-    eprint!("{stderr}");
-    let code = status.code().unwrap_or(EXIT_FAILED);
+    eprint!("{}", out.stderr);
+    // A child ended by a signal reports -1: a failure like any other.
+    let code = if code < 0 { EXIT_FAILED } else { code };
+    let stdout = out.stdout;
     match serde_json::from_str::<Grade>(&stdout) {
         Ok(mut grade) => {
             grade.seconds = start.elapsed().as_secs_f64();

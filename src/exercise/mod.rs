@@ -6,6 +6,7 @@
 //! exercise mode and `shadelab exercise` build on it.
 
 mod catalogue;
+mod child;
 mod compose;
 mod error;
 mod frame;
@@ -18,6 +19,7 @@ mod progress;
 mod report;
 
 pub use catalogue::{Catalogue, Check, CheckScene, CodeExercise, EXERCISE_FILES, Exercise, Kind, Measure, Mistake};
+pub use child::{ChildOutput, spawn_child, wait_child};
 pub use compose::{check_rules, harness_source, signature, stub, student_set};
 pub use error::ExerciseError;
 pub use frame::{first_scene, frame_ms};
