@@ -261,21 +261,20 @@ impl Grader {
                 pixels += 1;
                 let (out, r) = (&yours[i], &references[i]);
                 let finite = out.iter().all(|v| v.is_finite());
-                // Error over tolerance per channel: the worst pixel is reported (a NaN is the worst).
-                let ratio = if finite {
-                    (0..ch).map(|c| (f64::from(out[c]) - r[c]).abs() / f.tolerance(x, r[c])).fold(0.0, f64::max)
-                } else {
-                    f64::INFINITY
+                // Each channel's error and tolerance; the pixel's ratio is its worst channel's
+                // (a NaN is the worst of all).
+                let errors: Vec<(f64, f64)> =
+                    (0..ch).map(|c| ((f64::from(out[c]) - r[c]).abs(), f.tolerance(x, r[c]))).collect();
+                let worst = errors.iter().copied().max_by(|a, b| (a.0 / a.1).total_cmp(&(b.0 / b.1)));
+                let ratio = match worst {
+                    Some((e, tol)) if finite => (e / tol).max(0.0),
+                    _ => f64::INFINITY,
                 };
-                if finite && ratio > worst_ratio {
-                    let c = (0..ch)
-                        .max_by(|&a, &b| {
-                            let e = |c: usize| (f64::from(out[c]) - r[c]).abs() / f.tolerance(x, r[c]);
-                            e(a).total_cmp(&e(b))
-                        })
-                        .unwrap_or(0);
+                if let (true, Some((e, tol))) = (finite, worst)
+                    && ratio > worst_ratio
+                {
                     worst_ratio = ratio;
-                    (max_error, tolerance) = ((f64::from(out[c]) - r[c]).abs(), f.tolerance(x, r[c]));
+                    (max_error, tolerance) = (e, tol);
                 }
                 if !failing(&verdicts[i]) {
                     continue;
