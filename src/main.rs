@@ -382,7 +382,7 @@ fn render_one(
 fn stability(inputs: u32, shaders: &gpu::ShaderSet) -> Result<()> {
     let ctx = gpu::GpuContext::headless()?;
     println!("adapter: {}\n", ctx.describe());
-    let reports = shadelab::stability::run_with(&ctx.device, &ctx.queue, inputs as usize, &shaders.lecture)?;
+    let reports = shadelab::stability::run_with(&ctx.device, &ctx.queue, inputs as usize, shaders)?;
     println!("{}", shadelab::stability::table(&reports));
     let bad: Vec<&str> = reports.iter().filter(|r| r.failures + r.non_finite > 0).map(|r| r.function.name()).collect();
     if !bad.is_empty() {

@@ -8,7 +8,6 @@
 //! called either.
 
 use crate::gpu::{Composed, LECTURE_WGSL, Replacement, ShaderError, ShaderSet};
-use crate::stability::STABILITY_WGSL;
 
 use super::catalogue::{CodeExercise, Exercise};
 
@@ -168,21 +167,11 @@ pub fn student_set(code: &CodeExercise, file: &str, text: &str) -> Result<Shader
     // so a wrong signature is reported as one, in the student's file, before the render
     // shader's calls would report it in render.wgsl.
     let parts = set.lecture_parts();
-    let files: Vec<(&str, &str)> = parts.iter().map(|(n, t)| (*n, t.as_str())).collect();
-    let module = Composed::new(&files).validate(naga::valid::Capabilities::empty())?;
+    let module = Composed::new(&parts).validate(naga::valid::Capabilities::empty())?;
     check_signature(code, file, text, &module)?;
     set.render_source().validate(naga::valid::Capabilities::EARLY_DEPTH_TEST)?;
     set.composite_source().validate(naga::valid::Capabilities::all())?;
     Ok(set)
-}
-
-/// The harness that evaluates the set's `lecture.wgsl` functions over inputs: its parts,
-/// then `stability.wgsl`.
-pub fn harness_source(set: &ShaderSet) -> Composed {
-    let mut parts = set.lecture_parts();
-    parts.push(("stability.wgsl", STABILITY_WGSL.to_owned()));
-    let files: Vec<(&str, &str)> = parts.iter().map(|(n, t)| (*n, t.as_str())).collect();
-    Composed::new(&files)
 }
 
 /// The student's function takes and returns what the built-in one does.

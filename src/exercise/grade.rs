@@ -13,11 +13,11 @@ use std::time::Instant;
 use serde::{Deserialize, Serialize};
 
 use super::catalogue::{CodeExercise, Exercise, Kind};
-use super::compose::{harness_source, student_set};
+use super::compose::student_set;
 use super::error::ExerciseError;
 use super::inputs::{CheckInputs, channels, check_inputs, named};
 use super::num::{Args, Num, Value};
-use crate::stability::{Function, Input, Judged, judge, run_function};
+use crate::stability::{Function, Input, Judged, harness_source, judge, run_function};
 
 /// One pixel a check failed at, with what went in and what came out.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]

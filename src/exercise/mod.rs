@@ -20,7 +20,7 @@ mod report;
 
 pub use catalogue::{Catalogue, Check, CheckScene, CodeExercise, EXERCISE_FILES, Exercise, Kind, Measure, Mistake};
 pub use child::{ChildOutput, spawn_child, wait_child};
-pub use compose::{check_rules, harness_source, signature, stub, student_set};
+pub use compose::{check_rules, signature, stub, student_set};
 pub use error::ExerciseError;
 pub use frame::{first_scene, frame_ms};
 pub use grade::{

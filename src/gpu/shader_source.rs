@@ -184,8 +184,7 @@ impl ShaderSet {
                 owned.push((name, text(name).to_owned()));
             }
         }
-        let files: Vec<(&str, &str)> = owned.iter().map(|(n, t)| (*n, t.as_str())).collect();
-        Composed::new(&files)
+        Composed::new(&owned)
     }
 }
 
@@ -263,7 +262,7 @@ pub struct Composed {
 }
 
 impl Composed {
-    pub fn new(files: &[(&str, &str)]) -> Self {
+    pub fn new<S: AsRef<str>>(files: &[(&str, S)]) -> Self {
         let mut source = String::new();
         let mut parts = Vec::with_capacity(files.len());
         for (i, (name, text)) in files.iter().enumerate() {
@@ -271,7 +270,7 @@ impl Composed {
                 source.push('\n');
             }
             let start = source.len();
-            source.push_str(text);
+            source.push_str(text.as_ref());
             parts.push(Part { name: (*name).to_owned(), start, end: source.len() });
         }
         Self { source, parts }

@@ -263,14 +263,22 @@ pub fn run(device: &wgpu::Device, queue: &wgpu::Queue, count: usize) -> Result<V
     run_chunked(device, queue, count, chunk_len(device))
 }
 
-/// [`run`] over a user's `lecture.wgsl` (`--shader-dir`): its errors are placed in it.
+/// The harness over a shader set's `lecture.wgsl` (a user's, or one with an exercise's
+/// function in place of the built-in one): its parts, then `stability.wgsl`.
+pub fn harness_source(set: &crate::gpu::ShaderSet) -> crate::gpu::Composed {
+    let mut parts = set.lecture_parts();
+    parts.push(("stability.wgsl", STABILITY_WGSL.to_owned()));
+    crate::gpu::Composed::new(&parts)
+}
+
+/// [`run`] over a shader set's `lecture.wgsl` (`--shader-dir`): its errors are placed in it.
 pub fn run_with(
     device: &wgpu::Device,
     queue: &wgpu::Queue,
     count: usize,
-    lecture: &crate::gpu::ShaderFile,
+    shaders: &crate::gpu::ShaderSet,
 ) -> Result<Vec<Report>, RenderError> {
-    let composed = crate::gpu::Composed::new(&[(lecture.name, &lecture.text), ("stability.wgsl", STABILITY_WGSL)]);
+    let composed = harness_source(shaders);
     composed.validate(naga::valid::Capabilities::empty())?;
     run_source(device, queue, count, chunk_len(device), composed.source)
 }
@@ -287,7 +295,7 @@ pub fn run_chunked(
     count: usize,
     chunk: usize,
 ) -> Result<Vec<Report>, RenderError> {
-    run_source(device, queue, count, chunk, format!("{}\n{STABILITY_WGSL}", crate::gpu::LECTURE_WGSL))
+    run_source(device, queue, count, chunk, harness_source(&crate::gpu::ShaderSet::builtin()).source)
 }
 
 fn run_source(
