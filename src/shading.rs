@@ -5,7 +5,7 @@
 
 use glam::DVec3;
 
-use crate::scene::{AttenuationMode, Decode, Encode, Params, SpecularModel, TextureFormat};
+use crate::scene::{AttenuationMode, Decode, Encode, Params, Specular, SpecularModel, TextureFormat};
 
 /// Squared length below which a vector counts as zero (`safe_normalize`).
 pub const NORMALIZE_EPS2: f64 = 1e-30;
@@ -305,6 +305,18 @@ pub fn shade_terms_from(params: &Params, s: &Surface, vectors: &Vectors, specula
 }
 
 /// The lights' part of [`shade_terms`]: per light and the totals.
+/// The specular term of `spec`'s model at unit n, l, v (no strength or light applied), and
+/// the cosine it raises (r·v or n·h; `None` with specular off).
+pub fn specular_term(spec: &Specular, n: DVec3, l: DVec3, v: DVec3) -> (f64, Option<f64>) {
+    match spec.model {
+        SpecularModel::Off => (0.0, None),
+        SpecularModel::Phong => (phong_specular(n, l, v, spec.phong_exponent), Some(phong_r_dot_v(n, l, v))),
+        SpecularModel::BlinnPhong => {
+            (blinn_phong_specular(n, l, v, spec.blinn_exponent), Some(blinn_phong_n_dot_h(n, l, v)))
+        }
+    }
+}
+
 fn light_terms(params: &Params, s: &Surface, to_lights: &[DVec3], specular_map: f64, t: &mut Terms) {
     let (n, v) = (t.n, t.v);
     let spec = &params.specular;
@@ -319,13 +331,7 @@ fn light_terms(params: &Params, s: &Surface, to_lights: &[DVec3], specular_map: 
         let k = attenuation(att.mode, d, att.kc, att.kl, att.kq);
         let ambient = params.ambient * light.ambient;
         let diffuse = if params.diffuse { light.diffuse * lambert_diffuse(n, l) } else { 0.0 };
-        let (s_term, cosine) = match spec.model {
-            SpecularModel::Off => (0.0, None),
-            SpecularModel::Phong => (phong_specular(n, l, v, spec.phong_exponent), Some(phong_r_dot_v(n, l, v))),
-            SpecularModel::BlinnPhong => {
-                (blinn_phong_specular(n, l, v, spec.blinn_exponent), Some(blinn_phong_n_dot_h(n, l, v)))
-            }
-        };
+        let (s_term, cosine) = specular_term(spec, n, l, v);
         let specular = spec.strength * light.specular * s_term * specular_map;
         let tint = if spec.tinted { s.base } else { DVec3::ONE };
         t.linear += k * c * ((ambient + diffuse) * s.base + specular * tint);

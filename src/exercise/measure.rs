@@ -3,8 +3,6 @@
 
 use std::time::Instant;
 
-use glam::DVec3;
-
 use super::catalogue::{Exercise, Measure};
 use super::error::ExerciseError;
 use super::grade::{CheckResult, Example, Grade};
@@ -47,15 +45,11 @@ pub fn highlight_pixels(params: &Params) -> Result<usize, ExerciseError> {
     for y in 0..h {
         for x in 0..w {
             let Some(hit) = rays.pixel(x, y)? else { continue };
-            let n = hit.normal.normalize_or_zero();
-            let v = (params.eye() - hit.position).normalize_or_zero();
-            let l =
-                params.lights.first().map_or(DVec3::Z, |l| DVec3::from(l.position) - hit.position).normalize_or_zero();
-            let s = match params.specular.model {
-                SpecularModel::Phong => shading::phong_specular(n, l, v, params.specular.phong_exponent),
-                SpecularModel::BlinnPhong => shading::blinn_phong_specular(n, l, v, params.specular.blinn_exponent),
-                SpecularModel::Off => 0.0,
-            };
+            // The first light's term, as `shading::shade` computes it.
+            let vectors = shading::Vectors::at(params, hit.position);
+            let Some(&to_light) = vectors.to_lights.first() else { continue };
+            let [n, v, l] = [hit.normal, vectors.to_eye, to_light].map(shading::safe_normalize);
+            let (s, _) = shading::specular_term(&params.specular, n, l, v);
             count += usize::from(s > HIGHLIGHT_LEVEL);
         }
     }
