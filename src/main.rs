@@ -35,6 +35,10 @@ struct Cli {
     /// (the window watches DIR).
     #[arg(long, global = true, value_name = "DIR")]
     shader_dir: Option<PathBuf>,
+    /// Open the projector window too (the window and `lecture`): a second window with only
+    /// what the audience sees; this one becomes the lecturer's console.
+    #[arg(long, global = true)]
+    projector: bool,
 }
 
 #[derive(Subcommand)]
@@ -245,7 +249,11 @@ fn run() -> Result<()> {
                 let (params, _) = start.get_or_insert_with(|| (Params::default(), None));
                 cli::model::apply(params, cli.model.as_deref())?;
             }
-            shadelab::app::run_window(start, figure, cli.shader_dir)
+            shadelab::app::run_window(
+                start,
+                figure,
+                shadelab::app::WindowOptions { shader_dir: cli.shader_dir, projector: cli.projector },
+            )
         }
         Some(Command::Presets { describe }) => {
             for name in presets::all_names() {
@@ -282,7 +290,10 @@ fn run() -> Result<()> {
         Some(Command::Bench(args)) => cli::bench::run(args, &shaders),
         Some(Command::Stability { inputs }) => stability(inputs, &shaders),
         Some(Command::Inspect(args)) => Ok(cli::inspect::run(args, &shaders)?),
-        Some(Command::Lecture(args)) => cli::lecture::run(args, cli.shader_dir),
+        Some(Command::Lecture(args)) => cli::lecture::run(
+            args,
+            shadelab::app::WindowOptions { shader_dir: cli.shader_dir, projector: cli.projector },
+        ),
         Some(Command::Exercise(command)) => match cli::exercise::run(command)? {
             0 => Ok(()),
             code => std::process::exit(code),

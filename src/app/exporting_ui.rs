@@ -17,7 +17,7 @@ impl ShadelabApp {
             ExportSize::FullHd => [1920, 1080],
             ExportSize::Uhd => [3840, 2160],
             ExportSize::Custom => self.export.settings.custom,
-            ExportSize::Viewport => self.viewport.viewport_px.map_or([1280, 800], |v| [v[2].max(1), v[3].max(1)]),
+            ExportSize::Viewport => self.viewport.render_px.map_or([1280, 800], |v| [v[0].max(1), v[1].max(1)]),
         }
     }
 

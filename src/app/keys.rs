@@ -55,7 +55,7 @@ impl ShadelabApp {
         if focused {
             return;
         }
-        let (b, space, l, f, p, help, save, f11, esc) = ctx.input_mut(|i| {
+        let (b, space, l, f, p, help, save, f11, esc, w) = ctx.input_mut(|i| {
             let question = i.events.iter().any(|e| matches!(e, egui::Event::Text(t) if t == "?"));
             (
                 i.consume_key(Modifiers::NONE, Key::B),
@@ -67,6 +67,7 @@ impl ShadelabApp {
                 i.consume_key(Modifiers::COMMAND, Key::S),
                 i.consume_key(Modifiers::NONE, Key::F11),
                 i.consume_key(Modifiers::NONE, Key::Escape),
+                i.consume_key(Modifiers::NONE, Key::W),
             )
         });
         if b {
@@ -97,6 +98,9 @@ impl ShadelabApp {
         }
         if f11 {
             self.presentation.on = !self.presentation.on;
+        }
+        if w {
+            self.set_projector(!self.projector.open);
         }
         if esc {
             self.window.show_keys = false;
@@ -135,7 +139,8 @@ pub const KEYS: &[(&str, &str)] = &[
     (".", "lecture: blank the viewport (black); \".\" again or a step key shows it"),
     ("F1 or ?", "show or hide this list"),
     ("Ctrl+S", "export the viewport as PNG at the export resolution"),
-    ("F11", "presentation mode (Esc leaves it)"),
+    ("F11", "presentation mode (Esc leaves it); in the projector window: its full screen"),
+    ("W", "projector window: open or close it (this window becomes the lecturer's console)"),
     ("left-drag", "orbit the camera"),
     ("right-drag", "pan"),
     ("wheel", "zoom"),

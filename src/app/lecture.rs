@@ -39,6 +39,8 @@ pub struct LectureState {
     pub(super) markdown: egui_commonmark::CommonMarkCache,
     /// The presentation overlay of the last frame.
     pub overlay: Option<OverlayShown>,
+    /// When F5 started presenting (the console's clock).
+    pub presented_at: Option<std::time::Instant>,
 }
 
 /// Numeric fields on their way from one step's values to the next's.
@@ -64,6 +66,7 @@ impl LectureState {
             placed: None,
             markdown: Default::default(),
             overlay: None,
+            presented_at: None,
         }
     }
 

@@ -156,7 +156,7 @@ impl ShadelabApp {
     /// mode) unless the user moved them. `false` while they wait for the viewport's size.
     fn place_probes(&mut self) -> bool {
         let Some(l) = &self.lecture else { return true };
-        let Some([_, _, w, h]) = self.viewport.viewport_px else { return l.probes.is_empty() };
+        let Some([w, h]) = self.viewport.render_px else { return l.probes.is_empty() };
         let placed_here = l.placed.as_ref().is_some_and(|(size, _)| *size == [w, h]);
         let moved = l.placed.as_ref().is_some_and(|(_, pins)| *pins != self.inspector.probing.pinned);
         if placed_here || moved {
@@ -200,6 +200,10 @@ impl ShadelabApp {
         }
         if from_start {
             self.go_to_step(0);
+            if let Some(l) = &mut self.lecture {
+                // The console's clock counts from here.
+                l.presented_at = Some(std::time::Instant::now());
+            }
         }
         self.presentation.on = true;
     }
@@ -252,15 +256,10 @@ impl ShadelabApp {
 }
 
 /// `shadelab lecture`: the window at the start's step, the lecture open in it.
-pub fn run_lecture_window(
-    start: crate::lecture::WindowStart,
-    shader_dir: Option<std::path::PathBuf>,
-) -> anyhow::Result<()> {
+pub fn run_lecture_window(start: crate::lecture::WindowStart, options: super::WindowOptions) -> anyhow::Result<()> {
     super::window::check_display("`shadelab render --lecture …`")?;
     run_window_with(move |app| {
-        if let Some(dir) = shader_dir {
-            app.set_shader_dir(dir);
-        }
+        options.apply(app);
         (app.params, app.preset) = (start.params, start.preset);
         app.single_view();
         if let Some((lecture, index)) = start.lecture {

@@ -46,6 +46,8 @@ mod panels;
 pub mod plots;
 pub mod probing;
 mod probing_ui;
+pub mod projector;
+mod projector_ui;
 mod recent;
 pub mod settings;
 mod settings_ui;
@@ -64,12 +66,13 @@ pub use falsecolour::FalseColour;
 pub use keys::KEYS;
 pub use lecture::LectureState;
 pub use lecture_steps::run_lecture_window;
+pub use projector_ui::projector_id;
 pub use state::{
     ExportRoom, FilesRoom, InspectorRoom, MAX_DRAG_SCALE, PREVIEW_SPHERE_SEGMENTS, PresentationRoom, SLOW_FRAME_MS,
     ShadelabApp, ViewportRoom, WINDOW_SIZE, WindowRoom,
 };
 pub use status::Status;
-pub use window::{run_window, run_window_with};
+pub use window::{WindowOptions, run_window, run_window_with};
 
 use std::path::{Path, PathBuf};
 
@@ -100,6 +103,7 @@ impl ShadelabApp {
         app.gamma_on_encode = saved.gamma_on_encode;
         file_field::replace(&app.files.recent, saved.recent);
         app.exercises.progress = saved.exercises;
+        app.projector.placement = saved.projector;
         if status.is_some() {
             app.window.status = status;
         }
@@ -121,7 +125,15 @@ impl ShadelabApp {
             preset: Some("default".into()),
             gamma_on_encode: Encode::Pow,
             model: Default::default(),
-            viewport: ViewportRoom { paint, scale: 1, viewport_px: None, timing_frames: 0, timing_renders: 0 },
+            viewport: ViewportRoom {
+                paint,
+                scale: 1,
+                viewport_px: None,
+                render_px: None,
+                reference: None,
+                timing_frames: 0,
+                timing_renders: 0,
+            },
             inspector: InspectorRoom {
                 probing: probing::Probing::default(),
                 plot_probes: Vec::new(),
@@ -129,6 +141,7 @@ impl ShadelabApp {
                 reference: Default::default(),
             },
             presentation: PresentationRoom::default(),
+            projector: Default::default(),
             lecture: None,
             exercises: exercise::ExerciseRoom::default(),
             export: ExportRoom { settings: ExportSettings::default(), show: false, jobs: Default::default() },
@@ -333,7 +346,7 @@ impl ShadelabApp {
 }
 
 impl eframe::App for ShadelabApp {
-    fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
+    fn ui(&mut self, ui: &mut egui::Ui, frame: &mut eframe::Frame) {
         let ctx = ui.ctx().clone();
         if let Some(s) = self.export.jobs.done.lock().ok().and_then(|mut r| r.take()) {
             self.window.status = Some(s);
@@ -349,13 +362,19 @@ impl eframe::App for ShadelabApp {
         self.handle_keys(&ctx);
         self.poll_shaders(&ctx);
         self.exercise_frame(&ctx);
-        if self.presentation.on {
+        if std::mem::take(&mut self.projector.monitors_wanted)
+            && let Some(window) = frame.winit_window()
+        {
+            self.projector.monitors = projector::monitors_of(window);
+        }
+        self.projector_frame(&ctx);
+        if self.presentation.on && !self.projector.open {
             let near_edge = ctx.input(|i| i.pointer.hover_pos()).is_some_and(|p| p.x < 12.0);
             let in_panel = ctx.input(|i| i.pointer.hover_pos()).is_some_and(|p| p.x < 380.0);
             self.presentation.reveal_panels = near_edge || (self.presentation.reveal_panels && in_panel);
         }
         self.panels_ui(ui);
-        if self.presentation.on && self.presentation.reveal_panels {
+        if self.presentation.on && !self.projector.open && self.presentation.reveal_panels {
             // Over the viewport, so revealing the controls neither moves nor re-renders it.
             let height = (ctx.content_rect().height() - 20.0).max(0.0); // < 0 makes egui panic
             egui::Area::new(egui::Id::unique("presentation controls")).fixed_pos(egui::pos2(0.0, 0.0)).show(

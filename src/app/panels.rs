@@ -3,7 +3,7 @@
 //! their colour (`panels_by_clear`), the same pixels for 0.56 M fewer fragments per
 //! 1280×800 frame, which the software rasteriser shades one by one.
 
-use super::{ShadelabApp, controls, exercise_panel, falsecolour, lecture_ui, plots};
+use super::{ShadelabApp, controls, exercise_panel, falsecolour, lecture_ui, plots, projector_ui};
 
 impl ShadelabApp {
     /// The panels and the viewport. Where the panels skip their fill, they are laid out in a
@@ -28,7 +28,9 @@ impl ShadelabApp {
             // exercise's scene is its checks', so the controls give way to the two panes.
             return self.exercise_panels_ui(ui, code, window_width);
         }
-        if !self.presentation.on {
+        // With the projector open this window is the lecturer's console: its panels stay.
+        let presenting = self.presentation.on && !self.projector.open;
+        if !presenting {
             egui::Panel::top("top").frame(self.panel_frame(ui)).show(ui, |ui| {
                 self.top_bar_ui(ui);
                 falsecolour::selector_ui(&mut self.inspector.false_colour, ui);
@@ -39,7 +41,7 @@ impl ShadelabApp {
         let (views, labels) = (self.all_views(), self.chip_texts());
         let shown = plots::Plots { views: &views, labels: &labels, probes: &self.inspector.plot_probes };
         let marked_plot = self.lecture_plot();
-        if !self.presentation.on {
+        if !presenting {
             let frame = self.panel_frame(ui);
             egui::Panel::right("plots")
                 .frame(frame)
@@ -60,7 +62,12 @@ impl ShadelabApp {
                 plots::big_plot_ui(&shown, kind, ui, zoom);
             });
         }
-        egui::CentralPanel::default().frame(egui::Frame::NONE).show(ui, |ui| self.viewport_ui(ui));
+        egui::CentralPanel::default().frame(egui::Frame::NONE).show(ui, |ui| {
+            if self.projector.open {
+                projector_ui::console_ui(self, ui);
+            }
+            self.viewport_ui(ui);
+        });
     }
 
     /// The controls at the left edge, resizable up to 30 % of the window.

@@ -5,6 +5,7 @@ use super::inspector::{self, Entry};
 use super::multiview::ViewPart;
 use super::plots::{self, PlotProbe};
 use super::probing::pixel_at;
+use super::viewport::Shown;
 use crate::scene::Params;
 
 impl ShadelabApp {
@@ -123,9 +124,10 @@ impl ShadelabApp {
 
     /// Probes from the pointer: click, Shift+hover, Ctrl+click. A drag is not a click, so
     /// orbiting never moves a probe.
-    pub(super) fn probe_input(&mut self, ui: &egui::Ui, response: &egui::Response, rect: egui::Rect) {
-        let ppp = ui.ctx().pixels_per_point();
-        let parts = self.view_parts((rect.width() * ppp).round() as u32, (rect.height() * ppp).round() as u32);
+    pub(super) fn probe_input(&mut self, ui: &egui::Ui, response: &egui::Response, shown: &Shown) {
+        // In the rendered image's pixels (the projector's, from the console's preview).
+        let (rect, ppp) = (shown.rect, shown.ppp());
+        let parts = self.view_parts(shown.render[0], shown.render[1]);
         let modifiers = ui.input(|i| i.modifiers);
         if response.clicked_by(egui::PointerButton::Primary)
             && let Some(pixel) = response.interact_pointer_pos().and_then(|p| pixel_at(&parts, rect, ppp, p))

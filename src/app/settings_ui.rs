@@ -15,6 +15,7 @@ impl ShadelabApp {
             recent: super::file_field::snapshot(&self.files.recent),
             // The file's passes (another process's too) are merged in when it is written.
             exercises: self.exercises.progress.clone(),
+            projector: self.projector.placement.clone(),
         }
     }
 

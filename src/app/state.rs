@@ -17,6 +17,7 @@ use super::multiview::MultiView;
 use super::paint::PaintHandle;
 use super::plots::{PlotKind, PlotProbe};
 use super::probing::Probing;
+use super::projector::Projector;
 use super::settings::Saved;
 use super::shader_edit::ShaderEdit;
 use super::status::Status;
@@ -55,6 +56,8 @@ pub struct ShadelabApp {
     pub inspector: InspectorRoom,
     /// Presentation mode.
     pub presentation: PresentationRoom,
+    /// The projector window (the main window is then the lecturer's console).
+    pub projector: Projector,
     /// The guided lecture, when one is open (`shadelab lecture`, the Lecture section).
     pub lecture: Option<LectureState>,
     /// Exercise mode (`shadelab exercise start`): the exercise open, and the passes.
@@ -77,6 +80,11 @@ pub struct ViewportRoom {
     pub scale: u32,
     /// The viewport's rectangle in physical pixels in the last frame: x, y, width, height.
     pub viewport_px: Option<[u32; 4]>,
+    /// The size the views render at: the viewport's, or the projector window's while it is
+    /// open (the console previews its image). The lecture's probes are placed at it.
+    pub render_px: Option<[u32; 2]>,
+    /// "Error vs f64": the reference the window that records the renders made this frame.
+    pub(in crate::app) reference: Option<(std::sync::Arc<image::RgbaImage>, u64)>,
     /// Frames asked for since the last render to collect its time (at most `TIMING_FRAMES`).
     pub(in crate::app) timing_frames: u32,
     pub(in crate::app) timing_renders: u64,

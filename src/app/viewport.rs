@@ -1,38 +1,86 @@
 //! The viewport widget: its size in physical pixels, reduced resolution while dragging,
 //! the camera's mouse controls and the presentation overlay.
 
-use super::multiview::WindowLayout;
+use super::multiview::{ViewPart, WindowLayout};
 use super::paint::{Job, Paint, ViewportCallback};
 use super::{MAX_DRAG_SCALE, PREVIEW_SPHERE_SEGMENTS, SLOW_FRAME_MS, ShadelabApp, formulas};
 use crate::gpu::TermOutput;
 use crate::presets;
 
+/// Where a window shows the views: its rectangle (points) and physical pixels there, the
+/// size the views render at, and whether this window records their renders. The main window
+/// shows its own renders one texel per pixel; while the projector window is open, that window
+/// records them at its size and the lecturer's console previews the same image, scaled.
+#[derive(Debug, Clone, Copy)]
+pub(super) struct Shown {
+    pub(super) rect: egui::Rect,
+    pub(super) px: [u32; 4],
+    pub(super) render: [u32; 2],
+    pub(super) record: bool,
+}
+
+impl Shown {
+    /// The image's rendered pixels per point (the window's own pixels per point when it shows
+    /// its renders one to one).
+    pub(super) fn ppp(&self) -> f32 {
+        self.render[0] as f32 / self.rect.width().max(1e-3)
+    }
+
+    /// The window's physical pixels per rendered pixel.
+    pub(super) fn zoom(&self) -> f32 {
+        self.px[2] as f32 / self.render[0].max(1) as f32
+    }
+}
+
+/// A rectangle snapped to physical pixels (so each texel lands on exactly one pixel), and
+/// those pixels.
+pub(super) fn snapped(r: egui::Rect, ppp: f32) -> (egui::Rect, [u32; 4]) {
+    let snap = |v: egui::Pos2| egui::pos2((v.x * ppp).round() / ppp, (v.y * ppp).round() / ppp);
+    let rect = egui::Rect::from_min_max(snap(r.min), snap(r.max));
+    let px = [
+        (rect.min.x * ppp).round().max(0.0) as u32,
+        (rect.min.y * ppp).round().max(0.0) as u32,
+        (rect.width() * ppp).round().max(0.0) as u32,
+        (rect.height() * ppp).round().max(0.0) as u32,
+    ];
+    (rect, px)
+}
+
 impl ShadelabApp {
     pub(super) fn viewport_ui(&mut self, ui: &mut egui::Ui) {
         let ppp = ui.ctx().pixels_per_point();
         let avail = ui.available_rect_before_wrap();
-        // Snap to physical pixels so each texel lands on exactly one pixel.
-        let snap = |v: egui::Pos2| egui::pos2((v.x * ppp).round() / ppp, (v.y * ppp).round() / ppp);
-        let rect = egui::Rect::from_min_max(snap(avail.min), snap(avail.max));
+        // With the projector open the console shows its image, scaled to fit.
+        let projected = self.projector.render_size();
+        let (rect, px) = snapped(projected.map_or(avail, |size| super::projector::fit(avail, size)), ppp);
         let response = ui.allocate_rect(rect, egui::Sense::click_and_drag());
-        let px = [
-            (rect.min.x * ppp).round() as u32,
-            (rect.min.y * ppp).round() as u32,
-            (rect.width() * ppp).round() as u32,
-            (rect.height() * ppp).round() as u32,
-        ];
-        let on_divider = self.divider_input(ui, rect, &response);
-        if !on_divider {
-            self.camera_input(ui, &response);
-            self.probe_input(ui, &response, rect);
-        }
+        let shown = Shown { rect, px, render: projected.unwrap_or([px[2], px[3]]), record: projected.is_none() };
+        self.viewport_input(ui, &response, &shown);
         if px[2] == 0 || px[3] == 0 {
             // Minimised or squeezed to nothing: nothing to render.
             self.viewport.viewport_px = None;
             return;
         }
         self.viewport.viewport_px = Some(px);
-        let dragging = ui.ctx().dragged_id().is_some() || response.dragged();
+        if shown.record {
+            self.viewport.render_px = Some(shown.render);
+        }
+        let dragging = ui.ctx().dragged_id().is_some() || response.dragged() || self.projector.dragging;
+        self.drag_scale(ui, dragging);
+        self.viewport_contents(ui, &shown, projected.is_none());
+    }
+
+    /// The camera, probe (and divider) input on a viewport's response.
+    pub(super) fn viewport_input(&mut self, ui: &egui::Ui, response: &egui::Response, shown: &Shown) {
+        let on_divider = self.divider_input(ui, shown.rect, response);
+        if !on_divider {
+            self.camera_input(ui, response);
+            self.probe_input(ui, response, shown);
+        }
+    }
+
+    /// Halves the resolution while a drag is slow, and back to full once it stops.
+    fn drag_scale(&mut self, ui: &egui::Ui, dragging: bool) {
         let last = self.last_render_ms().unwrap_or(0.0);
         // The whole frame counts (egui's own drawing too): while dragging, frames are paced by
         // input, so the time since the last one is what the user feels.
@@ -48,8 +96,14 @@ impl ShadelabApp {
             self.viewport.scale = 1;
             ui.ctx().request_repaint();
         }
+    }
+
+    /// What a window's viewport shows: the views (or their absence), then what is drawn over
+    /// them; `overlays`: the presentation overlay too (not in the console's preview).
+    pub(super) fn viewport_contents(&mut self, ui: &egui::Ui, shown: &Shown, overlays: bool) {
+        let rect = shown.rect;
         if self.viewport.paint.render_state().is_some() {
-            self.paint_views(ui, rect, px);
+            self.paint_views(ui, shown);
         } else {
             ui.painter().rect_filled(rect, 0.0, egui::Color32::from_gray(26));
             ui.painter().text(
@@ -62,9 +116,9 @@ impl ShadelabApp {
         }
         if self.lecture.as_ref().is_some_and(|l| l.blank) {
             ui.painter().rect_filled(rect, 0.0, egui::Color32::BLACK);
-        } else if self.presentation.on && self.lecture.is_some() {
+        } else if overlays && self.presentation.on && self.lecture.is_some() {
             self.lecture_overlay(ui, rect);
-        } else if self.presentation.on {
+        } else if overlays && self.presentation.on {
             self.presentation_overlay(ui, rect);
         }
     }
@@ -144,17 +198,68 @@ impl ShadelabApp {
 impl ShadelabApp {
     /// One paint callback per part, each clipped to its part; the first carries every
     /// view's render job for this frame (all recorded in one `prepare`).
-    fn paint_views(&mut self, ui: &egui::Ui, rect: egui::Rect, px: [u32; 4]) {
-        let ppp = ui.ctx().pixels_per_point();
-        let parts = self.view_parts(px[2], px[3]);
-        let scale = self.viewport.scale;
+    fn paint_views(&mut self, ui: &egui::Ui, shown: &Shown) {
+        let (rect, px, ppp) = (shown.rect, shown.px, shown.ppp());
+        let parts = self.view_parts(shown.render[0], shown.render[1]);
         let difference = self.effective_layout() == Some(WindowLayout::Difference);
-        let flip = self.flip_frame(ui, parts[0].render);
         if self.effective_layout() == Some(WindowLayout::Grid) && parts.len() == 3 {
             // The grid's empty fourth cell: the background code, as in the CLI's figure.
             let gray = egui::Color32::from_gray(crate::scene::BACKGROUND_CODE);
             ui.painter().rect_filled(rect, 0.0, gray);
         }
+        let (mut jobs, flip) = if shown.record {
+            let flip = self.flip_frame(ui, parts[0].render);
+            let mut jobs = self.view_jobs(&parts, difference);
+            self.viewport.reference = self.error_reference(ui, &jobs);
+            jobs.extend(self.thumbnail_job());
+            (jobs, flip)
+        } else {
+            (Vec::new(), None)
+        };
+        let reference = self.viewport.reference.clone();
+        let (zoom, scale) = (shown.zoom(), shown.zoom() * self.viewport.scale as f32);
+        for (k, part) in parts.iter().enumerate() {
+            let [x, y, w, h] = part.area;
+            let clip = egui::Rect::from_min_size(
+                rect.min + egui::vec2(x as f32 / ppp, y as f32 / ppp),
+                egui::vec2(w as f32 / ppp, h as f32 / ppp),
+            );
+            // A split's views are both whole-viewport images, each shown on its side.
+            let (ox, oy) = if part.split { (0, 0) } else { (x, y) };
+            let origin = [px[0] as f32 + ox as f32 * zoom, px[1] as f32 + oy as f32 * zoom];
+            let paint = if difference {
+                self.difference_paint()
+            } else if let (0, Some((reference, generation))) = (part.view, reference.clone()) {
+                Paint::ErrorVsReference { slot: 0, reference, generation }
+            } else if self.inspector.false_colour.term() != TermOutput::Off {
+                Paint::FalseColour { slot: part.view, term: self.inspector.false_colour.term() }
+            } else {
+                Paint::View(part.view)
+            };
+            let callback = ViewportCallback {
+                jobs: if k == 0 { std::mem::take(&mut jobs) } else { Vec::new() },
+                paint,
+                origin_px: origin,
+                scale,
+                flip: if k == 0 { flip } else { None },
+            };
+            let target_rect = if part.split { rect } else { clip };
+            callback.add_to(&ui.painter().with_clip_rect(clip.intersect(rect)), target_rect);
+            if difference {
+                break;
+            }
+        }
+        if self.view_count() > 1 {
+            self.overlay_ui(ui, rect, &parts, ppp);
+        }
+        self.probe_markers_ui(ui, rect, &parts, ppp);
+        self.false_colour_legend(ui, rect, difference, reference.is_some());
+    }
+
+    /// This frame's render jobs for the views of `parts` (with the console's thumbnail of the
+    /// next lecture step while the projector is open).
+    fn view_jobs(&self, parts: &[ViewPart], difference: bool) -> Vec<Job> {
+        let scale = self.viewport.scale;
         // |A − B| needs both views rendered at the viewport's size.
         let wanted: Vec<(usize, [u32; 2])> = if difference {
             vec![(0, parts[0].render), (1, parts[0].render)]
@@ -162,7 +267,7 @@ impl ShadelabApp {
             parts.iter().map(|p| (p.view, p.render)).collect()
         };
         let probe_pixels = self.inspector.probing.pixels();
-        let mut jobs: Vec<Job> = wanted
+        wanted
             .into_iter()
             .map(|(v, render)| {
                 let mut params = self.view(v);
@@ -182,42 +287,6 @@ impl ShadelabApp {
                 let term = if difference { TermOutput::Off } else { self.inspector.false_colour.term() };
                 Job { slot: v, params, size, inspect, term }
             })
-            .collect();
-        let reference = self.error_reference(ui, &jobs);
-        for (k, part) in parts.iter().enumerate() {
-            let [x, y, w, h] = part.area;
-            let clip = egui::Rect::from_min_size(
-                egui::pos2((px[0] + x) as f32 / ppp, (px[1] + y) as f32 / ppp),
-                egui::vec2(w as f32 / ppp, h as f32 / ppp),
-            );
-            // A split's views are both whole-viewport images, each shown on its side.
-            let origin = if part.split { [px[0], px[1]] } else { [px[0] + x, px[1] + y] };
-            let paint = if difference {
-                self.difference_paint()
-            } else if let (0, Some((reference, generation))) = (part.view, reference.clone()) {
-                Paint::ErrorVsReference { slot: 0, reference, generation }
-            } else if self.inspector.false_colour.term() != TermOutput::Off {
-                Paint::FalseColour { slot: part.view, term: self.inspector.false_colour.term() }
-            } else {
-                Paint::View(part.view)
-            };
-            let callback = ViewportCallback {
-                jobs: if k == 0 { std::mem::take(&mut jobs) } else { Vec::new() },
-                paint,
-                origin_px: [origin[0] as f32, origin[1] as f32],
-                scale,
-                flip: if k == 0 { flip } else { None },
-            };
-            let target_rect = if part.split { rect } else { clip };
-            callback.add_to(&ui.painter().with_clip_rect(clip.intersect(rect)), target_rect);
-            if difference {
-                break;
-            }
-        }
-        if self.view_count() > 1 {
-            self.overlay_ui(ui, rect, &parts, ppp);
-        }
-        self.probe_markers_ui(ui, rect, &parts, ppp);
-        self.false_colour_legend(ui, rect, difference, reference.is_some());
+            .collect()
     }
 }

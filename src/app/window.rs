@@ -14,19 +14,36 @@ fn wgpu_options() -> egui_wgpu::WgpuConfiguration {
     egui_wgpu::WgpuConfiguration { wgpu_setup: egui_wgpu::WgpuSetup::CreateNew(setup), ..Default::default() }
 }
 
+/// How a window opens besides its scene: a shader folder to watch (`--shader-dir`), the
+/// projector window (`--projector`).
+#[derive(Debug, Clone, Default)]
+pub struct WindowOptions {
+    pub shader_dir: Option<PathBuf>,
+    pub projector: bool,
+}
+
+impl WindowOptions {
+    pub(super) fn apply(self, app: &mut ShadelabApp) {
+        if let Some(dir) = self.shader_dir {
+            app.set_shader_dir(dir);
+        }
+        if self.projector {
+            app.set_projector(true);
+        }
+    }
+}
+
 /// Opens the window with the given params (and the preset they came from), or with the last
 /// session's settings (the default scene the first time); a figure PNG's comparison opens all
 /// its views.
 pub fn run_window(
     start: Option<(Params, Option<String>)>,
     figure: Option<crate::figure::Comparison>,
-    shader_dir: Option<PathBuf>,
+    options: WindowOptions,
 ) -> anyhow::Result<()> {
     check_display("`shadelab render …`")?;
     run_window_with(move |app| {
-        if let Some(dir) = shader_dir {
-            app.set_shader_dir(dir);
-        }
+        options.apply(app);
         if let Some((params, preset)) = start {
             app.params = params;
             app.single_view();

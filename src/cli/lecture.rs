@@ -42,7 +42,7 @@ pub struct RenderLectureArgs {
 }
 
 /// `shadelab lecture`: the list, or the window at the step.
-pub fn run(args: LectureArgs, shader_dir: Option<std::path::PathBuf>) -> Result<()> {
+pub fn run(args: LectureArgs, options: shadelab::app::WindowOptions) -> Result<()> {
     let lecture = lecture::load_any(&args.lecture)?;
     if args.list {
         print!("{}", lecture.list());
@@ -51,7 +51,7 @@ pub fn run(args: LectureArgs, shader_dir: Option<std::path::PathBuf>) -> Result<
     let start = WindowStart::at_step(lecture, args.step)?;
     // The window opens the lecture at the step: its scene (a compare step's comparison after
     // the patch), probes, plot and text.
-    shadelab::app::run_lecture_window(start, shader_dir)
+    shadelab::app::run_lecture_window(start, options)
 }
 
 /// `shadelab render --lecture NAME --step N [--caption]`: the step's single view or figure.

@@ -33,8 +33,9 @@ pub struct ViewportCallback {
     pub paint: Paint,
     /// Top-left of the view's image in physical pixels.
     pub origin_px: [f32; 2],
-    /// Physical pixels per rendered pixel: 1, or more while dragging on a slow GPU.
-    pub scale: u32,
+    /// Physical pixels per rendered pixel: 1, more while dragging on a slow GPU, less in the
+    /// lecturer's console's preview of the projector's image (nearest texel).
+    pub scale: f32,
     /// The ꟻLIP map's generation to make once the views are recorded (views settled).
     pub flip: Option<u64>,
 }
@@ -104,9 +105,9 @@ impl PaintResources {
         }
     }
 
-    fn composite_uniform(&self, origin: [f32; 2], scale: u32) -> CompositeUniform {
+    fn composite_uniform(&self, origin: [f32; 2], scale: f32) -> CompositeUniform {
         let surface_srgb = if self.surface_format.is_srgb() { 1.0 } else { 0.0 };
-        CompositeUniform { origin, scale: scale as f32, surface_srgb }
+        CompositeUniform { origin, scale, surface_srgb }
     }
 
     fn prepare_part(&mut self, device: &wgpu::Device, queue: &wgpu::Queue, paint: &Paint, u: CompositeUniform) {

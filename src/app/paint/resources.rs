@@ -6,7 +6,7 @@ use super::flip::FlipState;
 use super::pipelines::{CompositeBuilder, CompositePipelines, Pipelines};
 use super::reference::ReferenceTexture;
 use super::reload_clock::ReloadClock;
-use super::types::{CompositeUniform, EXPORT_TILE, Job, MAX_VIEWS, ProbeResult, SharedReport, uniform_buffer};
+use super::types::{CompositeUniform, EXPORT_TILE, Job, ProbeResult, SharedReport, THUMBNAIL_SLOT, uniform_buffer};
 use crate::RenderError;
 use crate::gpu::{
     FLOAT_FORMAT, FrameTimer, InspectReadback, MorePipelines, NewShaders, PipelineMode, RenderTarget, Renderer,
@@ -65,7 +65,7 @@ impl PaintResources {
         // Never stall a frame on a shader compile: the general shader draws meanwhile.
         renderer.mode = PipelineMode::Async;
         let pipelines = Pipelines::new(device, queue, surface_format);
-        let views = (0..MAX_VIEWS)
+        let views = (0..=THUMBNAIL_SLOT)
             .map(|_| ViewState {
                 slot: renderer.view_slot(),
                 target: None,
@@ -120,7 +120,7 @@ impl PaintResources {
         }
         // A part squeezed to no pixels (a tiny window split in several) has nothing to render: a
         // zero-sized target is a wgpu validation error.
-        let drawable = |j: &&Job| j.slot < MAX_VIEWS && j.size[0] > 0 && j.size[1] > 0;
+        let drawable = |j: &&Job| j.slot <= THUMBNAIL_SLOT && j.size[0] > 0 && j.size[1] > 0;
         self.drawn = jobs.iter().filter(drawable).map(|j| j.slot).collect();
         let todo: Vec<&Job> = jobs.iter().filter(drawable).filter(|j| self.needs_render(j)).collect();
         for job in &todo {
@@ -263,7 +263,11 @@ impl PaintResources {
             let Some(i) = state.inspecting.as_mut().filter(|i| i.started) else { continue };
             let Some(result) = i.readback.try_take() else { continue };
             match result {
-                Ok(probes) => report.probes[slot] = Some(ProbeResult { size: i.size, probes }),
+                Ok(probes) => {
+                    if let Some(p) = report.probes.get_mut(slot) {
+                        *p = Some(ProbeResult { size: i.size, probes });
+                    }
+                }
                 Err(e) => report.error = Some(crate::error::chain(&e)),
             }
             state.inspecting = None;

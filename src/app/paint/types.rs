@@ -8,6 +8,8 @@ use std::sync::{Arc, Mutex};
 
 /// The most views the window compares (A–D).
 pub const MAX_VIEWS: usize = 4;
+/// The view slot of the lecturer's console's thumbnail of the next step (after the views).
+pub const THUMBNAIL_SLOT: usize = MAX_VIEWS;
 
 /// Side of the tiles an export is rendered in. Untiled, a 3840×2160 export with MSAA 4 needs
 /// 300 MB of targets for one frame, and the allocator keeps much of it after each new size;
