@@ -93,6 +93,9 @@ pub struct Projector {
     /// Its viewport's size in physical pixels in its last frame: the size every view renders
     /// at while it is open (the console previews that image).
     pub size_px: Option<[u32; 2]>,
+    /// Its viewport's rectangle in its window's physical pixels (x, y, w, h): the top-left,
+    /// or left of the big plot; in a test's embedded window, where that window is.
+    pub viewport_px: Option<[u32; 4]>,
     /// The camera is being dragged in it (the console keeps the drag's reduced resolution).
     pub dragging: bool,
     /// Sent once after opening: the full-screen command on the chosen monitor.

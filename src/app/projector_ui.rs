@@ -91,7 +91,7 @@ impl ShadelabApp {
         self.viewport_input(ui, &response, &shown);
         self.projector.dragging = response.dragged() || ui.ctx().dragged_id().is_some();
         if px[2] == 0 || px[3] == 0 {
-            self.projector.size_px = None;
+            (self.projector.size_px, self.projector.viewport_px) = (None, None);
             return;
         }
         if self.projector.size_px != Some(shown.render) {
@@ -99,6 +99,7 @@ impl ShadelabApp {
             ui.ctx().request_repaint_of(egui::ViewportId::ROOT);
         }
         self.projector.size_px = Some(shown.render);
+        self.projector.viewport_px = Some(px);
         self.viewport.render_px = Some(shown.render);
         self.viewport_contents(ui, &shown, true);
     }

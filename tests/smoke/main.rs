@@ -4,7 +4,9 @@
 // Xvfb, X11 sockets under /tmp and CPU ticks from /proc: Linux only.
 #![cfg(target_os = "linux")]
 
+#[path = "../common/mod.rs"]
 mod common;
+mod projector;
 
 use std::path::Path;
 use std::process::{Child, Command, Stdio};
@@ -15,7 +17,7 @@ const IDLE_TICKS: u64 = 2;
 
 /// A child process ended when the test ends: SIGTERM first, so Xvfb removes its lock file
 /// and socket (after SIGKILL they stay behind in /tmp), then SIGKILL if it lingers.
-struct Killed(Child);
+pub(crate) struct Killed(Child);
 
 impl Drop for Killed {
     fn drop(&mut self) {
@@ -31,7 +33,7 @@ impl Drop for Killed {
     }
 }
 
-fn cpu_ticks(pid: u32) -> u64 {
+pub(crate) fn cpu_ticks(pid: u32) -> u64 {
     let stat = std::fs::read_to_string(format!("/proc/{pid}/stat")).expect("stat");
     // Fields after the command name: utime is the 14th and stime the 15th field overall.
     let rest = &stat[stat.rfind(')').expect("comm") + 2..];
@@ -39,7 +41,7 @@ fn cpu_ticks(pid: u32) -> u64 {
     fields[11].parse::<u64>().unwrap() + fields[12].parse::<u64>().unwrap()
 }
 
-fn wait_for(mut ok: impl FnMut() -> bool, secs: u64, what: &str) {
+pub(crate) fn wait_for(mut ok: impl FnMut() -> bool, secs: u64, what: &str) {
     let start = Instant::now();
     while !ok() {
         assert!(start.elapsed() < Duration::from_secs(secs), "timed out waiting for {what}");
@@ -49,7 +51,7 @@ fn wait_for(mut ok: impl FnMut() -> bool, secs: u64, what: &str) {
 
 /// What the app writes to `SHADELAB_STATUS_FILE` after each frame.
 #[derive(Debug, Clone, Copy, PartialEq)]
-struct AppStatus {
+pub(crate) struct AppStatus {
     /// `None` while the window has no room for a viewport (a first frame before its size).
     viewport: Option<[u32; 4]>,
     renders: u64,
@@ -59,7 +61,7 @@ struct AppStatus {
     compiling: bool,
 }
 
-fn status(path: &Path) -> Option<AppStatus> {
+pub(crate) fn status(path: &Path) -> Option<AppStatus> {
     let text = std::fs::read_to_string(path).ok()?;
     let (mut viewport, mut renders, mut frames, mut compiling) = (None, None, None, None);
     for line in text.lines() {
@@ -81,7 +83,7 @@ fn status(path: &Path) -> Option<AppStatus> {
 /// Waits until no shader is compiling and no frame has been painted for 1 s: from then on
 /// only input or an animation may paint (an idle test that starts earlier measures the
 /// compile's last frames, which a loaded machine can delay by seconds).
-fn wait_until_settled(path: &Path) -> AppStatus {
+pub(crate) fn wait_until_settled(path: &Path) -> AppStatus {
     let start = Instant::now();
     let mut last = status(path).expect("status file");
     let mut since = Instant::now();
@@ -101,10 +103,10 @@ fn wait_until_settled(path: &Path) -> AppStatus {
 
 /// The tests of this file run one at a time: two would pick the same free display (neither
 /// Xvfb holds its lock yet), and the idle test measures CPU time that another window steals.
-static ONE_WINDOW: std::sync::Mutex<()> = std::sync::Mutex::new(());
+pub(crate) static ONE_WINDOW: std::sync::Mutex<()> = std::sync::Mutex::new(());
 
 /// An Xvfb on a display no other X server holds (a killed one may have left its lock behind).
-fn start_xvfb() -> (Killed, String) {
+pub(crate) fn start_xvfb() -> (Killed, String) {
     let first = 50 + std::process::id() % 200;
     let n = (first..first + 200).find(|n| !Path::new(&format!("/tmp/.X{n}-lock")).exists()).unwrap();
     let display = format!(":{n}");
@@ -135,7 +137,7 @@ fn start_xvfb() -> (Killed, String) {
 
 /// shadelab on the Xvfb `display` with a fresh profile in `tmp` (no settings from an earlier
 /// run) and its status file at `status_file`.
-fn in_window(display: &str, tmp: &Path, status_file: &Path) -> Command {
+pub(crate) fn in_window(display: &str, tmp: &Path, status_file: &Path) -> Command {
     let mut c = Command::new(env!("CARGO_BIN_EXE_shadelab"));
     c.env("DISPLAY", display)
         .env_remove("WAYLAND_DISPLAY")
@@ -220,7 +222,7 @@ fn real_window_starts_shows_the_default_scene_and_idles() {
 }
 
 /// Once settled, 10 s without input paint no frame and use (almost) no CPU.
-fn check_idle(pid: u32, status_file: &Path) {
+pub(crate) fn check_idle(pid: u32, status_file: &Path) {
     let settled = wait_until_settled(status_file);
     let before = cpu_ticks(pid);
     std::thread::sleep(Duration::from_secs(10));

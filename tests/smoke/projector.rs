@@ -1,0 +1,140 @@
+//! The projector window in the real binary under Xvfb with a window manager (openbox): two
+//! windows, the projector's viewport shows exactly what a headless render does at its size,
+//! the clicker's keys act in either window and move both, and the two idle together.
+
+use std::path::Path;
+use std::process::{Command, Stdio};
+use std::time::Duration;
+
+use super::{Killed, ONE_WINDOW, check_idle, common, in_window, start_xvfb, status, wait_for};
+
+/// The status file's `projector W H` (`None`: `projector none` or not written yet).
+fn projector_size(path: &Path) -> Option<[u32; 2]> {
+    let text = std::fs::read_to_string(path).ok()?;
+    let line = text.lines().find(|l| l.starts_with("projector "))?;
+    let v: Vec<u32> = line.split_whitespace().skip(1).filter_map(|t| t.parse().ok()).collect();
+    (v.len() == 2).then(|| [v[0], v[1]])
+}
+
+fn lecture_step(path: &Path) -> Option<String> {
+    let text = std::fs::read_to_string(path).ok()?;
+    text.lines().find_map(|l| l.strip_prefix("lecture_step ").map(str::to_owned))
+}
+
+/// A window manager on `display`, so that a window can be activated (keys go to it).
+fn start_window_manager(display: &str) -> Killed {
+    Killed(
+        Command::new("openbox")
+            .env("DISPLAY", display)
+            .stdout(Stdio::null())
+            .stderr(Stdio::null())
+            .spawn()
+            .expect("openbox (scripts/test installs it)"),
+    )
+}
+
+fn xdotool(display: &str, args: &[&str]) -> String {
+    let out = Command::new("xdotool").args(args).env("DISPLAY", display).output().expect("xdotool");
+    String::from_utf8_lossy(&out.stdout).trim().to_owned()
+}
+
+/// The X window whose title is exactly `title`.
+fn window_named(display: &str, title: &str) -> Option<String> {
+    // xdotool's pattern does not match the dash (UTF-8): every shadelab window, then the exact title.
+    let ids = xdotool(display, &["search", "--name", "shadelab"]);
+    ids.lines().find(|id| xdotool(display, &["getwindowname", id]) == title).map(str::to_owned)
+}
+
+#[test]
+fn real_projector_window_shows_the_headless_render_and_idles() {
+    let _one = ONE_WINDOW.lock().unwrap_or_else(std::sync::PoisonError::into_inner);
+    let dir = tempfile::tempdir().unwrap();
+    let tmp = dir.path();
+    let (_xvfb, display) = start_xvfb();
+    let _wm = start_window_manager(&display);
+    let status_file = tmp.join("status.txt");
+    let app = Killed(
+        in_window(&display, tmp, &status_file)
+            .arg("--projector")
+            .stdout(Stdio::null())
+            .stderr(Stdio::null())
+            .spawn()
+            .expect("shadelab"),
+    );
+    let nudge = || {
+        xdotool(&display, &["mousemove", "700", "450"]);
+        xdotool(&display, &["mousemove", "705", "455"]);
+    };
+    wait_for(
+        || {
+            nudge();
+            projector_size(&status_file).is_some() && window_named(&display, "shadelab — projector").is_some()
+        },
+        60,
+        "the projector window",
+    );
+    let [w, h] = projector_size(&status_file).unwrap();
+    let window = window_named(&display, "shadelab — projector").unwrap();
+    // Both windows are there, each its own X window.
+    assert!(window_named(&display, "shadelab — Advanced Lighting playground").is_some());
+    // On top (the console covers part of it where the window manager placed them), then
+    // settled: the activation's own frames are drawn.
+    xdotool(&display, &["windowactivate", "--sync", &window]);
+    std::thread::sleep(Duration::from_millis(500));
+    super::wait_until_settled(&status_file);
+    let shot = tmp.join("projector.png");
+    let ok = Command::new("import")
+        .args(["-window", &window, shot.to_str().unwrap()])
+        .env("DISPLAY", &display)
+        .status()
+        .expect("import (imagemagick)");
+    assert!(ok.success());
+    let screenshot = image::open(&shot).unwrap().to_rgba8();
+    // No big plot without a lecture: the viewport is the whole window.
+    let shown = image::imageops::crop_imm(&screenshot, 0, 0, w, h).to_image();
+    let rendered = shadelab::gpu::render_headless(&shadelab::Params::default(), w, h).unwrap();
+    let stats = shadelab::compare::code_stats(&shown, &rendered, None).expect("comparable images");
+    println!("projector window {w}×{h} vs headless render: {stats}");
+    if stats.max_diff > 1 {
+        shadelab::compare::write_failure_images(&common::output_dir(), "smoke-projector", &shown, &rendered);
+    }
+    assert!(stats.max_diff <= 1, "{stats}");
+    // Nothing drawn in either window while nothing changes.
+    xdotool(&display, &["mousemove", "1390", "890"]);
+    check_idle(app.0.id(), &status_file);
+}
+
+#[test]
+fn real_projector_window_takes_the_clickers_keys_as_the_console_does() {
+    let _one = ONE_WINDOW.lock().unwrap_or_else(std::sync::PoisonError::into_inner);
+    let dir = tempfile::tempdir().unwrap();
+    let tmp = dir.path();
+    let (_xvfb, display) = start_xvfb();
+    let _wm = start_window_manager(&display);
+    let status_file = tmp.join("status.txt");
+    let _app = Killed(
+        in_window(&display, tmp, &status_file)
+            .args(["lecture", "--projector"])
+            .stdout(Stdio::null())
+            .stderr(Stdio::null())
+            .spawn()
+            .expect("shadelab"),
+    );
+    wait_for(|| projector_size(&status_file).is_some(), 60, "the projector window");
+    wait_for(|| window_named(&display, "shadelab — projector").is_some(), 30, "the projector's X window");
+    let projector = window_named(&display, "shadelab — projector").unwrap();
+    let console = window_named(&display, "shadelab — Advanced Lighting playground").unwrap();
+    assert_eq!(lecture_step(&status_file).as_deref(), Some("1/21"));
+    // PageDown (a clicker's forward button) in the projector, then in the console.
+    for (window, want) in [(&projector, "2/21"), (&console, "3/21"), (&projector, "4/21")] {
+        xdotool(&display, &["windowactivate", "--sync", window]);
+        std::thread::sleep(Duration::from_millis(300));
+        xdotool(&display, &["key", "Next"]);
+        wait_for(|| lecture_step(&status_file).as_deref() == Some(want), 20, want);
+    }
+    // B in the projector toggles the model: the one state re-renders.
+    let renders = status(&status_file).unwrap().renders;
+    xdotool(&display, &["windowactivate", "--sync", &projector]);
+    xdotool(&display, &["key", "b"]);
+    wait_for(|| status(&status_file).is_some_and(|s| s.renders > renders), 20, "B's re-render");
+}
