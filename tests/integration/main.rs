@@ -25,6 +25,7 @@ mod models;
 mod params;
 mod plots_app;
 mod probe;
+mod projector_app;
 mod properties;
 mod robustness;
 mod shader_app;
