@@ -75,6 +75,14 @@ impl ShadelabApp {
             {
                 self.presentation.on = true;
             }
+            let mut projector = self.projector.open;
+            if ui
+                .toggle_value(&mut projector, "Projector window")
+                .on_hover_text("A second window with only what the audience sees; this one becomes the lecturer's console (W)")
+                .changed()
+            {
+                self.set_projector(projector);
+            }
             if ui.button("Keys").on_hover_text("All keyboard shortcuts (F1 or ?)").clicked() {
                 self.window.show_keys = !self.window.show_keys;
             }

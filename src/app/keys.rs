@@ -119,6 +119,7 @@ impl ShadelabApp {
                 }
             });
             ui.label("Shortcuts work when no text field or button has keyboard focus; the lecture's PageDown, PageUp, F5 and \".\" also while a button or slider has it (not a text field).");
+            ui.label("With the projector window open every key acts in either window (F11 and Esc there: its full screen).");
             ui.label("A presentation clicker sends PageDown / PageUp (or the arrows), F5, Esc, \".\" and \"b\": its \"b\" toggles the model as B does.");
         });
         self.window.show_keys = open && self.window.show_keys;
