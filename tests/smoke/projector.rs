@@ -137,4 +137,10 @@ fn real_projector_window_takes_the_clickers_keys_as_the_console_does() {
     xdotool(&display, &["windowactivate", "--sync", &projector]);
     xdotool(&display, &["key", "b"]);
     wait_for(|| status(&status_file).is_some_and(|s| s.renders > renders), 20, "B's re-render");
+    // F11 in the projector: full screen (Xvfb's whole 1400×900 screen); Esc: its window again.
+    let windowed = projector_size(&status_file).unwrap();
+    xdotool(&display, &["key", "F11"]);
+    wait_for(|| projector_size(&status_file) == Some([1400, 900]), 20, "the projector full screen");
+    xdotool(&display, &["key", "Escape"]);
+    wait_for(|| projector_size(&status_file) == Some(windowed), 20, "the projector windowed again");
 }
