@@ -78,7 +78,9 @@ impl ShadelabApp {
             let mut projector = self.projector.open;
             if ui
                 .toggle_value(&mut projector, "Projector window")
-                .on_hover_text("A second window with only what the audience sees; this one becomes the lecturer's console (W)")
+                .on_hover_text(
+                    "A second window with only what the audience sees; this one becomes the lecturer's console (W)",
+                )
                 .changed()
             {
                 self.set_projector(projector);

@@ -208,7 +208,7 @@ fn projector_row(app: &mut ShadelabApp, ui: &mut egui::Ui) {
             let chosen = app.projector.placement.monitor.clone();
             let text = chosen.clone().unwrap_or_else(|| "where it is".to_owned());
             let mut pick = chosen.clone();
-            egui::ComboBox::from_id_salt("projector monitor").selected_text(text).show_ui(ui, |ui| {
+            egui::ComboBox::from_label("monitor").selected_text(text).show_ui(ui, |ui| {
                 ui.selectable_value(&mut pick, None, "where it is");
                 for m in &monitors {
                     ui.selectable_value(&mut pick, Some(m.name.clone()), m.describe());

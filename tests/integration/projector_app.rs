@@ -140,3 +140,22 @@ fn the_console_shows_the_whole_step_the_next_one_and_follows_the_clicker() {
         h.state().presentation.on
     );
 }
+
+#[test]
+fn with_several_monitors_the_console_offers_them_and_remembers_the_choice() {
+    use shadelab::app::projector::Monitor;
+    let mut h = with_projector(false);
+    let monitor = |name: &str, x: i32| Monitor { name: name.into(), position: [x, 0], size: [1920, 1080], scale: 1.0 };
+    h.state_mut().projector.monitors = vec![monitor("laptop", 0), monitor("HDMI-1", 1920)];
+    h.run();
+    h.get_by_label("monitor").click();
+    h.run();
+    h.get_by_label("HDMI-1 1920×1080 at 1920,0").click();
+    h.run();
+    assert_eq!(h.state().projector.placement.monitor.as_deref(), Some("HDMI-1"));
+    assert_eq!(h.state().projector.chosen_monitor().unwrap().origin_points(), [1920.0, 0.0]);
+    // One monitor (or none known): no list, the current one.
+    h.state_mut().projector.monitors.truncate(1);
+    h.run();
+    assert!(h.query_by_label("monitor").is_none());
+}
