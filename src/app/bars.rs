@@ -64,6 +64,7 @@ impl ShadelabApp {
                 let name = self.preset.clone().unwrap_or_else(|| "default".into());
                 self.apply_preset(&name);
             }
+            super::history_ui::undo_buttons_ui(self, ui);
             ui.separator();
             if ui.button("Export…").on_hover_text("Save the viewport or the window as PNG (Ctrl+S)").clicked() {
                 self.export.show = !self.export.show;

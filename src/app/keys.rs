@@ -134,6 +134,11 @@ pub const KEYS: &[(&str, &str)] = &[
     ("Shift+F5", "lecture: presentation mode at this step"),
     (".", "lecture: blank the viewport (black); \".\" again or a step key shows it"),
     ("F1 or ?", "show or hide this list"),
+    (
+        "Ctrl+Z",
+        "undo the last change of the scene (a slider drag, a toggle, a preset or file, a view edit, a lecture step)",
+    ),
+    ("Ctrl+Shift+Z, Ctrl+Y", "redo what was undone"),
     ("Ctrl+S", "export the viewport as PNG at the export resolution"),
     ("F11", "presentation mode (Esc leaves it)"),
     ("left-drag", "orbit the camera"),

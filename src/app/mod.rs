@@ -6,7 +6,7 @@
 //! fields by room. The rest is the UI, by room: the viewport widget (`viewport`, `overlay`),
 //! the views (`multiview`, `flip`), the inspector (`probing`, `inspector`, `falsecolour`,
 //! `falsereference`), the lecture (`lecture`, `lecture_ui`, `lecture_steps`), export
-//! (`exporting`), exercises (`exercise`, `exercise_ui`, `exercise_panel`, `exercise_view`),
+//! (`exporting`), undo (`history`), exercises (`exercise`, `exercise_ui`, `exercise_panel`, `exercise_view`),
 //! shader editing (`shader_edit`), files (`file_field`, `file_dialog`,
 //! `recent`, `model_load`, `settings`), and the window's frame (`panels`, `bars`,
 //! `controls`, `plots`, `keys`, `status_file`, `window`). A room's own type and its methods
@@ -30,6 +30,8 @@ pub mod file_field;
 mod file_field_ui;
 pub mod flip;
 mod formulas;
+pub mod history;
+mod history_ui;
 pub mod inspector;
 mod keys;
 pub mod lecture;
@@ -121,6 +123,7 @@ impl ShadelabApp {
             preset: Some("default".into()),
             gamma_on_encode: Encode::Pow,
             model: Default::default(),
+            history: Default::default(),
             viewport: ViewportRoom { paint, scale: 1, viewport_px: None, timing_frames: 0, timing_renders: 0 },
             inspector: InspectorRoom {
                 probing: probing::Probing::default(),
@@ -379,6 +382,7 @@ impl eframe::App for ShadelabApp {
         self.shader_window(&ctx);
         self.write_status_file(&ctx);
         self.autosave();
+        self.history_frame(&ctx);
         self.request_frames(&ctx);
     }
 

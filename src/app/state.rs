@@ -11,6 +11,7 @@ use super::exporting::{ExportJobs, ExportSettings};
 use super::falsecolour::FalseColour;
 use super::falsereference::ReferenceWorker;
 use super::file_field::RecentHandle;
+use super::history::History;
 use super::lecture::LectureState;
 use super::model_load::ModelLoad;
 use super::multiview::MultiView;
@@ -48,6 +49,8 @@ pub struct ShadelabApp {
     pub(in crate::app) gamma_on_encode: Encode,
     /// The Scene section's model field and the model load in flight (`model_load`).
     pub model: ModelLoad,
+    /// Undo and redo of the scene (`history`, `history_ui`).
+    pub history: History,
 
     /// The viewport and its painting.
     pub viewport: ViewportRoom,

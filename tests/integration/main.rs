@@ -17,6 +17,7 @@ mod exercise;
 mod exercise_app;
 mod figure;
 mod gpu_vs_reference;
+mod history_app;
 mod inspect;
 mod inspector_app;
 mod lecture;
