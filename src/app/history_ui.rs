@@ -108,25 +108,7 @@ impl ShadelabApp {
         if self.history_paused() {
             return;
         }
-        // A focused text field keeps Ctrl+Z for its own text.
-        let keys = !ctx.text_edit_focused() && !super::file_dialog::is_open(ctx);
-        let (undo, redo) = if keys {
-            ctx.input_mut(|i| {
-                // Ctrl+Shift+Z first: Ctrl+Z's match ignores an extra Shift.
-                let redo = i.consume_key(Modifiers::COMMAND | Modifiers::SHIFT, Key::Z)
-                    || i.consume_key(Modifiers::COMMAND, Key::Y);
-                (i.consume_key(Modifiers::COMMAND, Key::Z), redo)
-            })
-        } else {
-            (false, false)
-        };
-        if undo || redo {
-            if undo {
-                self.undo();
-            } else {
-                self.redo();
-            }
-            ctx.request_repaint();
+        if self.undo_keys(ctx) {
             return;
         }
         let busy = ctx.input(|i| i.pointer.any_down()) || ctx.dragged_id().is_some() || ctx.text_edit_focused();
@@ -142,6 +124,30 @@ impl ShadelabApp {
         let merge =
             (wheel && self.history.current().is_some_and(|c| only_camera_differs(c, &now))).then_some(Merge::Wheel);
         self.history.commit(now, merge, ctx.input(|i| i.time));
+    }
+
+    /// Ctrl+Z, Ctrl+Shift+Z and Ctrl+Y in the input of `ctx`'s viewport (a second window
+    /// calls this in its own viewport's callback); whether one acted. A focused text field
+    /// keeps them for its own text.
+    pub fn undo_keys(&mut self, ctx: &egui::Context) -> bool {
+        if self.history_paused() || ctx.text_edit_focused() || super::file_dialog::is_open(ctx) {
+            return false;
+        }
+        let (undo, redo) = ctx.input_mut(|i| {
+            // Ctrl+Shift+Z first: Ctrl+Z's match ignores an extra Shift.
+            let redo = i.consume_key(Modifiers::COMMAND | Modifiers::SHIFT, Key::Z)
+                || i.consume_key(Modifiers::COMMAND, Key::Y);
+            (i.consume_key(Modifiers::COMMAND, Key::Z), redo)
+        });
+        if undo {
+            self.undo();
+        } else if redo {
+            self.redo();
+        }
+        if undo || redo {
+            ctx.request_repaint();
+        }
+        undo || redo
     }
 }
 

@@ -157,7 +157,7 @@ fn a_preset_load_is_one_entry() {
 }
 
 #[test]
-fn a_params_file_load_is_one_entry() {
+fn a_params_file_and_a_texture_load_are_one_entry_each() {
     let tmp = tempfile::tempdir().unwrap();
     let path = tmp.path().join("rim.ron");
     let rim = presets::load("rim").unwrap();
@@ -165,6 +165,19 @@ fn a_params_file_load_is_one_entry() {
     let mut h = harness(Params::default());
     h.state_mut().load_params_file(&path);
     h.run();
+    assert_eq!(h.state().params, rim);
+    // A texture load on top: its own entry.
+    let png = tmp.path().join("checker.png");
+    image::RgbaImage::from_fn(4, 4, |x, y| image::Rgba([255 * ((x + y) % 2) as u8, 0, 0, 255])).save(&png).unwrap();
+    h.state_mut().load_texture_file(&png);
+    h.run();
+    assert!(h.state().params.texture.source.is_some());
+    assert!(
+        h.state().history.undo_text().unwrap().starts_with("texture.source"),
+        "{:?}",
+        h.state().history.undo_text()
+    );
+    undo(&mut h);
     assert_eq!(h.state().params, rim);
     undo(&mut h);
     assert_eq!(h.state().params, Params::default());
