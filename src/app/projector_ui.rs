@@ -70,6 +70,7 @@ impl ShadelabApp {
             ctx.send_viewport_cmd_to(projector_id(), ViewportCommand::Fullscreen(self.projector.placement.fullscreen));
         }
         self.handle_keys(&ctx);
+        self.undo_keys(&ctx);
         if let Some(kind) = self.presentation.big_plot.filter(|_| self.presentation.on) {
             let (views, labels) = (self.all_views(), self.chip_texts());
             let shown = plots::Plots { views: &views, labels: &labels, probes: &self.inspector.plot_probes };
@@ -89,7 +90,8 @@ impl ShadelabApp {
         let response = ui.allocate_rect(rect, egui::Sense::click_and_drag());
         let shown = Shown { rect, px, render: [px[2], px[3]], record: true };
         self.viewport_input(ui, &response, &shown);
-        self.projector.dragging = response.dragged() || ui.ctx().dragged_id().is_some();
+        self.projector.dragging =
+            response.dragged() || ui.ctx().dragged_id().is_some() || ui.input(|i| i.pointer.any_down());
         if px[2] == 0 || px[3] == 0 {
             (self.projector.size_px, self.projector.viewport_px) = (None, None);
             return;
