@@ -32,15 +32,22 @@ pub fn show(ui: &mut Ui, entries: &[Entry]) {
         ui.label("Click the viewport to probe a pixel (Shift+hover: live, Ctrl+click: pin).");
         return;
     }
-    egui::ScrollArea::vertical().auto_shrink([false, true]).show(ui, |ui| {
-        for (k, e) in entries.iter().enumerate() {
-            let probe = if e.probe == "·" { "current probe".to_owned() } else { format!("probe {}", e.probe) };
-            let title = format!("{probe} · view {}: {}", e.view, table::heading(&e.inspection));
-            egui::CollapsingHeader::new(title).id_salt(("inspector", k)).default_open(true).show(ui, |ui| {
-                inspection(ui, &e.inspection, k);
-            });
-        }
-    });
+    egui::ScrollArea::vertical().auto_shrink([false, true]).show(ui, |ui| tables(ui, entries));
+}
+
+/// The tables of [`show`] without its scroll area (the docked panel scrolls them both ways).
+pub fn tables(ui: &mut Ui, entries: &[Entry]) {
+    if entries.is_empty() {
+        ui.label("Waiting for the GPU's probes… (click: probe · Shift+hover: live · Ctrl+click: pin)");
+        return;
+    }
+    for (k, e) in entries.iter().enumerate() {
+        let probe = if e.probe == "·" { "current probe".to_owned() } else { format!("probe {}", e.probe) };
+        let title = format!("{probe} · view {}: {}", e.view, table::heading(&e.inspection));
+        egui::CollapsingHeader::new(title).id_salt(("inspector", k)).default_open(true).show(ui, |ui| {
+            inspection(ui, &e.inspection, k);
+        });
+    }
 }
 
 fn cell(ui: &mut Ui, c: &Cell) {

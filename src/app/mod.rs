@@ -14,6 +14,8 @@
 //! so `state` can name every room's type without a room importing the state back.
 
 mod bars;
+pub mod dock;
+mod dock_ui;
 pub mod controls;
 pub mod exercise;
 mod exercise_panel;
@@ -98,6 +100,7 @@ impl ShadelabApp {
         app.window.ui_scale = saved.ui_scale.clamp(0.5, 3.0);
         app.export.settings = saved.export;
         app.gamma_on_encode = saved.gamma_on_encode;
+        app.inspector.dock = saved.inspector;
         file_field::replace(&app.files.recent, saved.recent);
         app.exercises.progress = saved.exercises;
         if status.is_some() {
@@ -127,6 +130,8 @@ impl ShadelabApp {
                 plot_probes: Vec::new(),
                 false_colour: falsecolour::FalseColour::Off,
                 reference: Default::default(),
+                dock: Default::default(),
+                dock_rect: None,
             },
             presentation: PresentationRoom::default(),
             lecture: None,
@@ -374,7 +379,6 @@ impl eframe::App for ShadelabApp {
         }
         self.shader_banner(&ctx);
         self.keys_window(&ctx);
-        self.inspector_window(&ctx);
         self.export_window_ui(&ctx);
         self.shader_window(&ctx);
         self.write_status_file(&ctx);

@@ -60,6 +60,7 @@ impl ShadelabApp {
                 plots::big_plot_ui(&shown, kind, ui, zoom);
             });
         }
+        self.inspector_dock_ui(ui);
         egui::CentralPanel::default().frame(egui::Frame::NONE).show(ui, |ui| self.viewport_ui(ui));
     }
 
@@ -92,6 +93,7 @@ impl ShadelabApp {
                     .id_salt("exercise panel")
                     .show(ui, |ui| exercise_panel::exercise_panel_ui(self, ui));
             });
+        self.inspector_dock_ui(ui);
         egui::CentralPanel::default().frame(egui::Frame::NONE).show(ui, |ui| self.exercise_central_ui(ui));
     }
 

@@ -29,6 +29,8 @@ pub struct Probing {
     pub(super) inspector: crate::inspect::Inspector,
     /// Why the table could not be made (e.g. a texture file that vanished).
     pub error: Option<String>,
+    /// The render size the pixels above belong to (`None` until a frame lays them out).
+    pub(super) size: Option<[u32; 2]>,
 }
 
 impl Probing {
@@ -49,6 +51,19 @@ impl Probing {
     /// Forgets every probe.
     pub fn clear(&mut self) {
         *self = Self::default();
+    }
+
+    /// The probes moved to a `size` render (`fit_pins`: the pins too), each on its surface
+    /// point ([`super::dock::refit`]); from now on the pixels are at `size`.
+    pub(super) fn fit_to(&mut self, size: [u32; 2], fit_pins: bool) {
+        if let Some(from) = self.size.filter(|from| *from != size) {
+            let fit = |p: &mut [u32; 2]| *p = super::dock::refit(*p, from, size);
+            self.current.iter_mut().for_each(fit);
+            if fit_pins {
+                self.pinned.iter_mut().for_each(fit);
+            }
+        }
+        self.size = Some(size);
     }
 
     /// Pins `pixel` (a pin already there is removed instead: Ctrl+click toggles).

@@ -1,7 +1,7 @@
 //! The app's side of the probes: pinning pixels and collecting what the GPU wrote.
 
 use super::ShadelabApp;
-use super::inspector::{self, Entry};
+use super::inspector::Entry;
 use super::multiview::ViewPart;
 use super::plots::{self, PlotProbe};
 use super::probing::pixel_at;
@@ -50,40 +50,6 @@ impl ShadelabApp {
         self.inspector.probing.error = error;
         self.inspector.probing.made_from = Some(key);
         true
-    }
-
-    /// The inspector's window while any probe is set; closing it clears the probes.
-    pub(super) fn inspector_window(&mut self, ctx: &egui::Context) {
-        if self.inspector.probing.pixels().is_empty() {
-            return;
-        }
-        let mut open = true;
-        let screen = ctx.content_rect();
-        let height = (screen.height() * 0.4).max(120.0);
-        // Bottom left, over the controls and the viewport's lower edge: the scene's middle
-        // (where one probes) stays in view; the user can move it.
-        egui::Window::new("Pixel inspector")
-            .open(&mut open)
-            .pivot(egui::Align2::LEFT_BOTTOM)
-            .default_pos(egui::pos2(screen.left() + 8.0, screen.bottom() - 32.0))
-            .default_width(560.0)
-            .max_height(height)
-            .collapsible(true)
-            .show(ctx, |ui| {
-                ui.horizontal(|ui| {
-                    if ui.button("Clear probes").clicked() {
-                        self.clear_probes();
-                    }
-                    ui.label("click: probe · Shift+hover: live · Ctrl+click: pin (up to 4)");
-                });
-                if let Some(e) = &self.inspector.probing.error {
-                    ui.colored_label(ui.visuals().error_fg_color, e);
-                }
-                inspector::show(ui, &self.inspector.probing.entries);
-            });
-        if !open {
-            self.clear_probes();
-        }
     }
 
     /// Each view's probes as points on the plots (where the pixel lies on each curve).

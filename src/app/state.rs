@@ -6,6 +6,7 @@
 use crate::Params;
 use crate::scene::Encode;
 
+use super::dock::InspectorDock;
 use super::exercise::ExerciseRoom;
 use super::exporting::{ExportJobs, ExportSettings};
 use super::falsecolour::FalseColour;
@@ -92,6 +93,10 @@ pub struct InspectorRoom {
     pub false_colour: FalseColour,
     /// "Error vs f64": view A's f64 reference, computed on a worker thread.
     pub(in crate::app) reference: ReferenceWorker,
+    /// The docked panel's remembered height and collapsed state.
+    pub dock: InspectorDock,
+    /// The docked panel's rectangle in the last frame, in points (`None`: not shown).
+    pub dock_rect: Option<egui::Rect>,
 }
 
 /// Presentation mode.

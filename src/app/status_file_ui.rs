@@ -53,7 +53,8 @@ impl ShadelabApp {
             Some([x, y, w, h]) => format!("viewport {x} {y} {w} {h}\n{rest}"),
             None => format!("viewport none\n{rest}"),
         } + &widget
-            + &self.lecture_status_line();
+            + &self.lecture_status_line()
+            + &self.inspector_status_line(ctx);
         let file = &mut self.window.status_file;
         let Some((path, last)) = &mut file.target else { return };
         if *last == text {

@@ -21,6 +21,7 @@ impl ShadelabApp {
             (rect.width() * ppp).round() as u32,
             (rect.height() * ppp).round() as u32,
         ];
+        self.fit_probes(px[2], px[3]);
         let on_divider = self.divider_input(ui, rect, &response);
         if !on_divider {
             self.camera_input(ui, &response);
