@@ -17,7 +17,10 @@ impl ShadelabApp {
         let frame = self.panel_frame(ui);
         let shown = if self.inspector.dock.collapsed {
             // Its own id: the open panel's remembered height stays as it was.
-            egui::Panel::bottom("inspector collapsed").frame(frame).resizable(false).show(ui, |ui| self.dock_header_ui(ui))
+            egui::Panel::bottom("inspector collapsed")
+                .frame(frame)
+                .resizable(false)
+                .show(ui, |ui| self.dock_header_ui(ui))
         } else {
             let max = (ui.available_height() * MAX_SHARE).max(MIN_HEIGHT);
             let shown = egui::Panel::bottom("inspector")

@@ -15,6 +15,9 @@ pub const EASE_SECONDS: f64 = 0.3;
 pub struct OverlayShown {
     pub band: egui::Rect,
     pub body_size: f32,
+    /// The page shown (from 0) of the step's text, and how many it has at this size.
+    pub page: usize,
+    pub pages: usize,
 }
 
 /// The lecture the window is showing.
@@ -39,6 +42,8 @@ pub struct LectureState {
     pub(super) markdown: egui_commonmark::CommonMarkCache,
     /// The presentation overlay of the last frame.
     pub overlay: Option<OverlayShown>,
+    /// The overlay's page of a long step text (from 0; past the last: the last).
+    pub page: usize,
 }
 
 /// Numeric fields on their way from one step's values to the next's.
@@ -64,6 +69,7 @@ impl LectureState {
             placed: None,
             markdown: Default::default(),
             overlay: None,
+            page: 0,
         }
     }
 

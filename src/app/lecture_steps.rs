@@ -75,7 +75,7 @@ impl ShadelabApp {
             written: Vec::new(),
         });
         if let Some(l) = &mut self.lecture {
-            (l.step, l.free_play, l.blank, l.arrived) = (index, false, false, to);
+            (l.step, l.free_play, l.blank, l.arrived, l.page) = (index, false, false, to, 0);
             (l.probes, l.placed, l.easing) = (step.probes, None, easing);
         }
         self.ease_frame(None);
@@ -237,10 +237,10 @@ impl ShadelabApp {
             (next, previous, i.consume_key(Modifiers::NONE, Key::F5), shift_f5, dot)
         });
         if next {
-            self.step_by(1);
+            self.next_page_or_step();
         }
         if previous {
-            self.step_by(-1);
+            self.previous_page_or_step();
         }
         if f5 || shift_f5 {
             self.present_lecture(f5);

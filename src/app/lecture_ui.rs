@@ -14,6 +14,9 @@ pub const OVERLAY_TEXT: Color32 = Color32::WHITE;
 pub const OVERLAY_PANEL_ALPHA: u8 = 217;
 /// The overlay's body text height as a share of the window's height (at least 3 %, legible from the back of a lecture hall).
 pub const OVERLAY_BODY: f32 = 0.034;
+/// The least body text size a long step text shrinks to before it continues on a second page
+/// (above the 3 % that reads from the back of a hall).
+pub const OVERLAY_LEAST_BODY: f32 = 0.031;
 /// The overlay band's bottom at most, as a share of the viewport's height: the centre stays free.
 pub const OVERLAY_MAX_HEIGHT: f32 = 0.36;
 /// The colour of marked controls and of the step's plot.
@@ -219,56 +222,73 @@ impl ShadelabApp {
     }
 
     /// Presentation mode with a lecture: the step's title and text large in a band along the
-    /// viewport's top or bottom (the centre stays free), with "N / M".
+    /// viewport's top or bottom (the centre stays free), with "N / M". A long text shrinks to
+    /// fit, down to [`OVERLAY_LEAST_BODY`], and past that continues on pages ("1/2"), whole rows
+    /// each: never cut.
     pub(super) fn lecture_overlay(&mut self, ui: &Ui, rect: Rect) {
         let Some(l) = &self.lecture else { return };
         let step = l.current();
-        let body = (ui.ctx().content_rect().height() * OVERLAY_BODY).max(12.0);
-        let (margin, pad) = (body * 0.8, body * 0.6);
-        // Narrower by the "N / M" counter at the band's top right.
-        let width = (rect.width() - 2.0 * margin - 2.0 * pad - 4.0 * body).max(40.0);
-        let text_format = |size: f32, mono: bool| TextFormat {
-            font_id: if mono { FontId::monospace(size) } else { FontId::proportional(size) },
-            color: OVERLAY_TEXT,
-            ..Default::default()
-        };
-        let mut job = LayoutJob::default();
-        job.append(&step.title, 0.0, text_format(body * 1.25, false));
-        for (line, kind) in plain(&step.text) {
-            let line = if kind == Kind::Row { line.replace('\t', "   ") } else { line };
-            job.append(&format!("\n{line}"), 0.0, text_format(body, kind == Kind::Code));
-        }
-        job.wrap.max_width = width;
+        let window = ui.ctx().content_rect().height();
+        let (mut body, least) = ((window * OVERLAY_BODY).max(12.0), (window * OVERLAY_LEAST_BODY).max(12.0));
         let painter = ui.painter_at(rect);
         // Below the compare views' chips, if any.
-        let top = if self.view_count() > 1 { margin + 2.6 * body } else { margin };
-        let max_height = rect.height() * OVERLAY_MAX_HEIGHT - top - 2.0 * pad;
-        let mut galley = painter.layout_job(job.clone());
-        if galley.size().y > max_height {
-            // Too long for the band: as many rows as fit, ending in "…".
-            let rows = galley.rows.len() as f32 * max_height / galley.size().y;
-            job.wrap.max_rows = (rows.floor() as usize).max(1);
-            galley = painter.layout_job(job);
+        let top = |body: f32| if self.view_count() > 1 { body * 0.8 + 2.6 * body } else { body * 0.8 };
+        let max_height = |body: f32| rect.height() * OVERLAY_MAX_HEIGHT - top(body) - 2.0 * body * 0.6;
+        let mut galley = painter.layout_job(overlay_job(step, body, rect.width()));
+        while galley.size().y > max_height(body) && body > least {
+            body = (body * 0.96).max(least);
+            galley = painter.layout_job(overlay_job(step, body, rect.width()));
         }
-        let size = galley.size() + egui::vec2(2.0 * pad, 2.0 * pad);
+        let (margin, pad) = (body * 0.8, body * 0.6);
+        let rows: Vec<(f32, f32)> = galley.rows.iter().map(|r| (r.rect().top(), r.rect().bottom())).collect();
+        let pages = super::lecture_pages_ui::pages(&rows, max_height(body));
+        let page = l.page.min(pages.len() - 1);
+        let (from, to) = pages[page];
+        let size = egui::vec2(galley.size().x, to - from) + egui::vec2(2.0 * pad, 2.0 * pad);
         // The top by default (the floor scenes' highlight is in the lower half); the bottom
         // when a probe of the step is in the upper half (the rim steps probe the top contour).
-        let low = l.current().probes.iter().any(|p| p[1] < crate::lecture::PROBE_SIZE.1 / 2);
-        let y = if low { rect.bottom() - margin - size.y } else { rect.top() + top };
+        let low = step.probes.iter().any(|p| p[1] < crate::lecture::PROBE_SIZE.1 / 2);
+        let y = if low { rect.bottom() - margin - size.y } else { rect.top() + top(body) };
         let band =
             Rect::from_min_size(egui::pos2(rect.left() + margin, y), egui::vec2(rect.width() - 2.0 * margin, size.y));
         painter.rect_filled(band, 6.0, Color32::from_black_alpha(OVERLAY_PANEL_ALPHA));
-        painter.galley(band.min + egui::vec2(pad, pad), galley, OVERLAY_TEXT);
-        let counter = format!("{} / {}", l.step + 1, l.lecture.steps.len());
-        painter.text(
+        // This page's rows: the galley moved up by the pages before, clipped to the band.
+        let text = band.shrink(pad);
+        painter.with_clip_rect(text.intersect(rect)).galley(text.min - egui::vec2(0.0, from), galley, OVERLAY_TEXT);
+        let corner = |pos: egui::Pos2, align: egui::Align2, text: String| {
+            painter.text(pos, align, text, FontId::proportional(body), OVERLAY_TEXT);
+        };
+        corner(
             band.right_top() + egui::vec2(-pad, pad),
             egui::Align2::RIGHT_TOP,
-            counter,
-            FontId::proportional(body),
-            OVERLAY_TEXT,
+            format!("{} / {}", l.step + 1, l.lecture.steps.len()),
         );
+        if pages.len() > 1 {
+            let mark = format!("{}/{}", page + 1, pages.len());
+            corner(band.right_bottom() + egui::vec2(-pad, -pad), egui::Align2::RIGHT_BOTTOM, mark);
+        }
         if let Some(l) = &mut self.lecture {
-            l.overlay = Some(OverlayShown { band, body_size: body });
+            l.page = page;
+            l.overlay = Some(OverlayShown { band, body_size: body, page, pages: pages.len() });
         }
     }
+}
+
+/// The overlay's text at body size `body` in a viewport `width` wide: the title, then the
+/// step's text as plain lines (code in monospace), wrapped beside the "N / M" counter.
+fn overlay_job(step: &crate::lecture::Step, body: f32, width: f32) -> LayoutJob {
+    let (margin, pad) = (body * 0.8, body * 0.6);
+    let text_format = |size: f32, mono: bool| TextFormat {
+        font_id: if mono { FontId::monospace(size) } else { FontId::proportional(size) },
+        color: OVERLAY_TEXT,
+        ..Default::default()
+    };
+    let mut job = LayoutJob::default();
+    job.append(&step.title, 0.0, text_format(body * 1.25, false));
+    for (line, kind) in plain(&step.text) {
+        let line = if kind == Kind::Row { line.replace('\t', "   ") } else { line };
+        job.append(&format!("\n{line}"), 0.0, text_format(body, kind == Kind::Code));
+    }
+    job.wrap.max_width = (width - 2.0 * margin - 2.0 * pad - 4.0 * body).max(40.0);
+    job
 }

@@ -14,9 +14,9 @@
 //! so `state` can name every room's type without a room importing the state back.
 
 mod bars;
+pub mod controls;
 pub mod dock;
 mod dock_ui;
-pub mod controls;
 pub mod exercise;
 mod exercise_panel;
 mod exercise_run_ui;
@@ -35,6 +35,7 @@ mod formulas;
 pub mod inspector;
 mod keys;
 pub mod lecture;
+mod lecture_pages_ui;
 mod lecture_steps;
 pub mod lecture_ui;
 pub mod model_load;
@@ -46,6 +47,8 @@ pub(crate) mod pace;
 pub mod paint;
 mod panels;
 pub mod plots;
+pub mod probe_labels;
+pub mod probe_labels_ui;
 pub mod probing;
 mod probing_ui;
 mod recent;

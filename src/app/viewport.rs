@@ -68,6 +68,7 @@ impl ShadelabApp {
         } else if self.presentation.on {
             self.presentation_overlay(ui, rect);
         }
+        self.presentation_probe_labels(ui, rect, px);
     }
 
     /// Orbit with left-drag, pan with right-drag, zoom with the wheel, reset on double-click.

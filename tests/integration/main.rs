@@ -12,6 +12,7 @@ mod bench;
 mod cli;
 mod compare_app;
 mod dialogs;
+mod dock_app;
 mod egui_cost;
 mod exercise;
 mod exercise_app;
