@@ -10,7 +10,7 @@ pub const DEFAULT_HEIGHT: f32 = 220.0;
 pub const MIN_HEIGHT: f32 = 80.0;
 /// The panel's largest share of the space the viewport and it share: the image stays the
 /// larger part.
-pub const MAX_SHARE: f32 = 0.6;
+pub const MAX_SHARE: f32 = 0.5;
 
 /// The docked inspector's state that comes back on the next start.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]

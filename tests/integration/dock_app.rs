@@ -123,8 +123,9 @@ fn the_inspector_is_resized_by_its_top_edge_and_remembered() {
     h.run();
     let dock = h.state().inspector.dock_rect.unwrap();
     assert!((dock.height() - 200.0).abs() <= 1.0, "{dock:?}");
-    // Drag the top edge up by 60 points.
-    let (from, to) = (egui::pos2(dock.center().x, dock.top()), egui::pos2(dock.center().x, dock.top() - 60.0));
+    // Drag the top edge up by 60 points (from just inside the panel: above its edge is the
+    // viewport, whose drag orbits).
+    let (from, to) = (egui::pos2(dock.center().x, dock.top() + 2.0), egui::pos2(dock.center().x, dock.top() - 58.0));
     h.hover_at(from);
     h.run();
     h.event(Event::PointerButton {

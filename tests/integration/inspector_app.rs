@@ -52,9 +52,13 @@ fn a_click_probes_the_pixel_the_viewport_shows() {
     let mut h = harness(Params::default());
     settle(&mut h);
     let camera = h.state().params.camera.clone();
-    let (pos, pixel) = centre(&h);
+    let (pos, _) = centre(&h);
     click(&mut h, pos, Modifiers::NONE);
-    assert_eq!(h.state().inspector.probing.current, Some(pixel));
+    // The docked inspector opened below the viewport, which shrank: the probe stayed on its
+    // surface point, the centre (within rounding).
+    let (_, centre_now) = centre(&h);
+    let pixel = h.state().inspector.probing.current.expect("the click did not probe");
+    assert!(pixel[0].abs_diff(centre_now[0]) <= 1 && pixel[1].abs_diff(centre_now[1]) <= 1, "{pixel:?}");
     assert_eq!(h.state().params.camera, camera, "a click must not orbit");
     probes_back(&mut h, 1, 1);
     let probe = h.state().inspector.probing.results[0].as_ref().unwrap().probes[0].clone();
@@ -113,8 +117,10 @@ fn a_drag_orbits_without_probing_and_ctrl_click_pins() {
     assert_eq!(h.state().inspector.probing.pinned.len(), 4, "at most four pins");
     assert_eq!(h.state().inspector.probing.current, None);
     probes_back(&mut h, 1, 4);
-    // Ctrl+click on a pin unpins it.
-    click(&mut h, pos + egui::vec2(-40.0, 0.0), Modifiers::COMMAND);
+    // Ctrl+click on a pin unpins it. The first pin opened the docked inspector, which shrank
+    // the viewport: that pin moved with its surface point, so the click goes where it is now.
+    let ([x, y, ..], first) = (h.state().viewport.viewport_px.unwrap(), h.state().inspector.probing.pinned[0]);
+    click(&mut h, egui::pos2((x + first[0]) as f32 + 0.5, (y + first[1]) as f32 + 0.5), Modifiers::COMMAND);
     assert_eq!(h.state().inspector.probing.pinned.len(), 3);
 }
 
@@ -123,10 +129,15 @@ fn shift_hover_probes_live_in_every_view() {
     let mut h = harness(presets::load("phong-8").unwrap());
     h.state_mut().view_from_preset(1, "blinn-32");
     h.run();
+    // The first probe opens the docked inspector below the viewport, which shrinks: then the
+    // pointer goes where the floor is.
+    h.event(Event::ModifiersChanged(Modifiers::SHIFT));
+    let (centre, _) = centre(&h);
+    h.hover_at(centre);
+    h.run();
     let [x, y, w, hh] = h.state().viewport.viewport_px.unwrap();
     // Side by side: view B's half, on the lecture's floor (above it is the background).
     let pos = egui::pos2((x + w * 3 / 4) as f32 + 0.5, (y + hh * 3 / 4) as f32 + 0.5);
-    h.event(Event::ModifiersChanged(Modifiers::SHIFT));
     h.hover_at(pos);
     h.run();
     let Some(pixel) = h.state().inspector.probing.current else { panic!("Shift+hover did not probe") };

@@ -77,10 +77,12 @@ fn opening_at_a_step_shows_exactly_that_steps_scene() {
             // The probes, scaled from 800×600 to the viewport.
             let scaled: Vec<[u32; 2]> = step.probes.iter().map(|&[px, py]| [px * w / 800, py * hh / 600]).collect();
             assert_eq!(h.state().inspector.probing.pinned, scaled);
-            // Without the probe markers drawn over the image.
+            // Without the probe markers drawn over the image (and the docked inspector: the
+            // viewport takes its room again).
             h.state_mut().clear_probes();
             h.run();
             let window_clean = h.render().unwrap();
+            let [x, y, w, hh] = h.state().viewport.viewport_px.unwrap();
             let shown = image::imageops::crop_imm(&window_clean, x, y, w, hh).to_image();
             let Preset::Single(p) = lecture.scene(1).unwrap() else { panic!("step 1 is a single view") };
             let rendered = common::renderer(common::gpu()).render_image(&p, w, hh).unwrap();
@@ -299,7 +301,8 @@ fn the_presentation_overlay_is_large_high_contrast_and_off_centre() {
     // Step 1 probes the floor's lower half: the band is at the top. Step 5 probes the
     // sphere's top contour: the band moves to the bottom.
     assert!(shown.band.bottom() < centre_y, "step 1: {:?}", shown.band);
-    for _ in 0..4 {
+    // (A clicker's key shows a long step's next page first.)
+    while step_of(&h) < 5 {
         press(&mut h, Key::ArrowRight);
     }
     let shown = h.state().lecture.as_ref().unwrap().overlay.unwrap();
@@ -348,7 +351,12 @@ fn every_step_shows_in_the_panel_and_in_presentation_mode() {
         if number == count / 2 {
             press(&mut h, Key::F11);
         }
-        press(&mut h, Key::PageDown);
+        // In presentation mode a long step's text shows its pages first.
+        let pages =
+            h.state().lecture.as_ref().unwrap().overlay.filter(|_| h.state().presentation.on).map_or(1, |o| o.pages);
+        for _ in 0..pages {
+            press(&mut h, Key::PageDown);
+        }
     }
     assert!(h.state().presentation.on);
 }
