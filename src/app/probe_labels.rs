@@ -80,7 +80,8 @@ pub const GAP: f32 = 20.0;
 
 /// Where a label of `size` goes beside the marker at `centre`: right or left of it, below or
 /// above, the first place inside `bounds` that overlaps no rectangle of `taken` (other labels,
-/// other markers); else the first inside `bounds`; else the first. Never over `centre`.
+/// other markers); else such a place moved inside `bounds` where that keeps it off the
+/// marker; else the first inside `bounds`; else the first. Never over `centre`.
 pub fn place(centre: Pos2, size: Vec2, bounds: Rect, taken: &[Rect]) -> Rect {
     let candidates = [
         Rect::from_min_size(pos2(centre.x + GAP, centre.y - size.y / 2.0), size),
@@ -94,12 +95,32 @@ pub fn place(centre: Pos2, size: Vec2, bounds: Rect, taken: &[Rect]) -> Rect {
     ];
     let inside = |r: &Rect| bounds.contains_rect(*r);
     let free = |r: &Rect| !taken.iter().any(|t| t.intersects(*r));
-    candidates
-        .iter()
-        .find(|r| inside(r) && free(r))
-        .or_else(|| candidates.iter().find(|r| inside(r)))
+    let marker = marker_rect(centre);
+    // Near an edge: moved inside, unless that brings it over the marker.
+    let moved: Vec<Rect> =
+        candidates.iter().map(|r| move_inside(*r, bounds)).filter(|r| inside(r) && !r.intersects(marker)).collect();
+    (candidates.iter().find(|r| inside(r) && free(r)))
+        .or_else(|| moved.iter().find(|r| free(r)))
+        .or_else(|| candidates.iter().chain(&moved).find(|r| inside(r)))
         .copied()
         .unwrap_or(candidates[0])
+}
+
+/// `r` moved the least way that puts it inside `bounds` (where it fits).
+fn move_inside(r: Rect, bounds: Rect) -> Rect {
+    let shift = |lo: f32, hi: f32, min: f32, max: f32| {
+        if lo < min {
+            min - lo
+        } else if hi > max {
+            (max - hi).max(min - lo)
+        } else {
+            0.0
+        }
+    };
+    r.translate(vec2(
+        shift(r.left(), r.right(), bounds.left(), bounds.right()),
+        shift(r.top(), r.bottom(), bounds.top(), bounds.bottom()),
+    ))
 }
 
 /// The square a marker covers (ring, ticks and number), which no label may cover.
@@ -129,6 +150,10 @@ mod tests {
         for (r, c) in [(a, pos2(100.0, 100.0)), (first, p), (second, q)] {
             assert!(!r.contains(c), "{r:?} covers {c:?}");
         }
+        // Wider than either side of the marker: moved inside rather than cut by the edge.
+        let (c, wide) = (pos2(250.0, 200.0), vec2(301.0, 30.0));
+        let moved = place(c, wide, bounds, &[]);
+        assert!(bounds.contains_rect(moved) && !moved.intersects(marker_rect(c)), "{moved:?}");
         // Nowhere fits: still never over the pixel.
         let tiny = Rect::from_min_size(pos2(0.0, 0.0), vec2(50.0, 20.0));
         assert!(!place(pos2(25.0, 10.0), size, tiny, &[]).contains(pos2(25.0, 10.0)));
