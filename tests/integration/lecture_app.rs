@@ -73,7 +73,7 @@ fn opening_at_a_step_shows_exactly_that_steps_scene() {
         if number == 1 {
             settle(&mut h);
             let window = h.render().unwrap();
-            let [x, y, w, hh] = h.state().viewport.viewport_px.unwrap();
+            let [_, _, w, hh] = h.state().viewport.viewport_px.unwrap();
             // The probes, scaled from 800×600 to the viewport.
             let scaled: Vec<[u32; 2]> = step.probes.iter().map(|&[px, py]| [px * w / 800, py * hh / 600]).collect();
             assert_eq!(h.state().inspector.probing.pinned, scaled);
