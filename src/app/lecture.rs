@@ -15,6 +15,9 @@ pub const EASE_SECONDS: f64 = 0.3;
 pub struct OverlayShown {
     pub band: egui::Rect,
     pub body_size: f32,
+    /// The page shown (from 0) of the step's text, and how many it has at this size.
+    pub page: usize,
+    pub pages: usize,
 }
 
 /// The lecture the window is showing.
@@ -41,6 +44,8 @@ pub struct LectureState {
     pub overlay: Option<OverlayShown>,
     /// When F5 started presenting (the console's clock).
     pub presented_at: Option<std::time::Instant>,
+    /// The overlay's page of a long step text (from 0; past the last: the last).
+    pub page: usize,
 }
 
 /// Numeric fields on their way from one step's values to the next's.
@@ -67,6 +72,7 @@ impl LectureState {
             markdown: Default::default(),
             overlay: None,
             presented_at: None,
+            page: 0,
         }
     }
 

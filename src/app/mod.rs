@@ -15,6 +15,8 @@
 
 mod bars;
 pub mod controls;
+pub mod dock;
+mod dock_ui;
 pub mod exercise;
 mod exercise_panel;
 mod exercise_run_ui;
@@ -35,6 +37,7 @@ mod history_ui;
 pub mod inspector;
 mod keys;
 pub mod lecture;
+mod lecture_pages_ui;
 mod lecture_steps;
 pub mod lecture_ui;
 pub mod model_load;
@@ -46,6 +49,8 @@ pub(crate) mod pace;
 pub mod paint;
 mod panels;
 pub mod plots;
+pub mod probe_labels;
+pub mod probe_labels_ui;
 pub mod probing;
 mod probing_ui;
 pub mod projector;
@@ -103,6 +108,7 @@ impl ShadelabApp {
         app.window.ui_scale = saved.ui_scale.clamp(0.5, 3.0);
         app.export.settings = saved.export;
         app.gamma_on_encode = saved.gamma_on_encode;
+        app.inspector.dock = saved.inspector;
         file_field::replace(&app.files.recent, saved.recent);
         app.exercises.progress = saved.exercises;
         app.projector.placement = saved.projector;
@@ -142,6 +148,8 @@ impl ShadelabApp {
                 plot_probes: Vec::new(),
                 false_colour: falsecolour::FalseColour::Off,
                 reference: Default::default(),
+                dock: Default::default(),
+                dock_rect: None,
             },
             presentation: PresentationRoom::default(),
             projector: Default::default(),
@@ -396,7 +404,6 @@ impl eframe::App for ShadelabApp {
         }
         self.shader_banner(&ctx);
         self.keys_window(&ctx);
-        self.inspector_window(&ctx);
         self.export_window_ui(&ctx);
         self.shader_window(&ctx);
         self.write_status_file(&ctx);

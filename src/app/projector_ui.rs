@@ -8,7 +8,7 @@
 use super::ShadelabApp;
 use super::paint::{Job, Paint, THUMBNAIL_SLOT, ViewportCallback};
 use super::plots;
-use super::viewport::{Shown, snapped};
+use super::viewport::{Shown, Surface, snapped};
 use crate::gpu::TermOutput;
 use crate::presets::Preset;
 use egui::{Key, Modifiers, RichText, ViewportCommand};
@@ -102,8 +102,9 @@ impl ShadelabApp {
         }
         self.projector.size_px = Some(shown.render);
         self.projector.viewport_px = Some(px);
+        self.fit_probes(shown.render[0], shown.render[1]);
         self.viewport.render_px = Some(shown.render);
-        self.viewport_contents(ui, &shown, true);
+        self.viewport_contents(ui, &shown, Surface::Projector);
     }
 
     /// Moves the projector to its monitor and sets its full screen.

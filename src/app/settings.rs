@@ -29,6 +29,8 @@ pub struct Saved {
     pub exercises: crate::exercise::Progress,
     /// Where the projector window goes (absent in files written before it existed).
     pub projector: super::projector::Placement,
+    /// The docked inspector's height and collapsed state (absent in older files).
+    pub inspector: super::dock::InspectorDock,
 }
 
 impl Default for Saved {
@@ -42,6 +44,7 @@ impl Default for Saved {
             recent: Recent::default(),
             exercises: crate::exercise::Progress::default(),
             projector: Default::default(),
+            inspector: Default::default(),
         }
     }
 }

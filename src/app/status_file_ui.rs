@@ -54,7 +54,8 @@ impl ShadelabApp {
             None => format!("viewport none\n{rest}"),
         } + &widget
             + &self.lecture_status_line()
-            + &self.projector.status_line();
+            + &self.projector.status_line()
+            + &self.inspector_status_line(ctx);
         let file = &mut self.window.status_file;
         let Some((path, last)) = &mut file.target else { return };
         if *last == text {

@@ -32,6 +32,15 @@ impl Shown {
     }
 }
 
+/// Which window's viewport is drawn: the main window's, the lecturer's console's preview of
+/// the projector's image, or the projector window's.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(super) enum Surface {
+    Main,
+    Console,
+    Projector,
+}
+
 /// A rectangle snapped to physical pixels (so each texel lands on exactly one pixel), and
 /// those pixels.
 pub(super) fn snapped(r: egui::Rect, ppp: f32) -> (egui::Rect, [u32; 4]) {
@@ -55,6 +64,8 @@ impl ShadelabApp {
         let (rect, px) = snapped(projected.map_or(avail, |size| super::projector::fit(avail, size)), ppp);
         let response = ui.allocate_rect(rect, egui::Sense::click_and_drag());
         let shown = Shown { rect, px, render: projected.unwrap_or([px[2], px[3]]), record: projected.is_none() };
+        // Probes stay on their surface points when the rendered size changes.
+        self.fit_probes(shown.render[0], shown.render[1]);
         self.viewport_input(ui, &response, &shown);
         if px[2] == 0 || px[3] == 0 {
             // Minimised or squeezed to nothing: nothing to render.
@@ -67,7 +78,8 @@ impl ShadelabApp {
         }
         let dragging = ui.ctx().dragged_id().is_some() || response.dragged() || self.projector.dragging;
         self.drag_scale(ui, dragging);
-        self.viewport_contents(ui, &shown, projected.is_none());
+        let surface = if projected.is_some() { Surface::Console } else { Surface::Main };
+        self.viewport_contents(ui, &shown, surface);
     }
 
     /// The camera, probe (and divider) input on a viewport's response.
@@ -99,8 +111,10 @@ impl ShadelabApp {
     }
 
     /// What a window's viewport shows: the views (or their absence), then what is drawn over
-    /// them; `overlays`: the presentation overlay too (not in the console's preview).
-    pub(super) fn viewport_contents(&mut self, ui: &egui::Ui, shown: &Shown, overlays: bool) {
+    /// them: in presentation mode the overlay and the probes' labels (the projector labels
+    /// its probes always; the console's preview has neither: its inspector has the tables).
+    pub(super) fn viewport_contents(&mut self, ui: &egui::Ui, shown: &Shown, surface: Surface) {
+        let overlays = surface != Surface::Console;
         let rect = shown.rect;
         if self.viewport.paint.render_state().is_some() {
             self.paint_views(ui, shown);
@@ -121,6 +135,8 @@ impl ShadelabApp {
         } else if overlays && self.presentation.on {
             self.presentation_overlay(ui, rect);
         }
+        let labels = (self.presentation.on && overlays) || surface == Surface::Projector;
+        self.probe_labels_over(ui, shown, labels);
     }
 
     /// Orbit with left-drag, pan with right-drag, zoom with the wheel, reset on double-click.
