@@ -6,6 +6,7 @@
 
 pub mod app;
 pub mod bench;
+pub mod colour_vision;
 pub mod compare;
 pub mod error;
 pub mod exercise;
