@@ -133,6 +133,7 @@ pub fn load_any(name: &str) -> Result<Preset, FigureError> {
         difference: file.difference,
         labels: file.labels,
         full_scale: None,
+        heat_map: Default::default(),
     };
     comparison.validate()?;
     Ok(Preset::Compare(comparison))

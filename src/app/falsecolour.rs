@@ -1,10 +1,11 @@
 //! False colour: one term of every shown view (diffuse, specular, rim, attenuation, N·L, n·v)
 //! rendered by the scene shader's `TERM_OUTPUT` variant into a float target and composited
-//! through the difference map's heat colours (`figure::heat_color`), with a legend and its
+//! through the difference map's heat colours (`figure::HeatMap`), with a legend and its
 //! range beside the viewport. The range is fixed for the cosines (−1..1) and 0..the largest
 //! value seen for the others, read back from the last render without waiting; all views share
 //! it, so their colours compare.
 
+use crate::figure::HeatMap;
 use crate::gpu::TermOutput;
 
 /// What the viewport shows instead of the images.
@@ -52,8 +53,31 @@ pub(super) fn selector_ui(choice: &mut FalseColour, ui: &mut egui::Ui) {
         .on_hover_text("Show one term of every view as a heat map (the range is in the legend)");
 }
 
-/// The legend at the viewport's right edge: the term, its units, a colour bar and its range.
-pub(super) fn legend_ui(ui: &egui::Ui, viewport: egui::Rect, (title, unit): (&str, &str), range: (f32, f32)) {
+/// The "Heat map" selector: the colours of false colour and of the difference layout.
+pub(super) fn heat_map_ui(choice: &mut HeatMap, ui: &mut egui::Ui) {
+    egui::ComboBox::from_label("Heat map")
+        .selected_text(choice.name())
+        .show_ui(ui, |ui| {
+            for m in HeatMap::ALL {
+                ui.selectable_value(choice, m, m.name());
+            }
+        })
+        .response
+        .on_hover_text(
+            "The heat maps' colours (false colour and the difference layout): viridis reads in order \
+             with every common colour-vision deficiency and in grey; classic is shadelab's first map",
+        );
+}
+
+/// The legend at the viewport's right edge: the term, its units, a colour bar in `map`'s
+/// colours and its range.
+pub(super) fn legend_ui(
+    ui: &egui::Ui,
+    viewport: egui::Rect,
+    (title, unit): (&str, &str),
+    range: (f32, f32),
+    map: HeatMap,
+) {
     let painter = ui.painter_at(viewport);
     let (bar_w, bar_h) = (18.0, (viewport.height() * 0.5).clamp(60.0, 320.0));
     let right = viewport.right() - 16.0;
@@ -73,7 +97,7 @@ pub(super) fn legend_ui(ui: &egui::Ui, viewport: egui::Rect, (title, unit): (&st
     for i in 0..steps {
         // Top is the range's high end.
         let t = 1.0 - (f64::from(i) + 0.5) / f64::from(steps);
-        let c = crate::figure::heat_color(t).0;
+        let c = map.color(t).0;
         let y0 = bar.top() + bar_h * i as f32 / steps as f32;
         let cell = egui::Rect::from_min_max(
             egui::pos2(bar.left(), y0),

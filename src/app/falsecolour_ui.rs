@@ -21,17 +21,17 @@ impl ShadelabApp {
 
     /// The legend of what the viewport shows, if it is not the images.
     pub(super) fn false_colour_legend(&self, ui: &egui::Ui, rect: egui::Rect, difference: bool, have_reference: bool) {
-        let range = self.false_colour_range();
+        let (range, map) = (self.false_colour_range(), self.inspector.heat_map);
         match self.inspector.false_colour {
             FalseColour::Off => {}
             _ if difference => {}
-            FalseColour::Term(t) => legend_ui(ui, rect, (t.label(), t.unit()), range),
+            FalseColour::Term(t) => legend_ui(ui, rect, (t.label(), t.unit()), range, map),
             FalseColour::ErrorVsF64 if have_reference => {
-                legend_ui(ui, rect, ("Error vs f64 (view A)", "|GPU − f64 reference|, 8-bit codes"), range);
+                legend_ui(ui, rect, ("Error vs f64 (view A)", "|GPU − f64 reference|, 8-bit codes"), range, map);
             }
             FalseColour::ErrorVsF64 => {
                 let unit = self.inspector.reference.error.as_deref().unwrap_or("computing the f64 reference…");
-                legend_ui(ui, rect, ("Error vs f64 (view A)", unit), range);
+                legend_ui(ui, rect, ("Error vs f64 (view A)", unit), range, map);
             }
         }
     }

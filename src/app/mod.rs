@@ -42,6 +42,7 @@ mod multiview_ui;
 mod overlay;
 pub(crate) mod pace;
 pub mod paint;
+pub mod palette;
 mod panels;
 pub mod plots;
 pub mod probing;
@@ -126,6 +127,7 @@ impl ShadelabApp {
                 probing: probing::Probing::default(),
                 plot_probes: Vec::new(),
                 false_colour: falsecolour::FalseColour::Off,
+                heat_map: Default::default(),
                 reference: Default::default(),
             },
             presentation: PresentationRoom::default(),

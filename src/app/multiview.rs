@@ -47,14 +47,6 @@ impl WindowLayout {
     }
 }
 
-/// The chip colours of views A–D (their plots' curves use the same).
-pub const CHIP_COLORS: [egui::Color32; 4] = [
-    egui::Color32::from_rgb(90, 160, 255),
-    egui::Color32::from_rgb(255, 150, 60),
-    egui::Color32::from_rgb(110, 210, 110),
-    egui::Color32::from_rgb(210, 120, 230),
-];
-
 /// The views besides the selected one and how they are shown.
 #[derive(Debug, Clone)]
 pub struct MultiView {

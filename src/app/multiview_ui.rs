@@ -1,7 +1,8 @@
 //! The app's side of the views: adding, removing and laying them out.
 
 use super::ShadelabApp;
-use super::multiview::{CHIP_COLORS, SECTIONS, ViewPart, WindowLayout};
+use super::multiview::{SECTIONS, ViewPart, WindowLayout};
+use super::palette::CHIP_COLORS;
 use crate::figure::{Comparison, DifferenceSpace, LETTERS, Layout};
 use crate::scene::Params;
 use crate::{export, presets};
@@ -129,6 +130,7 @@ impl ShadelabApp {
             difference: self.compare.difference,
             labels: self.compare.labels,
             full_scale: full_scale.filter(|_| layout == Layout::Difference),
+            heat_map: self.inspector.heat_map,
         })
     }
 
@@ -137,6 +139,7 @@ impl ShadelabApp {
     pub fn restore_comparison(&mut self, c: &Comparison) {
         self.open_comparison(c);
         self.compare.labels = c.labels;
+        self.inspector.heat_map = c.heat_map;
         if let Some(s) = c.full_scale {
             let k = usize::from(c.difference == DifferenceSpace::Codes);
             self.compare.full_scale[k] = s as f32;

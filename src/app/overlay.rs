@@ -3,7 +3,8 @@
 
 use super::ShadelabApp;
 use super::flip::FlipStatus;
-use super::multiview::{CHIP_COLORS, ViewPart, WindowLayout};
+use super::multiview::{ViewPart, WindowLayout};
+use super::palette::CHIP_COLORS;
 use crate::figure::DifferenceSpace;
 
 impl ShadelabApp {
@@ -87,7 +88,7 @@ impl ShadelabApp {
     }
 
     /// The heat map's colour bar, 0 at the bottom and the full scale at the top, in the
-    /// colours of `figure::heat_color` (the shader's table is filled from the same function);
+    /// colours of the chosen `figure::HeatMap` (the shader's table is filled from the same);
     /// for ꟻLIP its magma bar 0..1 and the mean, or "computing FLIP…" over the linear map.
     fn colour_bar_ui(&self, ui: &egui::Ui, rect: egui::Rect) {
         let painter = ui.painter_at(rect);
@@ -99,8 +100,8 @@ impl ShadelabApp {
             FlipStatus::Shown { mean } => Some(mean),
             _ => None,
         };
-        let color: fn(f64) -> image::Rgba<u8> =
-            if flip.is_some() { crate::figure::magma_color } else { crate::figure::heat_color };
+        let map = self.inspector.heat_map;
+        let color = |t: f64| if flip.is_some() { crate::figure::magma_color(t) } else { map.color(t) };
         let steps = 64;
         for s in 0..steps {
             let t = 1.0 - f64::from(s) / f64::from(steps - 1);

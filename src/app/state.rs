@@ -90,6 +90,8 @@ pub struct InspectorRoom {
     pub plot_probes: Vec<PlotProbe>,
     /// The term every view shows as false colour (`Off`: the images).
     pub false_colour: FalseColour,
+    /// The heat maps' colours (false colour and the difference layout).
+    pub heat_map: crate::figure::HeatMap,
     /// "Error vs f64": view A's f64 reference, computed on a worker thread.
     pub(in crate::app) reference: ReferenceWorker,
 }

@@ -184,6 +184,7 @@ impl ShadelabApp {
             })
             .collect();
         let reference = self.error_reference(ui, &jobs);
+        self.viewport.paint.set_heat_map(self.inspector.heat_map);
         for (k, part) in parts.iter().enumerate() {
             let [x, y, w, h] = part.area;
             let clip = egui::Rect::from_min_size(

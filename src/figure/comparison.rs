@@ -1,6 +1,7 @@
 //! A comparison of views: its layouts, parts, divider and difference, and its RON form.
 
 use super::error::FigureError;
+use super::heat::HeatMap;
 use crate::scene::{Params, ParamsError};
 use serde::{Deserialize, Serialize};
 
@@ -87,6 +88,9 @@ pub struct Comparison {
     /// scale); `None`: the largest difference. ꟻLIP's scale is always 0..1.
     #[serde(default)]
     pub full_scale: Option<f64>,
+    /// The linear or codes heat map's colours (ꟻLIP keeps its own magma).
+    #[serde(default)]
+    pub heat_map: HeatMap,
 }
 
 /// A rectangle of the figure, in pixels.
@@ -139,7 +143,15 @@ pub fn check_size(comparison: &Comparison, width: u32, height: u32) -> Result<()
 impl Comparison {
     /// A comparison of `views` with the default divider (0.5), linear differences, no labels.
     pub fn new(views: Vec<Params>, layout: Layout) -> Self {
-        Self { views, layout, divider: 0.5, difference: DifferenceSpace::Linear, labels: false, full_scale: None }
+        Self {
+            views,
+            layout,
+            divider: 0.5,
+            difference: DifferenceSpace::Linear,
+            labels: false,
+            full_scale: None,
+            heat_map: HeatMap::Viridis,
+        }
     }
 
     pub fn validate(&self) -> Result<(), FigureError> {

@@ -1,25 +1,10 @@
 //! What a figure draws over the renders: label chips (egui's own font through ab_glyph, so no
-//! system font lookup), the difference heat map's colours and its colour bar.
+//! system font lookup) and the heat map's colour bar.
 
 use ab_glyph::{Font, FontRef, PxScale, ScaleFont, point};
 use image::{Rgba, RgbaImage};
 
 use super::Rect;
-
-/// Colour stops of the heat map from 0 to 1 (magma-like: dark to light, readable in grey on
-/// a projector). Zero is black, so "no difference" is unmistakable.
-const STOPS: [[f64; 3]; 5] =
-    [[0.0, 0.0, 0.0], [80.0, 18.0, 123.0], [183.0, 55.0, 121.0], [252.0, 137.0, 97.0], [252.0, 253.0, 191.0]];
-
-/// The heat map's colour at `t` in 0..1 (clamped).
-pub fn heat_color(t: f64) -> Rgba<u8> {
-    let t = if t.is_finite() { t.clamp(0.0, 1.0) } else { 1.0 };
-    let scaled = t * (STOPS.len() - 1) as f64;
-    let i = (scaled.floor() as usize).min(STOPS.len() - 2);
-    let f = scaled - i as f64;
-    let c = |k: usize| (STOPS[i][k] + f * (STOPS[i + 1][k] - STOPS[i][k])).round() as u8;
-    Rgba([c(0), c(1), c(2), 255])
-}
 
 /// egui's own font: no system font lookup.
 pub(crate) fn font() -> Option<FontRef<'static>> {
@@ -118,7 +103,7 @@ pub fn legend_rect(width: u32, height: u32) -> Rect {
 }
 
 /// Draws the colour bar (0 at the bottom, `range` at the top) in `colors`, and its two values.
-pub(super) fn colour_bar(image: &mut RgbaImage, range: &str, unit: &str, colors: fn(f64) -> Rgba<u8>) {
+pub(super) fn colour_bar(image: &mut RgbaImage, range: &str, unit: &str, colors: impl Fn(f64) -> Rgba<u8>) {
     let (w, h) = image.dimensions();
     let bar = bar_rect(w, h);
     let legend = legend_rect(w, h);

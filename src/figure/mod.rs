@@ -10,13 +10,15 @@ mod comparison;
 mod draw;
 mod error;
 mod flip;
+mod heat;
 mod labels;
 mod render;
 
 pub use comparison::*;
+pub use draw::legend_rect;
 pub(crate) use draw::{draw_text, font};
-pub use draw::{heat_color, legend_rect};
 pub use error::FigureError;
 pub use flip::{FlipMap, flip_map, magma_color};
+pub use heat::HeatMap;
 pub use labels::{facets, labels};
 pub use render::{code_to_linear, finish, render, render_parts};

@@ -3,7 +3,7 @@
 
 use image::{Rgba, RgbaImage};
 
-use super::draw::{chip, colour_bar, heat_color, text_px};
+use super::draw::{chip, colour_bar, text_px};
 use super::{Comparison, DifferenceSpace, Layout, Part, Rect, labels};
 use crate::figure::FigureError;
 use crate::gpu::RenderError;
@@ -140,13 +140,13 @@ fn difference(comparison: &Comparison, a: &RgbaImage, b: &RgbaImage) -> RgbaImag
     let max = comparison.full_scale.unwrap_or_else(|| d.iter().copied().fold(0.0, f64::max));
     let mut out = RgbaImage::new(a.width(), a.height());
     for (pixel, v) in out.pixels_mut().zip(&d) {
-        *pixel = heat_color(if max > 0.0 { v / max } else { 0.0 });
+        *pixel = comparison.heat_map.color(if max > 0.0 { v / max } else { 0.0 });
     }
     let range = match comparison.difference {
         DifferenceSpace::Codes => format!("{max:.0}"),
         _ => format!("{max:.3}"),
     };
-    colour_bar(&mut out, &range, comparison.difference.name(), heat_color);
+    colour_bar(&mut out, &range, comparison.difference.name(), |t| comparison.heat_map.color(t));
     out
 }
 

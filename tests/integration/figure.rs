@@ -88,7 +88,7 @@ fn outside_legend(image: &RgbaImage) -> Vec<[u8; 4]> {
 fn difference_of_a_view_with_itself_is_zero_and_of_two_views_is_not() {
     let ctx = common::gpu();
     let mut renderer = common::renderer(ctx);
-    let zero = figure::heat_color(0.0).0;
+    let zero = figure::HeatMap::default().color(0.0).0;
     for space in [DifferenceSpace::Linear, DifferenceSpace::Codes] {
         for name in ["gamma-on-quadratic", "rim"] {
             let p = presets::load(name).unwrap();

@@ -10,6 +10,7 @@ mod common;
 mod app;
 mod bench;
 mod cli;
+mod colour_vision;
 mod compare_app;
 mod dialogs;
 mod egui_cost;

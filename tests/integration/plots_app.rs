@@ -7,7 +7,7 @@ use crate::app::{harness, settle};
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable;
 use shadelab::app::ShadelabApp;
-use shadelab::app::multiview::CHIP_COLORS;
+use shadelab::app::palette::CHIP_COLORS;
 use shadelab::app::plots::{self, PlotKind, PlotProbe};
 use shadelab::scene::{AttenuationMode, SpecularModel};
 use shadelab::{Params, presets};

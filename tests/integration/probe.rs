@@ -382,7 +382,7 @@ fn the_window_shows_a_term_in_heat_colours_with_its_range_and_idles() {
     let [x, y, w, hh] = h.state().viewport.viewport_px.expect("viewport");
     // The sphere's centre faces the camera: n·v = 1, the top of the fixed −1..1 range.
     let centre = window.get_pixel(x + w / 2, y + hh / 2).0;
-    let top = shadelab::figure::heat_color(1.0).0;
+    let top = shadelab::figure::HeatMap::default().color(1.0).0;
     let d = (0..3).map(|c| centre[c].abs_diff(top[c])).max().unwrap();
     assert!(d <= 1, "n·v = 1 shows {centre:?}, the heat map's top is {top:?}");
     assert_eq!(h.state().false_colour_range(), (-1.0, 1.0));
@@ -424,7 +424,8 @@ fn the_window_shows_a_term_in_heat_colours_with_its_range_and_idles() {
     assert!(differ.len() >= 10, "only {} pixels differ from the reference", differ.len());
     for &(px, py) in differ.iter().chain(&equal) {
         let d = diff(px, py);
-        let want = shadelab::figure::heat_color(f64::from((f32::from(d) / 8.0 * 255.0).round()) / 255.0).0;
+        let want =
+            shadelab::figure::HeatMap::default().color(f64::from((f32::from(d) / 8.0 * 255.0).round()) / 255.0).0;
         let shown = window.get_pixel(x + px, y + py).0;
         let off = (0..3).map(|c| shown[c].abs_diff(want[c])).max().unwrap();
         assert!(off <= 1, "({px}, {py}): error {d} codes should show {want:?}, shows {shown:?}");

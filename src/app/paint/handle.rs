@@ -43,6 +43,13 @@ impl PaintHandle {
         f(&mut self.report.lock().unwrap_or_else(PoisonError::into_inner))
     }
 
+    /// The colours the heat table shows from the next frame on (false colour, the difference
+    /// and error maps): a write only when `map` changes.
+    pub fn set_heat_map(&self, map: crate::figure::HeatMap) {
+        let Some(rs) = &self.render_state else { return };
+        PaintResources::with(rs, |r| r.pipelines.set_heat_map(&rs.queue, map));
+    }
+
     pub fn adapter(&self) -> &str {
         &self.adapter
     }

@@ -5,6 +5,7 @@
 use bytemuck::{Pod, Zeroable};
 
 use super::types::{CompositeUniform, uniform_buffer};
+use crate::figure::HeatMap;
 use crate::gpu::ShaderSet;
 use crate::scene::{Encode, Output, TargetFormat};
 
@@ -28,6 +29,8 @@ pub(super) struct Pipelines {
     pub(super) difference_uniform: wgpu::Buffer,
     pub(super) composite_uniform: wgpu::Buffer,
     pub(super) heat: wgpu::TextureView,
+    /// The map `heat` holds.
+    heat_map: HeatMap,
     pub(super) false_colour_layout: wgpu::BindGroupLayout,
     pub(super) false_colour: wgpu::RenderPipeline,
     /// Made when view A's or B's target changes (reset by `set_target`), not per frame.
@@ -73,11 +76,9 @@ fn pipeline(
     })
 }
 
-/// The heat map's colours as a 256-texel table, from `figure::heat_color` (the one copy).
-fn heat_table(device: &wgpu::Device, queue: &wgpu::Queue) -> wgpu::TextureView {
-    let table =
-        image::RgbaImage::from_fn(256, 1, |i, _| image::Rgba(crate::figure::heat_color(f64::from(i) / 255.0).0));
-    crate::gpu::rgba8_texture_view(device, queue, "shadelab heat colours", &table)
+/// A heat map's colours as a 256-texel table, texel i = `map.color(i / 255)` (the one copy).
+fn heat_image(map: HeatMap) -> image::RgbaImage {
+    image::RgbaImage::from_fn(256, 1, |i, _| map.color(f64::from(i) / 255.0))
 }
 
 /// What a loading thread needs to build a user's composite: the device, the layouts the
@@ -157,13 +158,33 @@ impl Pipelines {
             difference_layout,
             difference_uniform: uniform_buffer(device, std::mem::size_of::<DifferenceUniform>()),
             composite_uniform: uniform_buffer(device, std::mem::size_of::<CompositeUniform>()),
-            heat: heat_table(device, queue),
+            heat: crate::gpu::rgba8_texture_view(
+                device,
+                queue,
+                "shadelab heat colours",
+                &heat_image(HeatMap::default()),
+            ),
+            heat_map: HeatMap::default(),
             difference_group: None,
         }
     }
 }
 
 impl Pipelines {
+    /// Rewrites the heat table in place when `map` is not the one it holds (the bind groups
+    /// that sample it stay valid).
+    pub(super) fn set_heat_map(&mut self, queue: &wgpu::Queue, map: HeatMap) {
+        if map == self.heat_map {
+            return;
+        }
+        let image = heat_image(map);
+        let size = wgpu::Extent3d { width: image.width(), height: 1, depth_or_array_layers: 1 };
+        let layout =
+            wgpu::TexelCopyBufferLayout { offset: 0, bytes_per_row: Some(4 * image.width()), rows_per_image: None };
+        queue.write_texture(self.heat.texture().as_image_copy(), image.as_raw(), layout, size);
+        self.heat_map = map;
+    }
+
     /// The difference pipeline's bind group for images `a` and `b` (two views, or a view and
     /// its f64 reference), with the shared uniforms and the heat table.
     pub(super) fn difference_bind_group(

@@ -16,7 +16,7 @@ type Law = (AttenuationMode, egui::Color32, fn() -> LineStyle);
 const MODES: [Law; 3] = [
     (AttenuationMode::Linear, colour::WARM, || style::SOLID),
     (AttenuationMode::Quadratic, colour::COOL, style::dashed),
-    (AttenuationMode::ConstantLinearQuadratic, colour::PINK, style::dotted),
+    (AttenuationMode::ConstantLinearQuadratic, colour::MAGENTA, style::dotted),
 ];
 
 fn name(mode: AttenuationMode) -> &'static str {

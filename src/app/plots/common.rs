@@ -1,7 +1,7 @@
 //! What every plot shares: the plots' inputs, their kinds, colours, line styles, keys and axes.
 
 use crate::Params;
-use crate::app::multiview::CHIP_COLORS;
+use crate::app::palette::CHIP_COLORS;
 use crate::figure::LETTERS;
 use egui::{Color32, Ui};
 use egui_plot::{HoverPosition, MarkerShape, Plot, PlotPoint, PlotTransform, PlotUi, Points, Text};
@@ -102,16 +102,10 @@ pub(super) fn view_colour(i: usize) -> Color32 {
     CHIP_COLORS[i % CHIP_COLORS.len()]
 }
 
-/// The colours of the curves of one view; the key above each plot uses the same ones. They
-/// keep off the chip colours (blue A, orange B, green C, purple D), so that no colour means
-/// a curve kind here and a view elsewhere: red, teal and pink, grey, gold for marks.
+/// The colours of the curves of one view (`app::palette`); the key above each plot uses the
+/// same ones.
 pub(super) mod colour {
-    use egui::Color32;
-    pub const WARM: Color32 = Color32::from_rgb(232, 82, 82);
-    pub const COOL: Color32 = Color32::from_rgb(50, 196, 190);
-    pub const PINK: Color32 = Color32::from_rgb(238, 118, 176);
-    pub const NEUTRAL: Color32 = Color32::from_rgb(160, 160, 160);
-    pub const MARK: Color32 = Color32::from_rgb(245, 215, 90);
+    pub use crate::app::palette::{COOL, MAGENTA, MARK, NEUTRAL, WARM};
 }
 
 /// Line styles of the curve kinds while comparing views.

@@ -18,7 +18,7 @@ pub(super) fn lobe_plot(plots: &Plots<'_>, ui: &mut Ui, height: &mut Height<'_>)
     } else {
         let s = &plots.views[0].specular;
         keys.push((format!("Phong {}", crate::error::compact(s.phong_exponent)), Key("—", colour::WARM)));
-        keys.push((format!("Blinn-Phong {}", crate::error::compact(s.blinn_exponent)), Key("—", colour::COOL)));
+        keys.push((format!("Blinn-Phong {}", crate::error::compact(s.blinn_exponent)), Key("- -", colour::COOL)));
         keys.push((cut_off.into(), Key("|", colour::NEUTRAL)));
         keys.push(("half width".into(), Key("•", colour::MARK)));
     }
@@ -53,7 +53,12 @@ pub(super) fn lobe_plot(plots: &Plots<'_>, ui: &mut Ui, height: &mut Height<'_>)
                     }
                 } else {
                     pu.line(Line::new(phong_name, PlotPoints::from(phong)).color(colour::WARM).width(pw));
-                    pu.line(Line::new(blinn_name, PlotPoints::from(blinn)).color(colour::COOL).width(bw));
+                    pu.line(
+                        Line::new(blinn_name, PlotPoints::from(blinn))
+                            .color(colour::COOL)
+                            .width(bw)
+                            .style(style::dashed()),
+                    );
                     pu.points(Points::new("half width", marks).radius(4.0).color(colour::MARK));
                 }
             }

@@ -24,7 +24,7 @@ pub(super) fn rim_cel_plot(plots: &Plots<'_>, ui: &mut Ui, height: &mut Height<'
         key_row(
             ui,
             &[
-                (rim, Key("—", colour::WARM)),
+                (rim, Key("- -", colour::WARM)),
                 (cel, Key("—", colour::COOL)),
                 ("rim at n·v = 0.5".into(), Key("•", colour::MARK)),
             ],
@@ -55,7 +55,9 @@ pub(super) fn rim_cel_plot(plots: &Plots<'_>, ui: &mut Ui, height: &mut Height<'
                         pu.line(cel.width(plots.width(i, 2.5)));
                     }
                 } else {
-                    pu.line(Line::new(rim_name, PlotPoints::from(rim)).color(colour::WARM).width(rw));
+                    pu.line(
+                        Line::new(rim_name, PlotPoints::from(rim)).color(colour::WARM).width(rw).style(style::dashed()),
+                    );
                     pu.line(Line::new(cel_name, PlotPoints::from(cel)).color(colour::COOL).width(cw));
                     let r = super::rim_value(p, 0.5);
                     pu.points(Points::new("rim at n·v = 0.5", vec![[0.5, r]]).radius(4.0).color(colour::MARK));

@@ -25,9 +25,9 @@ pub(super) fn transfer_plot(plots: &Plots<'_>, ui: &mut Ui, height: &mut Height<
             ui,
             &[
                 ("linear".into(), Key("—", colour::NEUTRAL)),
-                (format!("monitor x^{g:.2}"), Key("—", colour::COOL)),
+                (format!("monitor x^{g:.2}"), Key("- -", colour::COOL)),
                 (format!("pow(x, 1/{g:.2})"), Key("—", colour::WARM)),
-                ("exact sRGB".into(), Key("—", colour::PINK)),
+                ("exact sRGB".into(), Key("···", colour::MAGENTA)),
                 (format!("0.5 -> {e:.3}"), Key("•", colour::MARK)),
             ],
         );
@@ -78,7 +78,11 @@ fn single_view_curves(pu: &mut egui_plot::PlotUi<'_>, p: &crate::Params) {
     let g = p.output.gamma;
     let e = shading::gamma_encode(0.5, g);
     let (monitor, pow) = (format!("monitor x^{g:.2}"), format!("pow(x, 1/{g:.2})"));
-    pu.line(Line::new(monitor, PlotPoints::from(curve(|x| shading::gamma_decode(x, g)))).color(colour::COOL));
+    pu.line(
+        Line::new(monitor, PlotPoints::from(curve(|x| shading::gamma_decode(x, g))))
+            .color(colour::COOL)
+            .style(style::dashed()),
+    );
     pu.line(
         Line::new(pow, PlotPoints::from(curve(|x| shading::gamma_encode(x, g))))
             .color(colour::WARM)
@@ -86,8 +90,9 @@ fn single_view_curves(pu: &mut egui_plot::PlotUi<'_>, p: &crate::Params) {
     );
     pu.line(
         Line::new("exact sRGB", PlotPoints::from(curve(shading::linear_to_srgb)))
-            .color(colour::PINK)
-            .width(emphasis(p.output.encode == Encode::Srgb)),
+            .color(colour::MAGENTA)
+            .width(emphasis(p.output.encode == Encode::Srgb))
+            .style(style::dotted()),
     );
     pu.points(Points::new(format!("0.5 -> {e:.3}"), vec![[0.5, e]]).radius(4.0).color(colour::MARK));
 }

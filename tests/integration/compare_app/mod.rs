@@ -160,7 +160,7 @@ fn the_difference_is_the_heat_map_of_the_two_renders() {
                 let (pa, pb) = (ia.get_pixel(px, py).0, ib.get_pixel(px, py).0);
                 let d = (0..3).map(|k| (value(pa[k], &a) - value(pb[k], &b)).abs()).fold(0.0, f64::max);
                 let t = (d / f64::from(full)).clamp(0.0, 1.0);
-                let want = shadelab::figure::heat_color((t * 255.0).round() / 255.0).0;
+                let want = shadelab::figure::HeatMap::default().color((t * 255.0).round() / 255.0).0;
                 let got = window.get_pixel(x + px, y + py).0;
                 worst = worst.max((0..3).map(|k| got[k].abs_diff(want[k])).max().unwrap());
                 hot += usize::from(t > 0.05);
