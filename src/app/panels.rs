@@ -31,8 +31,10 @@ impl ShadelabApp {
         if !self.presentation.on {
             egui::Panel::top("top").frame(self.panel_frame(ui)).show(ui, |ui| {
                 self.top_bar_ui(ui);
-                falsecolour::selector_ui(&mut self.inspector.false_colour, ui);
-                falsecolour::heat_map_ui(&mut self.inspector.heat_map, ui);
+                ui.horizontal(|ui| {
+                    falsecolour::selector_ui(&mut self.inspector.false_colour, ui);
+                    falsecolour::heat_map_ui(&mut self.inspector.heat_map, ui);
+                });
             });
             egui::Panel::bottom("status").frame(self.panel_frame(ui)).show(ui, |ui| self.status_ui(ui));
             self.controls_panel(ui, window_width);

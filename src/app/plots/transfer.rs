@@ -25,9 +25,9 @@ pub(super) fn transfer_plot(plots: &Plots<'_>, ui: &mut Ui, height: &mut Height<
             ui,
             &[
                 ("linear".into(), Key("—", colour::NEUTRAL)),
-                (format!("monitor x^{g:.2}"), Key("- -", colour::COOL)),
-                (format!("pow(x, 1/{g:.2})"), Key("—", colour::WARM)),
-                ("exact sRGB".into(), Key("···", colour::MAGENTA)),
+                (format!("monitor x^{g:.2}"), Key("···", colour::COOL)),
+                (format!("pow(x, 1/{g:.2})"), Key("- -", colour::WARM)),
+                ("exact sRGB".into(), Key("—", colour::MAGENTA)),
                 (format!("0.5 -> {e:.3}"), Key("•", colour::MARK)),
             ],
         );
@@ -81,18 +81,19 @@ fn single_view_curves(pu: &mut egui_plot::PlotUi<'_>, p: &crate::Params) {
     pu.line(
         Line::new(monitor, PlotPoints::from(curve(|x| shading::gamma_decode(x, g))))
             .color(colour::COOL)
-            .style(style::dashed()),
+            .style(style::dotted()),
+    );
+    // The dashed pow on top of the solid sRGB, which it nearly covers: both show.
+    pu.line(
+        Line::new("exact sRGB", PlotPoints::from(curve(shading::linear_to_srgb)))
+            .color(colour::MAGENTA)
+            .width(emphasis(p.output.encode == Encode::Srgb)),
     );
     pu.line(
         Line::new(pow, PlotPoints::from(curve(|x| shading::gamma_encode(x, g))))
             .color(colour::WARM)
-            .width(emphasis(p.output.encode == Encode::Pow)),
-    );
-    pu.line(
-        Line::new("exact sRGB", PlotPoints::from(curve(shading::linear_to_srgb)))
-            .color(colour::MAGENTA)
-            .width(emphasis(p.output.encode == Encode::Srgb))
-            .style(style::dotted()),
+            .width(emphasis(p.output.encode == Encode::Pow))
+            .style(style::dashed()),
     );
     pu.points(Points::new(format!("0.5 -> {e:.3}"), vec![[0.5, e]]).radius(4.0).color(colour::MARK));
 }
