@@ -10,7 +10,7 @@ use shadelab::{Params, export, gpu, presets, reference};
 
 mod cli;
 
-use cli::figure::{DifferenceArg, FigureArgs, LayoutArg, compare_views};
+use cli::figure::{DifferenceArg, FigureArgs, HeatMapArg, LayoutArg, compare_views};
 
 #[derive(Parser)]
 #[command(name = "shadelab", version, about = "Interactive shading playground for the Advanced Lighting lecture")]
@@ -83,6 +83,10 @@ enum Command {
         /// Where --layout difference computes |A − B| (default linear).
         #[arg(long, value_enum)]
         difference: Option<DifferenceArg>,
+        /// The colours of --layout difference's linear or codes map (default viridis; FLIP
+        /// keeps its magma).
+        #[arg(long, value_enum)]
+        heat_map: Option<HeatMapArg>,
         /// Draw a label chip on each view naming what differs ("A: Phong 8").
         #[arg(long)]
         labels: bool,
@@ -269,13 +273,14 @@ fn run() -> Result<()> {
             layout,
             divider,
             difference,
+            heat_map,
             labels,
             lecture,
         }) => {
             if let Some(name) = &lecture.lecture {
                 return cli::lecture::render(&lecture, name, size, &out, labels, &shaders);
             }
-            let figure = FigureArgs { compare, layout, divider, difference, labels };
+            let figure = FigureArgs { compare, layout, divider, difference, heat_map, labels };
             let start = Start { preset, params, model };
             render(start, size, &out, reference.then(|| samples.unwrap_or(1)), figure, &shaders)
         }

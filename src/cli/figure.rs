@@ -1,8 +1,8 @@
 //! The figure options of `shadelab render` (`--compare`, `--layout`, `--divider`,
-//! `--difference`, `--labels`) and how they make a comparison.
+//! `--difference`, `--heat-map`, `--labels`) and how they make a comparison.
 
 use anyhow::{Context, Result, bail};
-use shadelab::figure::{self, Comparison, DifferenceSpace};
+use shadelab::figure::{self, Comparison, DifferenceSpace, HeatMap};
 use shadelab::{Params, export, presets};
 
 #[derive(Clone, Copy, clap::ValueEnum)]
@@ -34,12 +34,21 @@ pub enum DifferenceArg {
     Flip,
 }
 
+#[derive(Clone, Copy, clap::ValueEnum)]
+pub enum HeatMapArg {
+    /// Perceptually uniform, readable with every common colour-vision deficiency.
+    Viridis,
+    /// shadelab's first map: black through purple and orange to pale yellow.
+    Classic,
+}
+
 /// The figure options of `shadelab render`.
 pub struct FigureArgs {
     pub compare: Vec<String>,
     pub layout: Option<LayoutArg>,
     pub divider: Option<f64>,
     pub difference: Option<DifferenceArg>,
+    pub heat_map: Option<HeatMapArg>,
     pub labels: bool,
 }
 
@@ -50,6 +59,7 @@ impl FigureArgs {
             (self.layout.is_some(), "--layout"),
             (self.divider.is_some(), "--divider"),
             (self.difference.is_some(), "--difference"),
+            (self.heat_map.is_some(), "--heat-map"),
             (self.labels, "--labels"),
         ]
         .into_iter()
@@ -69,6 +79,12 @@ impl FigureArgs {
                 DifferenceArg::Linear => DifferenceSpace::Linear,
                 DifferenceArg::Codes => DifferenceSpace::Codes,
                 DifferenceArg::Flip => DifferenceSpace::Flip,
+            };
+        }
+        if let Some(m) = self.heat_map {
+            comparison.heat_map = match m {
+                HeatMapArg::Viridis => HeatMap::Viridis,
+                HeatMapArg::Classic => HeatMap::Classic,
             };
         }
         comparison.labels |= self.labels;

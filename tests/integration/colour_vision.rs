@@ -131,3 +131,19 @@ fn the_heat_map_selector_recolours_the_difference_and_its_colour_bar() {
         assert!(off(&window, (bar_x, bar_bottom), rgb_of(map, 0.0)) <= 3, "{}: the bar's bottom", map.name());
     }
 }
+
+#[test]
+fn a_difference_figure_is_drawn_in_its_comparisons_heat_map() {
+    use shadelab::figure::{Comparison, Layout};
+    let mut renderer = common::renderer(common::gpu());
+    let p = presets::load("gamma-on-quadratic").unwrap();
+    for map in HeatMap::ALL {
+        let same = Comparison { heat_map: map, ..Comparison::new(vec![p.clone(), p.clone()], Layout::Difference) };
+        let image = shadelab::figure::render(&same, 120, 90, &mut renderer).unwrap();
+        let legend = shadelab::figure::legend_rect(120, 90);
+        let zero = map.color(0.0).0;
+        let outside = image.enumerate_pixels().filter(|(x, y, _)| !legend.contains(*x, *y));
+        assert!(outside.clone().all(|(_, _, px)| px.0 == zero), "{}: |A − A| is not the map's 0", map.name());
+        assert!(outside.count() > 5000);
+    }
+}
