@@ -117,9 +117,10 @@ fn the_heat_map_selector_recolours_the_difference_and_its_colour_bar() {
         }
         assert!(hot > 100, "the views hardly differ: the test would not see a wrong map");
         // The shader's table against the CPU map: measured 0 codes on llvmpipe (f32 there,
-        // f64 here, so a t at a table step's half may land one entry over).
+        // f64 here: a t on a table step's half could land one entry over, up to 3 codes in
+        // viridis; no sample did on llvmpipe).
         println!("{}: GPU difference map against the CPU map: worst {worst} codes", map.name());
-        assert!(worst <= 2, "{}: the difference map is {worst} codes off its colours", map.name());
+        assert!(worst <= 1, "{}: the difference map is {worst} codes off its colours", map.name());
         // The colour bar (`overlay.rs`: 18 points wide, 40 from the right and the top) in the
         // same map: its top cell is the full scale, its bottom cell 0.
         let ppp = h.ctx.pixels_per_point();
