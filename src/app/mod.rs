@@ -99,6 +99,7 @@ impl ShadelabApp {
         app.window.ui_scale = saved.ui_scale.clamp(0.5, 3.0);
         app.export.settings = saved.export;
         app.gamma_on_encode = saved.gamma_on_encode;
+        app.inspector.heat_map = saved.heat_map;
         file_field::replace(&app.files.recent, saved.recent);
         app.exercises.progress = saved.exercises;
         if status.is_some() {

@@ -27,6 +27,8 @@ pub struct Saved {
     pub recent: Recent,
     /// The exercises passed, and when (absent in files written before there were any).
     pub exercises: crate::exercise::Progress,
+    /// The heat maps' colours (absent in files written before there was a choice).
+    pub heat_map: crate::figure::HeatMap,
 }
 
 impl Default for Saved {
@@ -39,6 +41,7 @@ impl Default for Saved {
             gamma_on_encode: Encode::Pow,
             recent: Recent::default(),
             exercises: crate::exercise::Progress::default(),
+            heat_map: crate::figure::HeatMap::default(),
         }
     }
 }

@@ -12,6 +12,7 @@ impl ShadelabApp {
             ui_scale: self.window.ui_scale,
             export: self.export.settings.clone(),
             gamma_on_encode: self.gamma_on_encode,
+            heat_map: self.inspector.heat_map,
             recent: super::file_field::snapshot(&self.files.recent),
             // The file's passes (another process's too) are merged in when it is written.
             exercises: self.exercises.progress.clone(),

@@ -148,3 +148,18 @@ fn a_difference_figure_is_drawn_in_its_comparisons_heat_map() {
         assert!(outside.count() > 5000);
     }
 }
+
+#[test]
+fn the_heat_map_choice_is_remembered_and_old_settings_mean_viridis() {
+    use shadelab::app::settings::{Saved, load_from, save_to};
+    let tmp = tempfile::tempdir().unwrap();
+    let file = tmp.path().join("settings.ron");
+    save_to(&file, &Saved { heat_map: HeatMap::Classic, ..Saved::default() }).unwrap();
+    assert_eq!(load_from(&file).unwrap().unwrap().heat_map, HeatMap::Classic);
+    // A file from before the choice existed has no heat_map line.
+    let text = std::fs::read_to_string(&file).unwrap();
+    let old: String = text.lines().filter(|l| !l.contains("heat_map")).map(|l| format!("{l}\n")).collect();
+    assert_ne!(old, text);
+    std::fs::write(&file, old).unwrap();
+    assert_eq!(load_from(&file).unwrap().unwrap().heat_map, HeatMap::Viridis);
+}
