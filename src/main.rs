@@ -10,7 +10,7 @@ use shadelab::{Params, export, gpu, presets, reference};
 
 mod cli;
 
-use cli::figure::{DifferenceArg, FigureArgs, LayoutArg, compare_views};
+use cli::figure::{DifferenceArg, FigureArgs, HeatMapArg, LayoutArg, compare_views};
 
 #[derive(Parser)]
 #[command(name = "shadelab", version, about = "Interactive shading playground for the Advanced Lighting lecture")]
@@ -87,6 +87,10 @@ enum Command {
         /// Where --layout difference computes |A − B| (default linear).
         #[arg(long, value_enum)]
         difference: Option<DifferenceArg>,
+        /// The colours of --layout difference's linear or codes map (default viridis; FLIP
+        /// keeps its magma).
+        #[arg(long, value_enum)]
+        heat_map: Option<HeatMapArg>,
         /// Draw a label chip on each view naming what differs ("A: Phong 8").
         #[arg(long)]
         labels: bool,
@@ -213,6 +217,30 @@ fn uid() -> u32 {
     owner.unwrap_or(u32::MAX)
 }
 
+/// The window (no command): `--preset`, `--params` (a figure PNG opens its whole comparison)
+/// and `--model` on top.
+fn open_window(start: Start, options: shadelab::app::WindowOptions) -> Result<()> {
+    let figure = match &start.params {
+        Some(path) if start.preset.is_none() => export::read_png_compare(path)?,
+        _ => None,
+    };
+    let mut scene = match (start.preset, start.params) {
+        // A compare preset opens its views (the window sets them up from the name).
+        (Some(name), _) => match presets::load_any(&name)? {
+            Preset::Single(p) => Some((*p, Some(name))),
+            Preset::Compare(c) => Some((c.views[0].clone(), Some(name))),
+        },
+        (None, Some(path)) => Some((export::load_params_file(&path)?, None)),
+        (None, None) => None,
+    };
+    if start.model.is_some() {
+        // On the default scene when no preset or params are named.
+        let (params, _) = scene.get_or_insert_with(|| (Params::default(), None));
+        cli::model::apply(params, start.model.as_deref())?;
+    }
+    shadelab::app::run_window(scene, figure, options)
+}
+
 fn run() -> Result<()> {
     // Status 2 means "too noisy to judge" for `bench` (scripts/test reruns once on it), so a
     // usage error exits 1 here, not with clap's usual 2.
@@ -230,30 +258,8 @@ fn run() -> Result<()> {
     let shaders = cli::shaders::load(cli.shader_dir.as_deref())?;
     match cli.command {
         None => {
-            // A figure PNG opens its whole comparison.
-            let figure = match &cli.params {
-                Some(path) if cli.preset.is_none() => export::read_png_compare(path)?,
-                _ => None,
-            };
-            let mut start = match (cli.preset, cli.params) {
-                // A compare preset opens its views (the window sets them up from the name).
-                (Some(name), _) => match presets::load_any(&name)? {
-                    Preset::Single(p) => Some((*p, Some(name))),
-                    Preset::Compare(c) => Some((c.views[0].clone(), Some(name))),
-                },
-                (None, Some(path)) => Some((export::load_params_file(&path)?, None)),
-                (None, None) => None,
-            };
-            if cli.model.is_some() {
-                // On the default scene when no preset or params are named.
-                let (params, _) = start.get_or_insert_with(|| (Params::default(), None));
-                cli::model::apply(params, cli.model.as_deref())?;
-            }
-            shadelab::app::run_window(
-                start,
-                figure,
-                shadelab::app::WindowOptions { shader_dir: cli.shader_dir, projector: cli.projector },
-            )
+            let options = shadelab::app::WindowOptions { shader_dir: cli.shader_dir, projector: cli.projector };
+            open_window(Start { preset: cli.preset, params: cli.params, model: cli.model }, options)
         }
         Some(Command::Presets { describe }) => {
             for name in presets::all_names() {
@@ -277,13 +283,14 @@ fn run() -> Result<()> {
             layout,
             divider,
             difference,
+            heat_map,
             labels,
             lecture,
         }) => {
             if let Some(name) = &lecture.lecture {
                 return cli::lecture::render(&lecture, name, size, &out, labels, &shaders);
             }
-            let figure = FigureArgs { compare, layout, divider, difference, labels };
+            let figure = FigureArgs { compare, layout, divider, difference, heat_map, labels };
             let start = Start { preset, params, model };
             render(start, size, &out, reference.then(|| samples.unwrap_or(1)), figure, &shaders)
         }

@@ -47,6 +47,7 @@ mod multiview_ui;
 mod overlay;
 pub(crate) mod pace;
 pub mod paint;
+pub mod palette;
 mod panels;
 pub mod plots;
 pub mod probe_labels;
@@ -109,6 +110,7 @@ impl ShadelabApp {
         app.export.settings = saved.export;
         app.gamma_on_encode = saved.gamma_on_encode;
         app.inspector.dock = saved.inspector;
+        app.inspector.heat_map = saved.heat_map;
         file_field::replace(&app.files.recent, saved.recent);
         app.exercises.progress = saved.exercises;
         app.projector.placement = saved.projector;
@@ -147,6 +149,7 @@ impl ShadelabApp {
                 probing: probing::Probing::default(),
                 plot_probes: Vec::new(),
                 false_colour: falsecolour::FalseColour::Off,
+                heat_map: Default::default(),
                 reference: Default::default(),
                 dock: Default::default(),
                 dock_rect: None,

@@ -31,6 +31,8 @@ pub struct Saved {
     pub projector: super::projector::Placement,
     /// The docked inspector's height and collapsed state (absent in older files).
     pub inspector: super::dock::InspectorDock,
+    /// The heat maps' colours (absent in files written before there was a choice).
+    pub heat_map: crate::figure::HeatMap,
 }
 
 impl Default for Saved {
@@ -45,6 +47,7 @@ impl Default for Saved {
             exercises: crate::exercise::Progress::default(),
             projector: Default::default(),
             inspector: Default::default(),
+            heat_map: crate::figure::HeatMap::default(),
         }
     }
 }

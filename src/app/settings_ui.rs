@@ -13,6 +13,7 @@ impl ShadelabApp {
             export: self.export.settings.clone(),
             gamma_on_encode: self.gamma_on_encode,
             inspector: self.inspector.dock,
+            heat_map: self.inspector.heat_map,
             recent: super::file_field::snapshot(&self.files.recent),
             // The file's passes (another process's too) are merged in when it is written.
             exercises: self.exercises.progress.clone(),

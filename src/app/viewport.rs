@@ -233,6 +233,7 @@ impl ShadelabApp {
             (Vec::new(), None)
         };
         let reference = self.viewport.reference.clone();
+        self.viewport.paint.set_heat_map(self.inspector.heat_map);
         let (zoom, scale) = (shown.zoom(), shown.zoom() * self.viewport.scale as f32);
         for (k, part) in parts.iter().enumerate() {
             let [x, y, w, h] = part.area;
