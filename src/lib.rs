@@ -4,6 +4,7 @@
 //! wgpu) → `scene`, `shading`, `mesh`, `texture` (pure Rust); `shaders/*.wgsl` are the GPU
 //! twins of `shading`.
 
+pub mod annotate;
 pub mod app;
 pub mod bench;
 pub mod compare;

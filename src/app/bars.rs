@@ -86,6 +86,7 @@ impl ShadelabApp {
             if r.drag_stopped() || (r.changed() && !r.dragged()) {
                 ui.ctx().set_zoom_factor(self.window.ui_scale);
             }
+            super::pen_ui::pen_bar_ui(self, ui);
         });
     }
 }

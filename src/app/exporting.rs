@@ -45,6 +45,8 @@ pub struct ExportSettings {
     pub folder: String,
     /// File name without extension; `-2`, `-3`, … is added instead of overwriting.
     pub name: String,
+    /// Draw the pen's strokes onto the exported image.
+    pub annotations: bool,
 }
 
 impl Default for ExportSettings {
@@ -55,6 +57,7 @@ impl Default for ExportSettings {
             custom: [2560, 1440],
             folder: ".".into(),
             name: "shadelab".into(),
+            annotations: false,
         }
     }
 }

@@ -1,6 +1,7 @@
 //! The app's side of export: the export window, the save dialogs and the jobs' progress.
 
 use super::exporting::{ExportSize, ExportViews, slug};
+use super::pen_ui::annotate_image;
 use super::{ShadelabApp, Status};
 use crate::export;
 use crate::figure::{self, Comparison, DifferenceSpace, Layout};
@@ -68,7 +69,7 @@ impl ShadelabApp {
             (Some(_), ExportViews::EachView) => self.export_each_view(w, h),
             (None, _) => {
                 let params = self.params.clone();
-                self.export_one(&params, "", w, h).map(|p| vec![p])
+                self.export_one(0, &params, "", w, h).map(|p| vec![p])
             }
         };
         match result {
@@ -96,9 +97,11 @@ impl ShadelabApp {
             .ok_or("the viewport's renderer did not start (see the status line)")?
     }
 
-    /// One view at `w × h` to `NAME{suffix}.png` with its params.
-    fn export_one(&self, params: &Params, suffix: &str, w: u32, h: u32) -> Result<PathBuf, String> {
-        let image = self.with_export_renderer(|r| r.render_image(params, w, h).map_err(|e| crate::error::chain(&e)))?;
+    /// View `view` at `w × h` to `NAME{suffix}.png` with its params.
+    fn export_one(&self, view: usize, params: &Params, suffix: &str, w: u32, h: u32) -> Result<PathBuf, String> {
+        let mut image =
+            self.with_export_renderer(|r| r.render_image(params, w, h).map_err(|e| crate::error::chain(&e)))?;
+        annotate_image(&mut image, &self.view_annotations(view, w, h));
         let path = self.export_path(suffix);
         export::write_png(&path, &image, Some(params)).map_err(|e| e.to_string())?;
         Ok(path)
@@ -107,7 +110,8 @@ impl ShadelabApp {
     /// The comparison as shown, through the CLI's `figure::render` (one render path): view A
     /// in `shadelab-params`, the whole comparison in `shadelab-compare`.
     fn export_figure(&self, c: &Comparison, w: u32, h: u32) -> Result<PathBuf, String> {
-        let image = self.with_export_renderer(|r| figure::render(c, w, h, r).map_err(|e| e.to_string()))?;
+        let mut image = self.with_export_renderer(|r| figure::render(c, w, h, r).map_err(|e| e.to_string()))?;
+        annotate_image(&mut image, &self.figure_annotations(c, w, h));
         let path = self.export_path(&format!("-{}", c.layout.name()));
         export::write_figure_png(&path, &image, c).map_err(|e| e.to_string())?;
         Ok(path)
@@ -121,9 +125,11 @@ impl ShadelabApp {
         let path = self.export_path(&format!("-{}", c.layout.name()));
         let (c, target, done, jobs) =
             (c.clone(), path.clone(), self.export.jobs.done.clone(), self.export.jobs.in_flight.clone());
+        let marks = self.figure_annotations(&c, w, h);
         jobs.fetch_add(1, Ordering::SeqCst);
         std::thread::spawn(move || {
-            let image = figure::finish(&c, w, h, &images);
+            let mut image = figure::finish(&c, w, h, &images);
+            annotate_image(&mut image, &marks);
             let status = match export::write_figure_png(&target, &image, &c) {
                 Ok(()) => Status { text: format!("exported {w}×{h} to {}", target.display()), error: false },
                 Err(e) => Status { text: format!("export failed: {e}"), error: true },
@@ -157,7 +163,7 @@ impl ShadelabApp {
 
     /// Each view on its own at the full export size: `NAME-A-phong-8.png`, … with its params.
     fn export_each_view(&self, w: u32, h: u32) -> Result<Vec<PathBuf>, String> {
-        (0..self.view_count()).map(|i| self.export_one(&self.view(i), &self.view_suffix(i), w, h)).collect()
+        (0..self.view_count()).map(|i| self.export_one(i, &self.view(i), &self.view_suffix(i), w, h)).collect()
     }
 
     /// Asks egui for a screenshot of the whole window as shown; it is written when it arrives.
@@ -224,6 +230,8 @@ impl ShadelabApp {
                     ui.label("Flip is exported side by side (A | B): a still image shows both views");
                 }
             }
+            ui.checkbox(&mut self.export.settings.annotations, "with annotations")
+                .on_hover_text("Draw the pen's strokes onto the exported image, at its resolution");
             ui.label(format!("Next file: {}", self.next_export_path().display()));
             ui.horizontal(|ui| {
                 let [w, h] = self.export_size();

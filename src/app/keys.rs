@@ -55,6 +55,7 @@ impl ShadelabApp {
         if focused {
             return;
         }
+        self.pen_keys(ctx);
         let (b, space, l, f, p, help, save, f11, esc) = ctx.input_mut(|i| {
             let question = i.events.iter().any(|e| matches!(e, egui::Event::Text(t) if t == "?"));
             (
@@ -136,6 +137,8 @@ pub const KEYS: &[(&str, &str)] = &[
     ("F1 or ?", "show or hide this list"),
     ("Ctrl+S", "export the viewport as PNG at the export resolution"),
     ("F11", "presentation mode (Esc leaves it)"),
+    ("D", "pen on / off: left-drag draws on the viewport, right-drag erases (the camera stays still)"),
+    ("C, Backspace", "pen: clear every stroke; Backspace removes the last one"),
     ("left-drag", "orbit the camera"),
     ("right-drag", "pan"),
     ("wheel", "zoom"),

@@ -66,6 +66,7 @@ impl ShadelabApp {
         }
         self.preset = Some(step.preset.clone());
         self.clear_probes();
+        self.pen.step_changed();
         self.presentation.big_plot = step.plot.map(plot_kind);
         let to = self.all_views();
         let easing = (ease && from.len() == to.len() && from != to).then(|| Easing {

@@ -43,6 +43,8 @@ mod overlay;
 pub(crate) mod pace;
 pub mod paint;
 mod panels;
+pub mod pen;
+mod pen_ui;
 pub mod plots;
 pub mod probing;
 mod probing_ui;
@@ -130,6 +132,7 @@ impl ShadelabApp {
             },
             presentation: PresentationRoom::default(),
             lecture: None,
+            pen: Default::default(),
             exercises: exercise::ExerciseRoom::default(),
             export: ExportRoom { settings: ExportSettings::default(), show: false, jobs: Default::default() },
             shader: shader_edit::ShaderEdit::default(),

@@ -15,6 +15,7 @@ use super::lecture::LectureState;
 use super::model_load::ModelLoad;
 use super::multiview::MultiView;
 use super::paint::PaintHandle;
+use super::pen::Pen;
 use super::plots::{PlotKind, PlotProbe};
 use super::probing::Probing;
 use super::settings::Saved;
@@ -57,6 +58,8 @@ pub struct ShadelabApp {
     pub presentation: PresentationRoom,
     /// The guided lecture, when one is open (`shadelab lecture`, the Lecture section).
     pub lecture: Option<LectureState>,
+    /// The lecturer's pen and its strokes on the viewport.
+    pub pen: Pen,
     /// Exercise mode (`shadelab exercise start`): the exercise open, and the passes.
     pub exercises: ExerciseRoom,
     /// Export: its settings, its window and the jobs in flight.

@@ -21,8 +21,10 @@ impl ShadelabApp {
             (rect.width() * ppp).round() as u32,
             (rect.height() * ppp).round() as u32,
         ];
-        let on_divider = self.divider_input(ui, rect, &response);
-        if !on_divider {
+        // While the pen is on, left-drag draws: no orbit, no probe, no divider.
+        if self.pen.on {
+            self.pen_input(ui, &response, rect);
+        } else if !self.divider_input(ui, rect, &response) {
             self.camera_input(ui, &response);
             self.probe_input(ui, &response, rect);
         }
@@ -60,6 +62,7 @@ impl ShadelabApp {
                 egui::Color32::WHITE,
             );
         }
+        self.pen_paint(ui.painter(), rect);
         if self.lecture.as_ref().is_some_and(|l| l.blank) {
             ui.painter().rect_filled(rect, 0.0, egui::Color32::BLACK);
         } else if self.presentation.on && self.lecture.is_some() {
