@@ -82,7 +82,7 @@ impl ShadelabApp {
         if d {
             self.pen.on = !self.pen.on;
             let text = if self.pen.on {
-                "D: pen on: left-drag draws, right-drag erases, C clears, Backspace removes the last stroke"
+                "D: pen on (right-drag erases, C clears)"
             } else {
                 "D: pen off: left-drag orbits again"
             };
@@ -177,25 +177,39 @@ pub(super) fn annotate_image(image: &mut image::RgbaImage, marks: &[(Stroke, Pla
     annotate::draw(image, &refs);
 }
 
-/// The viewport's top bar's pen controls: the toggle and, while it is on, colours, widths,
-/// "keep strokes" and "Clear".
+/// The viewport's top bar's pen controls: the toggle, and its options in a menu (colours,
+/// widths, "keep strokes", "Clear"), so turning the pen on never changes the bar's height
+/// (and with it the viewport's size).
 pub(super) fn pen_bar_ui(app: &mut ShadelabApp, ui: &mut egui::Ui) {
     ui.separator();
     ui.toggle_value(&mut app.pen.on, "Pen").on_hover_text(
         "Draw on the viewport (D): left-drag draws, right-drag erases; the camera stays still while the pen is on",
     );
-    if !app.pen.on {
-        return;
-    }
-    for (k, (name, [r, g, b])) in PEN_COLOURS.iter().enumerate() {
-        let swatch = egui::RichText::new("⬤").color(egui::Color32::from_rgb(*r, *g, *b));
-        if ui.selectable_label(app.pen.colour == k, swatch).on_hover_text(*name).clicked() {
-            app.pen.colour = k;
+    ui.menu_button("Pen options…", |ui| pen_options_ui(app, ui))
+        .response
+        .on_hover_text("The pen's colour and width, keep strokes across lecture steps, clear");
+}
+
+fn pen_options_ui(app: &mut ShadelabApp, ui: &mut egui::Ui) {
+    ui.horizontal(|ui| {
+        for (k, (name, [r, g, b])) in PEN_COLOURS.iter().enumerate() {
+            // A swatch; the chosen one framed in the text colour.
+            let frame =
+                if app.pen.colour == k { ui.visuals().strong_text_color() } else { egui::Color32::from_gray(60) };
+            let swatch = egui::Button::new("")
+                .fill(egui::Color32::from_rgb(*r, *g, *b))
+                .stroke(egui::Stroke::new(2.0, frame))
+                .min_size(egui::vec2(18.0, 18.0));
+            if ui.add(swatch).on_hover_text(*name).clicked() {
+                app.pen.colour = k;
+            }
         }
-    }
-    for (k, (name, _)) in PEN_WIDTHS.iter().enumerate() {
-        ui.selectable_value(&mut app.pen.width, k, *name);
-    }
+    });
+    ui.horizontal(|ui| {
+        for (k, (name, _)) in PEN_WIDTHS.iter().enumerate() {
+            ui.selectable_value(&mut app.pen.width, k, *name);
+        }
+    });
     ui.checkbox(&mut app.pen.keep, "keep strokes")
         .on_hover_text("Keep the strokes when the lecture's step changes (otherwise a step change clears them)");
     if ui.button("Clear").on_hover_text("Remove every stroke (C; Backspace removes the last)").clicked() {

@@ -23,6 +23,7 @@ mod lecture;
 mod lecture_app;
 mod models;
 mod params;
+mod pen_app;
 mod plots_app;
 mod probe;
 mod properties;
