@@ -55,6 +55,7 @@ impl ShadelabApp {
         if focused {
             return;
         }
+        self.pen_keys(ctx);
         let (b, space, l, f, p, help, save, f11, esc, w) = ctx.input_mut(|i| {
             let question = i.events.iter().any(|e| matches!(e, egui::Event::Text(t) if t == "?"));
             (
@@ -147,6 +148,8 @@ pub const KEYS: &[(&str, &str)] = &[
     ("Ctrl+S", "export the viewport as PNG at the export resolution"),
     ("F11", "presentation mode (Esc leaves it); in the projector window: its full screen"),
     ("W", "projector window: open or close it (this window becomes the lecturer's console)"),
+    ("D", "pen on / off: left-drag draws on the viewport, right-drag erases (the camera stays still)"),
+    ("C, Backspace", "pen: clear every stroke; Backspace removes the last one"),
     ("left-drag", "orbit the camera"),
     ("right-drag", "pan"),
     ("wheel", "zoom"),

@@ -49,6 +49,8 @@ pub(crate) mod pace;
 pub mod paint;
 pub mod palette;
 mod panels;
+pub mod pen;
+mod pen_ui;
 pub mod plots;
 pub mod probe_labels;
 pub mod probe_labels_ui;
@@ -157,6 +159,7 @@ impl ShadelabApp {
             presentation: PresentationRoom::default(),
             projector: Default::default(),
             lecture: None,
+            pen: Default::default(),
             exercises: exercise::ExerciseRoom::default(),
             export: ExportRoom { settings: ExportSettings::default(), show: false, jobs: Default::default() },
             shader: shader_edit::ShaderEdit::default(),

@@ -84,8 +84,10 @@ impl ShadelabApp {
 
     /// The camera, probe (and divider) input on a viewport's response.
     pub(super) fn viewport_input(&mut self, ui: &egui::Ui, response: &egui::Response, shown: &Shown) {
-        let on_divider = self.divider_input(ui, shown.rect, response);
-        if !on_divider {
+        // While the pen is on, left-drag draws: no orbit, no probe, no divider.
+        if self.pen.on {
+            self.pen_input(ui, response, shown.rect);
+        } else if !self.divider_input(ui, shown.rect, response) {
             self.camera_input(ui, response);
             self.probe_input(ui, response, shown);
         }
@@ -128,6 +130,8 @@ impl ShadelabApp {
                 egui::Color32::WHITE,
             );
         }
+        // The pen's strokes over the image, under the overlay's text (both windows' alike).
+        self.pen_paint(ui.painter(), rect);
         if self.lecture.as_ref().is_some_and(|l| l.blank) {
             ui.painter().rect_filled(rect, 0.0, egui::Color32::BLACK);
         } else if overlays && self.presentation.on && self.lecture.is_some() {

@@ -26,6 +26,7 @@ mod lecture;
 mod lecture_app;
 mod models;
 mod params;
+mod pen_app;
 mod plots_app;
 mod probe;
 mod projector_app;
