@@ -44,7 +44,17 @@ impl ShadelabApp {
         let (views, labels) = (self.all_views(), self.chip_texts());
         let shown = plots::Plots { views: &views, labels: &labels, probes: &self.inspector.plot_probes };
         let marked_plot = self.lecture_plot();
-        if !presenting {
+        if self.projector.open {
+            // The lecturer's console: the step, the next one and the clock where the plots
+            // were (the audience's plot is the projector's big plot).
+            let frame = self.panel_frame(ui);
+            egui::Panel::right("console")
+                .frame(frame)
+                .resizable(true)
+                .default_size(340.0)
+                .max_size(window_width * 0.35)
+                .show(ui, |ui| projector_ui::console_ui(self, ui));
+        } else if !presenting {
             let frame = self.panel_frame(ui);
             egui::Panel::right("plots")
                 .frame(frame)
@@ -66,12 +76,7 @@ impl ShadelabApp {
             });
         }
         self.inspector_dock_ui(ui);
-        egui::CentralPanel::default().frame(egui::Frame::NONE).show(ui, |ui| {
-            if self.projector.open {
-                projector_ui::console_ui(self, ui);
-            }
-            self.viewport_ui(ui);
-        });
+        egui::CentralPanel::default().frame(egui::Frame::NONE).show(ui, |ui| self.viewport_ui(ui));
     }
 
     /// The controls at the left edge, resizable up to 30 % of the window.

@@ -71,7 +71,8 @@ impl ShadelabApp {
         }
         self.handle_keys(&ctx);
         self.undo_keys(&ctx);
-        if let Some(kind) = self.presentation.big_plot.filter(|_| self.presentation.on) {
+        // The projector is the presentation: the chosen plot (P, the step's) beside the views.
+        if let Some(kind) = self.presentation.big_plot {
             let (views, labels) = (self.all_views(), self.chip_texts());
             let shown = plots::Plots { views: &views, labels: &labels, probes: &self.inspector.plot_probes };
             let width = (ctx.content_rect().width() / 3.0).round();
@@ -152,51 +153,39 @@ fn builder(p: &super::projector::Projector) -> egui::ViewportBuilder {
     b
 }
 
-/// The console's part above the preview: the projector's controls, the step with its whole
-/// text, the time since F5, and the next step with its thumbnail.
+/// The console's panel (where the plots are in one window): the projector's controls, the
+/// step and the minutes since F5, the next step with its thumbnail, the step's whole text.
 pub(super) fn console_ui(app: &mut ShadelabApp, ui: &mut egui::Ui) {
     let ctx = ui.ctx().clone();
-    // Room for the thumbnail under its title, and the step's title above both.
-    let height = THUMBNAIL_SIZE[1] as f32 / ctx.pixels_per_point() + 90.0;
-    egui::Panel::top("console").resizable(true).default_size(height).show(ui, |ui| {
-        projector_row(app, ui);
-        let Some(l) = &mut app.lecture else {
-            ui.label("Open a lecture (the Lecture section) to see its steps here.");
-            return;
-        };
-        let step = l.current().clone();
-        ui.horizontal(|ui| {
-            ui.label(RichText::new(format!("Step {}: {}", l.counter(), step.title)).strong().size(18.0));
-            if let Some(at) = l.presented_at {
-                let minutes = at.elapsed().as_secs() / 60;
-                ui.label(RichText::new(format!("· {minutes} min since F5")).size(16.0));
-                // The next minute's change: the only frame the clock needs.
-                let next = 60 - at.elapsed().as_secs() % 60;
-                ctx.request_repaint_after(std::time::Duration::from_secs(next));
-            }
-        });
-        let next = l.lecture.steps.get(l.step + 1).map(|s| s.title.clone());
-        ui.horizontal_top(|ui| {
-            let thumb_w = THUMBNAIL_SIZE[0] as f32 / ctx.pixels_per_point() + 12.0;
-            let width = (ui.available_width() - thumb_w).max(120.0);
-            ui.vertical(|ui| {
-                ui.set_width(width);
-                egui::ScrollArea::vertical()
-                    .id_salt("console step text")
-                    .max_height(ui.available_height())
-                    .show(ui, |ui| super::lecture_ui::markdown_ui(ui, &mut l.markdown, &step.text));
-            });
-            ui.vertical(|ui| match next {
-                Some(title) => {
-                    ui.label(RichText::new(format!("Next: {title}")).weak());
-                    thumbnail_ui(ui);
-                }
-                None => {
-                    ui.label(RichText::new("Last step").weak());
-                }
-            });
-        });
-    });
+    projector_row(app, ui);
+    ui.separator();
+    let Some(l) = &mut app.lecture else {
+        ui.label("Open a lecture (the Lecture section) to see its steps here.");
+        return;
+    };
+    let step = l.current().clone();
+    ui.label(RichText::new(format!("Step {}: {}", l.counter(), step.title)).strong().size(18.0));
+    if let Some(at) = l.presented_at {
+        let minutes = at.elapsed().as_secs() / 60;
+        ui.label(RichText::new(format!("{minutes} min since F5")).size(16.0));
+        // The next minute's change: the only frame the clock needs.
+        let next = 60 - at.elapsed().as_secs() % 60;
+        ctx.request_repaint_after(std::time::Duration::from_secs(next));
+    }
+    match l.lecture.steps.get(l.step + 1) {
+        Some(next) => {
+            ui.label(RichText::new(format!("Next: {}", next.title)).weak());
+            thumbnail_ui(ui);
+        }
+        None => {
+            ui.label(RichText::new("Last step").weak());
+        }
+    }
+    ui.separator();
+    egui::ScrollArea::vertical()
+        .id_salt("console step text")
+        .auto_shrink([false, false])
+        .show(ui, |ui| super::lecture_ui::markdown_ui(ui, &mut l.markdown, &step.text));
 }
 
 fn projector_row(app: &mut ShadelabApp, ui: &mut egui::Ui) {

@@ -140,7 +140,8 @@ fn real_projector_window_takes_the_clickers_keys_as_the_console_does() {
     // F11 in the projector: full screen (Xvfb's whole 1400×900 screen); Esc: its window again.
     let windowed = projector_size(&status_file).unwrap();
     xdotool(&display, &["key", "F11"]);
-    wait_for(|| projector_size(&status_file) == Some([1400, 900]), 20, "the projector full screen");
+    // The step's plot takes a third of the width beside the views: the height tells.
+    wait_for(|| projector_size(&status_file).is_some_and(|[_, h]| h == 900), 20, "the projector full screen");
     xdotool(&display, &["key", "Escape"]);
     wait_for(|| projector_size(&status_file) == Some(windowed), 20, "the projector windowed again");
 }
