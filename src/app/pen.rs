@@ -31,6 +31,9 @@ pub struct Pen {
     pub keep: bool,
     /// The last stroke is still being drawn.
     pub(super) drawing: bool,
+    /// The window it is drawn in (the main window or console, or the projector): only that
+    /// window's input extends or ends it.
+    pub(super) drawn_in: Option<egui::ViewportId>,
 }
 
 impl Pen {

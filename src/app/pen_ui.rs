@@ -48,15 +48,19 @@ impl ShadelabApp {
                 let place = places[k];
                 let width = self.pen.width_points() * ppp / place.render[1].max(1) as f32;
                 self.pen.begin(k, place.to_image(px), width);
+                self.pen.drawn_in = Some(ui.ctx().viewport_id());
             }
         }
-        if let Some(stroke) = self.pen.strokes.last().filter(|_| self.pen.drawing)
+        // The other window's viewport neither extends nor ends this one's stroke.
+        let mine = self.pen.drawn_in.is_none_or(|id| id == ui.ctx().viewport_id());
+        if let Some(stroke) = self.pen.strokes.last().filter(|_| self.pen.drawing && mine)
             && let (Some(place), Some(p)) = (places.get(stroke.part).copied(), pointer)
         {
             self.pen.extend(place.to_image(to_px(p)), 1.0 / place.render[1].max(1) as f32);
         }
-        if !response.dragged_by(egui::PointerButton::Primary) {
+        if mine && !response.dragged_by(egui::PointerButton::Primary) {
             self.pen.end();
+            self.pen.drawn_in = None;
         }
         let erasing =
             response.dragged_by(egui::PointerButton::Secondary) || response.clicked_by(egui::PointerButton::Secondary);
