@@ -159,3 +159,46 @@ fn with_several_monitors_the_console_offers_them_and_remembers_the_choice() {
     h.run();
     assert!(h.query_by_label("monitor").is_none());
 }
+
+/// The centroid of the pen's sky-blue pixels inside `rect` (pixels), relative to its top-left
+/// as fractions of its height, and how many there are.
+fn stroke_centroid(image: &image::RgbaImage, rect: [u32; 4], skip: Option<[u32; 4]>) -> (Option<[f32; 2]>, u32) {
+    let [x0, y0, w, hh] = rect;
+    let (mut sum, mut n) = ([0.0f64; 2], 0u32);
+    for y in y0..y0 + hh {
+        for x in x0..x0 + w {
+            let covered = skip.is_some_and(|[sx, sy, sw, sh]| (sx..sx + sw).contains(&x) && (sy..sy + sh).contains(&y));
+            let p = image.get_pixel(x, y);
+            if !covered && p[2] > 200 && p[0] < 120 && p[1] > 150 {
+                (sum[0], sum[1], n) = (sum[0] + f64::from(x - x0) + 0.5, sum[1] + f64::from(y - y0) + 0.5, n + 1);
+            }
+        }
+    }
+    let h = f64::from(hh);
+    ((n > 0).then(|| [(sum[0] / f64::from(n) / h) as f32, (sum[1] / f64::from(n) / h) as f32]), n)
+}
+
+#[test]
+fn a_pen_stroke_shows_in_both_windows_on_the_same_point_of_the_image() {
+    let mut h = with_projector(false);
+    // A horizontal stroke a little below the image's centre, in image coordinates (render
+    // heights from the centre), sky blue (the pen's third colour).
+    let points: Vec<[f32; 2]> = (0..8).map(|k| [-0.2 + 0.05 * k as f32, 0.3]).collect();
+    let stroke = shadelab::annotate::Stroke { part: 0, colour: [86, 180, 233], width: 0.01, points };
+    h.state_mut().pen.strokes.push(stroke);
+    h.event(egui::Event::PointerGone);
+    h.run();
+    let image = h.render().unwrap();
+    let projector = h.state().projector.viewport_px.unwrap();
+    let console = h.state().viewport.viewport_px.unwrap();
+    let (on_projector, n) = stroke_centroid(&image, projector, None);
+    // The console's preview where kittest's embedded projector window does not cover it.
+    let (on_console, m) = stroke_centroid(&image, console, Some(projector));
+    assert!(n > 20 && m > 10, "stroke pixels: projector {n}, console {m}");
+    let (p, c) = (on_projector.unwrap(), on_console.unwrap());
+    // The same point of the image: its centre is at half the width, so compare from there.
+    let aspect = projector[2] as f32 / projector[3] as f32;
+    let expected = [aspect / 2.0, 0.5 + 0.3];
+    assert!((p[1] - expected[1]).abs() < 0.02 && (p[0] - expected[0]).abs() < 0.05, "projector {p:?} vs {expected:?}");
+    assert!((c[1] - p[1]).abs() < 0.03, "console {c:?} vs projector {p:?}");
+}

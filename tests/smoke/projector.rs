@@ -144,4 +144,10 @@ fn real_projector_window_takes_the_clickers_keys_as_the_console_does() {
     wait_for(|| projector_size(&status_file).is_some_and(|[_, h]| h == 900), 20, "the projector full screen");
     xdotool(&display, &["key", "Escape"]);
     wait_for(|| projector_size(&status_file) == Some(windowed), 20, "the projector windowed again");
+    // Closed by the window manager (openbox's Alt+F4): one window again, the app still there.
+    xdotool(&display, &["key", "alt+F4"]);
+    let status_line = || std::fs::read_to_string(&status_file).unwrap_or_default();
+    wait_for(|| status_line().lines().any(|l| l == "projector none"), 20, "the projector closed");
+    wait_for(|| window_named(&display, "shadelab — projector").is_none(), 20, "its X window gone");
+    assert!(window_named(&display, "shadelab — Advanced Lighting playground").is_some());
 }
