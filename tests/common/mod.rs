@@ -26,7 +26,11 @@ pub fn renderer(ctx: &GpuContext) -> Renderer {
     }
 }
 
-/// `target/test-output/`, where failing comparisons write their PNGs.
+/// `target/test-output/`, where failing comparisons write their PNGs (made here: a fresh
+/// clone has none yet).
 pub fn output_dir() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("target").join("test-output")
+    let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("target").join("test-output");
+    // A test that then fails to write there says so itself.
+    let _ = std::fs::create_dir_all(&dir);
+    dir
 }
