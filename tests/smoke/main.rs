@@ -198,10 +198,27 @@ fn real_window_starts_shows_the_default_scene_and_idles() {
     let out = xdotool(&["search", "--name", "shadelab"]);
     let window = String::from_utf8_lossy(&out.stdout).lines().next().expect("window id").to_owned();
     std::thread::sleep(Duration::from_millis(500));
-    let shot = tmp.join("window.png");
+    assert_shows_the_default_scene(&display, &window, rect, tmp, ("window viewport", "smoke-viewport"));
+
+    // Idle: no input, no animation, so no frames and (almost) no CPU.
+    xdotool(&["mousemove", "1390", "890"]);
+    check_idle(app.0.id(), &status_file);
+}
+
+/// Screenshots X `window` on `display`, crops `rect` (its viewport, in the window's pixels)
+/// and asserts it shows the default scene as a headless render at that size does (at most
+/// 1 code off); `what` is (the name in messages, the failure images' stem).
+pub(crate) fn assert_shows_the_default_scene(
+    display: &str,
+    window: &str,
+    rect: [u32; 4],
+    tmp: &Path,
+    what: (&str, &str),
+) {
+    let shot = tmp.join(format!("{}.png", what.1));
     let ok = Command::new("import")
-        .args(["-window", &window, shot.to_str().unwrap()])
-        .env("DISPLAY", &display)
+        .args(["-window", window, shot.to_str().unwrap()])
+        .env("DISPLAY", display)
         .status()
         .expect("import (imagemagick; scripts/test installs it)");
     assert!(ok.success());
@@ -210,15 +227,11 @@ fn real_window_starts_shows_the_default_scene_and_idles() {
     let shown = image::imageops::crop_imm(&screenshot, x, y, w, h).to_image();
     let rendered = shadelab::gpu::render_headless(&shadelab::Params::default(), w, h).unwrap();
     let stats = shadelab::compare::code_stats(&shown, &rendered, None).expect("comparable images");
-    println!("window viewport vs headless render: {stats}");
+    println!("{} {w}×{h} vs headless render: {stats}", what.0);
     if stats.max_diff > 1 {
-        shadelab::compare::write_failure_images(&common::output_dir(), "smoke-viewport", &shown, &rendered);
+        shadelab::compare::write_failure_images(&common::output_dir(), what.1, &shown, &rendered);
     }
     assert!(stats.max_diff <= 1, "{stats}");
-
-    // Idle: no input, no animation, so no frames and (almost) no CPU.
-    xdotool(&["mousemove", "1390", "890"]);
-    check_idle(app.0.id(), &status_file);
 }
 
 /// Once settled, 10 s without input paint no frame and use (almost) no CPU.

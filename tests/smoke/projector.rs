@@ -2,11 +2,11 @@
 //! windows, the projector's viewport shows exactly what a headless render does at its size,
 //! the clicker's keys act in either window and move both, and the two idle together.
 
-use std::path::Path;
+use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
 use std::time::Duration;
 
-use super::{Killed, ONE_WINDOW, check_idle, common, in_window, start_xvfb, status, wait_for};
+use super::{Killed, ONE_WINDOW, assert_shows_the_default_scene, check_idle, in_window, start_xvfb, status, wait_for};
 
 /// The status file's `projector W H` (`None`: `projector none` or not written yet).
 fn projector_size(path: &Path) -> Option<[u32; 2]> {
@@ -45,109 +45,105 @@ fn window_named(display: &str, title: &str) -> Option<String> {
     ids.lines().find(|id| xdotool(display, &["getwindowname", id]) == title).map(str::to_owned)
 }
 
-#[test]
-fn real_projector_window_shows_the_headless_render_and_idles() {
-    let _one = ONE_WINDOW.lock().unwrap_or_else(std::sync::PoisonError::into_inner);
+/// shadelab with `args` on its own Xvfb with openbox, a fresh profile and its status file;
+/// dropped in this order: the app, the window manager, the X server, the folder.
+struct Running {
+    app: Killed,
+    _wm: Killed,
+    _xvfb: Killed,
+    display: String,
+    status_file: PathBuf,
+    dir: tempfile::TempDir,
+}
+
+fn start(args: &[&str]) -> Running {
     let dir = tempfile::tempdir().unwrap();
-    let tmp = dir.path();
-    let (_xvfb, display) = start_xvfb();
-    let _wm = start_window_manager(&display);
-    let status_file = tmp.join("status.txt");
+    let (xvfb, display) = start_xvfb();
+    let wm = start_window_manager(&display);
+    let status_file = dir.path().join("status.txt");
     let app = Killed(
-        in_window(&display, tmp, &status_file)
-            .arg("--projector")
+        in_window(&display, dir.path(), &status_file)
+            .args(args)
             .stdout(Stdio::null())
             .stderr(Stdio::null())
             .spawn()
             .expect("shadelab"),
     );
+    Running { app, _wm: wm, _xvfb: xvfb, display, status_file, dir }
+}
+
+#[test]
+fn real_projector_window_shows_the_headless_render_and_idles() {
+    let _one = ONE_WINDOW.lock().unwrap_or_else(std::sync::PoisonError::into_inner);
+    let run = start(&["--projector"]);
+    let (display, status_file) = (run.display.as_str(), run.status_file.as_path());
     let nudge = || {
-        xdotool(&display, &["mousemove", "700", "450"]);
-        xdotool(&display, &["mousemove", "705", "455"]);
+        xdotool(display, &["mousemove", "700", "450"]);
+        xdotool(display, &["mousemove", "705", "455"]);
     };
     wait_for(
         || {
             nudge();
-            projector_size(&status_file).is_some() && window_named(&display, "shadelab — projector").is_some()
+            projector_size(status_file).is_some() && window_named(display, "shadelab — projector").is_some()
         },
         60,
         "the projector window",
     );
-    let [w, h] = projector_size(&status_file).unwrap();
-    let window = window_named(&display, "shadelab — projector").unwrap();
+    let [w, h] = projector_size(status_file).unwrap();
+    let window = window_named(display, "shadelab — projector").unwrap();
     // Both windows are there, each its own X window.
-    assert!(window_named(&display, "shadelab — Advanced Lighting playground").is_some());
+    assert!(window_named(display, "shadelab — Advanced Lighting playground").is_some());
     // On top (the console covers part of it where the window manager placed them), then
     // settled: the activation's own frames are drawn.
-    xdotool(&display, &["windowactivate", "--sync", &window]);
+    xdotool(display, &["windowactivate", "--sync", &window]);
     std::thread::sleep(Duration::from_millis(500));
-    super::wait_until_settled(&status_file);
-    let shot = tmp.join("projector.png");
-    let ok = Command::new("import")
-        .args(["-window", &window, shot.to_str().unwrap()])
-        .env("DISPLAY", &display)
-        .status()
-        .expect("import (imagemagick)");
-    assert!(ok.success());
-    let screenshot = image::open(&shot).unwrap().to_rgba8();
+    super::wait_until_settled(status_file);
     // No big plot without a lecture: the viewport is the whole window.
-    let shown = image::imageops::crop_imm(&screenshot, 0, 0, w, h).to_image();
-    let rendered = shadelab::gpu::render_headless(&shadelab::Params::default(), w, h).unwrap();
-    let stats = shadelab::compare::code_stats(&shown, &rendered, None).expect("comparable images");
-    println!("projector window {w}×{h} vs headless render: {stats}");
-    if stats.max_diff > 1 {
-        shadelab::compare::write_failure_images(&common::output_dir(), "smoke-projector", &shown, &rendered);
-    }
-    assert!(stats.max_diff <= 1, "{stats}");
+    assert_shows_the_default_scene(
+        display,
+        &window,
+        [0, 0, w, h],
+        run.dir.path(),
+        ("projector window", "smoke-projector"),
+    );
     // Nothing drawn in either window while nothing changes.
-    xdotool(&display, &["mousemove", "1390", "890"]);
-    check_idle(app.0.id(), &status_file);
+    xdotool(display, &["mousemove", "1390", "890"]);
+    check_idle(run.app.0.id(), status_file);
 }
 
 #[test]
 fn real_projector_window_takes_the_clickers_keys_as_the_console_does() {
     let _one = ONE_WINDOW.lock().unwrap_or_else(std::sync::PoisonError::into_inner);
-    let dir = tempfile::tempdir().unwrap();
-    let tmp = dir.path();
-    let (_xvfb, display) = start_xvfb();
-    let _wm = start_window_manager(&display);
-    let status_file = tmp.join("status.txt");
-    let _app = Killed(
-        in_window(&display, tmp, &status_file)
-            .args(["lecture", "--projector"])
-            .stdout(Stdio::null())
-            .stderr(Stdio::null())
-            .spawn()
-            .expect("shadelab"),
-    );
-    wait_for(|| projector_size(&status_file).is_some(), 60, "the projector window");
-    wait_for(|| window_named(&display, "shadelab — projector").is_some(), 30, "the projector's X window");
-    let projector = window_named(&display, "shadelab — projector").unwrap();
-    let console = window_named(&display, "shadelab — Advanced Lighting playground").unwrap();
-    assert_eq!(lecture_step(&status_file).as_deref(), Some("1/21"));
+    let run = start(&["lecture", "--projector"]);
+    let (display, status_file) = (run.display.as_str(), run.status_file.as_path());
+    wait_for(|| projector_size(status_file).is_some(), 60, "the projector window");
+    wait_for(|| window_named(display, "shadelab — projector").is_some(), 30, "the projector's X window");
+    let projector = window_named(display, "shadelab — projector").unwrap();
+    let console = window_named(display, "shadelab — Advanced Lighting playground").unwrap();
+    assert_eq!(lecture_step(status_file).as_deref(), Some("1/21"));
     // PageDown (a clicker's forward button) in the projector, then in the console.
     for (window, want) in [(&projector, "2/21"), (&console, "3/21"), (&projector, "4/21")] {
-        xdotool(&display, &["windowactivate", "--sync", window]);
+        xdotool(display, &["windowactivate", "--sync", window]);
         std::thread::sleep(Duration::from_millis(300));
-        xdotool(&display, &["key", "Next"]);
-        wait_for(|| lecture_step(&status_file).as_deref() == Some(want), 20, want);
+        xdotool(display, &["key", "Next"]);
+        wait_for(|| lecture_step(status_file).as_deref() == Some(want), 20, want);
     }
     // B in the projector toggles the model: the one state re-renders.
-    let renders = status(&status_file).unwrap().renders;
-    xdotool(&display, &["windowactivate", "--sync", &projector]);
-    xdotool(&display, &["key", "b"]);
-    wait_for(|| status(&status_file).is_some_and(|s| s.renders > renders), 20, "B's re-render");
+    let renders = status(status_file).unwrap().renders;
+    xdotool(display, &["windowactivate", "--sync", &projector]);
+    xdotool(display, &["key", "b"]);
+    wait_for(|| status(status_file).is_some_and(|s| s.renders > renders), 20, "B's re-render");
     // F11 in the projector: full screen (Xvfb's whole 1400×900 screen); Esc: its window again.
-    let windowed = projector_size(&status_file).unwrap();
-    xdotool(&display, &["key", "F11"]);
+    let windowed = projector_size(status_file).unwrap();
+    xdotool(display, &["key", "F11"]);
     // The step's plot takes a third of the width beside the views: the height tells.
-    wait_for(|| projector_size(&status_file).is_some_and(|[_, h]| h == 900), 20, "the projector full screen");
-    xdotool(&display, &["key", "Escape"]);
-    wait_for(|| projector_size(&status_file) == Some(windowed), 20, "the projector windowed again");
+    wait_for(|| projector_size(status_file).is_some_and(|[_, h]| h == 900), 20, "the projector full screen");
+    xdotool(display, &["key", "Escape"]);
+    wait_for(|| projector_size(status_file) == Some(windowed), 20, "the projector windowed again");
     // Closed by the window manager (openbox's Alt+F4): one window again, the app still there.
-    xdotool(&display, &["key", "alt+F4"]);
-    let status_line = || std::fs::read_to_string(&status_file).unwrap_or_default();
+    xdotool(display, &["key", "alt+F4"]);
+    let status_line = || std::fs::read_to_string(status_file).unwrap_or_default();
     wait_for(|| status_line().lines().any(|l| l == "projector none"), 20, "the projector closed");
-    wait_for(|| window_named(&display, "shadelab — projector").is_none(), 20, "its X window gone");
-    assert!(window_named(&display, "shadelab — Advanced Lighting playground").is_some());
+    wait_for(|| window_named(display, "shadelab — projector").is_none(), 20, "its X window gone");
+    assert!(window_named(display, "shadelab — Advanced Lighting playground").is_some());
 }
