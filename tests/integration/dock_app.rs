@@ -12,7 +12,8 @@ use shadelab::app::probe_labels_ui::probe_labels_shown;
 use shadelab::lecture::{self, Lecture};
 use shadelab::{Params, presets};
 
-use crate::app::{harness, kittest_renderer};
+use crate::app::harness;
+use crate::lecture_app::lecture_harness;
 
 type H = Harness<'static, ShadelabApp>;
 
@@ -162,18 +163,6 @@ fn the_inspector_is_resized_by_its_top_edge_and_remembered() {
     let old = shadelab::app::settings::load_from(&file).unwrap().unwrap();
     assert_eq!(old.inspector, InspectorDock::default());
     assert!(old.inspector.height > MIN_HEIGHT);
-}
-
-fn lecture_harness(lecture: Lecture, index: usize) -> H {
-    let mut h = Harness::builder()
-        .with_size(egui::vec2(1280.0, 800.0))
-        .with_step_dt(0.05)
-        .with_max_steps(40)
-        .renderer(kittest_renderer())
-        .build_eframe(|cc| ShadelabApp::with_params(cc, Params::default()));
-    h.state_mut().open_lecture(lecture, index);
-    h.run();
-    h
 }
 
 #[test]

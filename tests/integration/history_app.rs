@@ -4,7 +4,8 @@
 //! new change clearing it, the buttons, and a focused text field keeping its own Ctrl+Z.
 #![allow(clippy::unwrap_used, clippy::expect_used)] // Tests: a panic is the failure report.
 
-use crate::app::{harness, kittest_renderer};
+use crate::app::harness;
+use crate::lecture_app::lecture_harness;
 
 use egui::accesskit::Role;
 use egui::{Key, Modifiers};
@@ -213,18 +214,6 @@ fn view_edits_in_compare_mode_are_entries() {
     assert_eq!(h.state().params, Params::default());
 }
 
-fn lecture_harness() -> H {
-    let mut h = Harness::builder()
-        .with_size(egui::vec2(1280.0, 800.0))
-        .with_step_dt(0.05)
-        .with_max_steps(40)
-        .renderer(kittest_renderer())
-        .build_eframe(|cc| ShadelabApp::with_params(cc, Params::default()));
-    h.state_mut().open_lecture(lecture::load_any("advanced-lighting").unwrap(), 0);
-    h.run();
-    h
-}
-
 fn step_scene(number: usize) -> Vec<Params> {
     match lecture::load_any("advanced-lighting").unwrap().scene(number).unwrap() {
         Preset::Single(p) => vec![*p],
@@ -237,7 +226,7 @@ fn step_scene(number: usize) -> Vec<Params> {
 
 #[test]
 fn a_lecture_step_is_one_entry_and_undo_goes_back_to_the_step_and_its_scene() {
-    let mut h = lecture_harness();
+    let mut h = lecture_harness(lecture::load_any("advanced-lighting").unwrap(), 0);
     let step = |h: &H| h.state().lecture.as_ref().unwrap().step + 1;
     // Opening the lecture (after the harness's first frame) is itself an entry.
     let opened = h.state().history.undo_len();

@@ -26,17 +26,23 @@ fn builtin() -> Lecture {
     lecture::load_any("advanced-lighting").unwrap()
 }
 
-/// The window with the built-in lecture open at step `number` (from 1).
-fn at_step(number: usize) -> H {
+/// The 1280×800 window with `lecture` open at step `index` (from 0), the easing's frames
+/// [`STEP_DT`] apart (the other lecture-window tests build on it too).
+pub(crate) fn lecture_harness(lecture: Lecture, index: usize) -> H {
     let mut h = Harness::builder()
         .with_size(egui::vec2(1280.0, 800.0))
         .with_step_dt(STEP_DT)
         .with_max_steps(40)
         .renderer(kittest_renderer())
         .build_eframe(|cc| ShadelabApp::with_params(cc, Params::default()));
-    h.state_mut().open_lecture(builtin(), number - 1);
+    h.state_mut().open_lecture(lecture, index);
     h.run();
     h
+}
+
+/// The window with the built-in lecture open at step `number` (from 1).
+fn at_step(number: usize) -> H {
+    lecture_harness(builtin(), number - 1)
 }
 
 /// Step `number`'s views as the window shows them: a comparison's views through view A's
