@@ -90,11 +90,9 @@ pub struct Projector {
     pub monitors: Vec<Monitor>,
     /// Asked for once when it opens (winit's list is read through the main window).
     pub(super) monitors_wanted: bool,
-    /// Its viewport's size in physical pixels in its last frame: the size every view renders
-    /// at while it is open (the console previews that image).
-    pub size_px: Option<[u32; 2]>,
-    /// Its viewport's rectangle in its window's physical pixels (x, y, w, h): the top-left,
-    /// or left of the big plot; in a test's embedded window, where that window is.
+    /// Its viewport's rectangle in its window's physical pixels (x, y, w, h) in its last
+    /// frame: the top-left, or left of the big plot; in a test's embedded window, where that
+    /// window is. Its size is the size every view renders at while it is open.
     pub viewport_px: Option<[u32; 4]>,
     /// The camera is being dragged in it (the console keeps the drag's reduced resolution).
     pub dragging: bool,
@@ -110,12 +108,12 @@ pub struct Projector {
 impl Projector {
     /// The size the views render at while the projector is open and has drawn.
     pub fn render_size(&self) -> Option<[u32; 2]> {
-        self.size_px.filter(|s| self.open && s[0] > 0 && s[1] > 0)
+        self.viewport_px.map(|[_, _, w, h]| [w, h]).filter(|s| self.open && s[0] > 0 && s[1] > 0)
     }
 
     pub fn set_open(&mut self, open: bool) {
         if open != self.open {
-            (self.open, self.size_px, self.placed, self.dragging) = (open, None, false, false);
+            (self.open, self.viewport_px, self.placed, self.dragging) = (open, None, false, false);
             (self.builder, self.thumbnail, self.monitors_wanted) = (None, None, open);
         }
     }
@@ -178,7 +176,7 @@ mod tests {
         let mut p = Projector::default();
         assert_eq!(p.status_line(), "projector none\n");
         p.set_open(true);
-        p.size_px = Some([1280, 720]);
+        p.viewport_px = Some([0, 0, 1280, 720]);
         assert_eq!(p.status_line(), "projector 1280 720\n");
         p.set_open(false);
         assert_eq!(p.status_line(), "projector none\n");

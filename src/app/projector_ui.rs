@@ -94,14 +94,13 @@ impl ShadelabApp {
         self.projector.dragging =
             response.dragged() || ui.ctx().dragged_id().is_some() || ui.input(|i| i.pointer.any_down());
         if px[2] == 0 || px[3] == 0 {
-            (self.projector.size_px, self.projector.viewport_px) = (None, None);
+            self.projector.viewport_px = None;
             return;
         }
-        if self.projector.size_px != Some(shown.render) {
+        if self.projector.viewport_px.map(|[_, _, w, h]| [w, h]) != Some(shown.render) {
             // The console's layout follows the new size.
             ui.ctx().request_repaint_of(egui::ViewportId::ROOT);
         }
-        self.projector.size_px = Some(shown.render);
         self.projector.viewport_px = Some(px);
         self.fit_probes(shown.render[0], shown.render[1]);
         self.viewport.render_px = Some(shown.render);
