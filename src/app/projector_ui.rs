@@ -89,7 +89,7 @@ impl ShadelabApp {
         let ppp = ui.ctx().pixels_per_point();
         let (rect, px) = snapped(ui.available_rect_before_wrap(), ppp);
         let response = ui.allocate_rect(rect, egui::Sense::click_and_drag());
-        let shown = Shown { rect, px, render: [px[2], px[3]], record: true };
+        let shown = Shown { rect, px, render: [px[2], px[3]], surface: Surface::Projector };
         self.viewport_input(ui, &response, &shown);
         self.projector.dragging =
             response.dragged() || ui.ctx().dragged_id().is_some() || ui.input(|i| i.pointer.any_down());
@@ -104,7 +104,7 @@ impl ShadelabApp {
         self.projector.viewport_px = Some(px);
         self.fit_probes(shown.render[0], shown.render[1]);
         self.viewport.render_px = Some(shown.render);
-        self.viewport_contents(ui, &shown, Surface::Projector);
+        self.viewport_contents(ui, &shown);
     }
 
     /// Moves the projector to its monitor and sets its full screen.

@@ -8,18 +8,23 @@ use crate::gpu::TermOutput;
 use crate::presets;
 
 /// Where a window shows the views: its rectangle (points) and physical pixels there, the
-/// size the views render at, and whether this window records their renders. The main window
-/// shows its own renders one texel per pixel; while the projector window is open, that window
-/// records them at its size and the lecturer's console previews the same image, scaled.
+/// size the views render at, and which window's viewport it is. The main window shows its own
+/// renders one texel per pixel; while the projector window is open, that window records them
+/// at its size and the lecturer's console previews the same image, scaled.
 #[derive(Debug, Clone, Copy)]
 pub(super) struct Shown {
     pub(super) rect: egui::Rect,
     pub(super) px: [u32; 4],
     pub(super) render: [u32; 2],
-    pub(super) record: bool,
+    pub(super) surface: Surface,
 }
 
 impl Shown {
+    /// This window records the views' renders (every window but the console's preview).
+    pub(super) fn records(&self) -> bool {
+        self.surface != Surface::Console
+    }
+
     /// The image's rendered pixels per point (the window's own pixels per point when it shows
     /// its renders one to one).
     pub(super) fn ppp(&self) -> f32 {
@@ -63,7 +68,8 @@ impl ShadelabApp {
         let projected = self.projector.render_size();
         let (rect, px) = snapped(projected.map_or(avail, |size| super::projector::fit(avail, size)), ppp);
         let response = ui.allocate_rect(rect, egui::Sense::click_and_drag());
-        let shown = Shown { rect, px, render: projected.unwrap_or([px[2], px[3]]), record: projected.is_none() };
+        let surface = if projected.is_some() { Surface::Console } else { Surface::Main };
+        let shown = Shown { rect, px, render: projected.unwrap_or([px[2], px[3]]), surface };
         // Probes stay on their surface points when the rendered size changes.
         self.fit_probes(shown.render[0], shown.render[1]);
         self.viewport_input(ui, &response, &shown);
@@ -73,13 +79,12 @@ impl ShadelabApp {
             return;
         }
         self.viewport.viewport_px = Some(px);
-        if shown.record {
+        if shown.records() {
             self.viewport.render_px = Some(shown.render);
         }
         let dragging = ui.ctx().dragged_id().is_some() || response.dragged() || self.projector.dragging;
         self.drag_scale(ui, dragging);
-        let surface = if projected.is_some() { Surface::Console } else { Surface::Main };
-        self.viewport_contents(ui, &shown, surface);
+        self.viewport_contents(ui, &shown);
     }
 
     /// The camera, probe (and divider) input on a viewport's response.
@@ -115,8 +120,8 @@ impl ShadelabApp {
     /// What a window's viewport shows: the views (or their absence), then what is drawn over
     /// them: in presentation mode the overlay and the probes' labels (the projector labels
     /// its probes always; the console's preview has neither: its inspector has the tables).
-    pub(super) fn viewport_contents(&mut self, ui: &egui::Ui, shown: &Shown, surface: Surface) {
-        let overlays = surface != Surface::Console;
+    pub(super) fn viewport_contents(&mut self, ui: &egui::Ui, shown: &Shown) {
+        let overlays = shown.records();
         let rect = shown.rect;
         if self.viewport.paint.render_state().is_some() {
             self.paint_views(ui, shown);
@@ -139,7 +144,7 @@ impl ShadelabApp {
         } else if overlays && self.presentation.on {
             self.presentation_overlay(ui, rect);
         }
-        let labels = (self.presentation.on && overlays) || surface == Surface::Projector;
+        let labels = (self.presentation.on && overlays) || shown.surface == Surface::Projector;
         self.probe_labels_over(ui, shown, labels);
     }
 
@@ -227,7 +232,7 @@ impl ShadelabApp {
             let gray = egui::Color32::from_gray(crate::scene::BACKGROUND_CODE);
             ui.painter().rect_filled(rect, 0.0, gray);
         }
-        let (mut jobs, flip) = if shown.record {
+        let (mut jobs, flip) = if shown.records() {
             let flip = self.flip_frame(ui, parts[0].render);
             let mut jobs = self.view_jobs(&parts, difference);
             self.viewport.reference = self.error_reference(ui, &jobs);
