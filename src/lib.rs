@@ -19,6 +19,7 @@ pub mod inspect;
 pub mod lecture;
 pub mod mesh;
 pub mod model;
+pub mod plot;
 pub mod png_file;
 pub mod presets;
 pub mod reference;

@@ -1,5 +1,5 @@
-//! Colour vision: the window's categorical colours (`app::palette`, the constants the chips
-//! and plots draw with) stay apart with normal vision and with simulated protanopia,
+//! Colour vision: the categorical colours (`plot::palette`, the constants the chips and
+//! plots draw with, in the window and in files) stay apart with normal vision and with simulated protanopia,
 //! deuteranopia and tritanopia; the heat maps' default is viridis, ordered in lightness for
 //! all four; the heat map selector recolours what the window shows and its colour bar.
 #![allow(clippy::unwrap_used, clippy::expect_used)] // Tests: a panic is the failure report.
@@ -7,9 +7,9 @@
 use egui::Color32;
 use egui_kittest::kittest::Queryable;
 use shadelab::app::multiview::WindowLayout;
-use shadelab::app::palette::{CHIP_COLORS, COMPARING, SINGLE_VIEW};
 use shadelab::colour_vision::{Vision, closest_pair, contrast_ratio, lab};
 use shadelab::figure::{DifferenceSpace, HeatMap};
+use shadelab::plot::palette::{self, CHIP_COLORS, COMPARING, SINGLE_VIEW};
 use shadelab::{Params, presets};
 
 use crate::common;
@@ -27,9 +27,9 @@ fn rgb(c: Color32) -> [u8; 3] {
 #[test]
 fn chips_and_curves_stay_apart_in_every_colour_vision() {
     let sets: [(&str, Vec<[u8; 3]>); 3] = [
-        ("view chips A-D", CHIP_COLORS.iter().copied().map(rgb).collect()),
-        ("comparing: chips + grey", COMPARING.iter().copied().map(rgb).collect()),
-        ("single view: curves + marks", SINGLE_VIEW.iter().copied().map(rgb).collect()),
+        ("view chips A-D", CHIP_COLORS.to_vec()),
+        ("comparing: chips + grey", COMPARING.to_vec()),
+        ("single view: curves + marks", SINGLE_VIEW.to_vec()),
     ];
     println!("min CIEDE2000 over pairs | {}", Vision::ALL.map(Vision::name).join(" | "));
     let mut worst = f64::INFINITY;
@@ -40,10 +40,12 @@ fn chips_and_curves_stay_apart_in_every_colour_vision() {
     }
     assert!(worst >= MIN_DELTA_E, "two colours shown together are {worst:.1} apart (bar {MIN_DELTA_E})");
     // Readable on the dark theme: the panels, and the plots' darker background.
+    // Readable in plot files too: their background and plot area.
     let visuals = egui::Visuals::dark();
-    for bg in [visuals.panel_fill, visuals.extreme_bg_color] {
+    let backgrounds = [rgb(visuals.panel_fill), rgb(visuals.extreme_bg_color), palette::BACKGROUND, palette::PLOT_AREA];
+    for bg in backgrounds {
         for c in CHIP_COLORS.iter().chain(&SINGLE_VIEW) {
-            let ratio = contrast_ratio(rgb(*c), rgb(bg));
+            let ratio = contrast_ratio(*c, bg);
             assert!(ratio >= MIN_CONTRAST, "{c:?} on {bg:?}: contrast {ratio:.2}");
         }
     }

@@ -6,8 +6,8 @@ use egui_plot::{Line, LineStyle, PlotPoints, PlotUi, VLine};
 use glam::DVec3;
 
 use super::common::{Height, Key, Plots, colour, key_row, plot, probe_points, style};
-use super::curves::distance_x;
 use crate::Params;
+use crate::plot::distance_x;
 use crate::scene::AttenuationMode;
 
 /// A law, its colour (one view) and line style (several views).

@@ -3,66 +3,9 @@
 use crate::Params;
 use crate::app::palette::CHIP_COLORS;
 use crate::figure::LETTERS;
+pub use crate::plot::{PlotKind, PlotProbe};
 use egui::{Color32, Ui};
 use egui_plot::{HoverPosition, MarkerShape, Plot, PlotPoint, PlotTransform, PlotUi, Points, Text};
-
-/// A probed pixel as the plots show it. The pixel inspector fills it; the plots only draw it.
-#[derive(Debug, Clone, PartialEq, Default)]
-pub struct PlotProbe {
-    /// The marker's label on the viewport: "·" for the current probe, 1.. for the pins.
-    pub label: String,
-    /// The view it was read in (0 = A).
-    pub view: usize,
-    /// Per light: the lobe plot's θ in degrees for the view's specular model
-    /// ([`lobe_angle_deg`] of the pixel's r·v or n·h).
-    pub angle_deg: Vec<f64>,
-    pub n_dot_v: f64,
-    /// Per light: its distance to the probed point (scene units).
-    pub distances: Vec<f64>,
-    /// The linear sum before the output encode (the transfer plot uses its luminance).
-    pub linear: [f64; 3],
-}
-
-/// One of the four plots (the big plot of presentation mode).
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum PlotKind {
-    Lobes,
-    RimCel,
-    Transfer,
-    Attenuation,
-}
-
-impl PlotKind {
-    pub const ALL: [PlotKind; 4] = [Self::Lobes, Self::RimCel, Self::Transfer, Self::Attenuation];
-
-    pub fn name(self) -> &'static str {
-        match self {
-            Self::Lobes => "specular lobes",
-            Self::RimCel => "rim / cel",
-            Self::Transfer => "transfer curves",
-            Self::Attenuation => "attenuation",
-        }
-    }
-
-    /// P's cycle: none → lobes → rim/cel → transfer → attenuation → none.
-    pub fn cycle(current: Option<PlotKind>) -> Option<PlotKind> {
-        match current {
-            None => Some(Self::ALL[0]),
-            Some(k) => Self::ALL.iter().position(|&x| x == k).and_then(|i| Self::ALL.get(i + 1)).copied(),
-        }
-    }
-
-    /// The egui_plot id of the plot (the attenuation plot's depends on its axis).
-    fn plot_id(self, log: bool) -> &'static str {
-        match self {
-            Self::Lobes => "lobe",
-            Self::RimCel => "rim-cel",
-            Self::Transfer => "transfer",
-            Self::Attenuation if log => "attenuation-log",
-            Self::Attenuation => "attenuation",
-        }
-    }
-}
 
 /// What the plots show: every view (A first), their chip texts, the probes.
 pub struct Plots<'a> {
@@ -180,6 +123,17 @@ pub(super) fn plot(
     shown.response.rect
 }
 
+/// The egui_plot id of the plot (the attenuation plot's depends on its axis).
+fn plot_id(kind: PlotKind, log: bool) -> &'static str {
+    match kind {
+        PlotKind::Lobes => "lobe",
+        PlotKind::RimCel => "rim-cel",
+        PlotKind::Transfer => "transfer",
+        PlotKind::Attenuation if log => "attenuation-log",
+        PlotKind::Attenuation => "attenuation",
+    }
+}
+
 pub(super) fn transform_id(plot_id: &str) -> egui::Id {
     egui::Id::unique(("shadelab plot transform", plot_id))
 }
@@ -187,13 +141,13 @@ pub(super) fn transform_id(plot_id: &str) -> egui::Id {
 /// Where plot point `(x, y)` of `kind`'s plot was drawn in the last frame (tests: where a
 /// probe's point must be).
 pub fn plot_to_screen(ctx: &egui::Context, kind: PlotKind, log: bool, x: f64, y: f64) -> Option<egui::Pos2> {
-    let t: PlotTransform = ctx.data(|d| d.get_temp(transform_id(kind.plot_id(log))))?;
+    let t: PlotTransform = ctx.data(|d| d.get_temp(transform_id(plot_id(kind, log))))?;
     Some(t.position_from_point(&PlotPoint::new(x, y)))
 }
 
 /// Where `kind`'s plot was drawn in the last frame (the lecture marks the step's plot).
 pub fn plot_frame(ctx: &egui::Context, kind: PlotKind) -> Option<egui::Rect> {
-    let get = |log| ctx.data(|d| d.get_temp::<PlotTransform>(transform_id(kind.plot_id(log))));
+    let get = |log| ctx.data(|d| d.get_temp::<PlotTransform>(transform_id(plot_id(kind, log))));
     get(false).or_else(|| get(true)).map(|t| *t.frame())
 }
 

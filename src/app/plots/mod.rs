@@ -6,13 +6,17 @@
 
 mod attenuation;
 mod common;
-mod curves;
 mod lobe;
 mod rim_cel;
 mod transfer;
 
-pub use common::{PlotKind, PlotProbe, Plots, plot_frame, plot_to_screen};
-pub use curves::*;
+pub use crate::plot::{
+    LOG_DISTANCE, attenuation_curve, attenuation_curve_log, attenuation_seen_curve, attenuation_value, cel_curve,
+    cel_value, curve, distance_x, encode, lobe_angle_deg, lobe_value, luminance, rim_curve, rim_value, seen,
+    specular_lobes,
+};
+pub use crate::plot::{PlotKind, PlotProbe};
+pub use common::{Plots, plot_frame, plot_to_screen};
 
 use egui::Ui;
 

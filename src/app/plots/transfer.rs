@@ -4,7 +4,7 @@ use egui::Ui;
 use egui_plot::{Line, PlotPoints, Points};
 
 use super::common::{Height, Key, Plots, colour, emphasis, key_row, plot, probe_points, style};
-use super::curves::curve;
+use crate::plot::curve;
 use crate::scene::Encode;
 use crate::shading;
 
