@@ -7,6 +7,7 @@
 mod curves;
 mod model;
 pub mod palette;
+pub mod pdf;
 mod shapes;
 
 pub use curves::*;
