@@ -122,6 +122,9 @@ enum Command {
     /// checked term by term against the f64 reference.
     #[command(subcommand)]
     Exercise(cli::exercise::ExerciseCommand),
+    /// Draw one of the window's plots (lobes, rim-cel, transfer, attenuation) as an SVG file:
+    /// the same curves, colours, line styles, key and markers, with text as text.
+    Plot(cli::plot::PlotArgs),
     /// Run every function of shaders/lecture.wgsl over many inputs on the GPU against its
     /// f64 twin and print max errors, NaN/∞ counts and failures per function.
     Stability {
@@ -294,6 +297,7 @@ fn run() -> Result<()> {
             let start = Start { preset, params, model };
             render(start, size, &out, reference.then(|| samples.unwrap_or(1)), figure, &shaders)
         }
+        Some(Command::Plot(args)) => cli::plot::run(args),
         Some(Command::Bench(args)) => cli::bench::run(args, &shaders),
         Some(Command::Stability { inputs }) => stability(inputs, &shaders),
         Some(Command::Inspect(args)) => Ok(cli::inspect::run(args, &shaders)?),

@@ -7,4 +7,5 @@ pub mod figure;
 pub mod inspect;
 pub mod lecture;
 pub mod model;
+pub mod plot;
 pub mod shaders;

@@ -4,11 +4,24 @@
 //! the same [`Plot`]s with egui_plot; `shadelab plot`, sweeps and the handout draw their
 //! shapes as SVG, PNG or PDF.
 
+mod attenuation;
+mod build;
+mod common;
 mod curves;
+mod layout;
+mod lobes;
 mod model;
 pub mod palette;
+mod rim_cel;
 mod shapes;
+pub mod svg;
+pub mod text;
+mod ticks;
+mod transfer;
 
+pub use attenuation::attenuation_name;
+pub use build::build;
 pub use curves::*;
+pub use layout::layout;
 pub use model::*;
 pub use shapes::*;

@@ -1,0 +1,98 @@
+//! `shadelab plot KIND`: one of the window's plots as a vector file (SVG, or PDF), drawn from
+//! the same [`shadelab::plot::build`] the window's plots are.
+
+use std::path::PathBuf;
+
+use anyhow::{Result, bail};
+use shadelab::plot::{self, PlotInput, PlotKind};
+use shadelab::presets::Preset;
+use shadelab::{export, figure, presets};
+
+use super::figure::{FigureArgs, compare_views};
+
+/// `shadelab plot KIND [--preset|--params|--compare …] [--size WxH] --out FILE.svg`.
+#[derive(clap::Args)]
+pub struct PlotArgs {
+    /// Which plot: lobes, rim-cel, transfer or attenuation.
+    #[arg(value_name = "KIND")]
+    kind: String,
+    /// A preset name (`shadelab presets`); a compare preset plots every view.
+    #[arg(long, conflicts_with = "params")]
+    preset: Option<String>,
+    /// A params file (RON), or a PNG exported by shadelab (a figure PNG plots its views).
+    #[arg(long, value_name = "FILE")]
+    params: Option<PathBuf>,
+    /// Another view to plot beside the first: a preset name or a params/PNG file. Up to three
+    /// times (views B, C, D), each in its chip colour as the window shows them.
+    #[arg(long, value_name = "PRESET|FILE")]
+    compare: Vec<String>,
+    /// The attenuation plot's distance on a log scale (1 to 3250 units), as the window's
+    /// "log d" toggle.
+    #[arg(long)]
+    log_distance: bool,
+    /// The drawing's size as WIDTHxHEIGHT in SVG user units (PDF: points).
+    #[arg(long, default_value = "640x400", value_parser = super::args::parse_size)]
+    size: (u32, u32),
+    /// Output file: .svg or .pdf (overwritten if it exists).
+    #[arg(long, value_name = "FILE.svg")]
+    out: PathBuf,
+}
+
+pub fn run(args: PlotArgs) -> Result<()> {
+    // Every check before any work.
+    let Some(kind) = PlotKind::from_cli_name(&args.kind) else {
+        let kinds: Vec<&str> = PlotKind::ALL.iter().map(|k| k.cli_name()).collect();
+        bail!("'{}' is not a plot: use one of {}", args.kind, kinds.join(", "));
+    };
+    let ext = args.out.extension().and_then(|e| e.to_str()).map(str::to_ascii_lowercase);
+    if !matches!(ext.as_deref(), Some("svg")) {
+        bail!("--out {} must name a .svg file", args.out.display());
+    }
+    shadelab::files::check_output(&args.out).map_err(|e| anyhow::anyhow!("--out: {e}"))?;
+    let (w, h) = args.size;
+    if !(100..=10_000).contains(&w) || !(100..=10_000).contains(&h) {
+        bail!("--size {w}x{h}: a plot is 100 to 10000 units on each side");
+    }
+    let views = views(&args)?;
+    let labels = if views.len() > 1 {
+        figure::labels(&figure::Comparison::new(views.clone(), figure::Layout::SideBySide))
+    } else {
+        Vec::new()
+    };
+    let input = PlotInput { views: &views, labels: &labels, probes: &[], log_distance: args.log_distance };
+    let laid = plot::layout(&plot::build(kind, &input), w as f32, h as f32);
+    plot::svg::write_svg(&args.out, &laid)?;
+    println!("{}", args.out.display());
+    Ok(())
+}
+
+/// The views to plot: a preset's (every view of a compare preset), a params file's (every
+/// view of a figure PNG), and the --compare views after view A.
+fn views(args: &PlotArgs) -> Result<Vec<shadelab::Params>> {
+    let start = match (&args.preset, &args.params) {
+        (Some(name), _) => presets::load_any(name)?,
+        (None, Some(path)) => match export::read_png_compare(path)? {
+            Some(c) if args.compare.is_empty() => Preset::Compare(c),
+            _ => Preset::Single(Box::new(export::load_params_file(path)?)),
+        },
+        (None, None) => Preset::Single(Box::default()),
+    };
+    match start {
+        Preset::Compare(_) if !args.compare.is_empty() => {
+            bail!("--compare cannot add views to a compare preset or figure: name its first view with --preset instead")
+        }
+        Preset::Compare(c) => Ok(c.views),
+        Preset::Single(p) if args.compare.is_empty() => Ok(vec![*p]),
+        Preset::Single(a) => {
+            let figure = FigureArgs {
+                compare: args.compare.clone(),
+                layout: None,
+                divider: None,
+                difference: None,
+                heat_map: None,
+                labels: false,
+            };
+            Ok(compare_views(*a, &figure)?.views)
+        }
+    }
+}
