@@ -15,6 +15,7 @@ pub mod export;
 pub mod figure;
 pub mod files;
 pub mod gpu;
+pub mod handout;
 pub mod inspect;
 pub mod lecture;
 pub mod mesh;

@@ -125,6 +125,8 @@ enum Command {
     /// Draw one of the window's plots (lobes, rim-cel, transfer, attenuation) as an SVG file:
     /// the same curves, colours, line styles, key and markers, with text as text.
     Plot(cli::plot::PlotArgs),
+    /// The lecture as a printable PDF handout: one page per step with its image, text and plot.
+    Handout(cli::handout::HandoutArgs),
     /// Run every function of shaders/lecture.wgsl over many inputs on the GPU against its
     /// f64 twin and print max errors, NaN/∞ counts and failures per function.
     Stability {
@@ -298,6 +300,7 @@ fn run() -> Result<()> {
             render(start, size, &out, reference.then(|| samples.unwrap_or(1)), figure, &shaders)
         }
         Some(Command::Plot(args)) => cli::plot::run(args),
+        Some(Command::Handout(args)) => cli::handout::run(&args, &shaders),
         Some(Command::Bench(args)) => cli::bench::run(args, &shaders),
         Some(Command::Stability { inputs }) => stability(inputs, &shaders),
         Some(Command::Inspect(args)) => Ok(cli::inspect::run(args, &shaders)?),

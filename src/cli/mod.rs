@@ -4,6 +4,7 @@ pub mod args;
 pub mod bench;
 pub mod exercise;
 pub mod figure;
+pub mod handout;
 pub mod inspect;
 pub mod lecture;
 pub mod model;

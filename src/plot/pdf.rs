@@ -125,7 +125,15 @@ impl Fonts {
                 .char_indices()
                 .map(|(i, c)| {
                     let id = font.metrics.glyph_id(c);
-                    KrillaGlyph::new(GlyphId::new(u32::from(id.0)), font.advance(id), 0.0, 0.0, 0.0, i..i + c.len_utf8(), None)
+                    KrillaGlyph::new(
+                        GlyphId::new(u32::from(id.0)),
+                        font.advance(id),
+                        0.0,
+                        0.0,
+                        0.0,
+                        i..i + c.len_utf8(),
+                        None,
+                    )
                 })
                 .collect();
             surface.draw_glyphs(Point::from_xy(x, at[1]), &glyphs, font.pdf.clone(), part, size, false);
@@ -136,7 +144,11 @@ impl Fonts {
 
 /// An opaque fill of an sRGB colour.
 pub fn fill(colour: Rgb) -> Fill {
-    Fill { paint: rgb::Color::new(colour[0], colour[1], colour[2]).into(), opacity: NormalizedF32::ONE, rule: FillRule::NonZero }
+    Fill {
+        paint: rgb::Color::new(colour[0], colour[1], colour[2]).into(),
+        opacity: NormalizedF32::ONE,
+        rule: FillRule::NonZero,
+    }
 }
 
 /// A stroke of `width` points in `colour`, dashed as the window draws `dash` (egui_plot's
@@ -263,8 +275,8 @@ fn draw_shape(surface: &mut Surface, shape: &Shape, fonts: &Fonts, clips: &mut u
 pub fn plot_pdf(laid: &Laid) -> Result<Vec<u8>, PdfError> {
     let fonts = Fonts::new()?;
     let mut document = Document::new();
-    let size = Size::from_wh(laid.width, laid.height)
-        .ok_or(PdfError::PageSize { width: laid.width, height: laid.height })?;
+    let size =
+        Size::from_wh(laid.width, laid.height).ok_or(PdfError::PageSize { width: laid.width, height: laid.height })?;
     let mut page = document.start_page_with(PageSettings::new(size));
     let mut surface = page.surface();
     draw(&mut surface, laid, [0.0, 0.0], &fonts);
@@ -312,7 +324,12 @@ mod tests {
                     dash: Dash::Dotted,
                     class: "cut-off".into(),
                 },
-                Shape::Circle { centre: [160.0, 20.0], radius: 4.0, fill: [0, 136, 255], outline: Some(([0, 0, 0], 1.0)) },
+                Shape::Circle {
+                    centre: [160.0, 20.0],
+                    radius: 4.0,
+                    fill: [0, 136, 255],
+                    outline: Some(([0, 0, 0], 1.0)),
+                },
                 Shape::EndClip,
                 Shape::Text {
                     at: [160.0, 190.0],

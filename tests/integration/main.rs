@@ -19,6 +19,7 @@ mod exercise;
 mod exercise_app;
 mod figure;
 mod gpu_vs_reference;
+mod handout;
 mod history_app;
 mod inspect;
 mod inspector_app;
