@@ -45,8 +45,8 @@ pub fn run(args: PlotArgs) -> Result<()> {
         bail!("'{}' is not a plot: use one of {}", args.kind, kinds.join(", "));
     };
     let ext = args.out.extension().and_then(|e| e.to_str()).map(str::to_ascii_lowercase);
-    if !matches!(ext.as_deref(), Some("svg")) {
-        bail!("--out {} must name a .svg file", args.out.display());
+    if !matches!(ext.as_deref(), Some("svg" | "pdf")) {
+        bail!("--out {} must name a .svg or .pdf file", args.out.display());
     }
     shadelab::files::check_output(&args.out).map_err(|e| anyhow::anyhow!("--out: {e}"))?;
     let (w, h) = args.size;
@@ -61,7 +61,11 @@ pub fn run(args: PlotArgs) -> Result<()> {
     };
     let input = PlotInput { views: &views, labels: &labels, probes: &[], log_distance: args.log_distance };
     let laid = plot::layout(&plot::build(kind, &input), w as f32, h as f32);
-    plot::svg::write_svg(&args.out, &laid)?;
+    if ext.as_deref() == Some("pdf") {
+        shadelab::files::write_bytes(&args.out, &plot::pdf::plot_pdf(&laid)?)?;
+    } else {
+        plot::svg::write_svg(&args.out, &laid)?;
+    }
     println!("{}", args.out.display());
     Ok(())
 }

@@ -137,8 +137,9 @@ impl Column<'_> {
         self.shapes.insert(index, Shape::Rect { x: 0.0, y: top, w: self.width, h: self.y - top, fill: CODE_BOX });
     }
 
-    /// A table row: its cells side by side in equal columns, each wrapped in its own.
-    fn row(&mut self, line: &str) {
+    /// A table row: its cells side by side in equal columns, each wrapped in its own; the
+    /// first row of a table (its header) has a rule under it.
+    fn row(&mut self, line: &str, header: bool) {
         let cells: Vec<&str> = line.split('\t').collect();
         let cell_w = self.width / cells.len().max(1) as f32;
         let top = self.y;
@@ -151,6 +152,10 @@ impl Column<'_> {
             bottom = bottom.max(self.y);
         }
         self.y = bottom;
+        if header {
+            self.y += 0.25 * self.size;
+            self.shapes.push(Shape::Rect { x: 0.0, y: self.y, w: self.width, h: 0.5, fill: QUOTE_RULE });
+        }
     }
 }
 
@@ -166,7 +171,7 @@ pub(super) fn lay_text(fonts: &Fonts, markdown: &str, width: f32, size: f32) -> 
         match style {
             Style::Prose => column.prose(line, 0.0, INK),
             Style::Quote => column.quote(line),
-            Style::Row => column.row(line),
+            Style::Row => column.row(line, i == 0 || lines[i - 1].1 != Style::Row),
             Style::Code => {
                 let end = lines[i..].iter().position(|(_, s)| *s != Style::Code).map_or(lines.len(), |n| i + n);
                 let block: Vec<String> = lines[i..end].iter().map(|(l, _)| l.clone()).collect();
