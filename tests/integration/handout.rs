@@ -56,8 +56,9 @@ fn plot_title(lecture: &lecture::Lecture, number: usize) -> Option<String> {
     Some(shadelab::plot::build(kind, &input).title)
 }
 
-/// Checks that page `page` is step `number`'s: its title, its "Step N of M" line, its plot.
-fn assert_page_is_step(pdf: &Path, page: usize, lecture: &lecture::Lecture, number: usize) {
+/// Checks that page `page` of `pages` is step `number`'s: its title, its "Step N of M" line,
+/// its plot, and the footer's lecture name and page number.
+fn assert_page_is_step(pdf: &Path, (page, pages): (usize, usize), lecture: &lecture::Lecture, number: usize) {
     let text = page_text(pdf, page);
     let step = lecture.step(number).unwrap();
     let header = format!("Step {number} of {}", lecture.steps.len());
@@ -66,7 +67,9 @@ fn assert_page_is_step(pdf: &Path, page: usize, lecture: &lecture::Lecture, numb
     if let Some(title) = plot_title(lecture, number) {
         assert!(text.contains(&one_space(&title)), "page {page}: the plot's title {title:?} in {text}");
     }
-    assert!(text.contains(&format!("{page} / ")), "page {page}: its number in the footer: {text}");
+    // pdftotext spaces "1 / 21" as it likes: compared without spaces.
+    let footer = format!("{}{page}/{pages}", lecture.name);
+    assert!(text.replace(' ', "").ends_with(&footer), "page {page}: footer {footer:?} in {text}");
 }
 
 #[test]
@@ -84,7 +87,7 @@ fn the_whole_lecture_is_one_page_per_step() {
     std::fs::write(&pdf, &bytes).unwrap();
     assert_eq!(pages(&pdf), lecture.steps.len(), "one page per step");
     for number in all {
-        assert_page_is_step(&pdf, number, &lecture, number);
+        assert_page_is_step(&pdf, (number, lecture.steps.len()), &lecture, number);
     }
     let info = poppler("pdfinfo", &[pdf.to_str().unwrap()]);
     assert!(info.contains("612 x 792 pts"), "letter paper: {info}");
@@ -99,7 +102,7 @@ fn chosen_steps_at_print_resolution() {
     let lecture = lecture::load_any("advanced-lighting").unwrap();
     assert_eq!(pages(&pdf), 4);
     for (page, number) in [1, 2, 3, 5].into_iter().enumerate() {
-        assert_page_is_step(&pdf, page + 1, &lecture, number);
+        assert_page_is_step(&pdf, (page + 1, 4), &lecture, number);
     }
     // Quotes, prose and code of step 3 are text too.
     let text = page_text(&pdf, 3);
