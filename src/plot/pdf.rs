@@ -367,8 +367,11 @@ mod tests {
         let bytes = plot_pdf(&sample()).unwrap();
         assert!(bytes.starts_with(b"%PDF-"));
         let text = String::from_utf8_lossy(&bytes);
-        assert!(text.contains("/MediaBox [0 0 300 200]"), "page is the plot's size");
-        assert!(text.contains("FontFile2"), "fonts are embedded");
+        assert_eq!(text.matches("/Type/Page/").count(), 1, "one page");
+        assert!(text.contains("/MediaBox[0 0 300 200]"), "the page is the plot's size");
+        // Both faces, embedded: the sample sets text in each.
+        assert!(text.contains("+Ubuntu-Light") && text.contains("+Hack-Regular"));
+        assert_eq!(text.matches("/FontFile2").count(), 2, "fonts are embedded");
     }
 
     #[test]
