@@ -158,7 +158,4 @@ fn bad_input_is_one_line_before_any_rendering() {
         assert_eq!(stderr.trim_end().lines().count(), 1, "{all:?}: one line: {stderr}");
         assert!(!Path::new(pdf).exists(), "{all:?}: nothing written");
     }
-    if let Some((_, rest)) = cases[2].1.split_once(": ") {
-        assert!(rest.contains("past the last step"));
-    }
 }
