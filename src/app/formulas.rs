@@ -4,14 +4,7 @@
 use crate::Params;
 use crate::scene::{AttenuationMode, Decode, Encode, SpecularModel, TargetFormat, TextureFormat};
 
-pub fn attenuation_name(mode: AttenuationMode) -> &'static str {
-    match mode {
-        AttenuationMode::None => "none",
-        AttenuationMode::Linear => "1/d",
-        AttenuationMode::Quadratic => "1/d²",
-        AttenuationMode::ConstantLinearQuadratic => "Kc-Kl-Kq",
-    }
-}
+pub use crate::plot::attenuation_name;
 
 fn rgb(c: [f64; 3]) -> String {
     format!("({:.2}, {:.2}, {:.2})", c[0], c[1], c[2])

@@ -28,6 +28,8 @@ pub enum PathKind {
     Lecture,
     ShaderFolder,
     ExportFolder,
+    /// "Save plot as SVG": a new .svg file (shares the export folder's recent list).
+    SavePlot,
 }
 
 /// How the dialog finishes.
@@ -44,7 +46,7 @@ pub enum Mode {
 impl PathKind {
     pub fn mode(self) -> Mode {
         match self {
-            Self::SaveParams => Mode::Save,
+            Self::SaveParams | Self::SavePlot => Mode::Save,
             Self::ShaderFolder | Self::ExportFolder => Mode::Folder,
             _ => Mode::Open,
         }
@@ -58,6 +60,7 @@ impl PathKind {
             Self::Texture => &["png", "jpg", "jpeg"],
             Self::SpecularMap => &["png"],
             Self::Model => &["obj", "glb", "gltf"],
+            Self::SavePlot => &["svg"],
             Self::ShaderFolder | Self::ExportFolder => &[],
         }
     }
@@ -79,6 +82,7 @@ impl PathKind {
             Self::Lecture => "Open lecture",
             Self::ShaderFolder => "Choose the shader folder",
             Self::ExportFolder => "Choose the export folder",
+            Self::SavePlot => "Save plot as SVG",
         }
     }
 
@@ -91,6 +95,7 @@ impl PathKind {
             Self::SpecularMap => "grey PNG images (.png)",
             Self::Model => "models (.obj, .glb, .gltf)",
             Self::Lecture => "lecture files (.ron)",
+            Self::SavePlot => "SVG drawings (.svg)",
             Self::ShaderFolder | Self::ExportFolder => "folders",
         }
     }
@@ -103,6 +108,7 @@ impl PathKind {
             Self::SpecularMap => "path to a grey PNG",
             Self::Model => "path to an .obj, .glb or .gltf",
             Self::Lecture => "lecture .ron file",
+            Self::SavePlot => "plot.svg",
             Self::ShaderFolder | Self::ExportFolder => "folder",
         }
     }
@@ -118,6 +124,7 @@ impl PathKind {
             Self::Lecture => "lecture",
             Self::ShaderFolder => "shader folder",
             Self::ExportFolder => "export folder",
+            Self::SavePlot => "plot",
         }
     }
 }
@@ -143,7 +150,7 @@ impl Recent {
             PathKind::Model => model,
             PathKind::Lecture => lecture,
             PathKind::ShaderFolder => shader_folder,
-            PathKind::ExportFolder => export_folder,
+            PathKind::ExportFolder | PathKind::SavePlot => export_folder,
         }
     }
 
@@ -155,7 +162,7 @@ impl Recent {
             PathKind::Model => model,
             PathKind::Lecture => lecture,
             PathKind::ShaderFolder => shader_folder,
-            PathKind::ExportFolder => export_folder,
+            PathKind::ExportFolder | PathKind::SavePlot => export_folder,
         }
     }
 

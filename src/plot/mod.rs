@@ -25,3 +25,6 @@ pub use curves::*;
 pub use layout::layout;
 pub use model::*;
 pub use shapes::*;
+
+#[cfg(test)]
+mod tests;

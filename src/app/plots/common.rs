@@ -1,11 +1,10 @@
-//! What every plot shares: the plots' inputs, their kinds, colours, line styles, keys and axes.
+//! What every plot shares: the plots' inputs, their key row and axes, where they were drawn.
 
 use crate::Params;
-use crate::app::palette::CHIP_COLORS;
-use crate::figure::LETTERS;
+use crate::plot::{Dash, KeyEntry, PlotInput, Sample};
 pub use crate::plot::{PlotKind, PlotProbe};
-use egui::{Color32, Ui};
-use egui_plot::{HoverPosition, MarkerShape, Plot, PlotPoint, PlotTransform, PlotUi, Points, Text};
+use egui::Ui;
+use egui_plot::{HoverPosition, Plot, PlotPoint, PlotTransform, PlotUi};
 
 /// What the plots show: every view (A first), their chip texts, the probes.
 pub struct Plots<'a> {
@@ -19,61 +18,29 @@ impl Plots<'_> {
     pub(super) fn compare(&self) -> bool {
         self.views.len() > 1
     }
-
-    /// The views with their colours.
-    pub(super) fn each(&self) -> impl Iterator<Item = (usize, &Params, Color32)> {
-        self.views.iter().enumerate().map(|(i, p)| (i, p, view_colour(i)))
-    }
-
-    /// Width of view `i`'s curve of width `base`: wider the earlier the view (drawn first),
-    /// so that a curve equal to a later view's still shows as a border around it.
-    pub(super) fn width(&self, i: usize, base: f32) -> f32 {
-        base + 1.2 * self.views.len().saturating_sub(i + 1) as f32
-    }
-
-    pub(super) fn label(&self, i: usize) -> String {
-        self.labels.get(i).cloned().unwrap_or_else(|| LETTERS.get(i).map_or(String::new(), |l| l.to_string()))
-    }
-
-    /// The probes with their view's parameters and colour (a probe of a missing view: none).
-    pub(super) fn probes(&self) -> impl Iterator<Item = (&PlotProbe, &Params, Color32)> {
-        self.probes.iter().filter_map(|pr| self.views.get(pr.view).map(|p| (pr, p, view_colour(pr.view))))
-    }
 }
 
-pub(super) fn view_colour(i: usize) -> Color32 {
-    CHIP_COLORS[i % CHIP_COLORS.len()]
-}
-
-/// The colours of the curves of one view (`app::palette`); the key above each plot uses the
-/// same ones.
-pub(super) mod colour {
-    pub use crate::app::palette::{COOL, MAGENTA, MARK, NEUTRAL, WARM};
-}
-
-/// Line styles of the curve kinds while comparing views.
-pub(super) mod style {
-    use egui_plot::LineStyle;
-    pub const SOLID: LineStyle = LineStyle::Solid;
-    pub fn dashed() -> LineStyle {
-        LineStyle::dashed_loose()
-    }
-    pub fn dotted() -> LineStyle {
-        LineStyle::dotted_dense()
+/// A key entry's sample as text ("—" a line, "- -" dashed, "···" dotted, "•" a point, "|" a
+/// mark: glyphs egui's default font has).
+fn sample_text(sample: Sample) -> &'static str {
+    match sample {
+        Sample::Line(Dash::Solid) => "—",
+        Sample::Line(Dash::Dashed) => "- -",
+        Sample::Line(Dash::Dotted) => "···",
+        Sample::Point => "•",
+        Sample::Mark => "|",
+        Sample::None => "",
     }
 }
-
-/// One entry of a plot's key: its sample ("—" a line, "- -" dashed, "···" dotted, "•" a
-/// point, "|" a mark) and colour (glyphs egui's default font has).
-pub(super) struct Key(pub(super) &'static str, pub(super) Color32);
 
 /// The key as a row above the plot, so it never covers a curve.
-pub(super) fn key_row(ui: &mut Ui, keys: &[(String, Key)]) {
+pub(super) fn key_row(ui: &mut Ui, keys: &[KeyEntry]) {
     ui.horizontal_wrapped(|ui| {
         ui.spacing_mut().item_spacing.x = 10.0;
-        for (name, Key(sample, color)) in keys {
+        for entry in keys {
             // Each entry wraps as a whole, never between its sample and its name.
-            let text = egui::RichText::new(format!("{sample} {name}")).small().color(*color);
+            let text = format!("{} {}", sample_text(entry.sample), entry.text);
+            let text = egui::RichText::new(text).small().color(crate::app::palette::color32(entry.colour));
             ui.add(egui::Label::new(text).wrap_mode(egui::TextWrapMode::Extend));
         }
     });
@@ -81,8 +48,8 @@ pub(super) fn key_row(ui: &mut Ui, keys: &[(String, Key)]) {
 
 /// The views' key while comparing: "— A: Phong 8" in each view's colour.
 pub(super) fn views_key(plots: &Plots<'_>, ui: &mut Ui) {
-    let keys: Vec<(String, Key)> = plots.each().map(|(i, _, c)| (plots.label(i), Key("—", c))).collect();
-    key_row(ui, &keys);
+    let input = PlotInput { views: plots.views, labels: plots.labels, probes: plots.probes, log_distance: false };
+    key_row(ui, &input.views_key());
 }
 
 /// A fixed (not zoomable) plot of `height`, its axes labelled with their units; hovering
@@ -95,7 +62,7 @@ pub(super) fn plot(
     (x_label, y_label): (&str, &str),
     readout: impl Fn(f64, f64) -> String + 'static,
     add: impl FnOnce(&mut PlotUi<'_>),
-) -> egui::Rect {
+) -> (egui::Rect, egui::Response) {
     let mut plot = Plot::new(id);
     if log_x {
         plot = plot
@@ -120,11 +87,11 @@ pub(super) fn plot(
         })
         .show(ui, add);
     ui.data_mut(|d| d.insert_temp(transform_id(id), shown.transform));
-    shown.response.rect
+    (shown.response.rect, shown.response)
 }
 
 /// The egui_plot id of the plot (the attenuation plot's depends on its axis).
-fn plot_id(kind: PlotKind, log: bool) -> &'static str {
+pub(super) fn plot_id(kind: PlotKind, log: bool) -> &'static str {
     match kind {
         PlotKind::Lobes => "lobe",
         PlotKind::RimCel => "rim-cel",
@@ -149,30 +116,6 @@ pub fn plot_to_screen(ctx: &egui::Context, kind: PlotKind, log: bool, x: f64, y:
 pub fn plot_frame(ctx: &egui::Context, kind: PlotKind) -> Option<egui::Rect> {
     let get = |log| ctx.data(|d| d.get_temp::<PlotTransform>(transform_id(plot_id(kind, log))));
     get(false).or_else(|| get(true)).map(|t| *t.frame())
-}
-
-/// Draws the probes' points: each a dot in its view's colour with a dark rim, numbered.
-/// `at` gives each probe's points on this plot (none: the probe is not on it).
-pub(super) fn probe_points(pu: &mut PlotUi<'_>, plots: &Plots<'_>, at: impl Fn(&PlotProbe, &Params) -> Vec<[f64; 2]>) {
-    for (probe, p, color) in plots.probes() {
-        let pts = at(probe, p);
-        if pts.is_empty() {
-            continue;
-        }
-        let name = format!("probe {} ({})", probe.label, LETTERS.get(probe.view).copied().unwrap_or('?'));
-        let rim = Points::new(format!("{name} rim"), pts.clone()).radius(6.5).color(Color32::from_black_alpha(200));
-        pu.points(rim.shape(MarkerShape::Circle).filled(true).allow_hover(false));
-        pu.points(Points::new(name.clone(), pts.clone()).radius(4.5).color(color).shape(MarkerShape::Circle));
-        for q in pts {
-            let number = egui::RichText::new(format!("  {}", probe.label)).color(color).strong();
-            pu.text(Text::new(name.clone(), PlotPoint::new(q[0], q[1]), number).anchor(egui::Align2::LEFT_BOTTOM));
-        }
-    }
-}
-
-/// Line width of a curve: thick for the one the scene uses.
-pub(super) fn emphasis(on: bool) -> f32 {
-    if on { 3.0 } else { 1.5 }
 }
 
 pub(super) type Height<'a> = dyn FnMut(&mut Ui) -> f32 + 'a;

@@ -4,11 +4,8 @@
 //! Probed pixels appear as numbered points on the curves; one plot can be shown large
 //! beside the viewport in presentation mode.
 
-mod attenuation;
 mod common;
-mod lobe;
-mod rim_cel;
-mod transfer;
+mod draw;
 
 pub use crate::plot::{
     LOG_DISTANCE, attenuation_curve, attenuation_curve_log, attenuation_seen_curve, attenuation_value, cel_curve,
@@ -20,17 +17,9 @@ pub use common::{Plots, plot_frame, plot_to_screen};
 
 use egui::Ui;
 
-use common::{Height, views_key};
-
-/// Draws one plot with its title and key; `height` gives the plot's height once they are.
-fn one_plot(kind: PlotKind, plots: &Plots<'_>, ui: &mut Ui, height: &mut Height<'_>) -> egui::Rect {
-    match kind {
-        PlotKind::Lobes => lobe::lobe_plot(plots, ui, height),
-        PlotKind::RimCel => rim_cel::rim_cel_plot(plots, ui, height),
-        PlotKind::Transfer => transfer::transfer_plot(plots, ui, height),
-        PlotKind::Attenuation => attenuation::attenuation_plot(plots, ui, height),
-    }
-}
+use common::views_key;
+pub use draw::SVG_SIZE;
+use draw::one_plot;
 
 /// The four plots, sized to share `height` (the panel's) so that all of them, with their
 /// axes, fit at 1280×800 without scrolling. Returns where the last plot ends, its axis
@@ -74,6 +63,3 @@ pub fn big_plot_ui(plots: &Plots<'_>, kind: PlotKind, ui: &mut Ui, zoom: f32) {
     let mut rest = |ui: &mut Ui| (bottom - ui.cursor().top() - 2.0 * ui.spacing().item_spacing.y).max(70.0);
     one_plot(kind, plots, ui, &mut rest);
 }
-
-#[cfg(test)]
-mod tests;
