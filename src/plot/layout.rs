@@ -59,6 +59,11 @@ pub fn layout(plot: &Plot, width: f32, height: f32) -> Laid {
     Laid { width, height, area, x_range: xr, y_range: yr, shapes }
 }
 
+/// f32 output coordinates as a polyline's f64 points.
+fn wide(points: &[[f32; 2]]) -> Vec<[f64; 2]> {
+    points.iter().map(|p| p.map(f64::from)).collect()
+}
+
 fn text(at: [f32; 2], text: &str, size: f32, colour: super::Rgb, anchor: Anchor) -> Shape {
     Shape::Text { at, text: text.to_owned(), size, colour, anchor, face: Face::Sans, rotated: false }
 }
@@ -79,7 +84,7 @@ fn key_rows(plot: &Plot, s: &Sizes, width: f32, top: f32, shapes: &mut Vec<Shape
         let c = entry.colour;
         match entry.sample {
             Sample::Line(dash) => shapes.push(Shape::Polyline {
-                points: vec![[x, mid], [x + sample_w, mid]],
+                points: wide(&[[x, mid], [x + sample_w, mid]]),
                 colour: c,
                 width: 2.0 * s.scale,
                 dash,
@@ -92,7 +97,7 @@ fn key_rows(plot: &Plot, s: &Sizes, width: f32, top: f32, shapes: &mut Vec<Shape
                 outline: None,
             }),
             Sample::Mark => shapes.push(Shape::Polyline {
-                points: vec![[x + sample_w / 2.0, mid - 0.5 * s.text], [x + sample_w / 2.0, mid + 0.5 * s.text]],
+                points: wide(&[[x + sample_w / 2.0, mid - 0.5 * s.text], [x + sample_w / 2.0, mid + 0.5 * s.text]]),
                 colour: c,
                 width: 1.5 * s.scale,
                 dash: Dash::Solid,
@@ -144,13 +149,17 @@ struct Map {
 }
 
 impl Map {
-    fn at(&self, p: [f64; 2]) -> [f32; 2] {
+    fn at64(&self, p: [f64; 2]) -> [f64; 2] {
         let fx = (p[0] - self.x[0]) / (self.x[1] - self.x[0]);
         let fy = (p[1] - self.y[0]) / (self.y[1] - self.y[0]);
         [
-            (f64::from(self.area[0]) + fx * f64::from(self.area[2])) as f32,
-            (f64::from(self.area[1]) + (1.0 - fy) * f64::from(self.area[3])) as f32,
+            f64::from(self.area[0]) + fx * f64::from(self.area[2]),
+            f64::from(self.area[1]) + (1.0 - fy) * f64::from(self.area[3]),
         ]
+    }
+
+    fn at(&self, p: [f64; 2]) -> [f32; 2] {
+        self.at64(p).map(|v| v as f32)
     }
 }
 
@@ -166,12 +175,12 @@ fn axes(map: &Map, (xt, yt): (&Ticks, &Ticks), s: &Sizes, shapes: &mut Vec<Shape
     };
     for (v, label) in xt.values.iter().zip(&xt.labels) {
         let x = map.at([*v, map.y[0]])[0];
-        shapes.push(grid(vec![[x, ay], [x, ay + ah]]));
+        shapes.push(grid(wide(&[[x, ay], [x, ay + ah]])));
         shapes.push(text([x, ay + ah + 1.2 * s.text], label, s.text, TEXT, Anchor::Middle));
     }
     for (v, label) in yt.values.iter().zip(&yt.labels) {
         let y = map.at([map.x[0], *v])[1];
-        shapes.push(grid(vec![[ax, y], [ax + aw, y]]));
+        shapes.push(grid(wide(&[[ax, y], [ax + aw, y]])));
         shapes.push(text([ax - 0.4 * s.text, y + 0.35 * s.text], label, s.text, TEXT, Anchor::End));
     }
 }
@@ -179,7 +188,7 @@ fn axes(map: &Map, (xt, yt): (&Ticks, &Ticks), s: &Sizes, shapes: &mut Vec<Shape
 fn item_shapes(item: &Item, map: &Map, s: &Sizes, shapes: &mut Vec<Shape>) {
     match item {
         Item::Line { name, points, colour, width, dash } => shapes.push(Shape::Polyline {
-            points: points.iter().map(|p| map.at(*p)).collect(),
+            points: points.iter().map(|p| map.at64(*p)).collect(),
             colour: *colour,
             width: width * s.scale,
             dash: *dash,
@@ -189,7 +198,7 @@ fn item_shapes(item: &Item, map: &Map, s: &Sizes, shapes: &mut Vec<Shape>) {
             let px = map.at([*x, map.y[0]])[0];
             let (top, bottom) = (map.area[1], map.area[1] + map.area[3]);
             shapes.push(Shape::Polyline {
-                points: vec![[px, top], [px, bottom]],
+                points: wide(&[[px, top], [px, bottom]]),
                 colour: *colour,
                 width: s.scale,
                 dash: Dash::Solid,

@@ -33,7 +33,9 @@ pub enum Shape {
     /// An open polyline; `dash` as in the window. `class` names it for a reader of the file
     /// (the curve's name in the window).
     Polyline {
-        points: Vec<[f32; 2]>,
+        /// f64: a curve's points in a file stay within 1e-6 of the formula's values, which
+        /// f32 coordinates at a page's size would not.
+        points: Vec<[f64; 2]>,
         colour: Rgb,
         width: f32,
         dash: Dash,

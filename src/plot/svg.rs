@@ -39,7 +39,7 @@ pub fn svg(laid: &Laid) -> String {
                 );
             }
             Shape::Polyline { points, colour, width, dash, class } => {
-                let pts: Vec<String> = points.iter().map(|p| format!("{:.4},{:.4}", p[0], p[1])).collect();
+                let pts: Vec<String> = points.iter().map(|p| format!("{:.6},{:.6}", p[0], p[1])).collect();
                 let _ = writeln!(
                     out,
                     "<polyline class=\"{}\" fill=\"none\" stroke=\"{}\" stroke-width=\"{width}\"{} points=\"{}\"/>",

@@ -27,6 +27,7 @@ mod lecture_app;
 mod models;
 mod params;
 mod pen_app;
+mod plot_files;
 mod plots_app;
 mod probe;
 mod projector_app;

@@ -10,7 +10,7 @@ mod bench;
 mod exercise;
 mod lecture;
 
-pub(super) fn shadelab(args: &[&str]) -> std::process::Output {
+pub(crate) fn shadelab(args: &[&str]) -> std::process::Output {
     run_with(args, &[], Duration::from_secs(120))
 }
 
@@ -44,7 +44,7 @@ pub(super) fn run_with(args: &[&str], env: &[(&str, Option<&str>)], limit: Durat
 }
 
 /// A temporary folder, removed when the test ends.
-pub(super) fn tmpdir() -> tempfile::TempDir {
+pub(crate) fn tmpdir() -> tempfile::TempDir {
     tempfile::tempdir().expect("tmp dir")
 }
 
