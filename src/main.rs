@@ -297,7 +297,7 @@ fn run() -> Result<()> {
             let start = Start { preset, params, model };
             render(start, size, &out, reference.then(|| samples.unwrap_or(1)), figure, &shaders)
         }
-        Some(Command::Plot(args)) => cli::plot::run(args),
+        Some(Command::Plot(args)) => cli::plot::run(args, &shaders),
         Some(Command::Bench(args)) => cli::bench::run(args, &shaders),
         Some(Command::Stability { inputs }) => stability(inputs, &shaders),
         Some(Command::Inspect(args)) => Ok(cli::inspect::run(args, &shaders)?),

@@ -3,7 +3,7 @@
 use super::ShadelabApp;
 use super::inspector::Entry;
 use super::multiview::ViewPart;
-use super::plots::{self, PlotProbe};
+use super::plots::PlotProbe;
 use super::probing::pixel_at;
 use super::viewport::Shown;
 use crate::scene::Params;
@@ -62,21 +62,8 @@ impl ShadelabApp {
         for (view, result) in self.inspector.probing.results.iter().enumerate().take(self.view_count()) {
             let Some(result) = result else { continue };
             let model = self.view(view).specular.model;
-            for (k, probe) in result.probes.iter().enumerate().filter(|(_, p)| p.hit) {
-                let angle_deg = probe
-                    .lights
-                    .iter()
-                    .filter_map(|l| l.specular_cosine)
-                    .map(|c| plots::lobe_angle_deg(model, f64::from(c)))
-                    .collect();
-                points.push(PlotProbe {
-                    label: self.inspector.probing.label(k),
-                    view,
-                    angle_deg,
-                    n_dot_v: f64::from(probe.n_dot_v),
-                    distances: probe.lights.iter().map(|l| f64::from(l.distance)).collect(),
-                    linear: probe.linear.map(f64::from),
-                });
+            for (k, probe) in result.probes.iter().enumerate() {
+                points.extend(PlotProbe::from_gpu(self.inspector.probing.label(k), view, model, probe));
             }
         }
         points

@@ -6,7 +6,7 @@ use std::path::PathBuf;
 use anyhow::{Result, bail};
 use shadelab::plot::{self, PlotInput, PlotKind};
 use shadelab::presets::Preset;
-use shadelab::{export, figure, presets};
+use shadelab::{export, figure, gpu, lecture, presets};
 
 use super::figure::{FigureArgs, compare_views};
 
@@ -26,6 +26,11 @@ pub struct PlotArgs {
     /// times (views B, C, D), each in its chip colour as the window shows them.
     #[arg(long, value_name = "PRESET|FILE")]
     compare: Vec<String>,
+    /// Pin a probe at pixel X,Y of an 800×600 render of each view (the window's default
+    /// viewport), numbered 1, 2, … in order: its point on each curve, as the window's pinned
+    /// probes show. Up to 8 times. Renders on the GPU.
+    #[arg(long, value_name = "X,Y", value_parser = parse_pixel)]
+    probe: Vec<[u32; 2]>,
     /// The attenuation plot's distance on a log scale (1 to 3250 units), as the window's
     /// "log d" toggle.
     #[arg(long)]
@@ -38,7 +43,7 @@ pub struct PlotArgs {
     out: PathBuf,
 }
 
-pub fn run(args: PlotArgs) -> Result<()> {
+pub fn run(args: PlotArgs, shaders: &gpu::ShaderSet) -> Result<()> {
     // Every check before any work.
     let Some(kind) = PlotKind::from_cli_name(&args.kind) else {
         let kinds: Vec<&str> = PlotKind::ALL.iter().map(|k| k.cli_name()).collect();
@@ -53,14 +58,18 @@ pub fn run(args: PlotArgs) -> Result<()> {
     if !(100..=10_000).contains(&w) || !(100..=10_000).contains(&h) {
         bail!("--size {w}x{h}: a plot is 100 to 10000 units on each side");
     }
+    if args.probe.len() > 8 {
+        bail!("--probe is given {} times: at most 8 probes", args.probe.len());
+    }
     let views = views(&args)?;
+    let probes = probes(&views, &args.probe, shaders)?;
     let labels = if views.len() > 1 {
         figure::labels(&figure::Comparison::new(views.clone(), figure::Layout::SideBySide))
     } else {
         Vec::new()
     };
-    let input = PlotInput { views: &views, labels: &labels, probes: &[], log_distance: args.log_distance };
-    let laid = plot::layout(&plot::build(kind, &input), w as f32, h as f32);
+    let input = PlotInput { views: &views, labels: &labels, probes: &probes, log_distance: args.log_distance };
+    let laid = plot::layout(&plot::build_for_file(kind, &input), w as f32, h as f32);
     plot::svg::write_svg(&args.out, &laid)?;
     println!("{}", args.out.display());
     Ok(())
@@ -95,4 +104,34 @@ fn views(args: &PlotArgs) -> Result<Vec<shadelab::Params>> {
             Ok(compare_views(*a, &figure)?.views)
         }
     }
+}
+
+/// `X,Y`: a pixel of the 800×600 probe image.
+fn parse_pixel(s: &str) -> Result<[u32; 2], String> {
+    let (w, h) = lecture::PROBE_SIZE;
+    let err = || format!("'{s}' is not a pixel: use X,Y with X from 0 to {} and Y from 0 to {}", w - 1, h - 1);
+    let (x, y) = s.split_once(',').ok_or_else(err)?;
+    let (x, y): (u32, u32) = (x.trim().parse().map_err(|_| err())?, y.trim().parse().map_err(|_| err())?);
+    if x >= w || y >= h {
+        return Err(err());
+    }
+    Ok([x, y])
+}
+
+/// Each view's probes at `pixels` (those on the background are left out, as in the window).
+fn probes(views: &[shadelab::Params], pixels: &[[u32; 2]], shaders: &gpu::ShaderSet) -> Result<Vec<plot::PlotProbe>> {
+    if pixels.is_empty() {
+        return Ok(Vec::new());
+    }
+    let (w, h) = lecture::PROBE_SIZE;
+    let ctx = gpu::GpuContext::headless()?;
+    let mut renderer = gpu::Renderer::with_shaders(&ctx.device, &ctx.queue, shaders)?;
+    let mut out = Vec::new();
+    for (view, p) in views.iter().enumerate() {
+        let probed = renderer.probe_pixels(p, w, h, pixels)?;
+        for (k, probe) in probed.iter().enumerate() {
+            out.extend(plot::PlotProbe::from_gpu((k + 1).to_string(), view, p.specular.model, probe));
+        }
+    }
+    Ok(out)
 }

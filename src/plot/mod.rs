@@ -12,6 +12,7 @@ mod layout;
 mod lobes;
 mod model;
 pub mod palette;
+mod probe;
 mod rim_cel;
 mod shapes;
 pub mod svg;
@@ -20,7 +21,7 @@ mod ticks;
 mod transfer;
 
 pub use attenuation::attenuation_name;
-pub use build::build;
+pub use build::{build, build_for_file};
 pub use curves::*;
 pub use layout::layout;
 pub use model::*;

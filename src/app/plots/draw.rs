@@ -42,7 +42,7 @@ pub(super) fn one_plot(kind: PlotKind, plots: &Plots<'_>, ui: &mut Ui, height: &
                 draw_item(pu, item);
             }
         });
-    save_menu(ui, &response, kind, &drawn);
+    save_menu(ui, &response, kind, &input);
     rect
 }
 
@@ -97,8 +97,9 @@ fn saved_id(kind: PlotKind) -> egui::Id {
 }
 
 /// The plot's context menu: "Save plot as SVG…" opens the save dialog; once a name is
-/// chosen the plot as drawn now is written there (never over an existing file).
-fn save_menu(ui: &Ui, response: &egui::Response, kind: PlotKind, drawn: &plot::Plot) {
+/// chosen the plot as drawn now (with the views' key while comparing) is written there,
+/// never over an existing file.
+fn save_menu(ui: &Ui, response: &egui::Response, kind: PlotKind, input: &PlotInput<'_>) {
     response.context_menu(|ui| {
         if ui.button("Save plot as SVG…").clicked() {
             let recent = with_recent(ui.ctx(), |r| r.list(PathKind::SavePlot).to_vec()).unwrap_or_default();
@@ -109,7 +110,7 @@ fn save_menu(ui: &Ui, response: &egui::Response, kind: PlotKind, drawn: &plot::P
     });
     let Some(path) = crate::app::file_dialog::show(ui.ctx(), owner(kind)) else { return };
     let path = crate::export::unused_path(&path);
-    let laid = plot::layout(drawn, SVG_SIZE.0, SVG_SIZE.1);
+    let laid = plot::layout(&plot::build_for_file(kind, input), SVG_SIZE.0, SVG_SIZE.1);
     let line = match plot::svg::write_svg(&path, &laid) {
         Ok(()) => {
             with_recent(ui.ctx(), |r| r.push(PathKind::SavePlot, &path));
