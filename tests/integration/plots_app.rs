@@ -159,3 +159,50 @@ fn presentation_shows_the_big_plot_beside_the_viewport() {
     assert_eq!(h.state().presentation.big_plot, None);
     assert_eq!(h.state().viewport.viewport_px.unwrap(), full);
 }
+
+/// "Save plot as SVG…" in a plot's context menu writes the plot as the window shows it, in
+/// the folder of the last plot saved, never over a file.
+#[test]
+fn save_plot_as_svg_from_the_context_menu() {
+    use egui::{Event, Modifiers, PointerButton};
+    let tmp = tempfile::tempdir().unwrap();
+    let mut h = open("compare-phong-blinn");
+    let mut recent = shadelab::app::file_field::Recent::default();
+    recent.push(shadelab::app::file_field::PathKind::SavePlot, &tmp.path().join("earlier.svg"));
+    shadelab::app::file_field::replace(&h.state().files.recent, recent);
+    std::fs::write(tmp.path().join("lobes.svg"), "an earlier plot").unwrap();
+    let at = plots::plot_frame(&h.ctx, PlotKind::Lobes).unwrap().center();
+    for pressed in [true, false] {
+        h.event(Event::PointerButton {
+            pos: at,
+            button: PointerButton::Secondary,
+            pressed,
+            modifiers: Modifiers::NONE,
+        });
+        h.run();
+    }
+    h.get_by_label("Save plot as SVG…").click();
+    h.run();
+    assert!(h.query_by_label("Save plot as SVG").is_some(), "the save dialog did not open");
+    for _ in 0..100 {
+        h.step();
+        if h.query_by_label("Save").is_some() {
+            break;
+        }
+        std::thread::sleep(std::time::Duration::from_millis(10));
+    }
+    h.get_by_label("Save").click_accesskit();
+    h.run();
+    // Beside the earlier file, not over it.
+    assert_eq!(std::fs::read_to_string(tmp.path().join("lobes.svg")).unwrap(), "an earlier plot");
+    let svg = std::fs::read_to_string(tmp.path().join("lobes-2.svg")).unwrap();
+    let doc = roxmltree::Document::parse(&svg).unwrap();
+    let curves: Vec<&str> = doc
+        .descendants()
+        .filter(|n| n.has_tag_name("polyline"))
+        .filter_map(|n| n.attribute("class"))
+        .filter(|c| c.starts_with("A: ") || c.starts_with("B: "))
+        .collect();
+    assert_eq!(curves, ["A: Phong 8", "B: Blinn-Phong 32"]);
+    assert!(h.query_by_label_contains("Saved ").is_some(), "no line says where it went");
+}

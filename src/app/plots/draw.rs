@@ -103,8 +103,11 @@ fn save_menu(ui: &Ui, response: &egui::Response, kind: PlotKind, input: &PlotInp
     response.context_menu(|ui| {
         if ui.button("Save plot as SVG…").clicked() {
             let recent = with_recent(ui.ctx(), |r| r.list(PathKind::SavePlot).to_vec()).unwrap_or_default();
+            // In the folder of the last plot saved, else the working folder.
             let name = format!("{}.svg", kind.cli_name());
-            crate::app::file_dialog::open(ui.ctx(), owner(kind), PathKind::SavePlot, &name, recent);
+            let field =
+                recent.first().and_then(|p| p.parent()).map_or(name.clone(), |d| d.join(&name).display().to_string());
+            crate::app::file_dialog::open(ui.ctx(), owner(kind), PathKind::SavePlot, &field, recent);
             ui.close();
         }
     });
