@@ -7,6 +7,7 @@ use image::RgbaImage;
 
 use crate::figure::{Comparison, FigureError};
 use crate::files;
+use crate::gif_file;
 use crate::png_file;
 pub use crate::png_file::ExportError;
 pub use crate::scene::PARAMS_KEYWORD;
@@ -54,12 +55,16 @@ pub fn read_png_params(path: &Path) -> Result<Params, ParamsError> {
 
 /// The comparison embedded in a figure PNG written by [`write_figure_png`] (read as
 /// [`read_png_params`] reads, through the capped reader); `None` for a PNG of one view or a
-/// file that is not a PNG.
+/// file that is not a PNG (or a sweep's GIF).
 pub fn read_png_compare(path: &Path) -> Result<Option<Comparison>, FigureError> {
-    if !path.extension().is_some_and(|e| e.eq_ignore_ascii_case("png")) {
-        return Ok(None);
-    }
-    let Some(text) = read_png_text(path, COMPARE_KEYWORD)? else { return Ok(None) };
+    let text = if is_gif(path) {
+        read_gif_text(path, COMPARE_KEYWORD)?
+    } else if path.extension().is_some_and(|e| e.eq_ignore_ascii_case("png")) {
+        read_png_text(path, COMPARE_KEYWORD)?
+    } else {
+        None
+    };
+    let Some(text) = text else { return Ok(None) };
     let in_file = |e: FigureError| FigureError::InFile { path: path.to_owned(), error: Box::new(e) };
     let mut comparison = Comparison::from_ron(&text).map_err(in_file)?;
     for view in &mut comparison.views {
@@ -68,10 +73,14 @@ pub fn read_png_compare(path: &Path) -> Result<Option<Comparison>, FigureError> 
     Ok(Some(comparison))
 }
 
-/// The text of the iTXt chunk `keyword` of a PNG (the file through the capped reader, the
-/// chunks at most 4 MiB together), `None` without one.
+/// How much of a PNG or GIF is read for its texts: they come before the image data and take
+/// at most 4 MiB together (a sweep's file can be far larger than the texts or any cap).
+const HEAD_LIMIT: u64 = files::PARAMS_LIMIT * 8;
+
+/// The text of the iTXt chunk `keyword` of a PNG (the file's head through the capped reader,
+/// the chunks at most 4 MiB together), `None` without one.
 fn read_png_text(path: &Path, keyword: &str) -> Result<Option<String>, ParamsError> {
-    let bytes = files::read(path, files::Kind::Png)?;
+    let bytes = files::read_head(path, files::Kind::Png, HEAD_LIMIT)?;
     let bad = |reason: String| ParamsError::BadPng { path: path.to_owned(), reason };
     let limits = png::Limits { bytes: files::PARAMS_LIMIT as usize * 4 };
     let decoder = png::Decoder::new_with_limits(std::io::Cursor::new(bytes.as_slice()), limits);
@@ -81,10 +90,36 @@ fn read_png_text(path: &Path, keyword: &str) -> Result<Option<String>, ParamsErr
     Ok(Some(text))
 }
 
-/// Loads params from a `.ron` file or from a PNG exported by shadelab.
+/// Loads params from a `.ron` file, a PNG exported by shadelab or a sweep's GIF.
 pub fn load_params_file(path: &Path) -> Result<Params, ParamsError> {
+    if is_gif(path) {
+        return read_gif_params(path);
+    }
     let is_png = path.extension().is_some_and(|e| e.eq_ignore_ascii_case("png"));
     if is_png { read_png_params(path) } else { Params::load(path) }
+}
+
+fn is_gif(path: &Path) -> bool {
+    path.extension().is_some_and(|e| e.eq_ignore_ascii_case("gif"))
+}
+
+/// The params of a sweep's GIF (its first frame's), as [`read_png_params`] reads a PNG's.
+pub fn read_gif_params(path: &Path) -> Result<Params, ParamsError> {
+    let text =
+        read_gif_text(path, PARAMS_KEYWORD)?.ok_or_else(|| ParamsError::PngWithoutParams { path: path.to_owned() })?;
+    let mut params = Params::from_ron(&text).map_err(|e| e.in_file(path))?;
+    params.resolve_paths(path)?;
+    Ok(params)
+}
+
+/// The text record `keyword` of a GIF written by shadelab (the file's head through the capped
+/// reader, as much as a PNG's text chunks may take), `None` without one.
+fn read_gif_text(path: &Path, keyword: &str) -> Result<Option<String>, ParamsError> {
+    let texts = gif_file::read_gif_texts(path, HEAD_LIMIT).map_err(|e| match e {
+        gif_file::GifError::File(e) => ParamsError::File(e),
+        gif_file::GifError::Bad { path, reason } => ParamsError::BadPng { path, reason },
+    })?;
+    Ok(texts.into_iter().find(|(k, _)| k == keyword).map(|(_, t)| t))
 }
 
 /// `path`, or `stem-2.ext`, `stem-3.ext`, … : the first that does not exist yet, so an

@@ -24,6 +24,7 @@ pub const MODEL_LIMIT: u64 = 64 << 20;
 pub enum Kind {
     Params,
     Png,
+    Gif,
     Texture,
     Shader,
     Lecture,
@@ -35,7 +36,7 @@ impl Kind {
     pub fn limit(self) -> u64 {
         match self {
             Kind::Params | Kind::Shader | Kind::Lecture => PARAMS_LIMIT,
-            Kind::Png | Kind::Texture => TEXTURE_LIMIT,
+            Kind::Png | Kind::Gif | Kind::Texture => TEXTURE_LIMIT,
             Kind::Model => MODEL_LIMIT,
         }
     }
@@ -44,6 +45,7 @@ impl Kind {
         match self {
             Kind::Params => "params file",
             Kind::Png => "PNG file",
+            Kind::Gif => "GIF file",
             Kind::Texture => "texture",
             Kind::Shader => "shader file",
             Kind::Lecture => "lecture file",
@@ -164,6 +166,16 @@ pub fn read_limited(path: &Path, kind: Kind, limit: u64) -> Result<Vec<u8>, File
     if bytes.len() as u64 > limit {
         return Err(FileError::TooLarge { kind, path: path.to_owned(), limit });
     }
+    Ok(bytes)
+}
+
+/// The first `limit` bytes of a regular file (all of it if shorter): the header of an image
+/// whose metadata comes before its frames (a sweep's APNG or GIF may be far larger than
+/// the metadata reader needs or any cap allows).
+pub fn read_head(path: &Path, kind: Kind, limit: u64) -> Result<Vec<u8>, FileError> {
+    let (file, _) = open_regular(path, kind)?;
+    let mut bytes = Vec::new();
+    file.take(limit).read_to_end(&mut bytes).map_err(|error| FileError::Read { kind, path: path.to_owned(), error })?;
     Ok(bytes)
 }
 

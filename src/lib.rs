@@ -14,6 +14,7 @@ pub mod exercise;
 pub mod export;
 pub mod figure;
 pub mod files;
+pub mod gif_file;
 pub mod gpu;
 pub mod inspect;
 pub mod lecture;
@@ -26,6 +27,7 @@ pub mod reference;
 pub mod scene;
 pub mod shading;
 pub mod stability;
+pub mod sweep;
 pub mod texture;
 
 pub use export::ExportError;

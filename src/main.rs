@@ -96,6 +96,8 @@ enum Command {
         labels: bool,
         #[command(flatten)]
         lecture: cli::lecture::RenderLectureArgs,
+        #[command(flatten)]
+        sweep: cli::sweep::SweepArgs,
     },
     /// Explain one pixel: its inputs and terms as the GPU computed them, the f64 formula at
     /// the GPU's inputs and the f64 reference along the exact ray, with flags.
@@ -286,12 +288,23 @@ fn run() -> Result<()> {
             heat_map,
             labels,
             lecture,
+            sweep,
         }) => {
+            let figure = FigureArgs { compare, layout, divider, difference, heat_map, labels };
+            let start = Start { preset, params, model };
+            if let Some(arg) = &sweep.sweep {
+                // The sweep and --out are checked before the scene is loaded.
+                let sweep = cli::sweep::prepare(&sweep, arg, &out)?;
+                shadelab::scene::check_size(size.0, size.1).map_err(|e| anyhow::anyhow!("--size: {e}"))?;
+                let scene = match &lecture.lecture {
+                    Some(name) => cli::lecture::scene(&lecture, name, labels)?,
+                    None => start_scene(start, &figure)?,
+                };
+                return cli::sweep::run(&sweep, &scene, size, &out, &shaders);
+            }
             if let Some(name) = &lecture.lecture {
                 return cli::lecture::render(&lecture, name, size, &out, labels, &shaders);
             }
-            let figure = FigureArgs { compare, layout, divider, difference, heat_map, labels };
-            let start = Start { preset, params, model };
             render(start, size, &out, reference.then(|| samples.unwrap_or(1)), figure, &shaders)
         }
         Some(Command::Bench(args)) => cli::bench::run(args, &shaders),
@@ -317,7 +330,7 @@ struct Start {
 
 /// `shadelab render`; `reference` is the rays per pixel side when the CPU reference renders.
 fn render(
-    Start { preset, params, model }: Start,
+    start: Start,
     (w, h): (u32, u32),
     out: &std::path::Path,
     reference: Option<u32>,
@@ -330,6 +343,26 @@ fn render(
     }
     shadelab::files::check_output(out).map_err(|e| anyhow::anyhow!("--out: {e}"))?;
     shadelab::scene::check_size(w, h).map_err(|e| anyhow::anyhow!("--size: {e}"))?;
+    let comparison = match start_scene(start, &figure)? {
+        Preset::Single(p) => return render_one(&p, (w, h), out, reference, shaders),
+        Preset::Compare(c) => c,
+    };
+    if reference.is_some() {
+        bail!("--reference renders one view; it cannot render a comparison");
+    }
+    figure::check_size(&comparison, w, h)?;
+    let ctx = gpu::GpuContext::headless()?;
+    let mut renderer = gpu::Renderer::with_shaders(&ctx.device, &ctx.queue, shaders)?;
+    let image = figure::render(&comparison, w, h, &mut renderer)?;
+    export::write_figure_png(out, &image, &comparison)?;
+    cli::figure::print_warnings(&comparison);
+    println!("{}", out.display());
+    Ok(())
+}
+
+/// The scene `render` starts from: --preset or --params (a figure PNG's whole figure), --model
+/// on top, and the figure options: one view, or a validated comparison.
+fn start_scene(Start { preset, params, model }: Start, figure: &FigureArgs) -> Result<Preset> {
     let mut start = match (preset, params) {
         (Some(name), _) => presets::load_any(&name)?,
         (None, Some(path)) => match export::read_png_compare(&path)? {
@@ -352,26 +385,16 @@ fn render(
             if let Some(option) = figure.figure_only() {
                 bail!("{option} needs --compare or a compare preset (`shadelab presets` lists them)");
             }
-            return render_one(&p, (w, h), out, reference, shaders);
+            return Ok(Preset::Single(p));
         }
-        Preset::Single(a) => compare_views(*a, &figure)?,
+        Preset::Single(a) => compare_views(*a, figure)?,
         Preset::Compare(_) if !figure.compare.is_empty() => {
             bail!("--compare cannot add views to a compare preset or figure: name its first view with --preset instead")
         }
         Preset::Compare(c) => figure.apply(c),
     };
-    if reference.is_some() {
-        bail!("--reference renders one view; it cannot render a comparison");
-    }
     comparison.validate()?;
-    figure::check_size(&comparison, w, h)?;
-    let ctx = gpu::GpuContext::headless()?;
-    let mut renderer = gpu::Renderer::with_shaders(&ctx.device, &ctx.queue, shaders)?;
-    let image = figure::render(&comparison, w, h, &mut renderer)?;
-    export::write_figure_png(out, &image, &comparison)?;
-    cli::figure::print_warnings(&comparison);
-    println!("{}", out.display());
-    Ok(())
+    Ok(Preset::Compare(comparison))
 }
 
 /// One view, as `render` did before figures.

@@ -94,3 +94,16 @@ pub fn render(
     println!("{}", out.display());
     Ok(())
 }
+
+/// The scene of `render --lecture NAME --step N` (a compare step with `--labels` labelled), for
+/// a sweep of it.
+pub fn scene(args: &RenderLectureArgs, name: &str, labels: bool) -> Result<Preset> {
+    let lecture = lecture::load_any(name)?;
+    Ok(match lecture.scene(args.step.unwrap_or(1))? {
+        Preset::Compare(mut c) => {
+            c.labels |= labels;
+            Preset::Compare(c)
+        }
+        single => single,
+    })
+}

@@ -8,3 +8,4 @@ pub mod inspect;
 pub mod lecture;
 pub mod model;
 pub mod shaders;
+pub mod sweep;

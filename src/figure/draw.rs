@@ -13,12 +13,12 @@ pub(crate) fn font() -> Option<FontRef<'static>> {
 
 /// The text size for a part of this height: readable on a slide, never taller than a tenth
 /// of the part.
-pub(super) fn text_px(part_height: u32) -> f32 {
+pub fn text_px(part_height: u32) -> f32 {
     (part_height as f32 / 18.0).clamp(9.0, 40.0)
 }
 
 /// The rectangle a chip with `text` at `px` would cover, its top-left at (`x`, `y`).
-pub(super) fn chip_size(text: &str, px: f32) -> (u32, u32) {
+pub fn chip_size(text: &str, px: f32) -> (u32, u32) {
     let Some(font) = font() else { return (0, 0) };
     let scaled = font.as_scaled(PxScale::from(px));
     let width: f32 = text.chars().map(|c| scaled.h_advance(scaled.glyph_id(c))).sum();
@@ -40,7 +40,7 @@ fn blend(image: &mut RgbaImage, clip: Rect, x: i64, y: i64, color: [u8; 3], alph
 
 /// Draws `text` on a dark rounded box with its top-left at (`x`, `y`), clipped to `clip`;
 /// returns the box.
-pub(super) fn chip(image: &mut RgbaImage, clip: Rect, x: u32, y: u32, text: &str, px: f32) -> Rect {
+pub fn chip(image: &mut RgbaImage, clip: Rect, x: u32, y: u32, text: &str, px: f32) -> Rect {
     let Some(font) = font() else { return Rect { x, y, width: 0, height: 0 } };
     let (w, h) = chip_size(text, px);
     let r = (h as f32 * 0.3).max(1.0);

@@ -15,7 +15,7 @@ mod labels;
 mod render;
 
 pub use comparison::*;
-pub use draw::legend_rect;
+pub use draw::{chip, chip_size, legend_rect, text_px};
 pub(crate) use draw::{draw_text, font};
 pub use error::FigureError;
 pub use flip::{FlipMap, flip_map, magma_color};

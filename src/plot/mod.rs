@@ -7,6 +7,7 @@
 mod curves;
 mod model;
 pub mod palette;
+pub mod raster;
 mod shapes;
 
 pub use curves::*;

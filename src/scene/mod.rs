@@ -16,7 +16,7 @@ mod warnings;
 pub use error::{MAX_PIXELS, PARAMS_KEYWORD, ParamsError, SizeError, check_size};
 pub use object::Object;
 pub use params::*;
-pub use patch::{Patch, patch};
+pub use patch::{Patch, field_text, patch};
 pub use quality::SphereDraw;
 pub use ranges::{
     BANDS_RANGE, COLOR_RANGE, GAMMA_RANGE, POSITION_LIMIT, RIM_POWER_RANGE, SEGMENTS_RANGE, SHININESS_RANGE,

@@ -32,12 +32,31 @@ pub fn patch(params: &Params, patch: &Patch) -> Result<Params, ParamsError> {
     Ok(patched)
 }
 
-/// `text` (a struct `(a:…,b:…)` or a list `[…]`) with the field at `rest` of `path` replaced.
-fn set(text: &str, path: &str, rest: &str, value: &str) -> Result<String, ParamsError> {
+/// The RON text of the field at dotted `path` of `params` (`"32.0"`, `"Phong"`, `"(1.0,2.0,3.0)"`),
+/// found as [`patch`] finds it: an unknown path is the same error, naming the allowed fields.
+pub fn field_text(params: &Params, path: &str) -> Result<String, ParamsError> {
+    let text = ron::to_string(params).map_err(|e| ParamsError::Parse(e.to_string()))?;
+    get(&text, path, path).map(str::to_owned)
+}
+
+fn get<'a>(text: &'a str, path: &str, rest: &str) -> Result<&'a str, ParamsError> {
     let (head, tail) = match rest.split_once('.') {
         Some((h, t)) => (h, Some(t)),
         None => (rest, None),
     };
+    let (items, index) = find(text, path, head)?;
+    let value = match &items {
+        Items::Struct(fields) => fields[index].1,
+        Items::List(values) => values[index],
+    };
+    match tail {
+        Some(t) => get(value, path, t),
+        None => Ok(value),
+    }
+}
+
+/// The items of `text` and the index of `head` among them, or the error naming the choices.
+fn find<'a>(text: &'a str, path: &str, head: &str) -> Result<(Items<'a>, usize), ParamsError> {
     let items = split(text).ok_or_else(|| ParamsError::Patch {
         path: path.to_owned(),
         reason: format!("'{head}' is inside a value that has no fields"),
@@ -53,6 +72,16 @@ fn set(text: &str, path: &str, rest: &str, value: &str) -> Result<String, Params
         };
         return Err(ParamsError::UnknownField { path: path.to_owned(), part: head.to_owned(), allowed });
     };
+    Ok((items, index))
+}
+
+/// `text` (a struct `(a:…,b:…)` or a list `[…]`) with the field at `rest` of `path` replaced.
+fn set(text: &str, path: &str, rest: &str, value: &str) -> Result<String, ParamsError> {
+    let (head, tail) = match rest.split_once('.') {
+        Some((h, t)) => (h, Some(t)),
+        None => (rest, None),
+    };
+    let (items, index) = find(text, path, head)?;
     let old = match &items {
         Items::Struct(fields) => fields[index].1,
         Items::List(values) => values[index],

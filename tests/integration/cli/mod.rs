@@ -9,6 +9,7 @@ use std::time::{Duration, Instant};
 mod bench;
 mod exercise;
 mod lecture;
+mod sweep;
 
 pub(super) fn shadelab(args: &[&str]) -> std::process::Output {
     run_with(args, &[], Duration::from_secs(120))

@@ -1,0 +1,54 @@
+//! The plot beside a sweep's frame: the plot of that frame's params (its current-value
+//! markers move with the swept field), laid out at the panel's size and drawn in pixels.
+
+use image::RgbaImage;
+
+use crate::figure;
+use crate::plot::{self, Laid, PlotInput, PlotKind, raster};
+use crate::presets::Preset;
+
+/// The plot panel's width beside an image `h` high: square, so a plot keeps its proportions.
+pub fn plot_width(h: u32) -> u32 {
+    h
+}
+
+/// `image` with the plot of `scene` to its right, as high as the image.
+pub fn beside(image: &RgbaImage, kind: PlotKind, scene: &Preset) -> RgbaImage {
+    let (w, h) = image.dimensions();
+    let pw = plot_width(h);
+    let panel = raster::draw(&laid(kind, scene, pw, h));
+    let mut out = RgbaImage::new(w + pw, h);
+    image::imageops::replace(&mut out, image, 0, 0);
+    image::imageops::replace(&mut out, &panel, i64::from(w), 0);
+    out
+}
+
+/// The plot of `scene`'s views, their chip texts as the window's legend, no probes.
+fn laid(kind: PlotKind, scene: &Preset, w: u32, h: u32) -> Laid {
+    let (views, labels): (Vec<crate::Params>, Vec<String>) = match scene {
+        Preset::Single(p) => (vec![(**p).clone()], vec![]),
+        Preset::Compare(c) => (c.views.clone(), figure::labels(c)),
+    };
+    let input = PlotInput { views: &views, labels: &labels, probes: &[], log_distance: false };
+    let _ = (input, plot::palette::BACKGROUND);
+    // Until plot::build and plot::layout are merged: the panel with the plot's name only.
+    Laid {
+        width: w as f32,
+        height: h as f32,
+        area: [0.0, 0.0, w as f32, h as f32],
+        x_range: [0.0, 1.0],
+        y_range: [0.0, 1.0],
+        shapes: vec![
+            plot::Shape::Rect { x: 0.0, y: 0.0, w: w as f32, h: h as f32, fill: plot::palette::BACKGROUND },
+            plot::Shape::Text {
+                at: [w as f32 / 2.0, h as f32 / 2.0],
+                text: kind.name().to_owned(),
+                size: 16.0,
+                colour: plot::palette::TEXT,
+                anchor: plot::Anchor::Middle,
+                face: plot::Face::Sans,
+                rotated: false,
+            },
+        ],
+    }
+}
