@@ -220,7 +220,8 @@ fn gif_frames_are_the_exact_frames_within_the_palettes_error() {
         de_max
     );
     assert!(mean.iter().all(|m| *m < 2.0), "mean error {mean:?}");
-    assert!(de_sum / n as f64 < 1.5, "mean ΔE2000 {}", de_sum / n as f64);
+    let de_mean = de_sum / n as f64;
+    assert!(de_mean < 1.5, "mean ΔE2000 {de_mean}");
     // Loading the GIF restores the first frame's scene.
     let Preset::Single(p) = &start else { unreachable!() };
     assert_eq!(export::load_params_file(&out).unwrap(), patched(p, "specular.blinn_exponent", "1.0"));
