@@ -30,25 +30,5 @@ fn laid(kind: PlotKind, scene: &Preset, w: u32, h: u32) -> Laid {
         Preset::Compare(c) => (c.views.clone(), figure::labels(c)),
     };
     let input = PlotInput { views: &views, labels: &labels, probes: &[], log_distance: false };
-    let _ = (input, plot::palette::BACKGROUND);
-    // Until plot::build and plot::layout are merged: the panel with the plot's name only.
-    Laid {
-        width: w as f32,
-        height: h as f32,
-        area: [0.0, 0.0, w as f32, h as f32],
-        x_range: [0.0, 1.0],
-        y_range: [0.0, 1.0],
-        shapes: vec![
-            plot::Shape::Rect { x: 0.0, y: 0.0, w: w as f32, h: h as f32, fill: plot::palette::BACKGROUND },
-            plot::Shape::Text {
-                at: [w as f32 / 2.0, h as f32 / 2.0],
-                text: kind.name().to_owned(),
-                size: 16.0,
-                colour: plot::palette::TEXT,
-                anchor: plot::Anchor::Middle,
-                face: plot::Face::Sans,
-                rotated: false,
-            },
-        ],
-    }
+    plot::layout(&plot::build(kind, &input), w as f32, h as f32)
 }
