@@ -17,9 +17,11 @@ use crate::png_file::ExportError;
 /// The application extension's identifier (8 bytes) and authentication code (3 bytes).
 const APPLICATION: &[u8; 11] = b"SHADELAB1.0";
 
-/// How hard NeuQuant works on each frame's palette: gif's scale from 1 (best, slowest) to 30.
-/// 10 is NeuQuant's own default; BENCHMARKS.md has its error and its time.
-pub const QUANTISER_SPEED: i32 = 10;
+/// How hard NeuQuant works on each frame's palette: gif's scale from 1 (best, slowest) to 30
+/// (it learns from every 30th pixel). NeuQuant's learning was 55 % of a GIF sweep's time at
+/// its default 10; 30 halves the whole sweep's time for a mean CIEDE2000 of 0.26 instead of
+/// 0.23 (BENCHMARKS.md, "Sweeps").
+pub const QUANTISER_SPEED: i32 = 30;
 
 /// A GIF's frame count and frame delay in hundredths of a second (GIF's unit); it loops.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

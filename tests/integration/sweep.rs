@@ -75,6 +75,10 @@ fn every_apng_frame_is_the_cli_render_of_its_value_byte_for_byte() {
     }
     // Frames differ (the sweep changes the image), so equal bytes mean the right value.
     assert_ne!(frames[0], frames[4]);
+    // For looking at: the first and last frames as decoded from the APNG.
+    for k in [0, 4] {
+        frames[k].save(common::output_dir().join(format!("sweep-apng-frame-{k}.png"))).unwrap();
+    }
     // Loading the file restores the first frame's scene.
     assert_eq!(export::load_params_file(&out).unwrap(), patched(p, "specular.blinn_exponent", "1.0"));
 }
