@@ -90,3 +90,38 @@ fn bad_sweeps_fail_in_one_line_before_rendering() {
         assert!(!out.exists(), "{all:?} wrote a file");
     }
 }
+
+#[test]
+fn a_lecture_step_sweeps_with_its_plot_beside_the_image() {
+    let dir = tmpdir();
+    let out = dir.path().join("step.png");
+    let o = shadelab(&[
+        "render",
+        "--lecture",
+        "advanced-lighting",
+        "--step",
+        "2",
+        "--sweep",
+        "output.gamma=1..2.6",
+        "--frames",
+        "3",
+        "--ease",
+        "smooth",
+        "--plot",
+        "transfer",
+        "--label",
+        "--size",
+        "120x90",
+        "--out",
+        text(&out),
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let frames = crate::sweep::apng_frames(&out);
+    assert_eq!(frames.len(), 3);
+    // The image keeps --size; the plot's square panel is added to its right.
+    assert_eq!(frames[0].dimensions(), (120 + 90, 90));
+    // The plot changes with γ (its curve and marker move).
+    let panel = |f: &image::RgbaImage| image::imageops::crop_imm(f, 120, 0, 90, 90).to_image();
+    assert_ne!(panel(&frames[0]), panel(&frames[2]));
+    assert!((shadelab::export::load_params_file(&out).unwrap().output.gamma - 1.0).abs() < 1e-12);
+}
