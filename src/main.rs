@@ -64,7 +64,8 @@ enum Command {
         /// Image size as WIDTHxHEIGHT, e.g. 1920x1080.
         #[arg(long, default_value = "800x600", value_parser = cli::args::parse_size)]
         size: (u32, u32),
-        /// Output PNG path (overwritten if it exists). The params are embedded in it.
+        /// Output PNG path (overwritten if it exists). The params are embedded in it. With
+        /// --sweep: FILE.png (an animated PNG) or FILE.gif.
         #[arg(long, value_name = "FILE.png", default_value = "render.png")]
         out: PathBuf,
         /// Render with the CPU reference (f64 ray caster) instead of the GPU.
