@@ -13,6 +13,7 @@ mod lobes;
 mod model;
 pub mod palette;
 mod probe;
+pub mod raster;
 mod rim_cel;
 mod shapes;
 pub mod svg;

@@ -38,5 +38,6 @@ mod shaders;
 mod specialisation;
 mod sphere;
 mod stability;
+mod sweep;
 mod tiling;
 mod views;
