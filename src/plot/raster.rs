@@ -70,10 +70,11 @@ fn dash_array(dash: Dash, width: f32) -> Option<StrokeDash> {
     }
 }
 
-fn polyline(pixmap: &mut Pixmap, points: &[[f32; 2]], colour: Rgb, width: f32, dash: Dash, mask: Option<&Mask>) {
+fn polyline(pixmap: &mut Pixmap, points: &[[f64; 2]], colour: Rgb, width: f32, dash: Dash, mask: Option<&Mask>) {
     let mut builder = PathBuilder::new();
     for (i, p) in points.iter().filter(|p| p[0].is_finite() && p[1].is_finite()).enumerate() {
-        if i == 0 { builder.move_to(p[0], p[1]) } else { builder.line_to(p[0], p[1]) }
+        let (x, y) = (p[0] as f32, p[1] as f32);
+        if i == 0 { builder.move_to(x, y) } else { builder.line_to(x, y) }
     }
     let Some(path) = builder.finish() else { return };
     let stroke = Stroke {
