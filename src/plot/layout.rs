@@ -17,7 +17,8 @@ struct Sizes {
 
 impl Sizes {
     fn new(width: f32, height: f32) -> Sizes {
-        let scale = (width / 640.0).min(height / 400.0).clamp(0.5, 4.0);
+        // Never below 0.8: text stays readable in a sweep frame or a handout column.
+        let scale = (width / 640.0).min(height / 400.0).clamp(0.8, 4.0);
         Sizes { scale, title: 14.0 * scale, text: 11.0 * scale, margin: 10.0 * scale }
     }
 }
