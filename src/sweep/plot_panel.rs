@@ -23,12 +23,13 @@ pub fn beside(image: &RgbaImage, kind: PlotKind, scene: &Preset) -> RgbaImage {
     out
 }
 
-/// The plot of `scene`'s views, their chip texts as the window's legend, no probes.
+/// The plot of `scene`'s views as a file shows it (the views' key first while comparing), no
+/// probes.
 fn laid(kind: PlotKind, scene: &Preset, w: u32, h: u32) -> Laid {
     let (views, labels): (Vec<crate::Params>, Vec<String>) = match scene {
         Preset::Single(p) => (vec![(**p).clone()], vec![]),
         Preset::Compare(c) => (c.views.clone(), figure::labels(c)),
     };
     let input = PlotInput { views: &views, labels: &labels, probes: &[], log_distance: false };
-    plot::layout(&plot::build(kind, &input), w as f32, h as f32)
+    plot::layout(&plot::build_for_file(kind, &input), w as f32, h as f32)
 }
