@@ -11,6 +11,7 @@ use super::formulas::{
     attenuation_formula, cel_formula, gamma_formula, lighting_formula, rim_formula, specular_formula, texture_formula,
 };
 use super::lecture_ui::Mark;
+use super::sweep_export::sweep_slider;
 use crate::Params;
 use crate::scene::{
     AttenuationMode, BANDS_RANGE, Decode, Encode, GAMMA_RANGE, Light, MAX_LIGHTS, Object, RANGE_TABLE, RIM_POWER_RANGE,
@@ -78,19 +79,19 @@ fn specular_ui(p: &mut Params, ui: &mut Ui) {
             );
         }).mark(ui, "specular.model");
         let (lo, hi) = SHININESS_RANGE;
-        ui.add(Slider::new(&mut p.specular.phong_exponent, lo..=hi).logarithmic(true).text("Phong exponent"))
+        sweep_slider(ui, &mut p.specular.phong_exponent, lo..=hi, "Phong exponent", "specular.phong_exponent", |s| s.logarithmic(true))
             .on_hover_text("Phong's shininess: low values give a large, rough highlight that is cut off at the edges")
             .mark(ui, "specular.phong_exponent");
-        ui.add(Slider::new(&mut p.specular.blinn_exponent, lo..=hi).logarithmic(true).text("Blinn-Phong exponent"))
+        sweep_slider(ui, &mut p.specular.blinn_exponent, lo..=hi, "Blinn-Phong exponent", "specular.blinn_exponent", |s| s.logarithmic(true))
             .on_hover_text("Blinn-Phong's shininess: about 2-4× the Phong exponent gives a similar highlight")
             .mark(ui, "specular.blinn_exponent");
-        ui.add(Slider::new(&mut p.specular.strength, 0.0..=4.0).text("Specular strength"))
+        sweep_slider(ui, &mut p.specular.strength, 0.0..=4.0, "Specular strength", "specular.strength", |s| s)
             .on_hover_text("Scales the specular term (0.3 in the lecture's floor, 0.5 in the default scene)")
             .mark(ui, "specular.strength");
         ui.checkbox(&mut p.specular.tinted, "Specular × material colour")
             .on_hover_text("Multiply the highlight by the texture/base colour, as the gamma-correction sample does")
             .mark(ui, "specular.tinted");
-        ui.add(Slider::new(&mut p.ambient, 0.0..=1.0).text("Ambient"))
+        sweep_slider(ui, &mut p.ambient, 0.0..=1.0, "Ambient", "ambient", |s| s)
             .on_hover_text("Ambient strength: light that reaches every surface").mark(ui, "ambient");
         ui.checkbox(&mut p.diffuse, "Diffuse max(n·l, 0)")
             .on_hover_text("Lambert: above 90° between normal and light the light is below the surface, so 0")
@@ -108,10 +109,10 @@ fn rim_ui(p: &mut Params, ui: &mut Ui) {
         color_edit(ui, "C_rim", &mut p.rim.color, "Colour of the rim light, e.g. white (1, 1, 1)")
             .mark(ui, "rim.color");
         let (lo, hi) = RIM_POWER_RANGE;
-        ui.add(Slider::new(&mut p.rim.power, lo..=hi).text("Rim power"))
+        sweep_slider(ui, &mut p.rim.power, lo..=hi, "Rim power", "rim.power", |s| s)
             .on_hover_text("r: higher powers keep the rim closer to the contour")
             .mark(ui, "rim.power");
-        ui.add(Slider::new(&mut p.rim.strength, 0.0..=4.0).text("Rim strength"))
+        sweep_slider(ui, &mut p.rim.strength, 0.0..=4.0, "Rim strength", "rim.strength", |s| s)
             .on_hover_text("Scales the rim term, which is added to the lit colour")
             .mark(ui, "rim.strength");
         formula(ui, rim_formula(p));
@@ -124,7 +125,7 @@ fn cel_ui(p: &mut Params, ui: &mut Ui) {
             .on_hover_text("Non-photorealistic: shading quantised into a few constant colours; replaces the lit colour")
             .mark(ui, "cel.enabled");
         let (lo, hi) = BANDS_RANGE;
-        ui.add(Slider::new(&mut p.cel.bands, lo..=hi).text("Bands"))
+        sweep_slider(ui, &mut p.cel.bands, lo..=hi, "Bands", "cel.bands", |s| s)
             .on_hover_text("num, the number of colours used: the higher num, the more shading (lecture: 3, 5, 20)")
             .mark(ui, "cel.bands");
         color_edit(ui, "C_cel", &mut p.cel.color, "Colour of the cel shading, e.g. white (1, 1, 1)")
@@ -157,7 +158,7 @@ fn gamma_ui(p: &mut Params, ui: &mut Ui) {
         })
         .mark(ui, "output.target");
         let (lo, hi) = GAMMA_RANGE;
-        ui.add(Slider::new(&mut p.output.gamma, lo..=hi).text("γ (output)"))
+        sweep_slider(ui, &mut p.output.gamma, lo..=hi, "γ (output)", "output.gamma", |s| s)
             .on_hover_text("The monitor's gamma: 2.2 estimates most displays")
             .mark(ui, "output.gamma");
         formula(ui, gamma_formula(p));
@@ -197,7 +198,7 @@ fn texture_ui(app: &mut ShadelabApp, ui: &mut Ui) {
         })
         .mark(ui, "texture.decode");
         let (lo, hi) = GAMMA_RANGE;
-        ui.add(Slider::new(&mut p.texture.gamma, lo..=hi).text("γ (texture)"))
+        sweep_slider(ui, &mut p.texture.gamma, lo..=hi, "γ (texture)", "texture.gamma", |s| s)
             .on_hover_text("γ of the shader decode pow(c, γ)")
             .mark(ui, "texture.gamma");
         formula(ui, texture_formula(p));
@@ -287,15 +288,15 @@ fn attenuation_ui(p: &mut Params, ui: &mut Ui) {
         })
         .mark(ui, "attenuation.mode");
         let a = &mut p.attenuation;
-        ui.add(Slider::new(&mut a.kc, 0.0..=4.0).text("Kc"))
+        sweep_slider(ui, &mut a.kc, 0.0..=4.0, "Kc", "attenuation.kc", |s| s)
             .on_hover_text(
                 "Constant term: keeps the denominator at least 1 so the light never gets brighter than its colour",
             )
             .mark(ui, "attenuation.kc");
-        ui.add(Slider::new(&mut a.kl, 0.0..=2.0).logarithmic(true).smallest_positive(1e-4).text("Kl"))
+        sweep_slider(ui, &mut a.kl, 0.0..=2.0, "Kl", "attenuation.kl", |s| s.logarithmic(true).smallest_positive(1e-4))
             .on_hover_text("Linear term: reduces the intensity linearly with distance")
             .mark(ui, "attenuation.kl");
-        ui.add(Slider::new(&mut a.kq, 0.0..=4.0).logarithmic(true).smallest_positive(1e-6).text("Kq"))
+        sweep_slider(ui, &mut a.kq, 0.0..=4.0, "Kq", "attenuation.kq", |s| s.logarithmic(true).smallest_positive(1e-6))
             .on_hover_text("Quadratic term: takes over at larger distances, as physical light does")
             .mark(ui, "attenuation.kq");
         egui::ComboBox::from_label("Range table").selected_text("choose a range").show_ui(ui, |ui| {
@@ -334,15 +335,36 @@ fn lights_ui(p: &mut Params, ui: &mut Ui) {
                     });
                     color_edit(ui, "colour", &mut light.color, "The light's colour (multiplies every term)")
                         .mark(ui, &format!("lights.{i}.color"));
-                    ui.add(Slider::new(&mut light.ambient, 0.0..=4.0).text(format!("Light {} ambient", i + 1)))
-                        .on_hover_text("I_a: this light's ambient intensity (0.2 in LearnOpenGL's point light)")
-                        .mark(ui, &format!("lights.{i}.ambient"));
-                    ui.add(Slider::new(&mut light.diffuse, 0.0..=4.0).text(format!("Light {} diffuse", i + 1)))
-                        .on_hover_text("I_d: this light's diffuse intensity (0.5 in LearnOpenGL's point light)")
-                        .mark(ui, &format!("lights.{i}.diffuse"));
-                    ui.add(Slider::new(&mut light.specular, 0.0..=4.0).text(format!("Light {} specular", i + 1)))
-                        .on_hover_text("I_s: this light's specular intensity (1.0 in LearnOpenGL's point light)")
-                        .mark(ui, &format!("lights.{i}.specular"));
+                    sweep_slider(
+                        ui,
+                        &mut light.ambient,
+                        0.0..=4.0,
+                        &format!("Light {} ambient", i + 1),
+                        &format!("lights.{i}.ambient"),
+                        |s| s,
+                    )
+                    .on_hover_text("I_a: this light's ambient intensity (0.2 in LearnOpenGL's point light)")
+                    .mark(ui, &format!("lights.{i}.ambient"));
+                    sweep_slider(
+                        ui,
+                        &mut light.diffuse,
+                        0.0..=4.0,
+                        &format!("Light {} diffuse", i + 1),
+                        &format!("lights.{i}.diffuse"),
+                        |s| s,
+                    )
+                    .on_hover_text("I_d: this light's diffuse intensity (0.5 in LearnOpenGL's point light)")
+                    .mark(ui, &format!("lights.{i}.diffuse"));
+                    sweep_slider(
+                        ui,
+                        &mut light.specular,
+                        0.0..=4.0,
+                        &format!("Light {} specular", i + 1),
+                        &format!("lights.{i}.specular"),
+                        |s| s,
+                    )
+                    .on_hover_text("I_s: this light's specular intensity (1.0 in LearnOpenGL's point light)")
+                    .mark(ui, &format!("lights.{i}.specular"));
                 });
             }
         })
@@ -393,16 +415,16 @@ fn scene_ui(app: &mut ShadelabApp, ui: &mut Ui) {
         color_edit(ui, "base colour (linear)", &mut p.base_color, "The material colour where there is no texture")
             .mark(ui, "base_color");
         let c = &mut p.camera;
-        ui.add(Slider::new(&mut c.distance, 0.05..=50.0).logarithmic(true).text("Camera distance"))
+        sweep_slider(ui, &mut c.distance, 0.05..=50.0, "Camera distance", "camera.distance", |s| s.logarithmic(true))
             .on_hover_text("Distance from the orbit target (mouse wheel)")
             .mark(ui, "camera.distance");
-        ui.add(Slider::new(&mut c.yaw, -180.0..=180.0).text("Yaw °"))
+        sweep_slider(ui, &mut c.yaw, -180.0..=180.0, "Yaw °", "camera.yaw", |s| s)
             .on_hover_text("Orbit around the vertical axis (left-drag)")
             .mark(ui, "camera.yaw");
-        ui.add(Slider::new(&mut c.pitch, -89.0..=89.0).text("Pitch °"))
+        sweep_slider(ui, &mut c.pitch, -89.0..=89.0, "Pitch °", "camera.pitch", |s| s)
             .on_hover_text("Orbit up and down (left-drag)")
             .mark(ui, "camera.pitch");
-        ui.add(Slider::new(&mut c.fov_y, 10.0..=120.0).text("Vertical FOV °"))
+        sweep_slider(ui, &mut c.fov_y, 10.0..=120.0, "Vertical FOV °", "camera.fov_y", |s| s)
             .on_hover_text("Field of view; the lecture uses 45°")
             .mark(ui, "camera.fov_y");
         if ui.button("Reset camera").on_hover_text("Also: double-click the viewport").clicked() {

@@ -6,7 +6,7 @@
 //! fields by room. The rest is the UI, by room: the viewport widget (`viewport`, `overlay`),
 //! the views (`multiview`, `flip`), the inspector (`probing`, `inspector`, `falsecolour`,
 //! `falsereference`), the lecture (`lecture`, `lecture_ui`, `lecture_steps`), export
-//! (`exporting`), undo (`history`), exercises (`exercise`, `exercise_ui`, `exercise_panel`, `exercise_view`),
+//! (`exporting`, `sweep_export`), undo (`history`), exercises (`exercise`, `exercise_ui`, `exercise_panel`, `exercise_view`),
 //! shader editing (`shader_edit`), files (`file_field`, `file_dialog`,
 //! `recent`, `model_load`, `settings`), and the window's frame (`panels`, `bars`,
 //! `controls`, `plots`, `keys`, `status_file`, `window`). A room's own type and its methods
@@ -67,6 +67,8 @@ mod state;
 mod status;
 mod status_file;
 mod status_file_ui;
+pub mod sweep_export;
+mod sweep_export_ui;
 mod viewport;
 mod window;
 
@@ -162,6 +164,7 @@ impl ShadelabApp {
             pen: Default::default(),
             exercises: exercise::ExerciseRoom::default(),
             export: ExportRoom { settings: ExportSettings::default(), show: false, jobs: Default::default() },
+            sweep: Default::default(),
             shader: shader_edit::ShaderEdit::default(),
             files: FilesRoom {
                 file_field: String::new(),
@@ -411,6 +414,7 @@ impl eframe::App for ShadelabApp {
         self.shader_banner(&ctx);
         self.keys_window(&ctx);
         self.export_window_ui(&ctx);
+        self.sweep_export_frame(&ctx);
         self.shader_window(&ctx);
         self.write_status_file(&ctx);
         self.autosave();

@@ -28,6 +28,8 @@ pub enum PathKind {
     Lecture,
     ShaderFolder,
     ExportFolder,
+    /// "Export sweep…": a new animated PNG or GIF.
+    SaveSweep,
 }
 
 /// How the dialog finishes.
@@ -44,7 +46,7 @@ pub enum Mode {
 impl PathKind {
     pub fn mode(self) -> Mode {
         match self {
-            Self::SaveParams => Mode::Save,
+            Self::SaveParams | Self::SaveSweep => Mode::Save,
             Self::ShaderFolder | Self::ExportFolder => Mode::Folder,
             _ => Mode::Open,
         }
@@ -58,6 +60,7 @@ impl PathKind {
             Self::Texture => &["png", "jpg", "jpeg"],
             Self::SpecularMap => &["png"],
             Self::Model => &["obj", "glb", "gltf"],
+            Self::SaveSweep => &["png", "gif"],
             Self::ShaderFolder | Self::ExportFolder => &[],
         }
     }
@@ -79,6 +82,7 @@ impl PathKind {
             Self::Lecture => "Open lecture",
             Self::ShaderFolder => "Choose the shader folder",
             Self::ExportFolder => "Choose the export folder",
+            Self::SaveSweep => "Save sweep as",
         }
     }
 
@@ -91,6 +95,7 @@ impl PathKind {
             Self::SpecularMap => "grey PNG images (.png)",
             Self::Model => "models (.obj, .glb, .gltf)",
             Self::Lecture => "lecture files (.ron)",
+            Self::SaveSweep => "animated PNGs and GIFs (.png, .gif)",
             Self::ShaderFolder | Self::ExportFolder => "folders",
         }
     }
@@ -103,6 +108,7 @@ impl PathKind {
             Self::SpecularMap => "path to a grey PNG",
             Self::Model => "path to an .obj, .glb or .gltf",
             Self::Lecture => "lecture .ron file",
+            Self::SaveSweep => "sweep.png or .gif",
             Self::ShaderFolder | Self::ExportFolder => "folder",
         }
     }
@@ -118,6 +124,7 @@ impl PathKind {
             Self::Lecture => "lecture",
             Self::ShaderFolder => "shader folder",
             Self::ExportFolder => "export folder",
+            Self::SaveSweep => "sweep",
         }
     }
 }
@@ -132,11 +139,13 @@ pub struct Recent {
     pub lecture: Vec<PathBuf>,
     pub shader_folder: Vec<PathBuf>,
     pub export_folder: Vec<PathBuf>,
+    /// Sweeps exported ("Export sweep…").
+    pub sweep: Vec<PathBuf>,
 }
 
 impl Recent {
     pub fn list(&self, kind: PathKind) -> &[PathBuf] {
-        let Self { params, texture, model, lecture, shader_folder, export_folder } = self;
+        let Self { params, texture, model, lecture, shader_folder, export_folder, sweep } = self;
         match kind {
             PathKind::Params | PathKind::SaveParams => params,
             PathKind::Texture | PathKind::SpecularMap => texture,
@@ -144,11 +153,12 @@ impl Recent {
             PathKind::Lecture => lecture,
             PathKind::ShaderFolder => shader_folder,
             PathKind::ExportFolder => export_folder,
+            PathKind::SaveSweep => sweep,
         }
     }
 
     fn list_mut(&mut self, kind: PathKind) -> &mut Vec<PathBuf> {
-        let Self { params, texture, model, lecture, shader_folder, export_folder } = self;
+        let Self { params, texture, model, lecture, shader_folder, export_folder, sweep } = self;
         match kind {
             PathKind::Params | PathKind::SaveParams => params,
             PathKind::Texture | PathKind::SpecularMap => texture,
@@ -156,6 +166,7 @@ impl Recent {
             PathKind::Lecture => lecture,
             PathKind::ShaderFolder => shader_folder,
             PathKind::ExportFolder => export_folder,
+            PathKind::SaveSweep => sweep,
         }
     }
 

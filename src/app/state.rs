@@ -25,6 +25,7 @@ use super::settings::Saved;
 use super::shader_edit::ShaderEdit;
 use super::status::Status;
 use super::status_file::StatusFile;
+use super::sweep_export::SweepExport;
 
 /// A frame slower than this while dragging makes the viewport render at reduced resolution.
 pub const SLOW_FRAME_MS: f64 = 30.0;
@@ -71,6 +72,8 @@ pub struct ShadelabApp {
     pub exercises: ExerciseRoom,
     /// Export: its settings, its window and the jobs in flight.
     pub export: ExportRoom,
+    /// "Export sweep…": its dialog and the export running on its worker (`sweep_export`).
+    pub sweep: SweepExport,
     /// Live shader editing: the shader folder, its watcher, the last load's error, the editor.
     pub shader: ShaderEdit,
     /// Files: the path fields and the recent lists.
