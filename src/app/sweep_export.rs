@@ -52,9 +52,14 @@ pub(super) fn sweep_slider<N: egui::emath::Numeric>(
     field: &str,
     style: impl FnOnce(Slider<'_>) -> Slider<'_>,
 ) -> Response {
-    let (lo, hi) = (range.start().to_f64(), range.end().to_f64());
+    let (lo, hi, before) = (range.start().to_f64(), range.end().to_f64(), *value);
     let response = ui.add(style(Slider::new(value, range).text(text)));
-    response.context_menu(|ui| {
+    // egui's slider jumps to the pointer on any button: a right click opens the menu only.
+    if response.changed() && ui.input(|i| i.pointer.secondary_down() || i.pointer.secondary_released()) {
+        *value = before;
+    }
+    // The slider part senses drags only: a menu on the whole control (slider, number, label).
+    response.container_context_menu(|ui| {
         if ui
             .button("Export sweep…")
             .on_hover_text("Render this value swept over a range as an animated PNG or GIF")

@@ -37,5 +37,6 @@ mod shaders;
 mod specialisation;
 mod sphere;
 mod stability;
+mod sweep_app;
 mod tiling;
 mod views;
