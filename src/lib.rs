@@ -26,7 +26,6 @@ pub mod reference;
 pub mod scene;
 pub mod shading;
 pub mod stability;
-pub mod sweep;
 pub mod texture;
 
 pub use export::ExportError;
