@@ -13,13 +13,9 @@ use std::thread::JoinHandle;
 use egui::{Response, Slider, Ui};
 
 use crate::gpu::Renderer;
-use crate::plot::PlotKind;
 use crate::presets::Preset;
-use crate::sweep::{self, Ease, Sweep, SweepError};
+use crate::sweep::{self, Sweep, SweepError};
 
-/// Frames and frame rate a new dialog starts with.
-pub const DEFAULT_FRAMES: u32 = 60;
-pub const DEFAULT_FPS: f64 = 30.0;
 /// The size a new dialog starts with when the viewport's is not known yet.
 pub const DEFAULT_SIZE: [u32; 2] = [800, 600];
 
@@ -76,56 +72,24 @@ pub(super) fn sweep_slider<N: egui::emath::Numeric>(
 /// The dialog's values, as the user edits them.
 #[derive(Debug, Clone, PartialEq)]
 pub struct SweepForm {
-    /// The dotted params field (`B.specular.blinn_exponent` for view B of a comparison).
-    pub field: String,
-    /// The control's label ("Blinn-Phong exponent"), for the dialog's title.
+    /// The field (`B.specular.blinn_exponent` for view B of a comparison), its range, frames,
+    /// rate, ease, there and back, label and plot.
+    pub sweep: Sweep,
+    /// The control's label ("Blinn-Phong exponent"), for the dialog.
     pub name: String,
-    pub from: f64,
-    pub to: f64,
-    pub frames: u32,
-    pub fps: f64,
-    pub ease: Ease,
-    pub there_and_back: bool,
-    pub label: bool,
-    pub plot: Option<PlotKind>,
     pub size: [u32; 2],
     /// The output file (`.png`: animated PNG, `.gif`); never overwritten.
     pub out: String,
 }
 
 impl SweepForm {
-    /// The dialog for `request`, its range the control's, its size `size`.
-    pub fn new(request: SweepRequest, size: [u32; 2]) -> Self {
-        let stem = request.field.replace('.', "-");
-        Self {
-            field: request.field,
-            name: request.name,
-            from: request.range.0,
-            to: request.range.1,
-            frames: DEFAULT_FRAMES,
-            fps: DEFAULT_FPS,
-            ease: Ease::Linear,
-            there_and_back: false,
-            label: false,
-            plot: None,
-            size,
-            out: format!("sweep-{stem}.png"),
-        }
-    }
-
-    /// The library's sweep these values describe.
-    pub fn sweep(&self) -> Sweep {
-        Sweep {
-            field: self.field.clone(),
-            from: self.from,
-            to: self.to,
-            frames: self.frames,
-            fps: self.fps,
-            ease: self.ease,
-            there_and_back: self.there_and_back,
-            label: self.label,
-            plot: self.plot,
-        }
+    /// The dialog for `request` over the dotted `field` (the request's, with its view's
+    /// letter when comparing): the control's range, `shadelab render --sweep`'s defaults
+    /// (60 frames, one per whole number for an integer field, 30 fps), the size `size`.
+    pub fn new(request: SweepRequest, field: &str, size: [u32; 2]) -> Self {
+        let (from, to) = request.range;
+        let out = format!("sweep-{}.png", request.field.replace('.', "-"));
+        Self { sweep: Sweep::new(field, from, to), name: request.name, size, out }
     }
 }
 

@@ -27,18 +27,18 @@ impl ShadelabApp {
     pub(super) fn sweep_export_frame(&mut self, ctx: &egui::Context) {
         if let Some(request) = take_request(ctx) {
             let size = self.viewport.render_px.filter(|s| s[0] > 0 && s[1] > 0).unwrap_or(DEFAULT_SIZE);
-            let mut form = SweepForm::new(request, size);
-            form.field = self.view_field(&form.field);
-            (self.sweep.form, self.sweep.error) = (Some(form), None);
+            let field = self.view_field(&request.field);
+            (self.sweep.form, self.sweep.error) = (Some(SweepForm::new(request, &field, size)), None);
         }
         self.poll_sweep();
         self.sweep_window(ctx);
     }
 
-    /// The dotted field the controls' `field` is in the scene being swept: view B's is
-    /// `B.field` while comparing (the controls edit the selected view).
+    /// The dotted field the controls' `field` is in the scene being swept: while comparing,
+    /// the selected view's (`B.field`: the controls edit that view; a plain field would set
+    /// every view).
     fn view_field(&self, field: &str) -> String {
-        if self.view_count() > 1 && self.compare.selected > 0 {
+        if matches!(self.sweep_start(), Preset::Compare(_)) {
             format!("{}.{field}", crate::figure::LETTERS[self.compare.selected])
         } else {
             field.to_owned()
@@ -64,14 +64,11 @@ impl ShadelabApp {
 
     fn sweep_job(&self, ctx: &egui::Context) -> Result<SweepJob, String> {
         let form = self.sweep.form.as_ref().ok_or("no sweep dialog is open")?;
-        let (sweep, start) = (form.sweep(), self.sweep_start());
-        sweep.check(&start).map_err(|e| crate::error::chain(&e))?;
+        let (sweep, start) = (form.sweep.clone(), self.sweep_start());
         let out = PathBuf::from(form.out.trim());
-        let ext = out.extension().map(|e| e.to_string_lossy().to_ascii_lowercase()).unwrap_or_default();
-        if form.out.trim().is_empty() || !matches!(ext.as_str(), "png" | "gif") {
-            return Err(format!("file {:?}: a sweep is written as .png (animated PNG) or .gif", form.out.trim()));
-        }
-        crate::files::check_output(&out).map_err(|e| e.to_string())?;
+        // The library's checks, in its order, each refusal one line; nothing is rendered.
+        let checked = sweep.check_output(&out).and_then(|_| sweep.check(&start));
+        checked.and_then(|()| sweep.check_size(&start, (form.size[0], form.size[1]))).map_err(|e| e.to_string())?;
         let rs = self.viewport.paint.render_state().ok_or("no GPU renderer: the window has none")?;
         let gpu = (rs.device.clone(), rs.queue.clone());
         let path = crate::export::unused_path(&out);
@@ -174,32 +171,35 @@ fn labelled(ui: &mut Ui, text: &str, add: impl FnOnce(&mut Ui) -> egui::Response
 
 /// The dialog's values: range, frames and rate, ease, there and back, label, plot, size, file.
 fn sweep_form_ui(ui: &mut Ui, form: &mut SweepForm, viewport: Option<[u32; 2]>) {
-    ui.label(format!("{} ({})", form.name, form.field));
-    let speed = ((form.to - form.from).abs() / 200.0).max(1e-4);
+    ui.label(format!("{} ({})", form.name, form.sweep.field));
+    let speed = ((form.sweep.to - form.sweep.from).abs() / 200.0).max(1e-4);
     ui.horizontal(|ui| {
-        labelled(ui, "From", |ui| ui.add(DragValue::new(&mut form.from).speed(speed)));
-        labelled(ui, "to", |ui| ui.add(DragValue::new(&mut form.to).speed(speed)));
+        labelled(ui, "From", |ui| ui.add(DragValue::new(&mut form.sweep.from).speed(speed)));
+        labelled(ui, "to", |ui| ui.add(DragValue::new(&mut form.sweep.to).speed(speed)));
     });
     ui.horizontal(|ui| {
-        labelled(ui, "Frames", |ui| ui.add(DragValue::new(&mut form.frames)));
-        labelled(ui, "fps", |ui| ui.add(DragValue::new(&mut form.fps).speed(0.5)));
+        labelled(ui, "Frames", |ui| ui.add(DragValue::new(&mut form.sweep.frames)));
+        labelled(ui, "fps", |ui| ui.add(DragValue::new(&mut form.sweep.fps).speed(0.5)));
     });
     ui.horizontal(|ui| {
         ui.label("Ease");
-        ui.selectable_value(&mut form.ease, Ease::Linear, "linear").on_hover_text("Equal steps");
-        ui.selectable_value(&mut form.ease, Ease::Smooth, "smooth")
+        ui.selectable_value(&mut form.sweep.ease, Ease::Linear, "linear").on_hover_text("Equal steps");
+        ui.selectable_value(&mut form.sweep.ease, Ease::Smooth, "smooth")
             .on_hover_text("Slow at both ends (smoothstep): the ends of the range are held longer");
-        ui.checkbox(&mut form.there_and_back, "there and back")
+        ui.checkbox(&mut form.sweep.there_and_back, "there and back")
             .on_hover_text("From → to, then back, so the animation loops without a jump");
     });
     ui.horizontal(|ui| {
-        ui.checkbox(&mut form.label, "label").on_hover_text("Draw the swept value on each frame");
-        egui::ComboBox::from_label("plot").selected_text(form.plot.map_or("none", PlotKind::name)).show_ui(ui, |ui| {
-            ui.selectable_value(&mut form.plot, None, "none");
-            for kind in PlotKind::ALL {
-                ui.selectable_value(&mut form.plot, Some(kind), kind.name());
-            }
-        });
+        ui.checkbox(&mut form.sweep.label, "label").on_hover_text("Draw the swept value on each frame");
+        egui::ComboBox::from_label("plot").selected_text(form.sweep.plot.map_or("none", PlotKind::name)).show_ui(
+            ui,
+            |ui| {
+                ui.selectable_value(&mut form.sweep.plot, None, "none");
+                for kind in PlotKind::ALL {
+                    ui.selectable_value(&mut form.sweep.plot, Some(kind), kind.name());
+                }
+            },
+        );
     });
     ui.horizontal(|ui| {
         labelled(ui, "Size", |ui| ui.add(DragValue::new(&mut form.size[0]).range(1..=16384).suffix(" px")));

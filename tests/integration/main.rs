@@ -37,6 +37,7 @@ mod shaders;
 mod specialisation;
 mod sphere;
 mod stability;
+mod sweep;
 mod sweep_app;
 mod tiling;
 mod views;

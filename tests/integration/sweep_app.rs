@@ -47,7 +47,7 @@ fn until_done(h: &mut H) {
 /// A small sweep of `frames` frames into `out`, set in the open dialog.
 fn small_sweep(h: &mut H, frames: u32, out: &Path) {
     let form = h.state_mut().sweep.form.as_mut().expect("the dialog is open");
-    (form.frames, form.size, form.out) = (frames, [64, 48], out.display().to_string());
+    (form.sweep.frames, form.size, form.out) = (frames, [64, 48], out.display().to_string());
     h.run();
 }
 
@@ -67,17 +67,17 @@ fn a_sliders_context_menu_opens_the_sweep_dialog_with_its_range() {
     open_sweep_dialog(&mut h, "Blinn-Phong exponent");
     assert_eq!(h.state().params, before, "the right click changes no value");
     let form = h.state().sweep.form.clone().expect("\"Export sweep…\" opens the dialog");
-    assert_eq!(form.field, "specular.blinn_exponent");
+    assert_eq!(form.sweep.field, "specular.blinn_exponent");
     // A logarithmic slider's range is its lo..hi too.
-    assert_eq!((form.from, form.to), SHININESS_RANGE);
-    assert_eq!((form.frames, form.fps), (60, 30.0));
+    assert_eq!((form.sweep.from, form.sweep.to), SHININESS_RANGE);
+    assert_eq!((form.sweep.frames, form.sweep.fps), (60, 30.0));
     // Another control: its own field and range.
     h.get_by_label("Close").click();
     h.run();
     assert!(h.state().sweep.form.is_none(), "Close closes the dialog");
     open_sweep_dialog(&mut h, "Specular strength");
     let form = h.state().sweep.form.clone().unwrap();
-    assert_eq!((form.field.as_str(), form.from, form.to), ("specular.strength", 0.0, 4.0));
+    assert_eq!((form.sweep.field.as_str(), form.sweep.from, form.sweep.to), ("specular.strength", 0.0, 4.0));
 }
 
 #[test]
@@ -146,22 +146,22 @@ fn a_bad_value_is_refused_in_the_dialog_with_the_librarys_message() {
     open_sweep_dialog(&mut h, "Blinn-Phong exponent");
     small_sweep(&mut h, 0, &out);
     let form = h.state().sweep.form.clone().unwrap();
-    let message = form.sweep().check(&h.state().sweep_start()).expect_err("0 frames is refused").to_string();
+    let message = form.sweep.check(&h.state().sweep_start()).expect_err("0 frames is refused").to_string();
     assert!(!message.contains('\n'), "one line: {message}");
     h.get_by_label("Export").click();
     h.run();
     assert!(!h.state().sweep_running(), "nothing is rendered");
     h.get_by_label(&message);
     // A range past the control's limits, too.
-    h.state_mut().sweep.form.as_mut().unwrap().frames = 5;
-    h.state_mut().sweep.form.as_mut().unwrap().to = 1e9;
+    h.state_mut().sweep.form.as_mut().unwrap().sweep.frames = 5;
+    h.state_mut().sweep.form.as_mut().unwrap().sweep.to = 1e9;
     h.get_by_label("Export").click();
     h.run();
     assert!(!h.state().sweep_running());
     assert!(h.state().sweep.error.is_some());
     assert!(!out.exists());
     // The app goes on: a good value then exports.
-    h.state_mut().sweep.form.as_mut().unwrap().to = 64.0;
+    h.state_mut().sweep.form.as_mut().unwrap().sweep.to = 64.0;
     h.get_by_label("Export").click();
     h.run();
     until_done(&mut h);
