@@ -168,3 +168,23 @@ fn a_bad_value_is_refused_in_the_dialog_with_the_librarys_message() {
     h.run();
     assert_eq!(apng_frames(&out).0, 5);
 }
+
+#[test]
+fn while_comparing_the_menu_sweeps_the_selected_view_of_the_comparison() {
+    let tmp = tempfile::tempdir().unwrap();
+    let out = tmp.path().join("b.png");
+    let mut h = harness(Params::default());
+    h.state_mut().apply_preset("compare-phong-blinn");
+    h.state_mut().select_view(1);
+    h.run();
+    open_sweep_dialog(&mut h, "Blinn-Phong exponent");
+    assert_eq!(h.state().sweep.form.as_ref().unwrap().sweep.field, "B.specular.blinn_exponent");
+    assert!(matches!(h.state().sweep_start(), shadelab::presets::Preset::Compare(_)), "the views as shown");
+    small_sweep(&mut h, 3, &out);
+    h.state_mut().sweep.form.as_mut().unwrap().size = [320, 160];
+    h.get_by_label("Export").click();
+    h.run();
+    until_done(&mut h);
+    h.run();
+    assert_eq!(apng_frames(&out), (3, [320, 160]), "{:?}", h.state().window.status);
+}
