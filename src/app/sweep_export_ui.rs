@@ -139,7 +139,8 @@ impl ShadelabApp {
         if let Some(job) = &self.sweep.job {
             let (done, total) = job.progress();
             let fraction = if total == 0 { 0.0 } else { done as f32 / total as f32 };
-            ui.add(egui::ProgressBar::new(fraction).text(format!("frame {done} of {total}")).show_percentage());
+            let percent = (fraction * 100.0).round();
+            ui.add(egui::ProgressBar::new(fraction).text(format!("frame {done} of {total} ({percent} %)")));
             ui.label(format!("to {}", job.path.display()));
             let text = if job.cancelling() { "Cancelling…" } else { "Cancel" };
             if ui.add_enabled(!job.cancelling(), egui::Button::new(text)).clicked() {
