@@ -64,7 +64,8 @@ enum Command {
         /// Image size as WIDTHxHEIGHT, e.g. 1920x1080.
         #[arg(long, default_value = "800x600", value_parser = cli::args::parse_size)]
         size: (u32, u32),
-        /// Output PNG path (overwritten if it exists). The params are embedded in it.
+        /// Output PNG path (overwritten if it exists). The params are embedded in it. With
+        /// --sweep: FILE.png (an animated PNG) or FILE.gif.
         #[arg(long, value_name = "FILE.png", default_value = "render.png")]
         out: PathBuf,
         /// Render with the CPU reference (f64 ray caster) instead of the GPU.
@@ -124,6 +125,9 @@ enum Command {
     /// checked term by term against the f64 reference.
     #[command(subcommand)]
     Exercise(cli::exercise::ExerciseCommand),
+    /// Draw one of the window's plots (lobes, rim-cel, transfer, attenuation) as an SVG file:
+    /// the same curves, colours, line styles, key and markers, with text as text.
+    Plot(cli::plot::PlotArgs),
     /// Run every function of shaders/lecture.wgsl over many inputs on the GPU against its
     /// f64 twin and print max errors, NaN/∞ counts and failures per function.
     Stability {
@@ -307,6 +311,7 @@ fn run() -> Result<()> {
             }
             render(start, size, &out, reference.then(|| samples.unwrap_or(1)), figure, &shaders)
         }
+        Some(Command::Plot(args)) => cli::plot::run(args),
         Some(Command::Bench(args)) => cli::bench::run(args, &shaders),
         Some(Command::Stability { inputs }) => stability(inputs, &shaders),
         Some(Command::Inspect(args)) => Ok(cli::inspect::run(args, &shaders)?),

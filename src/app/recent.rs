@@ -30,6 +30,8 @@ pub enum PathKind {
     ExportFolder,
     /// "Export sweep…": a new animated PNG or GIF.
     SaveSweep,
+    /// "Save plot as SVG": a new .svg file (shares the export folder's recent list).
+    SavePlot,
 }
 
 /// How the dialog finishes.
@@ -46,7 +48,7 @@ pub enum Mode {
 impl PathKind {
     pub fn mode(self) -> Mode {
         match self {
-            Self::SaveParams | Self::SaveSweep => Mode::Save,
+            Self::SaveParams | Self::SaveSweep | Self::SavePlot => Mode::Save,
             Self::ShaderFolder | Self::ExportFolder => Mode::Folder,
             _ => Mode::Open,
         }
@@ -61,6 +63,7 @@ impl PathKind {
             Self::SpecularMap => &["png"],
             Self::Model => &["obj", "glb", "gltf"],
             Self::SaveSweep => &["png", "gif"],
+            Self::SavePlot => &["svg"],
             Self::ShaderFolder | Self::ExportFolder => &[],
         }
     }
@@ -83,6 +86,7 @@ impl PathKind {
             Self::ShaderFolder => "Choose the shader folder",
             Self::ExportFolder => "Choose the export folder",
             Self::SaveSweep => "Save sweep as",
+            Self::SavePlot => "Save plot as SVG",
         }
     }
 
@@ -96,6 +100,7 @@ impl PathKind {
             Self::Model => "models (.obj, .glb, .gltf)",
             Self::Lecture => "lecture files (.ron)",
             Self::SaveSweep => "animated PNGs and GIFs (.png, .gif)",
+            Self::SavePlot => "SVG drawings (.svg)",
             Self::ShaderFolder | Self::ExportFolder => "folders",
         }
     }
@@ -109,6 +114,7 @@ impl PathKind {
             Self::Model => "path to an .obj, .glb or .gltf",
             Self::Lecture => "lecture .ron file",
             Self::SaveSweep => "sweep.png or .gif",
+            Self::SavePlot => "plot.svg",
             Self::ShaderFolder | Self::ExportFolder => "folder",
         }
     }
@@ -125,6 +131,7 @@ impl PathKind {
             Self::ShaderFolder => "shader folder",
             Self::ExportFolder => "export folder",
             Self::SaveSweep => "sweep",
+            Self::SavePlot => "plot",
         }
     }
 }
@@ -152,7 +159,7 @@ impl Recent {
             PathKind::Model => model,
             PathKind::Lecture => lecture,
             PathKind::ShaderFolder => shader_folder,
-            PathKind::ExportFolder => export_folder,
+            PathKind::ExportFolder | PathKind::SavePlot => export_folder,
             PathKind::SaveSweep => sweep,
         }
     }
@@ -165,7 +172,7 @@ impl Recent {
             PathKind::Model => model,
             PathKind::Lecture => lecture,
             PathKind::ShaderFolder => shader_folder,
-            PathKind::ExportFolder => export_folder,
+            PathKind::ExportFolder | PathKind::SavePlot => export_folder,
             PathKind::SaveSweep => sweep,
         }
     }

@@ -7,5 +7,6 @@ pub mod figure;
 pub mod inspect;
 pub mod lecture;
 pub mod model;
+pub mod plot;
 pub mod shaders;
 pub mod sweep;
