@@ -39,5 +39,6 @@ mod specialisation;
 mod sphere;
 mod stability;
 mod sweep;
+mod sweep_app;
 mod tiling;
 mod views;
