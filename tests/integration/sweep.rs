@@ -147,7 +147,7 @@ fn checks_refuse_bad_fields_ranges_and_counts_in_one_line() {
         assert!(e.contains("1 to 1000 frames"), "{e}");
     }
     let e = err(Sweep { frames: 600, there_and_back: true, ..Sweep::new("output.gamma", 1.0, 2.0) });
-    assert!(e.contains("makes 1198 frames"), "{e}");
+    assert!(e.contains("600 frames make 1198"), "{e}");
     let e = err(Sweep { fps: 0.0, ..Sweep::new("output.gamma", 1.0, 2.0) });
     assert!(e.contains("allowed 0.5 to 60"), "{e}");
     // A list item sweeps; so does any view's field on a compare preset.
