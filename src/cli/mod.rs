@@ -10,3 +10,4 @@ pub mod lecture;
 pub mod model;
 pub mod plot;
 pub mod shaders;
+pub mod sweep;

@@ -79,7 +79,7 @@ fn render_step(
     };
     let plot = step.plot.map(|p| {
         let input = PlotInput { views: &views, labels: &labels, probes: &[], log_distance: false };
-        plot::build(plot_kind(p), &input)
+        plot::build_for_file(plot_kind(p), &input)
     });
     let image = Image::from_rgba8(image.into_raw(), w, h);
     Ok(Rendered { image, plot })

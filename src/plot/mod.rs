@@ -13,6 +13,8 @@ mod lobes;
 mod model;
 pub mod palette;
 pub mod pdf;
+mod probe;
+pub mod raster;
 mod rim_cel;
 mod shapes;
 pub mod svg;
@@ -21,8 +23,11 @@ mod ticks;
 mod transfer;
 
 pub use attenuation::attenuation_name;
-pub use build::build;
+pub use build::{build, build_for_file};
 pub use curves::*;
 pub use layout::layout;
 pub use model::*;
 pub use shapes::*;
+
+#[cfg(test)]
+mod tests;

@@ -191,12 +191,14 @@ fn circle_path(c: [f32; 2], r: f32) -> Option<Path> {
     pb.finish()
 }
 
-fn polyline_path(points: &[[f32; 2]]) -> Option<Path> {
+/// The points are f64 in the layout (a file's curve stays within 1e-6 of its formula); PDF
+/// paths are f32 here, 1e-7 relative: far below a printed dot.
+fn polyline_path(points: &[[f64; 2]]) -> Option<Path> {
     let (first, rest) = points.split_first()?;
     let mut pb = PathBuilder::new();
-    pb.move_to(first[0], first[1]);
+    pb.move_to(first[0] as f32, first[1] as f32);
     for p in rest {
-        pb.line_to(p[0], p[1]);
+        pb.line_to(p[0] as f32, p[1] as f32);
     }
     pb.finish()
 }

@@ -53,7 +53,7 @@ fn plot_title(lecture: &lecture::Lecture, number: usize) -> Option<String> {
     };
     let views = [step.first_view().unwrap()];
     let input = shadelab::plot::PlotInput { views: &views, labels: &[], probes: &[], log_distance: false };
-    Some(shadelab::plot::build(kind, &input).title)
+    Some(shadelab::plot::build_for_file(kind, &input).title)
 }
 
 /// Checks that page `page` of `pages` is step `number`'s: its title, its "Step N of M" line,
