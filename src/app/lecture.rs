@@ -3,8 +3,7 @@
 //! step before), its numbers eased in over [`EASE_SECONDS`] so that a change is seen as it
 //! happens. Any change by the user afterwards is free play, undone by "back to this step".
 
-use super::plots;
-use crate::lecture::{Lecture, Plot};
+use crate::lecture::Lecture;
 use crate::scene::Params;
 
 /// How long numeric parameters take to move from one step's values to the next's.
@@ -83,16 +82,6 @@ impl LectureState {
     /// "N/M", numbered from 1.
     pub fn counter(&self) -> String {
         format!("{}/{}", self.step + 1, self.lecture.steps.len())
-    }
-}
-
-/// The plots panel's kind for a lecture's plot name.
-pub fn plot_kind(plot: Plot) -> plots::PlotKind {
-    match plot {
-        Plot::Lobes => plots::PlotKind::Lobes,
-        Plot::RimCel => plots::PlotKind::RimCel,
-        Plot::Transfer => plots::PlotKind::Transfer,
-        Plot::Attenuation => plots::PlotKind::Attenuation,
     }
 }
 

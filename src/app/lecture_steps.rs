@@ -1,7 +1,7 @@
 //! Going through a lecture in the window: opening one, going to a step (its scene, eased
 //! in, and its probes), presenting, and the lecture's keys.
 
-use super::lecture::{EASE_SECONDS, Easing, LectureState, lerp_params, plot_kind, smoothstep};
+use super::lecture::{EASE_SECONDS, Easing, LectureState, lerp_params, smoothstep};
 use super::{ShadelabApp, run_window_with};
 use crate::lecture::{Lecture, PROBE_SIZE};
 use crate::presets::Preset;
@@ -67,7 +67,7 @@ impl ShadelabApp {
         self.preset = Some(step.preset.clone());
         self.clear_probes();
         self.pen.step_changed();
-        self.presentation.big_plot = step.plot.map(plot_kind);
+        self.presentation.big_plot = step.plot;
         let to = self.all_views();
         let easing = (ease && from.len() == to.len() && from != to).then(|| Easing {
             from,

@@ -5,7 +5,7 @@ use egui::text::{LayoutJob, TextFormat};
 use egui::{Color32, FontId, Rect, RichText, Ui};
 
 use super::ShadelabApp;
-use super::lecture::{OverlayShown, plot_kind};
+use super::lecture::OverlayShown;
 use crate::lecture::text::{Kind, plain};
 
 /// The overlay's text and panel: white on 85 % black, so that even over a white viewport the
@@ -213,7 +213,7 @@ pub fn mark_plot(ui: &Ui, kind: Option<super::plots::PlotKind>) {
 impl ShadelabApp {
     /// The plot to mark in the plots panel: the lecture step's.
     pub(super) fn lecture_plot(&self) -> Option<super::plots::PlotKind> {
-        self.lecture.as_ref().and_then(|l| l.current().plot).map(plot_kind)
+        self.lecture.as_ref().and_then(|l| l.current().plot)
     }
 
     /// The highlight list of the step shown (empty without a lecture).

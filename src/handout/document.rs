@@ -15,9 +15,9 @@ use super::page::{IMAGE_PT, PageContent, draw_page};
 use super::{HandoutError, Paper};
 use crate::figure;
 use crate::gpu::Renderer;
-use crate::lecture::{self, Lecture};
+use crate::lecture::Lecture;
 use crate::plot::pdf::{Fonts, PdfError};
-use crate::plot::{self, Plot, PlotInput, PlotKind};
+use crate::plot::{self, Plot, PlotInput};
 use crate::presets::Preset;
 
 /// How the handout is made.
@@ -39,15 +39,6 @@ impl Default for Options {
 pub fn image_pixels(dpi: f32) -> (u32, u32) {
     let px = |pt: f32| (pt / 72.0 * dpi).ceil().max(1.0) as u32;
     (px(IMAGE_PT[0]), px(IMAGE_PT[1]))
-}
-
-fn plot_kind(plot: lecture::Plot) -> PlotKind {
-    match plot {
-        lecture::Plot::Lobes => PlotKind::Lobes,
-        lecture::Plot::RimCel => PlotKind::RimCel,
-        lecture::Plot::Transfer => PlotKind::Transfer,
-        lecture::Plot::Attenuation => PlotKind::Attenuation,
-    }
 }
 
 /// One step ready to set: its image and its plot.
@@ -79,7 +70,7 @@ fn render_step(
     };
     let plot = step.plot.map(|p| {
         let input = PlotInput { views: &views, labels: &labels, probes: &[], log_distance: false };
-        plot::build_for_file(plot_kind(p), &input)
+        plot::build_for_file(p, &input)
     });
     let image = Image::from_rgba8(image.into_raw(), w, h);
     Ok(Rendered { image, plot })

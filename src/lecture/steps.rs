@@ -23,36 +23,8 @@ pub fn names() -> impl Iterator<Item = &'static str> {
     LECTURES.iter().map(|(name, _)| *name)
 }
 
-/// The plot a step brings forward in the window.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-pub enum Plot {
-    /// Phong's and Blinn-Phong's specular lobes.
-    Lobes,
-    /// The rim and cel curves over ⟨n, v⟩.
-    RimCel,
-    /// The monitor's curve and the gamma encodes.
-    Transfer,
-    /// The attenuation laws over distance.
-    Attenuation,
-}
-
-impl Plot {
-    pub const ALL: [Plot; 4] = [Plot::Lobes, Plot::RimCel, Plot::Transfer, Plot::Attenuation];
-
-    /// The name in a lecture file.
-    pub fn name(self) -> &'static str {
-        match self {
-            Plot::Lobes => "lobes",
-            Plot::RimCel => "rim_cel",
-            Plot::Transfer => "transfer",
-            Plot::Attenuation => "attenuation",
-        }
-    }
-
-    pub fn from_name(name: &str) -> Option<Plot> {
-        Plot::ALL.into_iter().find(|p| p.name() == name)
-    }
-}
+/// The plot a step brings forward in the window (written by its file name, `rim_cel`).
+pub use crate::plot::PlotKind as Plot;
 
 /// One step of a lecture.
 #[derive(Debug, Clone)]
@@ -160,8 +132,8 @@ impl Lecture {
             };
             let plot = match &s.plot {
                 None => None,
-                Some(p) => Some(Plot::from_name(p).ok_or_else(|| {
-                    in_step(StepError::Plot { name: p.clone(), allowed: Plot::ALL.map(Plot::name).join(", ") })
+                Some(p) => Some(Plot::from_file_name(p).ok_or_else(|| {
+                    in_step(StepError::Plot { name: p.clone(), allowed: Plot::ALL.map(Plot::file_name).join(", ") })
                 })?),
             };
             let probes = s

@@ -9,8 +9,9 @@ use crate::Params;
 /// An sRGB colour, 8 bits per channel.
 pub type Rgb = [u8; 3];
 
-/// One of the four plots.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+/// One of the four plots; in files (a sweep's record) by its lecture-file name (`rim_cel`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
 pub enum PlotKind {
     Lobes,
     RimCel,
@@ -44,6 +45,21 @@ impl PlotKind {
     /// By its command-line name; `None` for anything else.
     pub fn from_cli_name(name: &str) -> Option<PlotKind> {
         Self::ALL.into_iter().find(|k| k.cli_name() == name)
+    }
+
+    /// Its name in a lecture file (`plot: "rim_cel"`) and a sweep's record.
+    pub fn file_name(self) -> &'static str {
+        match self {
+            Self::Lobes => "lobes",
+            Self::RimCel => "rim_cel",
+            Self::Transfer => "transfer",
+            Self::Attenuation => "attenuation",
+        }
+    }
+
+    /// By its lecture-file name; `None` for anything else.
+    pub fn from_file_name(name: &str) -> Option<PlotKind> {
+        Self::ALL.into_iter().find(|k| k.file_name() == name)
     }
 
     /// P's cycle: none → lobes → rim/cel → transfer → attenuation → none.

@@ -153,7 +153,7 @@ fn texts(sweep: &Sweep, first: &Preset) -> Vec<(&'static str, String)> {
         }
     }
     let pretty = ron::ser::PrettyConfig::new().compact_arrays(true);
-    if let Ok(text) = ron::ser::to_string_pretty(&sweep.to_file(), pretty) {
+    if let Ok(text) = ron::ser::to_string_pretty(sweep, pretty) {
         texts.push((SWEEP_KEYWORD, text));
     }
     texts

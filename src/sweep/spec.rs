@@ -21,8 +21,8 @@ pub const GIF_MAX_FPS: f64 = 50.0;
 pub const DEFAULT_FRAMES: u32 = 60;
 pub const DEFAULT_FPS: f64 = 30.0;
 
-/// One sweep.
-#[derive(Debug, Clone, PartialEq)]
+/// One sweep; embedded in its file as RON ([`super::SWEEP_KEYWORD`]).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Sweep {
     /// The dotted params field (`specular.blinn_exponent`); `B.field` for view B only.
     pub field: String,
@@ -65,20 +65,6 @@ impl Ease {
             Ease::Smooth => t * t * (3.0 - 2.0 * t),
         }
     }
-}
-
-/// What is embedded in a sweep's file (RON, [`super::SWEEP_KEYWORD`]).
-#[derive(Debug, Serialize, Deserialize)]
-pub(super) struct SweepFile {
-    pub field: String,
-    pub from: f64,
-    pub to: f64,
-    pub frames: u32,
-    pub fps: f64,
-    pub ease: Ease,
-    pub there_and_back: bool,
-    pub label: bool,
-    pub plot: Option<String>,
 }
 
 impl Sweep {
@@ -231,21 +217,6 @@ impl Sweep {
             Some(i) => {
                 Err(SweepError::NoSuchView { field: self.field.clone(), letter: LETTERS[i], count: views.len() })
             }
-        }
-    }
-
-    /// The RON embedded in the file.
-    pub(super) fn to_file(&self) -> SweepFile {
-        SweepFile {
-            field: self.field.clone(),
-            from: self.from,
-            to: self.to,
-            frames: self.frames,
-            fps: self.fps,
-            ease: self.ease,
-            there_and_back: self.there_and_back,
-            label: self.label,
-            plot: self.plot.map(|k| k.cli_name().to_owned()),
         }
     }
 }

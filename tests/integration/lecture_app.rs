@@ -73,7 +73,7 @@ fn opening_at_a_step_shows_exactly_that_steps_scene() {
         let lecture = builtin();
         let step = lecture.step(number).unwrap();
         assert_eq!(h.state().all_views(), expected_views(number), "step {number}");
-        assert_eq!(h.state().presentation.big_plot, step.plot.map(shadelab::app::lecture::plot_kind), "step {number}");
+        assert_eq!(h.state().presentation.big_plot, step.plot, "step {number}");
         assert!(!h.state().inspector.probing.pinned.is_empty() || step.probes.is_empty(), "step {number}: probes");
         // A single step's viewport: the very pixels `render --lecture --step N` writes at its size.
         if number == 1 {
