@@ -125,7 +125,7 @@ enum Command {
     /// checked term by term against the f64 reference.
     #[command(subcommand)]
     Exercise(cli::exercise::ExerciseCommand),
-    /// Draw one of the window's plots (lobes, rim-cel, transfer, attenuation) as an SVG file:
+    /// Draw one of the window's plots (lobes, rim-cel, transfer, attenuation) as SVG or PDF:
     /// the same curves, colours, line styles, key and markers, with text as text.
     Plot(cli::plot::PlotArgs),
     /// The lecture as a printable PDF handout: one page per step with its image, text and plot.

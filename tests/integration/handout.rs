@@ -15,7 +15,7 @@ use shadelab::lecture;
 use crate::common;
 
 /// A poppler tool's standard output; the test fails naming the package if it is missing.
-fn poppler(tool: &str, args: &[&str]) -> String {
+pub(crate) fn poppler(tool: &str, args: &[&str]) -> String {
     let out = Command::new(tool)
         .args(args)
         .output()
@@ -45,12 +45,7 @@ fn one_space(s: &str) -> String {
 /// The plot's title a step's page carries (the plot is drawn as text and paths).
 fn plot_title(lecture: &lecture::Lecture, number: usize) -> Option<String> {
     let step = lecture.step(number).unwrap();
-    let kind = match step.plot? {
-        lecture::Plot::Lobes => shadelab::plot::PlotKind::Lobes,
-        lecture::Plot::RimCel => shadelab::plot::PlotKind::RimCel,
-        lecture::Plot::Transfer => shadelab::plot::PlotKind::Transfer,
-        lecture::Plot::Attenuation => shadelab::plot::PlotKind::Attenuation,
-    };
+    let kind = step.plot?;
     let views = [step.first_view().unwrap()];
     let input = shadelab::plot::PlotInput { views: &views, labels: &[], probes: &[], log_distance: false };
     Some(shadelab::plot::build_for_file(kind, &input).title)

@@ -201,3 +201,22 @@ fn the_plot_command_writes_an_svg_and_refuses_bad_input_in_one_line() {
     bad(&["plot", "lobes", "--out", "/nonexistent-folder/x.svg"], "--out");
     bad(&["plot", "lobes", "--size", "10x10", "--out", out], "100 to 10000");
 }
+
+/// `shadelab plot --out FILE.pdf`: a one-page PDF of the plot's size whose text layer has the
+/// plot's title, axis labels and key (text as text, as in the SVG).
+#[test]
+fn the_plot_command_writes_a_pdf_with_its_text_as_text() {
+    let dir = tmpdir();
+    let out = dir.path().join("transfer.pdf");
+    let o = shadelab(&["plot", "transfer", "--size", "720x450", "--out", out.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let info = crate::handout::poppler("pdfinfo", &[out.to_str().unwrap()]);
+    assert!(info.contains("Pages:           1") && info.contains("720 x 450 pts"), "{info}");
+    let text = crate::handout::poppler("pdftotext", &[out.to_str().unwrap(), "-"]);
+    let views = [Params::default()];
+    let built =
+        plot::build(PlotKind::Transfer, &PlotInput { views: &views, labels: &[], probes: &[], log_distance: false });
+    for wanted in [built.title.as_str(), built.x.label.as_str(), built.y.label.as_str(), built.key[1].text.as_str()] {
+        assert!(text.contains(wanted), "'{wanted}' is not in the PDF's text: {text}");
+    }
+}
