@@ -61,11 +61,13 @@ fn start(args: &[&str]) -> Running {
     let (xvfb, display) = start_xvfb();
     let wm = start_window_manager(&display);
     let status_file = dir.path().join("status.txt");
+    // Its stderr in a file, for the failure message when a window never shows.
+    let stderr = std::fs::File::create(dir.path().join("stderr.txt")).expect("stderr file");
     let app = Killed(
         in_window(&display, dir.path(), &status_file)
             .args(args)
             .stdout(Stdio::null())
-            .stderr(Stdio::null())
+            .stderr(stderr)
             .spawn()
             .expect("shadelab"),
     );
@@ -81,14 +83,22 @@ fn real_projector_window_shows_the_headless_render_and_idles() {
         xdotool(display, &["mousemove", "700", "450"]);
         xdotool(display, &["mousemove", "705", "455"]);
     };
-    wait_for(
-        || {
-            nudge();
-            projector_size(status_file).is_some() && window_named(display, "shadelab — projector").is_some()
-        },
-        60,
-        "the projector window",
-    );
+    let shown = || projector_size(status_file).is_some() && window_named(display, "shadelab — projector").is_some();
+    let start = std::time::Instant::now();
+    while !shown() {
+        nudge();
+        if start.elapsed() > Duration::from_secs(60) {
+            // What the app said and last wrote, and whether it still runs: a window that never
+            // shows is a failure to read, not to guess at.
+            let err = std::fs::read_to_string(run.dir.path().join("stderr.txt")).unwrap_or_default();
+            let last = std::fs::read_to_string(status_file).unwrap_or_default();
+            let windows = xdotool(display, &["search", "--name", "shadelab"]);
+            panic!(
+                "timed out waiting for the projector window; X windows {windows:?}; status file:\n{last}\nstderr:\n{err}"
+            );
+        }
+        std::thread::sleep(Duration::from_millis(50));
+    }
     let [w, h] = projector_size(status_file).unwrap();
     let window = window_named(display, "shadelab — projector").unwrap();
     // Both windows are there, each its own X window.
