@@ -10,7 +10,7 @@ use shadelab::{Params, export, gpu, presets, reference};
 
 mod cli;
 
-use cli::figure::{DifferenceArg, FigureArgs, HeatMapArg, LayoutArg, compare_views};
+use cli::figure::{DifferenceArg, FigureArgs, HeatMapArg, LayoutArg, Start, start_scene};
 
 #[derive(Parser)]
 #[command(name = "shadelab", version, about = "Interactive shading playground for the Advanced Lighting lecture")]
@@ -329,13 +329,6 @@ fn run() -> Result<()> {
     }
 }
 
-/// What `render` starts from: --preset or --params, and --model on top.
-struct Start {
-    preset: Option<String>,
-    params: Option<PathBuf>,
-    model: Option<PathBuf>,
-}
-
 /// `shadelab render`; `reference` is the rays per pixel side when the CPU reference renders.
 fn render(
     start: Start,
@@ -366,43 +359,6 @@ fn render(
     cli::figure::print_warnings(&comparison);
     println!("{}", out.display());
     Ok(())
-}
-
-/// The scene `render` starts from: --preset or --params (a figure PNG's whole figure), --model
-/// on top, and the figure options: one view, or a validated comparison.
-fn start_scene(Start { preset, params, model }: Start, figure: &FigureArgs) -> Result<Preset> {
-    let mut start = match (preset, params) {
-        (Some(name), _) => presets::load_any(&name)?,
-        (None, Some(path)) => match export::read_png_compare(&path)? {
-            // A figure PNG re-renders its whole figure unless views are named here.
-            Some(c) if figure.compare.is_empty() => Preset::Compare(c),
-            _ => Preset::Single(Box::new(export::load_params_file(&path)?)),
-        },
-        (None, None) => Preset::Single(Box::default()),
-    };
-    match &mut start {
-        Preset::Single(p) => cli::model::apply(p, model.as_deref())?,
-        Preset::Compare(c) => {
-            for view in &mut c.views {
-                cli::model::apply(view, model.as_deref())?;
-            }
-        }
-    }
-    let comparison = match start {
-        Preset::Single(p) if figure.compare.is_empty() => {
-            if let Some(option) = figure.figure_only() {
-                bail!("{option} needs --compare or a compare preset (`shadelab presets` lists them)");
-            }
-            return Ok(Preset::Single(p));
-        }
-        Preset::Single(a) => compare_views(*a, figure)?,
-        Preset::Compare(_) if !figure.compare.is_empty() => {
-            bail!("--compare cannot add views to a compare preset or figure: name its first view with --preset instead")
-        }
-        Preset::Compare(c) => figure.apply(c),
-    };
-    comparison.validate()?;
-    Ok(Preset::Compare(comparison))
 }
 
 /// One view, as `render` did before figures.

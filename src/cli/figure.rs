@@ -3,6 +3,9 @@
 
 use anyhow::{Context, Result, bail};
 use shadelab::figure::{self, Comparison, DifferenceSpace, HeatMap};
+use std::path::PathBuf;
+
+use shadelab::presets::Preset;
 use shadelab::{Params, export, presets};
 
 #[derive(Clone, Copy, clap::ValueEnum)]
@@ -131,4 +134,48 @@ pub fn print_warnings(comparison: &Comparison) {
             eprintln!("shadelab: warning: view {letter}: {w}");
         }
     }
+}
+
+/// What `render`, `render --sweep` and `plot` start from: --preset or --params, and --model on top.
+pub struct Start {
+    pub preset: Option<String>,
+    pub params: Option<PathBuf>,
+    pub model: Option<PathBuf>,
+}
+
+/// The scene `render` starts from: --preset or --params (a figure PNG's whole figure), --model
+/// on top, and the figure options: one view, or a validated comparison.
+pub fn start_scene(Start { preset, params, model }: Start, figure: &FigureArgs) -> Result<Preset> {
+    let mut start = match (preset, params) {
+        (Some(name), _) => presets::load_any(&name)?,
+        (None, Some(path)) => match export::read_png_compare(&path)? {
+            // A figure PNG re-renders its whole figure unless views are named here.
+            Some(c) if figure.compare.is_empty() => Preset::Compare(c),
+            _ => Preset::Single(Box::new(export::load_params_file(&path)?)),
+        },
+        (None, None) => Preset::Single(Box::default()),
+    };
+    match &mut start {
+        Preset::Single(p) => super::model::apply(p, model.as_deref())?,
+        Preset::Compare(c) => {
+            for view in &mut c.views {
+                super::model::apply(view, model.as_deref())?;
+            }
+        }
+    }
+    let comparison = match start {
+        Preset::Single(p) if figure.compare.is_empty() => {
+            if let Some(option) = figure.figure_only() {
+                bail!("{option} needs --compare or a compare preset (`shadelab presets` lists them)");
+            }
+            return Ok(Preset::Single(p));
+        }
+        Preset::Single(a) => compare_views(*a, figure)?,
+        Preset::Compare(_) if !figure.compare.is_empty() => {
+            bail!("--compare cannot add views to a compare preset or figure: name its first view with --preset instead")
+        }
+        Preset::Compare(c) => figure.apply(c),
+    };
+    comparison.validate()?;
+    Ok(Preset::Compare(comparison))
 }

@@ -6,9 +6,9 @@ use std::path::PathBuf;
 use anyhow::{Result, bail};
 use shadelab::plot::{self, PlotInput, PlotKind};
 use shadelab::presets::Preset;
-use shadelab::{export, figure, gpu, lecture, presets};
+use shadelab::{figure, gpu, lecture};
 
-use super::figure::{FigureArgs, compare_views};
+use super::figure::{FigureArgs, Start, start_scene};
 
 /// `shadelab plot KIND [--preset|--params|--compare …] [--size WxH] --out FILE.svg`.
 #[derive(clap::Args)]
@@ -61,13 +61,8 @@ pub fn run(args: PlotArgs, shaders: &gpu::ShaderSet) -> Result<()> {
     if args.probe.len() > 8 {
         bail!("--probe is given {} times: at most 8 probes", args.probe.len());
     }
-    let views = views(&args)?;
+    let (views, labels) = views(&args)?;
     let probes = probes(&views, &args.probe, shaders)?;
-    let labels = if views.len() > 1 {
-        figure::labels(&figure::Comparison::new(views.clone(), figure::Layout::SideBySide))
-    } else {
-        Vec::new()
-    };
     let input = PlotInput { views: &views, labels: &labels, probes: &probes, log_distance: args.log_distance };
     let laid = plot::layout(&plot::build_for_file(kind, &input), w as f32, h as f32);
     if ext.as_deref() == Some("pdf") {
@@ -79,35 +74,25 @@ pub fn run(args: PlotArgs, shaders: &gpu::ShaderSet) -> Result<()> {
     Ok(())
 }
 
-/// The views to plot: a preset's (every view of a compare preset), a params file's (every
-/// view of a figure PNG), and the --compare views after view A.
-fn views(args: &PlotArgs) -> Result<Vec<shadelab::Params>> {
-    let start = match (&args.preset, &args.params) {
-        (Some(name), _) => presets::load_any(name)?,
-        (None, Some(path)) => match export::read_png_compare(path)? {
-            Some(c) if args.compare.is_empty() => Preset::Compare(c),
-            _ => Preset::Single(Box::new(export::load_params_file(path)?)),
-        },
-        (None, None) => Preset::Single(Box::default()),
+/// The views to plot and their chip texts: the scene `shadelab render` would draw from the same
+/// --preset, --params and --compare (every view of a compare preset or figure PNG).
+fn views(args: &PlotArgs) -> Result<(Vec<shadelab::Params>, Vec<String>)> {
+    let start = Start { preset: args.preset.clone(), params: args.params.clone(), model: None };
+    let figure = FigureArgs {
+        compare: args.compare.clone(),
+        layout: None,
+        divider: None,
+        difference: None,
+        heat_map: None,
+        labels: false,
     };
-    match start {
-        Preset::Compare(_) if !args.compare.is_empty() => {
-            bail!("--compare cannot add views to a compare preset or figure: name its first view with --preset instead")
+    Ok(match start_scene(start, &figure)? {
+        Preset::Single(p) => (vec![*p], Vec::new()),
+        Preset::Compare(c) => {
+            let labels = figure::labels(&c);
+            (c.views, labels)
         }
-        Preset::Compare(c) => Ok(c.views),
-        Preset::Single(p) if args.compare.is_empty() => Ok(vec![*p]),
-        Preset::Single(a) => {
-            let figure = FigureArgs {
-                compare: args.compare.clone(),
-                layout: None,
-                divider: None,
-                difference: None,
-                heat_map: None,
-                labels: false,
-            };
-            Ok(compare_views(*a, &figure)?.views)
-        }
-    }
+    })
 }
 
 /// `X,Y`: a pixel of the 800×600 probe image.
