@@ -151,21 +151,16 @@ pub fn fill(colour: Rgb) -> Fill {
     }
 }
 
-/// A stroke of `width` points in `colour`, dashed as the window draws `dash` (egui_plot's
-/// dashes are 10 points long with gaps of the same, its dots 5 points apart; round caps
-/// make zero-length dashes dots).
+/// A stroke of `width` points in `colour`, dashed as every backend dashes `dash`
+/// ([`super::shapes::dash_pattern`]).
 pub fn stroke(colour: Rgb, width: f32, dash: Dash) -> Stroke {
-    let dash = match dash {
-        Dash::Solid => None,
-        Dash::Dashed => Some(StrokeDash { array: vec![6.0, 4.0], offset: 0.0 }),
-        Dash::Dotted => Some(StrokeDash { array: vec![0.0, 2.5_f32.max(width * 2.5)], offset: 0.0 }),
-    };
+    let pattern = super::shapes::dash_pattern(dash, width);
     Stroke {
         paint: rgb::Color::new(colour[0], colour[1], colour[2]).into(),
         width,
-        line_cap: if dash.is_some() { LineCap::Round } else { LineCap::Butt },
+        line_cap: if pattern.is_some_and(|(_, round)| round) { LineCap::Round } else { LineCap::Butt },
         line_join: LineJoin::Round,
-        dash,
+        dash: pattern.map(|(array, _)| StrokeDash { array: array.to_vec(), offset: 0.0 }),
         ..Stroke::default()
     }
 }

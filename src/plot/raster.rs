@@ -61,15 +61,6 @@ fn paint(c: Rgb) -> Paint<'static> {
     paint
 }
 
-/// The dash pattern of a line `width` wide, near the window's egui_plot styles.
-fn dash_array(dash: Dash, width: f32) -> Option<StrokeDash> {
-    match dash {
-        Dash::Solid => None,
-        Dash::Dashed => StrokeDash::new(vec![4.0 * width + 6.0, 2.0 * width + 4.0], 0.0),
-        Dash::Dotted => StrokeDash::new(vec![width.max(1.0), 2.0 * width + 3.0], 0.0),
-    }
-}
-
 fn polyline(pixmap: &mut Pixmap, points: &[[f64; 2]], colour: Rgb, width: f32, dash: Dash, mask: Option<&Mask>) {
     let mut builder = PathBuilder::new();
     for (i, p) in points.iter().filter(|p| p[0].is_finite() && p[1].is_finite()).enumerate() {
@@ -77,11 +68,12 @@ fn polyline(pixmap: &mut Pixmap, points: &[[f64; 2]], colour: Rgb, width: f32, d
         if i == 0 { builder.move_to(x, y) } else { builder.line_to(x, y) }
     }
     let Some(path) = builder.finish() else { return };
+    let pattern = super::shapes::dash_pattern(dash, width);
     let stroke = Stroke {
         width,
-        line_cap: if dash == Dash::Dotted { LineCap::Round } else { LineCap::Butt },
+        line_cap: if pattern.is_some_and(|(_, round)| round) { LineCap::Round } else { LineCap::Butt },
         line_join: LineJoin::Round,
-        dash: dash_array(dash, width),
+        dash: pattern.and_then(|(array, _)| StrokeDash::new(array.to_vec(), 0.0)),
         ..Stroke::default()
     };
     pixmap.stroke_path(&path, &paint(colour), &stroke, Transform::identity(), mask);

@@ -83,3 +83,16 @@ pub struct Laid {
     pub y_range: [f64; 2],
     pub shapes: Vec<Shape>,
 }
+
+/// How a dashed or dotted line of `width` is stroked in every file backend, so SVG, PNG and
+/// PDF show the same pattern: `[on, off]` lengths and whether the caps are round. Dashes are
+/// egui_plot's (10 on, 6.18 off at its default width 1.5), scaled with the width; dots are
+/// zero-length dashes with round caps (one width across), 5 widths apart.
+pub fn dash_pattern(dash: Dash, width: f32) -> Option<([f32; 2], bool)> {
+    let w = width.max(1.0);
+    match dash {
+        Dash::Solid => None,
+        Dash::Dashed => Some(([10.0 * w / 1.5, 6.18 * w / 1.5], false)),
+        Dash::Dotted => Some(([0.0, 5.0 * w], true)),
+    }
+}

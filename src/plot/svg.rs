@@ -97,15 +97,14 @@ fn rgb(c: Rgb) -> String {
     format!("#{:02x}{:02x}{:02x}", c[0], c[1], c[2])
 }
 
-/// egui_plot's dashes (10 on, 10 × 0.618 off) and dots (round dots of twice the width, 5
-/// apart).
+/// The stroke attributes of `dash` ([`super::shapes::dash_pattern`], as every backend dashes).
 fn dash_attributes(dash: Dash, width: f32) -> String {
-    match dash {
-        Dash::Solid => String::new(),
-        Dash::Dashed => {
-            format!(" stroke-dasharray=\"{} {}\"", 10.0 * width.max(1.0) / 1.5, 6.18 * width.max(1.0) / 1.5)
+    match super::shapes::dash_pattern(dash, width) {
+        None => String::new(),
+        Some(([on, off], round)) => {
+            let cap = if round { " stroke-linecap=\"round\"" } else { "" };
+            format!(" stroke-dasharray=\"{on} {off}\"{cap}")
         }
-        Dash::Dotted => format!(" stroke-dasharray=\"0 {}\" stroke-linecap=\"round\"", 5.0 * width.max(1.0)),
     }
 }
 
