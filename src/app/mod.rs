@@ -69,6 +69,7 @@ mod status_file;
 mod status_file_ui;
 pub mod sweep_export;
 mod sweep_export_ui;
+mod ui_clock;
 mod viewport;
 mod window;
 
@@ -177,7 +178,7 @@ impl ShadelabApp {
                 show_keys: false,
                 status,
                 panels_by_clear: false,
-                status_file: status_file::StatusFile::from_env(),
+                status_file: status_file::StatusFile::from_env(&cc.egui_ctx),
                 last_saved: None,
             },
         }
@@ -416,7 +417,7 @@ impl eframe::App for ShadelabApp {
         self.export_window_ui(&ctx);
         self.sweep_export_frame(&ctx);
         self.shader_window(&ctx);
-        self.write_status_file(&ctx);
+        self.write_status_file(&ctx, frame.info().cpu_usage);
         self.autosave();
         self.history_frame(&ctx);
         self.request_frames(&ctx);

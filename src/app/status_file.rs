@@ -9,6 +9,7 @@ use std::sync::Arc;
 use std::time::{Duration, Instant};
 
 use super::pace::FramePace;
+use super::ui_clock::UiTimes;
 
 /// Where the status file goes and what the window counted for it.
 pub(super) struct StatusFile {
@@ -22,23 +23,30 @@ pub(super) struct StatusFile {
     pub(super) frames: u64,
     /// Intervals between painted frames.
     pub(super) pace: FramePace,
+    /// egui's pass with the app's `ui` per frame (`ui_clock`).
+    pub(super) ui: UiTimes,
+    /// The UI thread's whole frame less the present (eframe's `cpu_usage`: the pass,
+    /// tessellation, egui-wgpu's buffers and recording, the submit).
+    pub(super) busy: FramePace,
 }
 
 impl StatusFile {
     /// As the environment says (nothing is written without `SHADELAB_STATUS_FILE`).
-    pub(super) fn from_env() -> Self {
+    pub(super) fn from_env(ctx: &egui::Context) -> Self {
         Self {
             target: std::env::var_os("SHADELAB_STATUS_FILE").map(|p| (PathBuf::from(p), String::new())),
             widget: std::env::var("SHADELAB_STATUS_WIDGET").ok(),
             written: Instant::now(),
             frames: 0,
             pace: FramePace::default(),
+            ui: super::ui_clock::install(ctx),
+            busy: FramePace::default(),
         }
     }
 }
 
 /// The status file's lines that change with every frame (see `write_status_file`).
-pub(super) const COUNTERS: [&str; 3] = ["frames ", "frame_ms_", "prepare_ms_"];
+pub(super) const COUNTERS: [&str; 5] = ["frames ", "frame_ms_", "prepare_ms_", "ui_ms_", "busy_ms_"];
 pub(super) const STATUS_EVERY: Duration = Duration::from_millis(250);
 
 /// `SHADELAB_STATUS_WIDGET=PATH` (a control's params path, e.g. `specular.blinn_exponent`):

@@ -14,12 +14,25 @@ impl ShadelabApp {
     }
 
     /// For the smoke test: the viewport's rectangle in physical pixels and the render count.
-    pub(super) fn write_status_file(&mut self, ctx: &egui::Context) {
+    /// `busy_s`: eframe's time for the last frame on the UI thread, less its present.
+    pub(super) fn write_status_file(&mut self, ctx: &egui::Context, busy_s: Option<f32>) {
         if self.window.status_file.target.is_none() {
             return;
         }
         self.window.status_file.frames += 1;
         self.window.status_file.pace.frame(Instant::now());
+        if let Some(s) = busy_s {
+            self.window.status_file.busy.push(f64::from(s) * 1e3);
+        }
+        let ui = self.window.status_file.ui.lock().map(|t| t.clone()).unwrap_or_default();
+        let busy = &self.window.status_file.busy;
+        let times = format!(
+            "ui_ms_p50 {:.2}\nui_ms_p95 {:.2}\nbusy_ms_p50 {:.2}\nbusy_ms_p95 {:.2}\n",
+            ui.percentile(0.5).unwrap_or(0.0),
+            ui.percentile(0.95).unwrap_or(0.0),
+            busy.percentile(0.5).unwrap_or(0.0),
+            busy.percentile(0.95).unwrap_or(0.0)
+        );
         let (ms, compiling) = (self.last_render_ms().unwrap_or(0.0), u8::from(self.compiling()));
         let p = |q| self.window.status_file.pace.percentile(q).unwrap_or(0.0);
         let prepare = self.viewport.paint.report(|r| r.prepare.clone());
@@ -30,7 +43,7 @@ impl ShadelabApp {
             "views {}\nrenders {}\nframes {}\nrender_ms {ms:.2}\nscale {}\ncompiling {compiling}\nframe_ms_p50 {:.2}\nframe_ms_p95 {:.2}\n\
              prepare_ms_p50 {:.2}\nprepare_ms_p95 {:.2}\n{}\nshader_reload_ms_p50 {:.2}\nshader_reload_ms_p95 {:.2}\n\
              shader_reload_count {reloads}\nexercise_verdict_ms_p50 {:.2}\nexercise_verdict_ms_p95 {:.2}\n\
-             exercise_verdict_count {}\n",
+             exercise_verdict_count {}\n{times}",
             self.view_count(),
             self.viewport_renders(),
             self.window.status_file.frames,

@@ -158,8 +158,19 @@ impl egui_kittest::TestRenderer for TimedRenderer {
                     ..Default::default()
                 })
                 .forget_lifetime();
+            // EGUI_COST_NO_CALLBACKS=1: egui's own shapes only (the viewport's composite, a
+            // paint callback, left out): the composite's share is the difference.
+            let shown: Vec<egui::ClippedPrimitive> = if std::env::var_os("EGUI_COST_NO_CALLBACKS").is_some() {
+                tessellated
+                    .iter()
+                    .filter(|p| matches!(p.primitive, egui::epaint::Primitive::Mesh(_)))
+                    .cloned()
+                    .collect()
+            } else {
+                tessellated.clone()
+            };
             if std::env::var_os("EGUI_COST_CLEAR_ONLY").is_none() {
-                renderer.render(&mut pass, &tessellated, &screen);
+                renderer.render(&mut pass, &shown, &screen);
             }
         }
         let [w, h] = screen.size_in_pixels;
