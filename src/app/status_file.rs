@@ -5,7 +5,7 @@
 //! one control's rectangle.
 
 use std::path::PathBuf;
-use std::sync::Arc;
+use std::sync::{Arc, mpsc};
 use std::time::{Duration, Instant};
 
 use super::pace::FramePace;
@@ -28,6 +28,42 @@ pub(super) struct StatusFile {
     /// The UI thread's whole frame less the present (eframe's `cpu_usage`: the pass,
     /// tessellation, egui-wgpu's buffers and recording, the submit).
     pub(super) busy: FramePace,
+    /// The thread that writes the file (started with the first write).
+    writer: Option<Writer>,
+}
+
+/// Writes the status file off the UI thread: each write is a synced temporary file renamed
+/// over the target, ~8 ms on this VM's disk, which in the window's thread was a fifth of its
+/// time per dragged frame (the render counter changes every frame). Only the newest text
+/// queued is written; dropping the writer writes what is queued and waits for it.
+struct Writer {
+    queue: Option<mpsc::Sender<(PathBuf, String)>>,
+    thread: Option<std::thread::JoinHandle<()>>,
+}
+
+impl Writer {
+    fn start() -> std::io::Result<Self> {
+        let (queue, texts) = mpsc::channel::<(PathBuf, String)>();
+        let thread = std::thread::Builder::new().name("status file".into()).spawn(move || {
+            while let Ok(mut next) = texts.recv() {
+                while let Ok(newer) = texts.try_recv() {
+                    next = newer;
+                }
+                // A failed write is retried with the next change; the file is for scripts.
+                let _ = crate::files::write_bytes(&next.0, next.1.as_bytes());
+            }
+        })?;
+        Ok(Self { queue: Some(queue), thread: Some(thread) })
+    }
+}
+
+impl Drop for Writer {
+    fn drop(&mut self) {
+        drop(self.queue.take());
+        if let Some(thread) = self.thread.take() {
+            let _ = thread.join();
+        }
+    }
 }
 
 impl StatusFile {
@@ -41,7 +77,17 @@ impl StatusFile {
             pace: FramePace::default(),
             ui: super::ui_clock::install(ctx),
             busy: FramePace::default(),
+            writer: None,
         }
+    }
+
+    /// Queues `text` for the file at `path`; false if the writer thread could not start.
+    pub(super) fn send(&mut self, path: PathBuf, text: String) -> bool {
+        if self.writer.is_none() {
+            self.writer = Writer::start().ok();
+        }
+        let queue = self.writer.as_ref().and_then(|w| w.queue.as_ref());
+        queue.is_some_and(|q| q.send((path, text)).is_ok())
     }
 }
 

@@ -70,20 +70,22 @@ impl ShadelabApp {
             + &self.projector.status_line()
             + &self.inspector_status_line(ctx);
         let file = &mut self.window.status_file;
-        let Some((path, last)) = &mut file.target else { return };
+        let Some((path, last)) = &file.target else { return };
         if *last == text {
             return;
         }
-        // Each write is synced (~8 ms on this machine's disk, on the UI thread): a change in
-        // the frame counters alone is written at most every STATUS_EVERY, the rest at once.
+        // Each write is synced (on the writer thread): a change in the frame counters alone
+        // is written at most every STATUS_EVERY, the rest at once.
         let counters = |t: &str| t.lines().filter(|l| !COUNTERS.iter().any(|c| l.starts_with(c))).collect::<String>();
         let wait = STATUS_EVERY.saturating_sub(file.written.elapsed());
         if !wait.is_zero() && counters(last) == counters(&text) {
             ctx.request_repaint_after(wait);
             return;
         }
-        if crate::files::write_bytes(path.as_path(), text.as_bytes()).is_ok() {
-            (*last, file.written) = (text, Instant::now());
+        let path = path.clone();
+        if file.send(path.clone(), text.clone()) {
+            file.target = Some((path, text));
+            file.written = Instant::now();
         }
     }
 }
