@@ -11,7 +11,12 @@ use crate::scene::Params;
 fn wgpu_options() -> egui_wgpu::WgpuConfiguration {
     let mut setup = egui_wgpu::WgpuSetupCreateNew::without_display_handle();
     setup.device_descriptor = std::sync::Arc::new(crate::gpu::device_descriptor);
-    egui_wgpu::WgpuConfiguration { wgpu_setup: egui_wgpu::WgpuSetup::CreateNew(setup), ..Default::default() }
+    // Partial redraws (vendor/egui-wgpu): only the part of a frame that changed is drawn.
+    egui_wgpu::WgpuConfiguration {
+        wgpu_setup: egui_wgpu::WgpuSetup::CreateNew(setup),
+        partial_redraw: std::env::var_os("SHADELAB_FULL_REDRAW").is_none(),
+        ..Default::default()
+    }
 }
 
 /// How a window opens besides its scene: a shader folder to watch (`--shader-dir`), the

@@ -158,17 +158,7 @@ impl egui_kittest::TestRenderer for TimedRenderer {
                     ..Default::default()
                 })
                 .forget_lifetime();
-            // EGUI_COST_NO_CALLBACKS=1: egui's own shapes only (the viewport's composite, a
-            // paint callback, left out): the composite's share is the difference.
-            let shown: Vec<egui::ClippedPrimitive> = if std::env::var_os("EGUI_COST_NO_CALLBACKS").is_some() {
-                tessellated
-                    .iter()
-                    .filter(|p| matches!(p.primitive, egui::epaint::Primitive::Mesh(_)))
-                    .cloned()
-                    .collect()
-            } else {
-                tessellated.clone()
-            };
+            let shown = shown_primitives(&tessellated);
             if std::env::var_os("EGUI_COST_CLEAR_ONLY").is_none() {
                 renderer.render(&mut pass, &shown, &screen);
             }
@@ -192,6 +182,15 @@ impl egui_kittest::TestRenderer for TimedRenderer {
             None => Ok(image::RgbaImage::new(1, 1)),
         }
     }
+}
+
+/// What the pass draws: everything, or with EGUI_COST_NO_CALLBACKS=1 egui's own shapes only
+/// (the viewport's composite, a paint callback, left out: its share is the difference).
+fn shown_primitives(tessellated: &[egui::ClippedPrimitive]) -> Vec<egui::ClippedPrimitive> {
+    let keep = |p: &&egui::ClippedPrimitive| {
+        std::env::var_os("EGUI_COST_NO_CALLBACKS").is_none() || matches!(p.primitive, egui::epaint::Primitive::Mesh(_))
+    };
+    tessellated.iter().filter(keep).cloned().collect()
 }
 
 /// The pixels egui's triangles cover (with overdraw) per clip rectangle, largest first.

@@ -27,6 +27,7 @@ mod lecture;
 mod lecture_app;
 mod models;
 mod params;
+mod partial_redraw;
 mod pen_app;
 mod plot_files;
 mod plots_app;
