@@ -19,6 +19,7 @@ use std::time::Instant;
 use egui::accesskit::Role;
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable;
+use egui_wgpu::damage::{Canvas, Damage, Plan, TextureRegion};
 use shadelab::Params;
 use shadelab::app::ShadelabApp;
 
@@ -30,6 +31,10 @@ struct Frame {
     egui_gpu: f64,
     tessellate_cpu: f64,
     update_buffers_cpu: f64,
+    /// The partial redraw's planning (0 for a full redraw).
+    plan_cpu: f64,
+    /// The share of the frame redrawn.
+    share: f32,
 }
 
 /// egui-wgpu with the window's options on the test binary's device, timing each frame.
@@ -39,6 +44,10 @@ struct TimedRenderer {
     resolve: wgpu::Buffer,
     readback: wgpu::Buffer,
     shared: Arc<Mutex<Shared>>,
+    /// The partial redraw's last frame and kept canvas, and this frame's texture updates.
+    damage: Damage,
+    canvas: Option<Canvas>,
+    textures: Option<Vec<TextureRegion>>,
 }
 
 /// What the test and its renderer share.
@@ -49,6 +58,8 @@ struct Shared {
     clear: [f32; 4],
     /// Read the frame back (pixel comparisons); the timed frames are not.
     read_back: bool,
+    /// Draw as the window does: only what changed, into a kept canvas copied to the target.
+    partial: bool,
 }
 
 impl TimedRenderer {
@@ -83,7 +94,7 @@ impl TimedRenderer {
         };
         let resolve = buffer(wgpu::BufferUsages::QUERY_RESOLVE | wgpu::BufferUsages::COPY_SRC);
         let readback = buffer(wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::COPY_DST);
-        Self { state, queries, resolve, readback, shared }
+        Self { state, queries, resolve, readback, shared, damage: Damage::default(), canvas: None, textures: None }
     }
 }
 
@@ -95,6 +106,12 @@ impl egui_kittest::TestRenderer for TimedRenderer {
 
     fn handle_delta(&mut self, delta: &mut egui::TexturesDelta) {
         let mut renderer = self.state.renderer.write();
+        let size_of = |id| renderer.texture(&id).and_then(|t| t.texture.as_ref()).map(|t| [t.width(), t.height()]);
+        let regions = egui_wgpu::damage::texture_regions(delta, size_of);
+        self.textures = self.textures.take().zip(regions).map(|(mut before, now)| {
+            before.extend(now);
+            before
+        });
         for (id, images) in delta.set.drain() {
             for image in images {
                 renderer.update_texture(&self.state.device, &self.state.queue, id, &image);
@@ -106,68 +123,115 @@ impl egui_kittest::TestRenderer for TimedRenderer {
     }
 
     fn render(&mut self, ctx: &egui::Context, output: &egui::FullOutput) -> Result<image::RgbaImage, String> {
-        let (device, queue) = (&self.state.device, &self.state.queue);
-        let size = ctx.content_rect().size() * ctx.pixels_per_point();
+        let ppp = ctx.pixels_per_point();
+        let size = ctx.content_rect().size() * ppp;
         let screen = egui_wgpu::ScreenDescriptor {
-            pixels_per_point: ctx.pixels_per_point(),
+            pixels_per_point: ppp,
             size_in_pixels: [size.x.round() as u32, size.y.round() as u32],
         };
-        let ([r, g, b, a], read_back) = self.shared.lock().map(|s| (s.clear, s.read_back)).unwrap();
-        let clear = wgpu::Color { r: r.into(), g: g.into(), b: b.into(), a: a.into() };
+        let (clear, read_back, partial) = self.shared.lock().map(|s| (s.clear, s.read_back, s.partial)).unwrap();
         let t0 = Instant::now();
-        let tessellated = ctx.tessellate(output.shapes.clone(), ctx.pixels_per_point());
+        let tessellated = ctx.tessellate(output.shapes.clone(), ppp);
         let tessellate_cpu = t0.elapsed().as_secs_f64() * 1e3;
         if std::env::var_os("EGUI_COST_AREA").is_some() {
             print_area(&tessellated);
         }
+        let t1 = Instant::now();
+        let plan = if partial { self.plan(&tessellated, &screen, clear) } else { Plan::Full };
+        let plan_cpu = t1.elapsed().as_secs_f64() * 1e3;
+        let (device, queue) = (&self.state.device, &self.state.queue);
+        let shown = shown_primitives(&tessellated);
+        let (update, shown) = match &plan {
+            Plan::Partial { update, render, .. } => (update.as_slice(), render.as_slice()),
+            Plan::Full => (shown.as_slice(), shown.as_slice()),
+        };
         let mut renderer = self.state.renderer.write();
         let mut encoder = device.create_command_encoder(&Default::default());
-        let t1 = Instant::now();
-        let user = renderer.update_buffers(device, queue, &mut encoder, &tessellated, &screen);
-        let update_buffers_cpu = t1.elapsed().as_secs_f64() * 1e3;
-        let texture = device.create_texture(&wgpu::TextureDescriptor {
-            label: Some("egui cost"),
-            size: wgpu::Extent3d {
-                width: screen.size_in_pixels[0],
-                height: screen.size_in_pixels[1],
-                depth_or_array_layers: 1,
-            },
-            mip_level_count: 1,
-            sample_count: 1,
-            dimension: wgpu::TextureDimension::D2,
-            format: self.state.target_format,
-            usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
-            view_formats: &[],
-        });
-        let view = texture.create_view(&Default::default());
-        {
-            let mut pass = encoder
-                .begin_render_pass(&wgpu::RenderPassDescriptor {
-                    label: Some("egui cost"),
-                    color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                        view: &view,
-                        resolve_target: None,
-                        ops: wgpu::Operations { load: wgpu::LoadOp::Clear(clear), store: wgpu::StoreOp::Store },
-                        depth_slice: None,
-                    })],
-                    timestamp_writes: Some(wgpu::RenderPassTimestampWrites {
-                        query_set: &self.queries,
-                        beginning_of_pass_write_index: Some(0),
-                        end_of_pass_write_index: Some(1),
-                    }),
-                    ..Default::default()
-                })
-                .forget_lifetime();
-            let shown = shown_primitives(&tessellated);
-            if std::env::var_os("EGUI_COST_CLEAR_ONLY").is_none() {
-                renderer.render(&mut pass, &shown, &screen);
+        let t2 = Instant::now();
+        let user = renderer.update_buffers(device, queue, &mut encoder, update, &screen);
+        let update_buffers_cpu = t2.elapsed().as_secs_f64() * 1e3;
+        let target = Canvas::new(device, &mut encoder, screen.size_in_pixels, self.state.target_format, clear);
+        // The span timed: from an empty pass before the partial redraw's copies of the clear
+        // colour to one after its copy to the target (what the window presents).
+        self.stamp(&mut encoder, target.texture(), 0);
+        let clear_only = std::env::var_os("EGUI_COST_CLEAR_ONLY").is_some();
+        match (&self.canvas, partial) {
+            (Some(canvas), true) => {
+                renderer.render(&mut canvas.begin(&mut encoder, &plan).forget_lifetime(), shown, &screen);
+                canvas.copy_to(&mut encoder, target.texture());
+            }
+            _ => {
+                let mut pass = target.begin(&mut encoder, &Plan::Full).forget_lifetime();
+                if !clear_only {
+                    renderer.render(&mut pass, shown, &screen);
+                }
             }
         }
+        self.stamp(&mut encoder, target.texture(), 1);
         let [w, h] = screen.size_in_pixels;
-        let image = read_back.then(|| shadelab::gpu::Readback::record(device, &mut encoder, &texture, w, h, 4));
+        let image = read_back.then(|| shadelab::gpu::Readback::record(device, &mut encoder, target.texture(), w, h, 4));
         encoder.resolve_query_set(&self.queries, 0..2, &self.resolve, 0);
         encoder.copy_buffer_to_buffer(&self.resolve, 0, &self.readback, 0, 16);
         queue.submit(user.into_iter().chain(std::iter::once(encoder.finish())));
+        let egui_gpu = self.elapsed_ms()?;
+        let share = plan.share(screen.size_in_pixels);
+        self.shared.lock().unwrap().frames.push(Frame {
+            egui_gpu,
+            tessellate_cpu,
+            update_buffers_cpu,
+            plan_cpu,
+            share,
+        });
+        match image {
+            Some(image) => image.read(&self.state.device).map_err(|e| e.to_string()),
+            None => Ok(image::RgbaImage::new(1, 1)),
+        }
+    }
+}
+
+impl TimedRenderer {
+    /// The partial redraw's plan for this frame, as the window makes it (its canvas kept).
+    fn plan(
+        &mut self,
+        prims: &[egui::ClippedPrimitive],
+        screen: &egui_wgpu::ScreenDescriptor,
+        clear: [f32; 4],
+    ) -> Plan {
+        let (device, queue, format) = (&self.state.device, &self.state.queue, self.state.target_format);
+        let fits = self.canvas.as_ref().is_some_and(|c| c.fits(screen.size_in_pixels, format, clear));
+        if !fits {
+            let mut encoder = device.create_command_encoder(&Default::default());
+            self.canvas = Some(Canvas::new(device, &mut encoder, screen.size_in_pixels, format, clear));
+            queue.submit([encoder.finish()]);
+        }
+        let regions = self.textures.replace(Vec::new());
+        let full = !fits || regions.is_none();
+        self.damage.plan(prims, screen.size_in_pixels, screen.pixels_per_point, full, &regions.unwrap_or_default())
+    }
+
+    /// An empty pass on `texture` writing timestamp `index` (0 at its start, 1 at its end).
+    fn stamp(&self, encoder: &mut wgpu::CommandEncoder, texture: &wgpu::Texture, index: u32) {
+        let view = texture.create_view(&Default::default());
+        drop(encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+            label: Some("egui cost stamp"),
+            color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                view: &view,
+                resolve_target: None,
+                ops: wgpu::Operations { load: wgpu::LoadOp::Load, store: wgpu::StoreOp::Store },
+                depth_slice: None,
+            })],
+            timestamp_writes: Some(wgpu::RenderPassTimestampWrites {
+                query_set: &self.queries,
+                beginning_of_pass_write_index: (index == 0).then_some(0),
+                end_of_pass_write_index: (index == 1).then_some(1),
+            }),
+            ..Default::default()
+        }));
+    }
+
+    /// The GPU time between the two timestamps of the frame just submitted.
+    fn elapsed_ms(&self) -> Result<f64, String> {
+        let (device, queue) = (&self.state.device, &self.state.queue);
         self.readback.slice(..).map_async(wgpu::MapMode::Read, |_| {});
         device.poll(wgpu::PollType::wait_indefinitely()).map_err(|e| e.to_string())?;
         let ticks: [u64; 2] = {
@@ -175,12 +239,7 @@ impl egui_kittest::TestRenderer for TimedRenderer {
             bytemuck::pod_read_unaligned(&data[..16])
         };
         self.readback.unmap();
-        let egui_gpu = ticks[1].saturating_sub(ticks[0]) as f64 * f64::from(queue.get_timestamp_period()) * 1e-6;
-        self.shared.lock().unwrap().frames.push(Frame { egui_gpu, tessellate_cpu, update_buffers_cpu });
-        match image {
-            Some(image) => image.read(device).map_err(|e| e.to_string()),
-            None => Ok(image::RgbaImage::new(1, 1)),
-        }
+        Ok(ticks[1].saturating_sub(ticks[0]) as f64 * f64::from(queue.get_timestamp_period()) * 1e-6)
     }
 }
 
@@ -243,8 +302,9 @@ fn window_harness(by_clear: bool) -> (Harness<'static, ShadelabApp>, Arc<Mutex<S
 
 /// Drives `frames` frames of a drag (`orbit` in the viewport, else the named slider), each
 /// rendered and timed, and prints the summary.
-fn measure(what: &str, frames: usize, by_clear: bool) {
+fn measure(what: &str, frames: usize, by_clear: bool, partial: bool) {
     let (mut h, shared) = window_harness(by_clear);
+    shared.lock().unwrap().partial = partial;
     let (start, dx) = if what == "orbit" {
         let [x, y, w, hh] = h.state().viewport.viewport_px.unwrap();
         (egui::pos2((x + w / 2) as f32, (y + hh / 2) as f32), 120.0)
@@ -272,12 +332,18 @@ fn measure(what: &str, frames: usize, by_clear: bool) {
         println!("  {name:<30} p50 {:7.2} ms  p95 {:7.2} ms", percentile(v.clone(), 0.5), percentile(v, 0.95));
     };
     let panels = if by_clear { "by clear" } else { "filled" };
+    let redraw = if partial { "partial" } else { "full" };
     println!(
-        "egui cost, {what} drag, 1280x800, panels {panels}, {} frames, scale {}:",
+        "egui cost, {what} drag, 1280x800, panels {panels}, {redraw} redraw, {} frames, scale {}:",
         t.len(),
         h.state().viewport.scale
     );
     row("egui pass GPU", col(|f| f.egui_gpu));
+    if partial {
+        let share = percentile(col(|f| f64::from(f.share)), 0.5);
+        println!("  {:<30} p50 {share:7.3}", "share of the frame redrawn");
+        row("planning CPU", col(|f| f.plan_cpu));
+    }
     row("tessellate CPU", col(|f| f.tessellate_cpu));
     row("update_buffers CPU (+prepare)", col(|f| f.update_buffers_cpu));
     if !viewport_gpu.is_empty() {
@@ -291,8 +357,14 @@ fn egui_cost_of_a_window_frame() {
     let frames = std::env::var("EGUI_COST_FRAMES").ok().and_then(|s| s.parse().ok()).unwrap_or(60);
     // EGUI_COST_FILLED=1: the panels as before `panels_by_clear` (A/B in one run).
     let by_clear = std::env::var_os("EGUI_COST_FILLED").is_none();
-    measure("orbit", frames, by_clear);
-    measure("Blinn-Phong exponent", frames, by_clear);
+    // Full and partial redraws alternated (EGUI_COST_PARTIAL=0: full only).
+    let modes: &[bool] =
+        if std::env::var("EGUI_COST_PARTIAL").is_ok_and(|v| v == "0") { &[false] } else { &[false, true] };
+    for what in ["orbit", "Blinn-Phong exponent"] {
+        for &partial in modes {
+            measure(what, frames, by_clear, partial);
+        }
+    }
 }
 
 /// The real window's panels (no fill, the pass clears to their colour) look exactly as

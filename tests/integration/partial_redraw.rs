@@ -137,7 +137,7 @@ impl egui_kittest::TestRenderer for DualRenderer {
             self.state.queue.submit([encoder.finish()]);
             self.canvas = Some(canvas);
         }
-        let regions = std::mem::replace(&mut self.textures, Some(Vec::new()));
+        let regions = self.textures.replace(Vec::new());
         let full = !fits || regions.is_none();
         let plan = self.damage.plan(&prims, screen.size_in_pixels, ppp, full, &regions.unwrap_or_default());
         if let (Plan::Partial { rects, .. }, Some(_)) = (&plan, std::env::var_os("DAMAGE_RECTS")) {
@@ -203,7 +203,7 @@ fn partial_redraws_give_the_pixels_of_full_redraws() {
     // redraws the viewport and what shows the camera, a slider its row, its plot and the view.
     let share = |name: &str| median(all.iter().find(|(n, _)| n == name).unwrap().1.clone());
     assert!(share("orbit") < 0.5, "an orbit redrew {:.3} of the frame", share("orbit"));
-    assert!(share("slider") < 0.6, "a slider drag redrew {:.3} of the frame", share("slider"));
+    assert!(share("slider") < 0.55, "a slider drag redrew {:.3} of the frame", share("slider"));
 }
 
 type Step = Box<dyn FnOnce(&mut Harness<'static, ShadelabApp>)>;
@@ -244,7 +244,7 @@ fn session(h: &Harness<'static, ShadelabApp>) -> Vec<(&'static str, Step)> {
         (
             "keys: Blinn-Phong off and on, the keys window",
             Box::new(|h| {
-                for key in [egui::Key::B, egui::Key::B, egui::Key::K, egui::Key::K] {
+                for key in [egui::Key::B, egui::Key::B, egui::Key::F1, egui::Key::F1] {
                     h.key_press(key);
                     for _ in 0..3 {
                         frame(h);
