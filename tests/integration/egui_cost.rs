@@ -7,10 +7,17 @@
 //!
 //!     cargo test --test integration egui_cost -- --ignored --nocapture --test-threads 1
 //!
-//! It prints the medians and 95th percentiles of: egui's pass on the GPU (shapes + the
-//! viewport's composite, which draws inside it), the viewport's own render (its GPU time,
+//! Each drag is measured twice, alternated: every frame drawn whole, and drawn as the window
+//! draws it, partially (vendor/egui-wgpu's `damage`: only what changed, into a kept canvas
+//! copied to the target). It prints the medians and 95th percentiles of: egui's pass on the
+//! GPU (shapes + the viewport's composite, which draws inside it; for the partial redraw also
+//! its copies of the clear colour and of the canvas to the target), the share of the frame
+//! redrawn and the planning's CPU time, the viewport's own render (its GPU time,
 //! `last_render_ms`), the CPU time of tessellation and of `update_buffers` (which runs the
-//! viewport's `prepare`, recording its render).
+//! viewport's `prepare`, recording its render). Knobs: `EGUI_COST_FRAMES` (60),
+//! `EGUI_COST_PARTIAL=0` (full redraws only), `EGUI_COST_NO_CALLBACKS=1` (egui's shapes without
+//! the composite), `EGUI_COST_CLEAR_ONLY=1` (the clear; for a partial redraw, its copies only),
+//! `EGUI_COST_FILLED=1` (panels with their own fills), `EGUI_COST_AREA=1` (pixels per clip).
 #![allow(clippy::unwrap_used, clippy::expect_used)] // A measurement: a panic is the report.
 
 use std::sync::{Arc, Mutex};
@@ -140,11 +147,11 @@ impl egui_kittest::TestRenderer for TimedRenderer {
         let plan = if partial { self.plan(&tessellated, &screen, clear) } else { Plan::Full };
         let plan_cpu = t1.elapsed().as_secs_f64() * 1e3;
         let (device, queue) = (&self.state.device, &self.state.queue);
-        let shown = shown_primitives(&tessellated);
         let (update, shown) = match &plan {
-            Plan::Partial { update, render, .. } => (update.as_slice(), render.as_slice()),
-            Plan::Full => (shown.as_slice(), shown.as_slice()),
+            Plan::Partial { update, render, .. } => (update.as_slice(), shown_primitives(render)),
+            Plan::Full => (tessellated.as_slice(), shown_primitives(&tessellated)),
         };
+        let shown = shown.as_slice();
         let mut renderer = self.state.renderer.write();
         let mut encoder = device.create_command_encoder(&Default::default());
         let t2 = Instant::now();
@@ -157,7 +164,12 @@ impl egui_kittest::TestRenderer for TimedRenderer {
         let clear_only = std::env::var_os("EGUI_COST_CLEAR_ONLY").is_some();
         match (&self.canvas, partial) {
             (Some(canvas), true) => {
-                renderer.render(&mut canvas.begin(&mut encoder, &plan).forget_lifetime(), shown, &screen);
+                // EGUI_COST_CLEAR_ONLY=1: the partial redraw's copies alone.
+                let mut pass = canvas.begin(&mut encoder, &plan).forget_lifetime();
+                if !clear_only {
+                    renderer.render(&mut pass, shown, &screen);
+                }
+                drop(pass);
                 canvas.copy_to(&mut encoder, target.texture());
             }
             _ => {
@@ -244,7 +256,8 @@ impl TimedRenderer {
 }
 
 /// What the pass draws: everything, or with EGUI_COST_NO_CALLBACKS=1 egui's own shapes only
-/// (the viewport's composite, a paint callback, left out: its share is the difference).
+/// (the viewport's composite, a paint callback, left out: its share is the difference). A
+/// callback takes no vertex or index buffer slice, so its `prepare` still runs.
 fn shown_primitives(tessellated: &[egui::ClippedPrimitive]) -> Vec<egui::ClippedPrimitive> {
     let keep = |p: &&egui::ClippedPrimitive| {
         std::env::var_os("EGUI_COST_NO_CALLBACKS").is_none() || matches!(p.primitive, egui::epaint::Primitive::Mesh(_))
