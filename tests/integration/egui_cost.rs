@@ -26,11 +26,12 @@ use std::time::Instant;
 use egui::accesskit::Role;
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable;
-use egui_wgpu::damage::{Canvas, Damage, Plan, TextureRegion};
+use egui_wgpu::damage::{Canvas, Plan};
 use shadelab::Params;
 use shadelab::app::ShadelabApp;
 
 use crate::common;
+use crate::window_painter::WindowPainter;
 
 /// Per-frame timings, in milliseconds.
 #[derive(Default, Clone)]
@@ -46,15 +47,11 @@ struct Frame {
 
 /// egui-wgpu with the window's options on the test binary's device, timing each frame.
 struct TimedRenderer {
-    state: egui_wgpu::RenderState,
+    painter: WindowPainter,
     queries: wgpu::QuerySet,
     resolve: wgpu::Buffer,
     readback: wgpu::Buffer,
     shared: Arc<Mutex<Shared>>,
-    /// The partial redraw's last frame and kept canvas, and this frame's texture updates.
-    damage: Damage,
-    canvas: Option<Canvas>,
-    textures: Option<Vec<TextureRegion>>,
 }
 
 /// What the test and its renderer share.
@@ -72,20 +69,9 @@ struct Shared {
 impl TimedRenderer {
     fn new(shared: Arc<Mutex<Shared>>) -> Self {
         let ctx = common::gpu();
-        let format = wgpu::TextureFormat::Bgra8Unorm;
         // EGUI_COST_DITHERING=0: eframe's `dithering: false`.
         let dithering = std::env::var("EGUI_COST_DITHERING").map_or(true, |v| v != "0");
-        let options = egui_wgpu::RendererOptions { dithering, ..Default::default() };
-        let renderer = egui_wgpu::Renderer::new(&ctx.device, format, options);
-        let state = egui_wgpu::RenderState {
-            adapter: ctx.adapter.clone(),
-            available_adapters: vec![ctx.adapter.clone()],
-            instance: ctx.instance.clone(),
-            device: ctx.device.clone(),
-            queue: ctx.queue.clone(),
-            target_format: format,
-            renderer: Arc::new(egui::mutex::RwLock::new(renderer)),
-        };
+        let painter = WindowPainter::new(dithering);
         let queries = ctx.device.create_query_set(&wgpu::QuerySetDescriptor {
             label: Some("egui cost"),
             ty: wgpu::QueryType::Timestamp,
@@ -101,41 +87,23 @@ impl TimedRenderer {
         };
         let resolve = buffer(wgpu::BufferUsages::QUERY_RESOLVE | wgpu::BufferUsages::COPY_SRC);
         let readback = buffer(wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::COPY_DST);
-        Self { state, queries, resolve, readback, shared, damage: Damage::default(), canvas: None, textures: None }
+        Self { painter, queries, resolve, readback, shared }
     }
 }
 
 impl egui_kittest::TestRenderer for TimedRenderer {
     fn setup_eframe(&self, cc: &mut eframe::CreationContext<'_>, frame: &mut eframe::Frame) {
-        cc.wgpu_render_state = Some(self.state.clone());
-        frame.wgpu_render_state = Some(self.state.clone());
+        cc.wgpu_render_state = Some(self.painter.state.clone());
+        frame.wgpu_render_state = Some(self.painter.state.clone());
     }
 
     fn handle_delta(&mut self, delta: &mut egui::TexturesDelta) {
-        let mut renderer = self.state.renderer.write();
-        let size_of = |id| renderer.texture(&id).and_then(|t| t.texture.as_ref()).map(|t| [t.width(), t.height()]);
-        let regions = egui_wgpu::damage::texture_regions(delta, size_of);
-        self.textures = self.textures.take().zip(regions).map(|(mut before, now)| {
-            before.extend(now);
-            before
-        });
-        for (id, images) in delta.set.drain() {
-            for image in images {
-                renderer.update_texture(&self.state.device, &self.state.queue, id, &image);
-            }
-        }
-        for id in delta.free.drain() {
-            renderer.free_texture(&id);
-        }
+        self.painter.handle_delta(delta);
     }
 
     fn render(&mut self, ctx: &egui::Context, output: &egui::FullOutput) -> Result<image::RgbaImage, String> {
-        let ppp = ctx.pixels_per_point();
-        let size = ctx.content_rect().size() * ppp;
-        let screen = egui_wgpu::ScreenDescriptor {
-            pixels_per_point: ppp,
-            size_in_pixels: [size.x.round() as u32, size.y.round() as u32],
-        };
+        let screen = WindowPainter::screen(ctx);
+        let ppp = screen.pixels_per_point;
         let (clear, read_back, partial) = self.shared.lock().map(|s| (s.clear, s.read_back, s.partial)).unwrap();
         let t0 = Instant::now();
         let tessellated = ctx.tessellate(output.shapes.clone(), ppp);
@@ -144,25 +112,26 @@ impl egui_kittest::TestRenderer for TimedRenderer {
             print_area(&tessellated);
         }
         let t1 = Instant::now();
-        let plan = if partial { self.plan(&tessellated, &screen, clear) } else { Plan::Full };
+        let plan = if partial { self.painter.plan(&tessellated, &screen, clear) } else { Plan::Full };
         let plan_cpu = t1.elapsed().as_secs_f64() * 1e3;
-        let (device, queue) = (&self.state.device, &self.state.queue);
+        let state = &self.painter.state;
+        let (device, queue) = (&state.device, &state.queue);
         let (update, shown) = match &plan {
             Plan::Partial { update, render, .. } => (update.as_slice(), shown_primitives(render)),
             Plan::Full => (tessellated.as_slice(), shown_primitives(&tessellated)),
         };
         let shown = shown.as_slice();
-        let mut renderer = self.state.renderer.write();
+        let mut renderer = state.renderer.write();
         let mut encoder = device.create_command_encoder(&Default::default());
         let t2 = Instant::now();
         let user = renderer.update_buffers(device, queue, &mut encoder, update, &screen);
         let update_buffers_cpu = t2.elapsed().as_secs_f64() * 1e3;
-        let target = Canvas::new(device, &mut encoder, screen.size_in_pixels, self.state.target_format, clear);
+        let target = Canvas::new(device, &mut encoder, screen.size_in_pixels, state.target_format, clear);
         // The span timed: from an empty pass before the partial redraw's copies of the clear
         // colour to one after its copy to the target (what the window presents).
         self.stamp(&mut encoder, target.texture(), 0);
         let clear_only = std::env::var_os("EGUI_COST_CLEAR_ONLY").is_some();
-        match (&self.canvas, partial) {
+        match (&self.painter.canvas, partial) {
             (Some(canvas), true) => {
                 // EGUI_COST_CLEAR_ONLY=1: the partial redraw's copies alone.
                 let mut pass = canvas.begin(&mut encoder, &plan).forget_lifetime();
@@ -195,32 +164,13 @@ impl egui_kittest::TestRenderer for TimedRenderer {
             share,
         });
         match image {
-            Some(image) => image.read(&self.state.device).map_err(|e| e.to_string()),
+            Some(image) => image.read(&self.painter.state.device).map_err(|e| e.to_string()),
             None => Ok(image::RgbaImage::new(1, 1)),
         }
     }
 }
 
 impl TimedRenderer {
-    /// The partial redraw's plan for this frame, as the window makes it (its canvas kept).
-    fn plan(
-        &mut self,
-        prims: &[egui::ClippedPrimitive],
-        screen: &egui_wgpu::ScreenDescriptor,
-        clear: [f32; 4],
-    ) -> Plan {
-        let (device, queue, format) = (&self.state.device, &self.state.queue, self.state.target_format);
-        let fits = self.canvas.as_ref().is_some_and(|c| c.fits(screen.size_in_pixels, format, clear));
-        if !fits {
-            let mut encoder = device.create_command_encoder(&Default::default());
-            self.canvas = Some(Canvas::new(device, &mut encoder, screen.size_in_pixels, format, clear));
-            queue.submit([encoder.finish()]);
-        }
-        let regions = self.textures.replace(Vec::new());
-        let full = !fits || regions.is_none();
-        self.damage.plan(prims, screen.size_in_pixels, screen.pixels_per_point, full, &regions.unwrap_or_default())
-    }
-
     /// An empty pass on `texture` writing timestamp `index` (0 at its start, 1 at its end).
     fn stamp(&self, encoder: &mut wgpu::CommandEncoder, texture: &wgpu::Texture, index: u32) {
         let view = texture.create_view(&Default::default());
@@ -243,7 +193,7 @@ impl TimedRenderer {
 
     /// The GPU time between the two timestamps of the frame just submitted.
     fn elapsed_ms(&self) -> Result<f64, String> {
-        let (device, queue) = (&self.state.device, &self.state.queue);
+        let (device, queue) = (&self.painter.state.device, &self.painter.state.queue);
         self.readback.slice(..).map_async(wgpu::MapMode::Read, |_| {});
         device.poll(wgpu::PollType::wait_indefinitely()).map_err(|e| e.to_string())?;
         let ticks: [u64; 2] = {

@@ -44,3 +44,4 @@ mod sweep;
 mod sweep_app;
 mod tiling;
 mod views;
+mod window_painter;

@@ -11,11 +11,12 @@ use std::sync::{Arc, Mutex};
 use egui::accesskit::Role;
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable;
-use egui_wgpu::damage::{Canvas, Damage, Plan, TextureRegion};
+use egui_wgpu::damage::{Canvas, Plan};
 use shadelab::Params;
 use shadelab::app::ShadelabApp;
 
 use crate::common;
+use crate::window_painter::WindowPainter;
 
 /// What the test and its renderer share: per frame, whether the two ways agreed (the number
 /// of differing pixels) and the share of the frame the partial redraw drew.
@@ -28,32 +29,15 @@ struct Log {
 /// egui-wgpu drawing each frame twice: whole into a fresh texture, and partially into a kept
 /// canvas, as the window does.
 struct DualRenderer {
-    state: egui_wgpu::RenderState,
-    damage: Damage,
-    canvas: Option<Canvas>,
-    /// This frame's texture updates (`None`: one replaced whole).
-    textures: Option<Vec<TextureRegion>>,
+    painter: WindowPainter,
     log: Arc<Mutex<Log>>,
 }
 
 impl DualRenderer {
     fn new(log: Arc<Mutex<Log>>) -> Self {
-        let ctx = common::gpu();
-        let format = wgpu::TextureFormat::Bgra8Unorm;
         // eframe's options: dithering on (it depends on the pixel's place: a partial redraw
         // must dither each pixel as the full one does).
-        let options = egui_wgpu::RendererOptions { dithering: true, ..Default::default() };
-        let renderer = egui_wgpu::Renderer::new(&ctx.device, format, options);
-        let state = egui_wgpu::RenderState {
-            adapter: ctx.adapter.clone(),
-            available_adapters: vec![ctx.adapter.clone()],
-            instance: ctx.instance.clone(),
-            device: ctx.device.clone(),
-            queue: ctx.queue.clone(),
-            target_format: format,
-            renderer: Arc::new(egui::mutex::RwLock::new(renderer)),
-        };
-        Self { state, damage: Damage::default(), canvas: None, textures: None, log }
+        Self { painter: WindowPainter::new(true), log }
     }
 
     /// One way of drawing the frame: `plan` None draws it whole into a new texture.
@@ -63,7 +47,8 @@ impl DualRenderer {
         screen: &egui_wgpu::ScreenDescriptor,
         plan: Option<&Plan>,
     ) -> image::RgbaImage {
-        let (device, queue) = (&self.state.device, &self.state.queue);
+        let state = &self.painter.state;
+        let (device, queue) = (&state.device, &state.queue);
         let [w, h] = screen.size_in_pixels;
         let clear = self.log.lock().unwrap().clear;
         let mut encoder = device.create_command_encoder(&Default::default());
@@ -71,17 +56,17 @@ impl DualRenderer {
             Some(Plan::Partial { update, render, .. }) => (update.as_slice(), render.as_slice()),
             _ => (prims, prims),
         };
-        let mut renderer = self.state.renderer.write();
+        let mut renderer = state.renderer.write();
         let user = renderer.update_buffers(device, queue, &mut encoder, update, screen);
         let whole;
         let target = match plan {
             Some(plan) => {
-                let canvas = self.canvas.as_ref().unwrap();
+                let canvas = self.painter.canvas.as_ref().unwrap();
                 renderer.render(&mut canvas.begin(&mut encoder, plan).forget_lifetime(), shown, screen);
                 canvas.texture()
             }
             None => {
-                whole = Canvas::new(device, &mut encoder, [w, h], self.state.target_format, clear);
+                whole = Canvas::new(device, &mut encoder, [w, h], state.target_format, clear);
                 renderer.render(&mut whole.begin(&mut encoder, &Plan::Full).forget_lifetime(), shown, screen);
                 whole.texture()
             }
@@ -94,55 +79,20 @@ impl DualRenderer {
 
 impl egui_kittest::TestRenderer for DualRenderer {
     fn setup_eframe(&self, cc: &mut eframe::CreationContext<'_>, frame: &mut eframe::Frame) {
-        cc.wgpu_render_state = Some(self.state.clone());
-        frame.wgpu_render_state = Some(self.state.clone());
+        cc.wgpu_render_state = Some(self.painter.state.clone());
+        frame.wgpu_render_state = Some(self.painter.state.clone());
     }
 
     fn handle_delta(&mut self, delta: &mut egui::TexturesDelta) {
-        let mut renderer = self.state.renderer.write();
-        let size_of = |id| renderer.texture(&id).and_then(|t| t.texture.as_ref()).map(|t| [t.width(), t.height()]);
-        let regions = egui_wgpu::damage::texture_regions(delta, size_of);
-        self.textures = match (self.textures.take(), regions) {
-            (Some(mut before), Some(now)) => {
-                before.extend(now);
-                Some(before)
-            }
-            _ => None,
-        };
-        for (id, images) in delta.set.drain() {
-            for image in images {
-                renderer.update_texture(&self.state.device, &self.state.queue, id, &image);
-            }
-        }
-        for id in delta.free.drain() {
-            renderer.free_texture(&id);
-        }
+        self.painter.handle_delta(delta);
     }
 
     fn render(&mut self, ctx: &egui::Context, output: &egui::FullOutput) -> Result<image::RgbaImage, String> {
-        let ppp = ctx.pixels_per_point();
-        let size = ctx.content_rect().size() * ppp;
-        let screen = egui_wgpu::ScreenDescriptor {
-            pixels_per_point: ppp,
-            size_in_pixels: [size.x.round() as u32, size.y.round() as u32],
-        };
-        let prims = ctx.tessellate(output.shapes.clone(), ppp);
+        let screen = WindowPainter::screen(ctx);
+        let prims = ctx.tessellate(output.shapes.clone(), screen.pixels_per_point);
         let whole = self.draw(&prims, &screen, None);
         let clear = self.log.lock().unwrap().clear;
-        let fits = self.canvas.as_ref().is_some_and(|c| c.fits(screen.size_in_pixels, self.state.target_format, clear));
-        if !fits {
-            let mut encoder = self.state.device.create_command_encoder(&Default::default());
-            let canvas =
-                Canvas::new(&self.state.device, &mut encoder, screen.size_in_pixels, self.state.target_format, clear);
-            self.state.queue.submit([encoder.finish()]);
-            self.canvas = Some(canvas);
-        }
-        let regions = self.textures.replace(Vec::new());
-        let full = !fits || regions.is_none();
-        let plan = self.damage.plan(&prims, screen.size_in_pixels, ppp, full, &regions.unwrap_or_default());
-        if let (Plan::Partial { rects, .. }, Some(_)) = (&plan, std::env::var_os("DAMAGE_RECTS")) {
-            println!("rects {rects:?}");
-        }
+        let plan = self.painter.plan(&prims, &screen, clear);
         let partial = self.draw(&prims, &screen, Some(&plan));
         let differ = whole.pixels().zip(partial.pixels()).filter(|(a, b)| a != b).count();
         if differ > 0 {
