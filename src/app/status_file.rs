@@ -37,23 +37,45 @@ pub(super) struct StatusFile {
 /// time per dragged frame (the render counter changes every frame). Only the newest text
 /// queued is written; dropping the writer writes what is queued and waits for it.
 struct Writer {
-    queue: Option<mpsc::Sender<(PathBuf, String)>>,
+    queue: Option<mpsc::Sender<Job>>,
     thread: Option<std::thread::JoinHandle<()>>,
+}
+
+/// What the writer thread is asked to do.
+enum Job {
+    Write(PathBuf, String),
+    /// Answer once everything asked before is written.
+    Flush(mpsc::Sender<()>),
 }
 
 impl Writer {
     fn start() -> std::io::Result<Self> {
-        let (queue, texts) = mpsc::channel::<(PathBuf, String)>();
+        let (queue, jobs) = mpsc::channel::<Job>();
         let thread = std::thread::Builder::new().name("status file".into()).spawn(move || {
-            while let Ok(mut next) = texts.recv() {
-                while let Ok(newer) = texts.try_recv() {
-                    next = newer;
+            while let Ok(job) = jobs.recv() {
+                let mut batch = vec![job];
+                batch.extend(jobs.try_iter());
+                // Only the newest text is written; every flush in the batch is answered after it.
+                if let Some(Job::Write(path, text)) = batch.iter().rev().find(|j| matches!(j, Job::Write(..))) {
+                    // A failed write is retried with the next change; the file is for scripts.
+                    let _ = crate::files::write_bytes(path, text.as_bytes());
                 }
-                // A failed write is retried with the next change; the file is for scripts.
-                let _ = crate::files::write_bytes(&next.0, next.1.as_bytes());
+                for job in batch {
+                    if let Job::Flush(done) = job {
+                        let _ = done.send(());
+                    }
+                }
             }
         })?;
         Ok(Self { queue: Some(queue), thread: Some(thread) })
+    }
+
+    /// Waits until everything queued so far is written.
+    fn flush(&self) {
+        let (done, wait) = mpsc::channel();
+        if self.queue.as_ref().is_some_and(|q| q.send(Job::Flush(done)).is_ok()) {
+            let _ = wait.recv();
+        }
     }
 }
 
@@ -87,7 +109,14 @@ impl StatusFile {
             self.writer = Writer::start().ok();
         }
         let queue = self.writer.as_ref().and_then(|w| w.queue.as_ref());
-        queue.is_some_and(|q| q.send((path, text)).is_ok())
+        queue.is_some_and(|q| q.send(Job::Write(path, text)).is_ok())
+    }
+
+    /// Waits until the texts queued so far are in the file (tests read it after a frame).
+    pub(super) fn flush(&self) {
+        if let Some(writer) = &self.writer {
+            writer.flush();
+        }
     }
 }
 

@@ -13,6 +13,11 @@ impl ShadelabApp {
         self.window.status_file.target = Some((path, String::new()));
     }
 
+    /// Waits until the status file has what the frames so far wrote (its own thread writes it).
+    pub fn flush_status_file(&self) {
+        self.window.status_file.flush();
+    }
+
     /// For the smoke test: the viewport's rectangle in physical pixels and the render count.
     /// `busy_s`: eframe's time for the last frame on the UI thread, less its present.
     pub(super) fn write_status_file(&mut self, ctx: &egui::Context, busy_s: Option<f32>) {

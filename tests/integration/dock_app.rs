@@ -64,8 +64,9 @@ fn tables_back(h: &mut H, count: usize) {
     panic!("the tables never came: {} entries", h.state().inspector.probing.entries.len());
 }
 
-/// A status file line by its first word.
-fn status_line(path: &std::path::Path, word: &str) -> Option<Vec<String>> {
+/// A status file line by its first word, once `app`'s writes so far are in the file.
+fn status_line(app: &ShadelabApp, path: &std::path::Path, word: &str) -> Option<Vec<String>> {
+    app.flush_status_file();
     let text = std::fs::read_to_string(path).unwrap();
     let line = text.lines().find(|l| l.split(' ').next() == Some(word))?;
     Some(line.split(' ').skip(1).map(str::to_owned).collect())
@@ -82,7 +83,11 @@ fn the_docked_inspector_never_covers_the_viewport() {
         let status = dir.path().join("status.txt");
         h.state_mut().set_status_file(status.clone());
         h.run();
-        assert_eq!(status_line(&status, "inspector"), Some(vec!["none".to_owned()]), "no probes: no inspector");
+        assert_eq!(
+            status_line(h.state(), &status, "inspector"),
+            Some(vec!["none".to_owned()]),
+            "no probes: no inspector"
+        );
         let before = viewport(&h);
         // Two pins on each view's floor: four tables, more than the panel holds.
         let [_, _, w, hh] = h.state().viewport.viewport_px.unwrap();
@@ -96,9 +101,9 @@ fn the_docked_inspector_never_covers_the_viewport() {
         h.get_by_label_contains("probe 2 · view B");
         // The status file's line is the panel, in physical pixels, below the viewport's.
         let inspector: Vec<i64> =
-            status_line(&status, "inspector").unwrap().iter().map(|v| v.parse().unwrap()).collect();
+            status_line(h.state(), &status, "inspector").unwrap().iter().map(|v| v.parse().unwrap()).collect();
         let view_line: Vec<i64> =
-            status_line(&status, "viewport").unwrap().iter().map(|v| v.parse().unwrap()).collect();
+            status_line(h.state(), &status, "viewport").unwrap().iter().map(|v| v.parse().unwrap()).collect();
         assert!(inspector[1] >= view_line[1] + view_line[3], "{what}: inspector {inspector:?} viewport {view_line:?}");
         let dock = h.state().inspector.dock_rect.unwrap();
         assert_eq!(inspector[3], ((dock.bottom() * scale).round() - (dock.top() * scale).round()) as i64);
@@ -107,7 +112,7 @@ fn the_docked_inspector_never_covers_the_viewport() {
         h.run();
         assert!(h.state().inspector.dock.collapsed);
         assert!(viewport(&h).height() > view.height(), "{what}: collapsing gave the viewport nothing");
-        assert_eq!(status_line(&status, "inspector"), Some(vec!["none".to_owned()]));
+        assert_eq!(status_line(h.state(), &status, "inspector"), Some(vec!["none".to_owned()]));
         h.get_by_label("Pixel inspector").click();
         h.run();
         assert!(!h.state().inspector.dock.collapsed);

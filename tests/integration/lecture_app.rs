@@ -237,11 +237,14 @@ fn the_status_file_names_the_step() {
         let text = std::fs::read_to_string(path).unwrap();
         text.lines().find(|l| l.starts_with("lecture_step ")).map(str::to_owned)
     };
+    h.state().flush_status_file();
     assert_eq!(line(&path), Some(format!("lecture_step 3/{count}")));
     press(&mut h, Key::PageDown);
+    h.state().flush_status_file();
     assert_eq!(line(&path), Some(format!("lecture_step 4/{count}")));
     h.state_mut().lecture = None;
     h.run();
+    h.state().flush_status_file();
     assert_eq!(line(&path), None, "the line stays after the lecture is closed");
 }
 

@@ -84,12 +84,14 @@ fn the_status_file_names_the_projectors_size_and_w_closes_it() {
     h.state_mut().set_status_file(file.clone());
     h.run();
     let [w, hh] = h.state().projector.render_size().unwrap();
+    h.state().flush_status_file();
     let text = std::fs::read_to_string(&file).unwrap();
     assert!(text.lines().any(|l| l == format!("projector {w} {hh}")), "{text}");
     h.key_press(Key::W);
     h.run();
     settle(&mut h);
     assert!(!h.state().projector.open);
+    h.state().flush_status_file();
     let text = std::fs::read_to_string(&file).unwrap();
     assert!(text.lines().any(|l| l == "projector none"), "{text}");
     // One window again: the viewport renders at its own size.

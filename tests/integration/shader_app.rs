@@ -245,6 +245,7 @@ fn a_watched_edit_is_timed_and_reported_in_the_status_file() {
     h.state_mut().set_shader_dir(shaders.clone());
     wait_for_load(&mut h, 1);
     let original = viewport(&mut h);
+    h.state().flush_status_file();
     assert_eq!(status_value(&status, "shader_reload_count"), Some(0.0), "no save yet");
     let dark = LECTURE_WGSL.replacen("return max(dot(n, l), 0.0);", "return 0.0;", 1);
     write(&shaders, "lecture.wgsl", &dark);
@@ -254,6 +255,7 @@ fn a_watched_edit_is_timed_and_reported_in_the_status_file() {
     assert!(changed > (edited.width() * edited.height() / 20) as usize, "the edit shows: {changed} pixels");
     // The frames after the first one drawn with it collect its time (bounded by frames).
     for _ in 0..100 {
+        h.state().flush_status_file();
         if status_value(&status, "shader_reload_count").is_some_and(|n| n >= 1.0) {
             break;
         }
@@ -261,6 +263,7 @@ fn a_watched_edit_is_timed_and_reported_in_the_status_file() {
         h.render().unwrap();
         std::thread::sleep(Duration::from_millis(10));
     }
+    h.state().flush_status_file();
     let text = std::fs::read_to_string(&status).unwrap();
     assert!(status_value(&status, "shader_reload_count").is_some_and(|n| n >= 1.0), "{text}");
     for key in ["shader_reload_ms_p50", "shader_reload_ms_p95"] {
