@@ -29,15 +29,10 @@ impl ShadelabApp {
         if let Some(s) = busy_s {
             self.window.status_file.busy.push(f64::from(s) * 1e3);
         }
-        let ui = self.window.status_file.ui.lock().map(|t| t.clone()).unwrap_or_default();
-        let busy = &self.window.status_file.busy;
-        let times = format!(
-            "ui_ms_p50 {:.2}\nui_ms_p95 {:.2}\nbusy_ms_p50 {:.2}\nbusy_ms_p95 {:.2}\n",
-            ui.percentile(0.5).unwrap_or(0.0),
-            ui.percentile(0.95).unwrap_or(0.0),
-            busy.percentile(0.5).unwrap_or(0.0),
-            busy.percentile(0.95).unwrap_or(0.0)
-        );
+        let quantiles = |pace: &super::pace::FramePace| [0.5, 0.95].map(|q| pace.percentile(q).unwrap_or(0.0));
+        let [u50, u95] = self.window.status_file.ui.lock().map(|t| quantiles(&t)).unwrap_or_default();
+        let [b50, b95] = quantiles(&self.window.status_file.busy);
+        let times = format!("ui_ms_p50 {u50:.2}\nui_ms_p95 {u95:.2}\nbusy_ms_p50 {b50:.2}\nbusy_ms_p95 {b95:.2}\n");
         let (ms, compiling) = (self.last_render_ms().unwrap_or(0.0), u8::from(self.compiling()));
         let p = |q| self.window.status_file.pace.percentile(q).unwrap_or(0.0);
         let prepare = self.viewport.paint.report(|r| r.prepare.clone());
